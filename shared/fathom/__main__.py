@@ -1,0 +1,5 @@
+import sys
+
+from fathom.cli import main
+
+sys.exit(main())
