@@ -1,0 +1,146 @@
+"""Compact binary codec: ``[schema version][message type][body]``.
+
+The body is msgpack: an array of the message's field values in declaration order, with float
+vectors packed as little-endian float32 blocks (``bin``) and scalar floats (stamps, dt) kept as
+float64. :class:`~fathom.wire.messages.OperatorState`, the 50 Hz uplink message with a 64 B
+budget, has a fixed ``struct`` layout instead (51 + 4 P bytes, so <= 63 B for P <= 3):
+
+    uint32 seq | float64 stamp | 8 B model id | uint8 flags (bit 7 direct, bits 0-1 P)
+    | 7 x float32 pose | P x float32 h
+
+Decoding validates everything (the pydantic schema included) and raises :class:`WireError`,
+and nothing else, for any malformed input.
+"""
+
+from __future__ import annotations
+
+import struct
+from typing import Any, TypeVar
+
+import msgpack
+import numpy as np
+from pydantic import ValidationError
+
+from fathom.wire.messages import BY_WIRE_ID, OperatorState, WireMessage
+
+SCHEMA_VERSION = 1
+HEADER = struct.Struct("<BB")
+_OPSTATE = struct.Struct("<Id8sB")  # then 7 + P float32
+_DIRECT_BIT = 0x80
+
+M = TypeVar("M", bound=WireMessage)
+
+
+class WireError(ValueError):
+    """Anything wrong with bytes on the wire: truncated, wrong version/type, invalid content."""
+
+
+def _f32_block(values: Any) -> bytes:
+    with np.errstate(over="ignore"):
+        block = np.asarray(values, dtype="<f4")
+    if not np.all(np.isfinite(block)):
+        raise WireError("a vector value is outside the float32 range")
+    return block.tobytes()
+
+
+def _from_f32_block(block: Any, field: str, width: int = 1) -> np.ndarray:
+    if not isinstance(block, bytes) or len(block) % (4 * width):
+        raise WireError(f"field '{field}': expected a float32 block of {width}-vectors")
+    return np.frombuffer(block, dtype="<f4").astype(np.float64)
+
+
+# ---------------------------------------------------------------- encode
+
+
+def _encode_opstate(msg: OperatorState) -> bytes:
+    p = len(msg.h)
+    flags = p | (_DIRECT_BIT if msg.direct else 0)
+    return _OPSTATE.pack(msg.seq, msg.stamp, bytes.fromhex(msg.model_id), flags) + _f32_block(msg.pose + msg.h)
+
+
+def _encode_generic(msg: WireMessage) -> bytes:
+    values = []
+    for name in type(msg).model_fields:
+        value = getattr(msg, name)
+        if name in msg.WIRE_F32:
+            value = _f32_block(value)
+        elif name in msg.WIRE_POSES:
+            value = _f32_block(value)  # (n, 7) -> one block of 7n floats
+        values.append(value)
+    return msgpack.packb(values, use_bin_type=True)
+
+
+def encode(msg: WireMessage) -> bytes:
+    """Serialize a message (already validated by construction) to bytes."""
+    if not isinstance(msg, WireMessage) or BY_WIRE_ID.get(msg.WIRE_ID) is not type(msg):
+        raise WireError(f"not a wire message: {type(msg).__name__}")
+    body = _encode_opstate(msg) if isinstance(msg, OperatorState) else _encode_generic(msg)
+    return HEADER.pack(SCHEMA_VERSION, msg.WIRE_ID) + body
+
+
+# ---------------------------------------------------------------- decode
+
+
+def _decode_opstate(body: bytes) -> dict[str, Any]:
+    fixed = _OPSTATE.size + 28
+    if len(body) < fixed:
+        raise WireError(f"OperatorState: {len(body)} B is shorter than the fixed {fixed} B")
+    seq, stamp, model_id, flags = _OPSTATE.unpack_from(body)
+    p = flags & 0x03
+    if flags & 0x7C:  # only the direct bit and a 2-bit P may be set
+        raise WireError(f"OperatorState: bad flags byte 0x{flags:02x}")
+    if len(body) != fixed + 4 * p:
+        raise WireError(f"OperatorState: expected {fixed + 4 * p} B for P={p}, got {len(body)} B")
+    floats = np.frombuffer(body, dtype="<f4", offset=_OPSTATE.size).astype(np.float64)
+    return dict(
+        seq=seq, stamp=stamp, model_id=model_id.hex(), pose=floats[:7], h=floats[7:], direct=bool(flags & _DIRECT_BIT)
+    )
+
+
+def _decode_generic(cls: type[WireMessage], body: bytes) -> dict[str, Any]:
+    try:
+        values = msgpack.unpackb(body, raw=False, use_list=True, strict_map_key=True)
+    except Exception as exc:  # msgpack raises several unrelated types for garbage
+        raise WireError(f"{cls.__name__}: body is not valid msgpack ({type(exc).__name__})") from None
+    names = list(cls.model_fields)
+    if not isinstance(values, list) or len(values) != len(names):
+        raise WireError(f"{cls.__name__}: expected an array of {len(names)} fields")
+    out = dict(zip(names, values))
+    for name in cls.WIRE_F32:
+        out[name] = _from_f32_block(out[name], name)
+    for name in cls.WIRE_POSES:
+        out[name] = _from_f32_block(out[name], name, width=7).reshape(-1, 7)
+    return out
+
+
+def decode_any(data: bytes | bytearray | memoryview) -> WireMessage:
+    """Decode bytes to whichever message type their header names."""
+    try:
+        data = bytes(data)
+    except TypeError:
+        raise WireError(f"expected bytes, got {type(data).__name__}") from None
+    if len(data) < HEADER.size:
+        raise WireError(f"message of {len(data)} B is shorter than its {HEADER.size} B header")
+    version, type_id = HEADER.unpack_from(data)
+    if version != SCHEMA_VERSION:
+        raise WireError(f"schema version {version} is not supported (this build speaks {SCHEMA_VERSION})")
+    cls = BY_WIRE_ID.get(type_id)
+    if cls is None:
+        raise WireError(f"unknown message type id {type_id}")
+    body = data[HEADER.size :]
+    fields = _decode_opstate(body) if cls is OperatorState else _decode_generic(cls, body)
+    try:
+        return cls.model_validate(fields)
+    except ValidationError as exc:
+        problems = "; ".join(f"{'.'.join(map(str, e['loc'])) or '<root>'}: {e['msg']}" for e in exc.errors()[:3])
+        raise WireError(f"invalid {cls.__name__}: {problems}") from None
+    except (ValueError, TypeError) as exc:
+        raise WireError(f"invalid {cls.__name__}: {exc}") from None
+
+
+def decode(data: bytes | bytearray | memoryview, msg_type: type[M]) -> M:
+    """Decode bytes that must hold a ``msg_type``; :class:`WireError` otherwise."""
+    msg = decode_any(data)
+    if type(msg) is not msg_type:
+        raise WireError(f"expected {msg_type.__name__}, got {type(msg).__name__}")
+    return msg
