@@ -1,0 +1,78 @@
+"""Zenoh sessions for the fathom islands: explicit endpoints, no multicast, clean close.
+
+Every service is a Zenoh *client* of its own island's router; each island has one *router*.
+With Zenoh's default config, processes on one host find each other over multicast scouting
+and the two islands would silently merge, so scouting (multicast and gossip) is switched off
+and every connection is an explicit endpoint.
+"""
+
+from __future__ import annotations
+
+import json
+import socket
+from collections.abc import Iterable
+from typing import Literal
+
+import zenoh
+
+Mode = Literal["client", "router", "peer"]
+
+
+def session_config(
+    connect: Iterable[str] | str | None = None,
+    listen: Iterable[str] | str | None = None,
+    mode: Mode = "client",
+    *,
+    connect_timeout_ms: int | None = None,
+) -> zenoh.Config:
+    """A Zenoh config with scouting off and only the given endpoints."""
+    connect = [connect] if isinstance(connect, str) else list(connect or [])
+    listen = [listen] if isinstance(listen, str) else list(listen or [])
+    if mode == "client" and not connect:
+        raise ValueError("a client session needs at least one router endpoint to connect to")
+    if mode == "router" and not listen:
+        raise ValueError("a router needs at least one endpoint to listen on (e.g. tcp/127.0.0.1:7447)")
+    for endpoint in connect + listen:
+        if not isinstance(endpoint, str) or "/" not in endpoint:
+            raise ValueError(f"not a Zenoh endpoint (expected e.g. tcp/127.0.0.1:7447): {endpoint!r}")
+    cfg = zenoh.Config()
+    cfg.insert_json5("mode", json.dumps(mode))
+    cfg.insert_json5("connect/endpoints", json.dumps(connect))
+    # An empty listen list matters: a router or peer would otherwise listen on every interface.
+    cfg.insert_json5("listen/endpoints", json.dumps(listen))
+    cfg.insert_json5("scouting/multicast/enabled", "false")
+    cfg.insert_json5("scouting/gossip/enabled", "false")
+    if connect_timeout_ms is not None:
+        cfg.insert_json5("connect/timeout_ms", json.dumps(connect_timeout_ms))
+    return cfg
+
+
+def open_session(
+    connect: Iterable[str] | str | None = None,
+    listen: Iterable[str] | str | None = None,
+    mode: Mode = "client",
+    **kwargs,
+) -> zenoh.Session:
+    """Open a session (usable as ``with open_session(...) as s:``, which closes it).
+
+    A callback subscriber keeps a non-daemon thread alive, so always close the session (the
+    ``with`` form does); an unclosed one hangs process exit.
+    """
+    cfg = session_config(connect, listen, mode, **kwargs)
+    try:
+        return zenoh.open(cfg)
+    except zenoh.ZError as exc:
+        where = ", ".join(list([connect] if isinstance(connect, str) else connect or []) + list(
+            [listen] if isinstance(listen, str) else listen or []))
+        raise ConnectionError(f"cannot open Zenoh {mode} session ({where}): {exc}") from None
+
+
+def free_port(host: str = "127.0.0.1") -> int:
+    """A TCP port that was free a moment ago (for tests and ``fathom up`` on loopback)."""
+    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
+        s.bind((host, 0))
+        return s.getsockname()[1]
+
+
+def free_endpoint(host: str = "127.0.0.1") -> str:
+    return f"tcp/{host}:{free_port(host)}"
