@@ -1,0 +1,1 @@
+"""Model registry: versions learned TP-HSMM model files (store core + Zenoh shell + client)."""
