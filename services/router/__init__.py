@@ -1,0 +1,1 @@
+"""One Zenoh router per island (``fathom router``)."""
