@@ -1,0 +1,232 @@
+"""The temporal part of the TP-HSMM (Sect. 3.1, 3.2, Appendix II).
+
+Durations are per-state Gaussians kept as running statistics; transitions count non-self
+transitions only; adding a demonstration updates both incrementally (the paper's online
+property). The forward variable is computed with the explicit-duration recursion of Yu &
+Kobayashi (2006): the joint state is (state i, remaining duration r), which costs
+O(T K (K + d_max)) instead of the naive O(T K^2 d_max) of Eq. 20, and is scaled per step, so
+nothing underflows however long the horizon.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+# Durations shorter than this (in steps) are treated as label noise and merged.
+MIN_SEGMENT = 2
+
+
+@dataclass(frozen=True)
+class DurationStats:
+    """Running duration statistics (Welford): count, mean, M2 per state."""
+
+    count: np.ndarray  # (K,)
+    mean: np.ndarray  # (K,)
+    m2: np.ndarray  # (K,)
+
+    @classmethod
+    def empty(cls, n_states: int) -> "DurationStats":
+        z = np.zeros(n_states)
+        return cls(z.copy(), z.copy(), z.copy())
+
+    def add(self, state: int, duration: float) -> "DurationStats":
+        count, mean, m2 = self.count.copy(), self.mean.copy(), self.m2.copy()
+        count[state] += 1
+        delta = duration - mean[state]
+        mean[state] += delta / count[state]
+        m2[state] += delta * (duration - mean[state])
+        return DurationStats(count, mean, m2)
+
+    def variance(self, floor: float) -> np.ndarray:
+        var = np.where(self.count > 1, self.m2 / np.maximum(self.count - 1, 1), 0.0)
+        return np.maximum(var, floor)
+
+
+def segments(labels: np.ndarray, min_segment: int = MIN_SEGMENT) -> list[tuple[int, int]]:
+    """Run-length segments (state, duration) of a label sequence, short runs merged away.
+
+    A run shorter than ``min_segment`` (state-probability flicker at a boundary) is absorbed by
+    the previous segment (or the next one at the start), so no spurious 1-step states or
+    transitions enter the statistics.
+    """
+    runs: list[list[int]] = []
+    for lab in labels:
+        if runs and runs[-1][0] == lab:
+            runs[-1][1] += 1
+        else:
+            runs.append([int(lab), 1])
+    changed = True
+    while changed and len(runs) > 1:
+        changed = False
+        for idx, (lab, dur) in enumerate(runs):
+            if dur < min_segment:
+                target = idx - 1 if idx > 0 else idx + 1
+                runs[target][1] += dur
+                del runs[idx]
+                changed = True
+                break
+        # merge neighbours that became equal
+        merged: list[list[int]] = []
+        for lab, dur in runs:
+            if merged and merged[-1][0] == lab:
+                merged[-1][1] += dur
+            else:
+                merged.append([lab, dur])
+        runs = merged
+    return [(lab, dur) for lab, dur in runs]
+
+
+@dataclass(frozen=True)
+class TemporalStats:
+    """Sufficient statistics of the temporal model, updated one demonstration at a time."""
+
+    transition_counts: np.ndarray  # (K, K), non-self transitions only
+    initial_counts: np.ndarray  # (K,)
+    durations: DurationStats
+
+    @classmethod
+    def empty(cls, n_states: int) -> "TemporalStats":
+        return cls(np.zeros((n_states, n_states)), np.zeros(n_states), DurationStats.empty(n_states))
+
+    def add_demo(self, labels: np.ndarray, min_segment: int = MIN_SEGMENT) -> "TemporalStats":
+        segs = segments(labels, min_segment)
+        counts = self.transition_counts.copy()
+        init = self.initial_counts.copy()
+        durations = self.durations
+        init[segs[0][0]] += 1
+        for (a, _), (b, _) in zip(segs[:-1], segs[1:]):
+            counts[a, b] += 1  # c_ij += 1 for i != j (Sect. 3.1)
+        for state, dur in segs:
+            durations = durations.add(state, float(dur))
+        return TemporalStats(counts, init, durations)
+
+
+def transition_matrix(counts: np.ndarray) -> np.ndarray:
+    """a_ij = c_ij / sum_j c_ij. A state never left (the task's end) keeps a_ii = 1 so the
+    forward variable stays there instead of losing its mass."""
+    rows = counts.sum(axis=1, keepdims=True)
+    a = np.divide(counts, rows, out=np.zeros_like(counts), where=rows > 0)
+    for i in np.flatnonzero(rows[:, 0] == 0):
+        a[i, i] = 1.0
+    return a
+
+
+def duration_pmf(mean: np.ndarray, var: np.ndarray, d_max: int) -> np.ndarray:
+    """p_i(d) for d = 1..d_max: the Gaussian N(d | mu_D, Sigma_D), normalised on 1..d_max."""
+    d = np.arange(1, d_max + 1, dtype=float)
+    logp = -0.5 * (d[None, :] - mean[:, None]) ** 2 / var[:, None]
+    logp -= logp.max(axis=1, keepdims=True)
+    p = np.exp(logp)
+    return p / p.sum(axis=1, keepdims=True)
+
+
+@dataclass(frozen=True)
+class ForwardResult:
+    """Filtered forward pass. ``alpha[t, i]`` = P(state i at t | observations up to t);
+    ``joint`` = the final (K, d_max) distribution over (state, remaining duration), which seeds a
+    continuation; ``log_likelihood`` of the observations."""
+
+    alpha: np.ndarray  # (T, K)
+    segment_end: np.ndarray  # (T, K): P(a segment of state i ends at t | obs up to t)
+    joint: np.ndarray  # (K, d_max)
+    log_likelihood: float
+
+    @property
+    def states(self) -> np.ndarray:
+        return np.argmax(self.alpha, axis=1)
+
+
+def start_joint(initial: np.ndarray, pmf: np.ndarray) -> np.ndarray:
+    """(state, remaining duration) distribution at the first step: Pi_i p_i(r)."""
+    return initial[:, None] * pmf
+
+
+def forward(
+    transitions: np.ndarray,
+    pmf: np.ndarray,
+    n_steps: int,
+    *,
+    initial: np.ndarray | None = None,
+    joint0: np.ndarray | None = None,
+    log_obs: np.ndarray | None = None,
+) -> ForwardResult:
+    """HSMM forward variable (Eq. 20) by the Yu-Kobayashi recursion, scaled per step.
+
+    transitions (K, K), pmf (K, d_max) duration probabilities; start from ``initial`` (K,)
+    (a new task) or from ``joint0`` (K, d_max) (continuing a previous pass). ``log_obs``
+    (n_steps, K) are log N(xi_s | mu_i, Sigma_i); None means the generative process
+    (N_{s,i} = 1, Sect. 3.2).
+
+    Recursion, with r the remaining duration including the current step:
+        joint_1(i, r)   = Pi_i p_i(r) N_1,i
+        joint_t(i, r)   = [joint_{t-1}(i, r+1) + (sum_j joint_{t-1}(j, 1) a_ji) p_i(r)] N_t,i
+    """
+    K, d_max = pmf.shape
+    if (initial is None) == (joint0 is None):
+        raise ValueError("give exactly one of initial (a new task) or joint0 (a continuation)")
+    alpha = np.empty((n_steps, K))
+    seg_end = np.empty((n_steps, K))
+    loglik = 0.0
+    if log_obs is not None:
+        m = log_obs.max(axis=1, keepdims=True)
+        obs = np.exp(log_obs - m)
+        loglik = float(m.sum())
+    else:
+        obs = None
+    a_t = np.ascontiguousarray(transitions.T)
+    if initial is not None:
+        joint = initial[:, None] * pmf
+    else:
+        joint = joint0
+        joint = _advance(joint, a_t, pmf)
+    for t in range(n_steps):
+        if t > 0:
+            joint = _advance(joint, a_t, pmf)
+        if obs is not None:
+            joint = joint * obs[t][:, None]
+            c = joint.sum()
+            if c <= 0.0:
+                raise ValueError(f"observations at step {t} are impossible under every state")
+            joint = joint / c
+            loglik += np.log(c)
+        alpha[t] = joint.sum(axis=1)
+        seg_end[t] = joint[:, 0]
+    if obs is None:
+        # generative: mass is conserved; renormalise once against rounding
+        s = alpha.sum(axis=1, keepdims=True)
+        alpha /= s
+        seg_end /= s
+    return ForwardResult(alpha, seg_end, joint, loglik)
+
+
+def _advance(joint: np.ndarray, a_t: np.ndarray, pmf: np.ndarray) -> np.ndarray:
+    """One step of the duration clock: shift remaining durations, re-enter after ends."""
+    enter = a_t @ joint[:, 0]  # sum_j joint(j, 1) a_ji
+    nxt = np.empty_like(joint)
+    nxt[:, :-1] = joint[:, 1:]
+    nxt[:, -1] = 0.0
+    nxt += enter[:, None] * pmf
+    return nxt
+
+
+def forward_naive(transitions, pmf, initial, obs) -> np.ndarray:
+    """Eq. 20 literally, in the linear domain (for tests on small cases only).
+
+    Returns alpha_{i,t} = P(xi_1..t, a segment of state i ends at t), (T, K).
+    """
+    T = obs.shape[0]
+    K, d_max = pmf.shape
+    alpha = np.zeros((T, K))
+    for t in range(T):
+        for i in range(K):
+            total = 0.0
+            if t + 1 <= d_max:
+                total += initial[i] * pmf[i, t] * np.prod(obs[: t + 1, i])
+            for d in range(1, min(t, d_max) + 1):
+                emit = pmf[i, d - 1] * np.prod(obs[t - d + 1 : t + 1, i])
+                for j in range(K):
+                    total += alpha[t - d, j] * transitions[j, i] * emit
+            alpha[t, i] = total
+    return alpha

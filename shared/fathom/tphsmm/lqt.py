@@ -1,0 +1,143 @@
+"""Linear quadratic tracking on a double integrator (Sect. 3.3, Appendix III).
+
+The virtual unit mass of Eq. 6, xi = [x, dx], u = ddx. Tracking a step-wise reference
+N(mu_q, Sigma_q) with Q = blkdiag(Sigma_q^{-1}, 0) and R = r I. Infinite-horizon gains solve
+the algebraic Riccati equation (scipy.linalg) once per state; the finite-horizon batch solution
+over the whole plan is there to compare against.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.linalg import cho_factor, cho_solve, solve_continuous_are, solve_discrete_are
+
+
+def double_integrator(dim: int, dt: float) -> tuple[np.ndarray, np.ndarray]:
+    """Exact zero-order-hold discretisation of Eq. 6 for ``dim`` axes: (A_d, B_d)."""
+    eye = np.eye(dim)
+    A = np.block([[eye, dt * eye], [np.zeros((dim, dim)), eye]])
+    B = np.vstack([0.5 * dt * dt * eye, dt * eye])
+    return A, B
+
+
+def continuous_double_integrator(dim: int) -> tuple[np.ndarray, np.ndarray]:
+    eye, zero = np.eye(dim), np.zeros((dim, dim))
+    return np.block([[zero, eye], [zero, zero]]), np.vstack([zero, eye])
+
+
+def tracking_cost(precision: np.ndarray, velocity_weight: float = 0.0) -> np.ndarray:
+    """Q for the full state [x, dx] from the position precision Sigma^{-1}."""
+    D = precision.shape[0]
+    Q = np.zeros((2 * D, 2 * D))
+    Q[:D, :D] = precision
+    Q[D:, D:] = velocity_weight * np.eye(D)
+    return Q
+
+
+@dataclass(frozen=True)
+class Gains:
+    """u = -K (xi - [mu, 0]); K = [stiffness | damping] per unit mass."""
+
+    K: np.ndarray  # (D, 2D)
+    P: np.ndarray  # (2D, 2D) Riccati solution
+
+    @property
+    def stiffness(self) -> np.ndarray:
+        D = self.K.shape[0]
+        return self.K[:, :D]
+
+    @property
+    def damping(self) -> np.ndarray:
+        D = self.K.shape[0]
+        return self.K[:, D:]
+
+
+def infinite_horizon_gains(Q: np.ndarray, R: np.ndarray, dt: float, kind: str = "discrete") -> Gains:
+    """Gains from the algebraic Riccati equation (Eq. 21).
+
+    ``discrete``: the DARE of the sampled system (what the plan's rollout integrates);
+    ``continuous``: the CARE of Appendix III, K = R^{-1} B^T P.
+    """
+    D = R.shape[0]
+    if kind == "discrete":
+        A, B = double_integrator(D, dt)
+        P = solve_discrete_are(A, B, Q, R)
+        K = np.linalg.solve(R + B.T @ P @ B, B.T @ P @ A)
+    elif kind == "continuous":
+        A, B = continuous_double_integrator(D)
+        P = solve_continuous_are(A, B, Q, R)
+        K = np.linalg.solve(R, B.T @ P)
+    else:
+        raise ValueError(f"unknown Riccati kind '{kind}' (expected 'discrete' or 'continuous')")
+    return Gains(K, 0.5 * (P + P.T))
+
+
+def are_residual(Q: np.ndarray, R: np.ndarray, dt: float, gains: Gains, kind: str = "discrete") -> float:
+    """Relative residual ||ARE(P)|| / ||P|| of the Riccati solution."""
+    D = R.shape[0]
+    P = gains.P
+    if kind == "discrete":
+        A, B = double_integrator(D, dt)
+        BtPB = R + B.T @ P @ B
+        res = A.T @ P @ A - P - A.T @ P @ B @ np.linalg.solve(BtPB, B.T @ P @ A) + Q
+    else:
+        A, B = continuous_double_integrator(D)
+        res = A.T @ P + P @ A - P @ B @ np.linalg.solve(R, B.T @ P) + Q
+    return float(np.linalg.norm(res) / max(np.linalg.norm(P), 1e-300))
+
+
+def closed_loop(gains: Gains, mu: np.ndarray, dt: float) -> tuple[np.ndarray, np.ndarray]:
+    """Per-state closed loop xi_{t+1} = F xi_t + g of the sampled system under the gains."""
+    D = mu.shape[0]
+    A, B = double_integrator(D, dt)
+    F = A - B @ gains.K
+    target = np.concatenate([mu, np.zeros(D)])
+    g = B @ (gains.K @ target)
+    return F, g
+
+
+def rollout(F: np.ndarray, g: np.ndarray, states: np.ndarray, xi0: np.ndarray) -> np.ndarray:
+    """Integrate xi_{t+1} = F_q xi_t + g_q along a state sequence. F (K, 2D, 2D), g (K, 2D)."""
+    T = len(states)
+    out = np.empty((T, xi0.shape[0]))
+    xi = xi0
+    for t in range(T):
+        out[t] = xi
+        q = states[t]
+        xi = F[q] @ xi + g[q]
+    return out
+
+
+def batch_lqt(
+    mus: np.ndarray, precisions: np.ndarray, xi0: np.ndarray, dt: float, r: float
+) -> np.ndarray:
+    """Finite-horizon LQT over the whole horizon in one least-squares solve.
+
+    mus (T, D), precisions (T, D, D) the step-wise reference; returns xi (T, 2D).
+    x = Sx xi0 + Su u,  u* = (Su^T Q Su + R)^{-1} Su^T Q (mu - Sx xi0).
+    """
+    T, D = mus.shape
+    A, B = double_integrator(D, dt)
+    n = 2 * D
+    Sx = np.empty((T * n, n))
+    Su = np.zeros((T * n, (T - 1) * D))
+    Ak = np.eye(n)
+    powers = [np.eye(n)]
+    for _ in range(T):
+        Ak = A @ Ak
+        powers.append(Ak)
+    for t in range(T):
+        Sx[t * n : (t + 1) * n] = powers[t]
+        for s in range(t):
+            Su[t * n : (t + 1) * n, s * D : (s + 1) * D] = powers[t - 1 - s] @ B
+    Q = np.zeros((T * n, T * n))
+    target = np.zeros(T * n)
+    for t in range(T):
+        Q[t * n : t * n + D, t * n : t * n + D] = precisions[t]
+        target[t * n : t * n + D] = mus[t]
+    lhs = Su.T @ Q @ Su + r * np.eye((T - 1) * D)
+    rhs = Su.T @ Q @ (target - Sx @ xi0)
+    u = cho_solve(cho_factor(lhs), rhs)
+    return (Sx @ xi0 + Su @ u).reshape(T, n)

@@ -1,0 +1,606 @@
+"""The task-parametrized hidden semi-Markov model (TP-HSMM), paper Sect. 3.
+
+Estimator conventions: hyper-parameters in the constructor, ``fit`` returns self, learned
+attributes end in ``_``. A fitted model is immutable (its arrays are read-only; ``add_demo``
+returns a new model) and identified by ``model_id``, the sha256 of its canonical file bytes.
+Per-run state (a forward variable, a mapper for a frame pair) lives beside it.
+"""
+
+from __future__ import annotations
+
+import hashlib
+from dataclasses import dataclass
+from functools import cached_property
+from pathlib import Path
+
+import numpy as np
+
+from fathom import __version__
+from fathom.tphsmm import hsmm, lqt
+from fathom.tphsmm import quaternion as quat
+from fathom.tphsmm.frames import Frame, as_frames
+from fathom.tphsmm.gaussian import product, whitening
+from fathom.tphsmm.mapping import FrameMapper
+from fathom.tphsmm.tpgmm import fit_em
+
+LAYOUTS = ("euclidean", "pose")
+POSITION = slice(0, 3)
+ORIENTATION = slice(3, 7)
+
+
+@dataclass(frozen=True)
+class Plan:
+    """A reproduction: the LQT trajectory and what the arm needs to track it (Sect. 3.4)."""
+
+    x: np.ndarray  # (T, D) planned states (unit quaternions for pose states)
+    dx: np.ndarray  # (T, D) planned velocities
+    states: np.ndarray  # (T,) HSMM state sequence (argmax of the forward variable)
+    alpha: np.ndarray  # (T, K) forward variable
+    stiffness: np.ndarray  # (T, D, D) LQT feedback on position, per unit mass
+    damping: np.ndarray  # (T, D, D) LQT feedback on velocity, per unit mass
+    mu: np.ndarray  # (K, D) product-of-Gaussians means in the new frames (Eq. 5)
+    sigma: np.ndarray  # (K, D, D)
+    dt: float
+
+
+def _demo_hash(demos: list[np.ndarray], frames: list[list[Frame]]) -> str:
+    h = hashlib.sha256()
+    for x, fs in zip(demos, frames):
+        h.update(np.ascontiguousarray(x, dtype="<f8").tobytes())
+        for f in fs:
+            h.update(np.ascontiguousarray(f.A, dtype="<f8").tobytes())
+            h.update(np.ascontiguousarray(f.b, dtype="<f8").tobytes())
+    return h.hexdigest()
+
+
+def _readonly(a: np.ndarray) -> np.ndarray:
+    a = np.array(a, dtype=float, copy=True)
+    a.setflags(write=False)
+    return a
+
+
+class TPHSMM:
+    """Task-parametrized HSMM.
+
+    Parameters
+    ----------
+    n_states: K, the number of Gaussian states.
+    seed: seeds every random choice (k-means initialisation, restarts).
+    layout: "euclidean", "pose" ([p (3), q (4, w x y z)]) or "auto" (pose when D == 7 and the
+        last four columns are unit quaternions).
+    init: "time" (equal time slices, the robust default) or "kmeans".
+    variance_floor: covariance regularisation, a fraction of the data variance per frame and
+        block (see :mod:`fathom.tphsmm.tpgmm`).
+    block_diagonal: keep only the (position | orientation) blocks of each covariance
+        (None = True for pose states). Full 7x7 covariances over few demos go rank-deficient in
+        the frame that does not matter, which then wins the product.
+    dt: sampling period of the demonstrations and plans (s).
+    control_cost: r in R = r I (Eq. 7).
+    d_max: longest duration the forward variable represents (None: from the data).
+    duration_floor: minimum duration variance (steps^2).
+    """
+
+    def __init__(
+        self,
+        n_states: int = 5,
+        *,
+        seed: int = 0,
+        layout: str = "auto",
+        init: str = "time",
+        variance_floor: float = 1e-3,
+        block_diagonal: bool | None = None,
+        dt: float = 0.01,
+        control_cost: float = 1e-2,
+        d_max: int | None = None,
+        duration_floor: float = 1.0,
+        max_iter: int = 100,
+        tol: float = 1e-6,
+        n_init: int = 3,
+        min_segment: int = hsmm.MIN_SEGMENT,
+        task: str = "task",
+        frame_names: list[str] | None = None,
+    ):
+        if not isinstance(n_states, (int, np.integer)) or n_states < 1:
+            raise ValueError(f"n_states must be a positive integer, got {n_states!r}")
+        if layout not in LAYOUTS + ("auto",):
+            raise ValueError(f"layout must be one of {LAYOUTS + ('auto',)}, got {layout!r}")
+        if init not in ("time", "kmeans"):
+            raise ValueError(f"init must be 'time' or 'kmeans', got {init!r}")
+        for name, value in (("variance_floor", variance_floor), ("dt", dt), ("control_cost", control_cost), ("duration_floor", duration_floor)):
+            if not (np.isfinite(value) and value > 0):
+                raise ValueError(f"{name} must be a positive number, got {value!r}")
+        self.n_states = int(n_states)
+        self.seed = int(seed)
+        self.layout = layout
+        self.init = init
+        self.variance_floor = float(variance_floor)
+        self.block_diagonal = block_diagonal
+        self.dt = float(dt)
+        self.control_cost = float(control_cost)
+        self.d_max = d_max
+        self.duration_floor = float(duration_floor)
+        self.max_iter = int(max_iter)
+        self.tol = float(tol)
+        self.n_init = int(n_init)
+        self.min_segment = int(min_segment)
+        self.task = task
+        self.frame_names = list(frame_names) if frame_names is not None else None
+        self._fitted = False
+
+    # ------------------------------------------------------------------ hyper-parameters
+    def get_params(self) -> dict:
+        return {
+            "n_states": self.n_states,
+            "seed": self.seed,
+            "layout": self.layout,
+            "init": self.init,
+            "variance_floor": self.variance_floor,
+            "block_diagonal": self.block_diagonal,
+            "dt": self.dt,
+            "control_cost": self.control_cost,
+            "d_max": self.d_max,
+            "duration_floor": self.duration_floor,
+            "max_iter": self.max_iter,
+            "tol": self.tol,
+            "n_init": self.n_init,
+            "min_segment": self.min_segment,
+        }
+
+    # ------------------------------------------------------------------ input checks
+    def _check_demos(self, demos, frames) -> tuple[list[np.ndarray], list[list[Frame]]]:
+        if not isinstance(demos, (list, tuple)) or len(demos) == 0:
+            raise ValueError("demos must be a non-empty list of (T_m, D) arrays")
+        arrays = []
+        for m, x in enumerate(demos):
+            x = np.asarray(x, dtype=float)
+            if x.ndim != 2:
+                raise ValueError(f"demo {m} must be a (T, D) array, got shape {x.shape}")
+            if not np.all(np.isfinite(x)):
+                raise ValueError(f"demo {m} contains NaN or infinite values")
+            arrays.append(x)
+        D = arrays[0].shape[1]
+        for m, x in enumerate(arrays):
+            if x.shape[1] != D:
+                raise ValueError(f"demo {m} has dimension {x.shape[1]}, demo 0 has {D}")
+        if not isinstance(frames, (list, tuple)) or len(frames) != len(arrays):
+            raise ValueError(f"frames must be a list with one list of frames per demo ({len(arrays)} demos)")
+        checked = []
+        P = None
+        for m, fs in enumerate(frames):
+            fs = as_frames(fs, D)
+            if P is None:
+                P = len(fs)
+            elif len(fs) != P:
+                raise ValueError(f"demo {m} has {len(fs)} frames, demo 0 has {P}")
+            for j, f in enumerate(fs):
+                if f.per_step and f.A.shape[0] != len(arrays[m]):
+                    raise ValueError(f"demo {m} frame {j}: per-step frame has {f.A.shape[0]} steps, the demo {len(arrays[m])}")
+            checked.append(fs)
+        return arrays, checked
+
+    def _resolve_layout(self, demos: list[np.ndarray]) -> str:
+        D = demos[0].shape[1]
+        if self.layout == "pose" and D != 7:
+            raise ValueError(f"layout 'pose' needs D = 7 ([p, q]), the demos have D = {D}")
+        if self.layout != "auto":
+            return self.layout
+        if D == 7 and all(np.allclose(np.linalg.norm(x[:, 3:], axis=1), 1.0, atol=1e-3) for x in demos):
+            return "pose"
+        return "euclidean"
+
+    # ------------------------------------------------------------------ learning
+    def fit(self, demos, frames) -> "TPHSMM":
+        """Learn from demos (list of (T_m, D)) seen in frames (per demo, a list of P Frames)."""
+        demos, frames = self._check_demos(demos, frames)
+        M = len(demos)
+        K = self.n_states
+        D = demos[0].shape[1]
+        P = len(frames[0])
+        if M < 2:
+            raise ValueError(f"too few demonstrations: a task model needs at least 2, got {M}")
+        N = sum(len(x) for x in demos)
+        if N < K * (D + 1) or min(len(x) for x in demos) < K * self.min_segment:
+            raise ValueError(
+                f"too few samples for {K} states: {N} samples over {M} demos "
+                f"(need at least {K * (D + 1)} in all and {K * self.min_segment} per demo)"
+            )
+        layout = self._resolve_layout(demos)
+        if layout == "pose":
+            demos = [np.concatenate([x[:, :3], quat.make_continuous(quat.normalize(x[:, 3:]))], axis=1) for x in demos]
+        blocks = (3, 4) if layout == "pose" and self.block_diagonal in (None, True) else None
+        if self.frame_names is not None and len(self.frame_names) != P:
+            raise ValueError(f"frame_names has {len(self.frame_names)} names for {P} frames")
+
+        # Eq. 1: every demo seen from every frame, (N, P, D)
+        X = np.concatenate(
+            [np.stack([f.project(x) for f in fs], axis=1) for x, fs in zip(demos, frames)], axis=0
+        )
+        quat_refs = None
+        if layout == "pose":
+            X, quat_refs = _align_local_quaternions(X)
+        lengths = [len(x) for x in demos]
+
+        rng = np.random.default_rng(self.seed)
+        best = None
+        inits = [self.init] + ["kmeans"] * max(0, self.n_init - 1) if self.init == "kmeans" else [self.init]
+        attempts = []
+        for init in inits + ["time"]:
+            res = fit_em(
+                X, lengths, K, init=init, variance_floor=self.variance_floor, blocks=blocks,
+                max_iter=self.max_iter, tol=self.tol, rng=rng,
+            )
+            labels = _split(np.argmax(res.responsibilities, axis=1), lengths)
+            collapsed = _collapse_reason(labels, K, M, self.min_segment)
+            attempts.append((init, collapsed))
+            if collapsed is None and (best is None or res.log_likelihood[-1] > best[0].log_likelihood[-1]):
+                best = (res, labels)
+            if best is not None and init == "time":
+                break
+        if best is None:
+            raise ValueError(
+                f"EM collapsed for K={K} ({attempts[-1][1]}): use fewer states or more demonstrations"
+            )
+        res, labels = best
+        order = _temporal_order(labels, K)
+        perm = np.argsort(order)  # new index -> old index
+        inv = np.empty(K, dtype=int)
+        inv[perm] = np.arange(K)
+        labels = [inv[lab] for lab in labels]
+
+        stats = hsmm.TemporalStats.empty(K)
+        for lab in labels:
+            stats = stats.add_demo(lab, self.min_segment)
+
+        self.layout_ = layout
+        self.blocks_ = blocks
+        self.n_frames_ = P
+        self.dim_ = D
+        self.priors_ = _readonly(res.priors[perm])
+        self.means_ = _readonly(res.means[perm])
+        self.covariances_ = _readonly(res.covariances[perm])
+        self.quat_refs_ = None if quat_refs is None else _readonly(quat_refs)
+        self.temporal_stats_ = stats
+        self.log_likelihood_ = _readonly(res.log_likelihood)
+        self.n_iter_ = res.n_iter
+        self.converged_ = res.converged
+        self.dataset_hash_ = _demo_hash(demos, frames)
+        self.n_demos_ = M
+        self._finish_temporal()
+        self._fitted = True
+        return self
+
+    def _finish_temporal(self) -> None:
+        stats = self.temporal_stats_
+        self.transitions_ = _readonly(hsmm.transition_matrix(stats.transition_counts))
+        init = stats.initial_counts
+        self.initial_ = _readonly(init / init.sum())
+        self.duration_mean_ = _readonly(np.where(stats.durations.count > 0, stats.durations.mean, 1.0))
+        self.duration_var_ = _readonly(stats.durations.variance(self.duration_floor))
+        if self.d_max is None:
+            longest = float(np.max(self.duration_mean_ + 4.0 * np.sqrt(self.duration_var_)))
+            self.d_max_ = int(max(8, np.ceil(longest)))
+        else:
+            self.d_max_ = int(self.d_max)
+        self.__dict__.pop("duration_pmf_", None)
+        self.__dict__.pop("model_bytes", None)
+
+    def add_demo(self, demo: np.ndarray, frames: list[Frame]) -> "TPHSMM":
+        """A new model whose duration and transition statistics include one more demo.
+
+        The spatial part stays as learned; state labels come from it (Sect. 3.1, online).
+        """
+        self._require_fitted()
+        demos, fs = self._check_demos([demo], [frames])
+        x = demos[0]
+        if x.shape[1] != self.dim_ or len(fs[0]) != self.n_frames_:
+            raise ValueError(f"the demo must be (T, {self.dim_}) with {self.n_frames_} frames")
+        if self.layout_ == "pose":
+            x = np.concatenate([x[:, :3], quat.make_continuous(quat.normalize(x[:, 3:]))], axis=1)
+        X = np.stack([f.project(x) for f in fs[0]], axis=1)[:, :, :]
+        if self.quat_refs_ is not None:
+            X, _ = _align_local_quaternions(X, self.quat_refs_)
+        from fathom.tphsmm.tpgmm import _log_component_densities
+
+        logp = np.log(self.priors_)[None] + _log_component_densities(X, self.means_, self.covariances_)
+        labels = np.argmax(logp, axis=1)
+        new = TPHSMM.__new__(TPHSMM)
+        new.__dict__.update({k: v for k, v in self.__dict__.items() if k not in ("duration_pmf_", "model_bytes", "_gain_cache")})
+        new.temporal_stats_ = self.temporal_stats_.add_demo(labels, self.min_segment)
+        new.n_demos_ = self.n_demos_ + 1
+        h = hashlib.sha256(self.dataset_hash_.encode())
+        h.update(_demo_hash([x], fs).encode())
+        new.dataset_hash_ = h.hexdigest()
+        new._finish_temporal()
+        return new
+
+    # ------------------------------------------------------------------ helpers
+    def _require_fitted(self) -> None:
+        if not getattr(self, "_fitted", False):
+            raise ValueError("this TPHSMM is not fitted yet: call fit(demos, frames) or TPHSMM.load(path)")
+
+    @property
+    def quat_slice(self) -> slice | None:
+        return ORIENTATION if self.layout_ == "pose" else None
+
+    @cached_property
+    def duration_pmf_(self) -> np.ndarray:
+        return hsmm.duration_pmf(self.duration_mean_, self.duration_var_, self.d_max_)
+
+    def _frames(self, frames) -> list[Frame]:
+        self._require_fitted()
+        fs = as_frames(frames, self.dim_)
+        if len(fs) != self.n_frames_:
+            raise ValueError(f"the model has {self.n_frames_} frames, {len(fs)} given")
+        for f in fs:
+            if f.per_step:
+                raise ValueError("reproduction needs constant frames: pass frame.at(t)")
+        return fs
+
+    def _check_state(self, x, name="x") -> np.ndarray:
+        x = np.asarray(x, dtype=float)
+        if x.shape[-1] != self.dim_ or x.ndim not in (1, 2):
+            raise ValueError(f"{name} must be ({self.dim_},) or (N, {self.dim_}), got shape {x.shape}")
+        if not np.all(np.isfinite(x)):
+            raise ValueError(f"{name} contains NaN or infinite values")
+        return x
+
+    # ------------------------------------------------------------------ reproduction
+    def gaussians_in(self, frames) -> tuple[np.ndarray, np.ndarray]:
+        """Eqs. 4-5: each state's product of Gaussians in the given frames, (K, D), (K, D, D)."""
+        fs = self._frames(frames)
+        A = np.stack([f.A for f in fs])  # (P, D, D)
+        b = np.stack([f.b for f in fs])
+        mus = np.einsum("pij,kpj->kpi", A, self.means_) + b[None]  # Eq. 4
+        sigmas = A[None] @ self.covariances_ @ np.swapaxes(A, -1, -2)[None]
+        if self.layout_ == "pose":
+            # the same rotation seen through different frames may come back as q or -q
+            ref = mus[:, 0, ORIENTATION]
+            s = np.sign(np.einsum("kpi,ki->kp", mus[:, :, ORIENTATION], ref))
+            s[s == 0] = 1.0
+            flip = np.ones(mus.shape)
+            flip[:, :, ORIENTATION] = s[:, :, None]
+            mus = mus * flip
+            sigmas = sigmas * flip[..., :, None] * flip[..., None, :]
+            # keep all states on one hemisphere so the LQT never swings through q -> -q
+            ref0 = mus[0, 0, ORIENTATION]
+            s = np.sign(mus[:, 0, ORIENTATION] @ ref0)
+            s[s == 0] = 1.0
+            flip = np.ones(mus.shape)
+            flip[:, :, ORIENTATION] = s[:, None, None]
+            mus = mus * flip
+            sigmas = sigmas * flip[..., :, None] * flip[..., None, :]
+        mu, sigma = product(mus, sigmas)  # Eq. 5
+        if self.layout_ == "pose":
+            mu[:, ORIENTATION] /= np.linalg.norm(mu[:, ORIENTATION], axis=1, keepdims=True)
+        return mu, sigma
+
+    def lqt_gains(self, sigma: np.ndarray, kind: str = "discrete") -> list[lqt.Gains]:
+        """Infinite-horizon gains per state for the product covariances (Appendix III)."""
+        R = self.control_cost * np.eye(self.dim_)
+        return [lqt.infinite_horizon_gains(lqt.tracking_cost(np.linalg.inv(s)), R, self.dt, kind) for s in sigma]
+
+    def planner(self, frames) -> "Planner":
+        """Everything for replanning in fixed frames, computed once (gains per state)."""
+        return Planner(self, self._frames(frames))
+
+    def reproduce(self, new_frames, x0, n_steps: int = 200, *, dx0=None, observed=None) -> Plan:
+        """Generate a motion for new frames from x0 (Sect. 3.2-3.3).
+
+        ``observed`` (T_obs, D): the trajectory so far; the forward variable is then conditioned
+        on it (where in the task the robot is) and the plan continues from its last state.
+        """
+        return self.planner(new_frames).plan(x0, n_steps, dx0=dx0, observed=observed)
+
+    def locate(self, observed, frames) -> hsmm.ForwardResult:
+        """Forward variable conditioned on an observed (partial) trajectory in the given frames."""
+        return self.planner(frames).locate(observed)
+
+    # ------------------------------------------------------------------ discrepancy resolution
+    def mapper(self, operator_frames, robot_frames=None) -> FrameMapper:
+        self._require_fitted()
+        op = self._frames(operator_frames)
+        rb = self._frames(robot_frames) if robot_frames is not None else None
+        return FrameMapper(self.priors_, self.means_, self.covariances_, op, rb, self.quat_slice, self.quat_refs_)
+
+    def frame_importance(self, x, frames) -> np.ndarray:
+        """h (P,) for x (D,), or (N, P) for x (N, D): Eqs. 11-12 in the log domain."""
+        x = self._check_state(x)
+        return self.mapper(frames).importance(x)
+
+    def map_state(self, x, operator_frames, robot_frames, h=None) -> np.ndarray:
+        """The operator state re-expressed in the robot's frames, Eqs. 13-15."""
+        x = self._check_state(x)
+        return self.mapper(operator_frames, robot_frames).map(x, h)[1]
+
+    # ------------------------------------------------------------------ files
+    @property
+    def metadata(self) -> dict:
+        self._require_fitted()
+        layout = (
+            ["x", "y", "z", "qw", "qx", "qy", "qz"] if self.layout_ == "pose" else [f"x{i}" for i in range(self.dim_)]
+        )
+        return {
+            "task": self.task,
+            "frame_names": self.frame_names or [f"frame{j}" for j in range(self.n_frames_)],
+            "layout": self.layout_,
+            "state_layout": layout,
+            "n_states": self.n_states,
+            "n_frames": self.n_frames_,
+            "dim": self.dim_,
+            "n_demos": self.n_demos_,
+            "dataset_hash": self.dataset_hash_,
+            "hyperparameters": self.get_params(),
+            "library_version": __version__,
+        }
+
+    def to_bytes(self) -> bytes:
+        return self.model_bytes
+
+    @cached_property
+    def model_bytes(self) -> bytes:
+        from fathom.tphsmm.model_file import encode
+
+        self._require_fitted()
+        return encode(self)
+
+    @property
+    def model_id(self) -> str:
+        """sha256 (hex) of the canonical model file bytes."""
+        return hashlib.sha256(self.model_bytes).hexdigest()
+
+    @property
+    def short_id(self) -> str:
+        """First 8 bytes of model_id (16 hex chars): what the operator state carries."""
+        return self.model_id[:16]
+
+    def save(self, path) -> Path:
+        path = Path(path)
+        tmp = path.with_name(path.name + ".tmp")
+        tmp.write_bytes(self.model_bytes)
+        tmp.replace(path)
+        return path
+
+    @classmethod
+    def from_bytes(cls, data: bytes) -> "TPHSMM":
+        from fathom.tphsmm.model_file import decode
+
+        return decode(data)
+
+    @classmethod
+    def load(cls, path) -> "TPHSMM":
+        path = Path(path)
+        try:
+            data = path.read_bytes()
+        except FileNotFoundError:
+            raise FileNotFoundError(f"model file not found: {path}") from None
+        return cls.from_bytes(data)
+
+    def __eq__(self, other) -> bool:
+        return isinstance(other, TPHSMM) and getattr(self, "_fitted", False) and getattr(other, "_fitted", False) and self.model_id == other.model_id
+
+    def __hash__(self) -> int:
+        return hash(self.model_id) if getattr(self, "_fitted", False) else id(self)
+
+    def __repr__(self) -> str:
+        if not getattr(self, "_fitted", False):
+            return f"TPHSMM(n_states={self.n_states}, seed={self.seed}) [not fitted]"
+        return f"TPHSMM(task={self.task!r}, K={self.n_states}, P={self.n_frames_}, D={self.dim_}, layout={self.layout_!r}, id={self.short_id})"
+
+
+class Planner:
+    """Replanning state for one model in fixed frames: products, gains and closed loops per state."""
+
+    def __init__(self, model: TPHSMM, frames: list[Frame]):
+        self.model = model
+        self.frames = frames
+        self.mu, self.sigma = model.gaussians_in(frames)
+        self.gains = model.lqt_gains(self.sigma)
+        D = model.dim_
+        F, g = zip(*(lqt.closed_loop(gn, m, model.dt) for gn, m in zip(self.gains, self.mu)))
+        self.F = np.stack(F)
+        self.g = np.stack(g)
+        self.stiffness = np.stack([gn.stiffness for gn in self.gains])  # (K, D, D)
+        self.damping = np.stack([gn.damping for gn in self.gains])
+        L_inv, lognorm = whitening(self.sigma)
+        self._L_inv, self._lognorm = L_inv, lognorm
+        self._D = D
+
+    def _align(self, x: np.ndarray) -> np.ndarray:
+        """Observed quaternions onto the hemisphere the states' means live on."""
+        if self.model.layout_ != "pose":
+            return x
+        x = np.array(x, dtype=float, copy=True)
+        x[..., ORIENTATION] = quat.align_hemisphere(quat.normalize(x[..., ORIENTATION]), self.mu[0, ORIENTATION])
+        return x
+
+    def log_observation(self, x: np.ndarray) -> np.ndarray:
+        """log N(x_s | mu_i, Sigma_i) for each sample and state, (T, K)."""
+        z = np.einsum("kij,tkj->tki", self._L_inv, x[:, None, :] - self.mu[None])
+        return self._lognorm[None] - 0.5 * np.einsum("tki,tki->tk", z, z)
+
+    def locate(self, observed) -> hsmm.ForwardResult:
+        m = self.model
+        x = self._align(m._check_state(observed, "observed"))
+        x = np.atleast_2d(x)
+        return hsmm.forward(m.transitions_, m.duration_pmf_, len(x), initial=m.initial_, log_obs=self.log_observation(x))
+
+    def plan(self, x0, n_steps: int = 200, *, dx0=None, observed=None) -> Plan:
+        m = self.model
+        if not isinstance(n_steps, (int, np.integer)) or n_steps < 1:
+            raise ValueError(f"n_steps must be a positive integer, got {n_steps!r}")
+        x0 = m._check_state(x0, "x0")
+        if x0.ndim != 1:
+            raise ValueError(f"x0 must be one state ({m.dim_},), got shape {x0.shape}")
+        dx0 = np.zeros(m.dim_) if dx0 is None else m._check_state(dx0, "dx0")
+        if observed is not None:
+            located = self.locate(observed)
+            fw = hsmm.forward(m.transitions_, m.duration_pmf_, n_steps, joint0=located.joint)
+        else:
+            fw = hsmm.forward(m.transitions_, m.duration_pmf_, n_steps, initial=m.initial_)
+        states = np.argmax(fw.alpha, axis=1)
+        xi0 = np.concatenate([self._align(x0[None])[0], dx0])
+        xi = lqt.rollout(self.F, self.g, states, xi0)
+        D = m.dim_
+        x = xi[:, :D]
+        if m.layout_ == "pose":
+            x = x.copy()
+            x[:, ORIENTATION] /= np.linalg.norm(x[:, ORIENTATION], axis=1, keepdims=True)
+        return Plan(
+            x=x, dx=xi[:, D:], states=states, alpha=fw.alpha,
+            stiffness=self.stiffness[states], damping=self.damping[states],
+            mu=self.mu, sigma=self.sigma, dt=m.dt,
+        )
+
+
+def _align_local_quaternions(X: np.ndarray, refs: np.ndarray | None = None):
+    """Put each frame's local quaternions on one hemisphere (that of their average rotation)."""
+    X = X.copy()
+    P = X.shape[1]
+    out_refs = np.empty((P, 4))
+    for j in range(P):
+        q = X[:, j, ORIENTATION]
+        if refs is None:
+            # principal eigenvector of sum q q^T: the sign-free average rotation
+            w, v = np.linalg.eigh(q.T @ q)
+            ref = v[:, -1]
+            ref = ref if ref[0] >= 0 else -ref
+        else:
+            ref = refs[j]
+        s = np.sign(q @ ref)
+        s[s == 0] = 1.0
+        X[:, j, ORIENTATION] = q * s[:, None]
+        out_refs[j] = ref
+    return X, out_refs
+
+
+def _split(labels: np.ndarray, lengths: list[int]) -> list[np.ndarray]:
+    return np.split(labels, np.cumsum(lengths)[:-1])
+
+
+def _collapse_reason(labels: list[np.ndarray], K: int, M: int, min_segment: int) -> str | None:
+    """Why a fit is degenerate: a state used by one demo only, or a state with no real segment."""
+    users = np.zeros(K, dtype=int)
+    longest = np.zeros(K, dtype=int)
+    for lab in labels:
+        for state, dur in hsmm.segments(lab, min_segment):
+            longest[state] = max(longest[state], dur)
+        users[np.unique(lab)] += 1
+    if M >= 2:
+        for k in range(K):
+            if users[k] < 2:
+                return f"state {k} is used by {users[k]} demonstration(s) only"
+    for k in range(K):
+        if longest[k] < min_segment:
+            return f"state {k} never lasts {min_segment} steps"
+    return None
+
+
+def _temporal_order(labels: list[np.ndarray], K: int) -> np.ndarray:
+    """Mean normalised time of each state: states are renumbered in the order the task visits them."""
+    total = np.zeros(K)
+    count = np.zeros(K)
+    for lab in labels:
+        t = np.linspace(0.0, 1.0, len(lab))
+        np.add.at(total, lab, t)
+        np.add.at(count, lab, 1)
+    return np.where(count > 0, total / np.maximum(count, 1), 2.0)
