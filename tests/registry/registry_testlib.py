@@ -67,3 +67,85 @@ class Clock:
     def __call__(self) -> float:
         self.t += 1.0
         return self.t
+
+
+def snapshot(root) -> dict:
+    """Everything a store holds: all rows of its tables and every blob file's bytes hash."""
+    import hashlib
+    import sqlite3
+    from pathlib import Path
+
+    root = Path(root)
+    db = sqlite3.connect(root / "registry.db")
+    try:
+        rows = {t: db.execute(f"SELECT * FROM {t} ORDER BY rowid").fetchall() for t in ("versions", "aliases", "alias_log")}
+    finally:
+        db.close()
+    blobs = {
+        str(p.relative_to(root)): hashlib.sha256(p.read_bytes()).hexdigest()
+        for p in sorted((root / "blobs").rglob("*"))
+        if p.is_file()
+    }
+    return {"rows": rows, "blobs": blobs}
+
+
+def debris(root) -> list:
+    """Temp files and blobs without a version row (what recovery must have removed)."""
+    import sqlite3
+    from pathlib import Path
+
+    root = Path(root)
+    db = sqlite3.connect(root / "registry.db")
+    try:
+        committed = {r[0] for r in db.execute("SELECT sha256 FROM versions")}
+    finally:
+        db.close()
+    return [p for p in (root / "blobs").rglob("*") if p.is_file() and (p.name.startswith(".tmp-") or p.name not in committed)]
+
+
+def have_tphsmm() -> bool:
+    try:
+        from fathom.tphsmm import TPHSMM  # noqa: F401
+    except ImportError:
+        return False
+    return True
+
+
+def real_model(task: str = "valve", seed: int = 0, n_demos: int = 3, steps: int = 60):
+    """A small real TP-HSMM (K=3, two planar frames, 2-D reach) fitted from seeded demos."""
+    from fathom.tphsmm import TPHSMM, Frame
+
+    rng = np.random.default_rng(seed)
+    demos, frames = [], []
+    s = np.linspace(0.0, 1.0, steps)[:, None]
+    for _ in range(n_demos):
+        start = rng.normal(size=2) * 0.2
+        goal = np.array([1.0, 0.5]) + rng.normal(size=2) * 0.2
+        x = start + (goal - start) * (3 * s**2 - 2 * s**3) + rng.normal(size=(steps, 2)) * 0.005
+        demos.append(x)
+        frames.append([Frame.planar(start, 0.0), Frame.planar(goal, rng.uniform(-0.5, 0.5))])
+    return TPHSMM(3, seed=seed, task=task, n_init=1, max_iter=20).fit(demos, frames)
+
+
+def tamper(model_bytes: bytes, edit) -> bytes:
+    """Decode a model file's msgpack, let ``edit(doc)`` change it, re-encode (keys sorted)."""
+    import msgpack
+
+    doc = msgpack.unpackb(model_bytes, raw=False)
+    edit(doc)
+
+    def ordered(obj):
+        if isinstance(obj, dict):
+            return {k: ordered(obj[k]) for k in sorted(obj)}
+        if isinstance(obj, list):
+            return [ordered(v) for v in obj]
+        return obj
+
+    return msgpack.packb(ordered(doc), use_bin_type=True)
+
+
+def set_array(doc: dict, name: str, index: tuple, value: float) -> None:
+    spec = doc["arrays"][name]
+    a = np.frombuffer(spec["data"], dtype="<f8").reshape(spec["shape"]).copy()
+    a[index] = value
+    spec["data"] = a.tobytes()
