@@ -1,0 +1,438 @@
+"""``fathom link``: the Zenoh shell around :class:`~fathom.services.link.core.LinkCore`.
+
+The only process on both islands: one client session per island's router. Zenoh callbacks
+only copy and enqueue; one worker thread feeds the core, asks it what is due, and puts that
+out on the far island. Forwarded messages keep their payload and attachment byte for byte
+(authentication is end to end: the link needs its key only for its own heartbeats and to
+check control requests).
+
+Queries: a queryable on the asking island takes the query; the query crosses the link
+(shaped), is re-issued as a get on the answering island, and every reply, then the end of
+replies, crosses back (shaped) before the original query is answered and finalized.
+"""
+
+from __future__ import annotations
+
+import itertools
+import json
+import logging
+import math
+import threading
+import time
+from collections import deque
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import zenoh
+from pydantic import Field
+
+from fathom.bus import declare_token, open_session
+from fathom.bus.subscribe import Received
+from fathom.config import ServiceSettings, settings_config
+from fathom.services.link.control import ControlError, parse_request
+from fathom.services.link.core import LinkCore, wait_time
+from fathom.services.link.profile import Profile, ProfileError, load_profile, parse_profile
+from fathom.wire import keys
+from fathom.wire.auth import Signer, Verifier
+from fathom.wire.codec import encode
+from fathom.wire.messages import Heartbeat, LinkStats
+
+log = logging.getLogger("fathom.link")
+
+ISLANDS = ("onshore", "offshore")
+# A direction leaves one island and arrives on the other.
+SOURCE = {"uplink": "onshore", "downlink": "offshore"}
+TARGET = {"uplink": "offshore", "downlink": "onshore"}
+
+
+class LinkSettings(ServiceSettings):
+    model_config = settings_config("link")
+    section: str = Field(default="link", exclude=True)
+    onshore: str = Field(default="tcp/127.0.0.1:7447", description="onshore island's router")
+    offshore: str = Field(default="tcp/127.0.0.1:7448", description="offshore island's router")
+    profile: str = Field(default="netem/lab.yaml", description="link profile (YAML)")
+    uplink_keys: list[str] = Field(default_factory=lambda: list(keys.UPLINK_PUTS))
+    downlink_keys: list[str] = Field(default_factory=lambda: list(keys.DOWNLINK_PUTS))
+    onshore_queryables: list[str] = Field(default_factory=lambda: list(keys.ONSHORE_QUERYABLES),
+                                          description="answered onshore, asked from offshore")
+    offshore_queryables: list[str] = Field(default_factory=list, description="answered offshore, asked from onshore")
+    query_timeout_s: float = Field(default=10.0, gt=0)
+    stats_hz: float = Field(default=1.0, gt=0)
+    stats_file: Path | None = Field(default=None, description="JSON written at stop; default run_dir/link_stats.json")
+
+
+@dataclass(slots=True)
+class _PendingQuery:
+    query: Any  # zenoh.Query, answered on the asking island
+    deadline: float
+    outstanding: int = 0  # replies accepted into the shaper but not yet out
+    done: bool = False
+
+
+@dataclass(slots=True)
+class _QueryItem:
+    qid: int
+    selector: str
+    payload: bytes | None
+    attachment: bytes | None
+
+
+@dataclass(slots=True)
+class _ReplyItem:
+    qid: int
+    key: str | None  # None: an error reply
+    payload: bytes
+    attachment: bytes | None
+
+
+@dataclass(slots=True)
+class _Stats:
+    forwarded: int = 0
+    control_rejected: dict = field(default_factory=dict)
+
+
+class LinkService:
+    """Start with :meth:`start` (or ``with``), stop with :meth:`stop` (returns final stats)."""
+
+    def __init__(self, settings: LinkSettings, profile: Profile, key: bytes | None,
+                 clock=time.monotonic, wall=time.time):
+        _check_no_loop(settings)
+        self.settings = settings
+        self.key = key
+        self.clock, self.wall = clock, wall
+        self.core = LinkCore(profile, clock(), seed=settings.seed)
+        self._lock = threading.Lock()  # guards the core between worker and stop()
+        self._ingress: deque = deque()
+        self._wake = threading.Event()
+        self._stopping = threading.Event()
+        self._worker: threading.Thread | None = None
+        self._sessions: dict[str, zenoh.Session] = {}
+        self._declared: list[Any] = []
+        self._pending: dict[int, _PendingQuery] = {}
+        self._qids = itertools.count(1)
+        self._signer = Signer(key)
+        self._control_verifier = Verifier(key)
+        self._hb_seq = {d: 0 for d in SOURCE}
+        self.final_stats: dict | None = None
+
+    # ---------------------------------------------------------------- lifecycle
+
+    def start(self) -> "LinkService":
+        s = self.settings
+        try:
+            for island, endpoint in (("onshore", s.onshore), ("offshore", s.offshore)):
+                self._sessions[island] = open_session(connect=[endpoint])
+            for direction, key_list in (("uplink", s.uplink_keys), ("downlink", s.downlink_keys)):
+                session = self._sessions[SOURCE[direction]]
+                for key in key_list:
+                    self._declared.append(session.declare_subscriber(key, self._on_put(direction)))
+            # A queryable sits on the island that asks; the query travels to the island that answers.
+            for answering, key_list in (("onshore", s.onshore_queryables), ("offshore", s.offshore_queryables)):
+                asking = "offshore" if answering == "onshore" else "onshore"
+                direction = "downlink" if asking == "offshore" else "uplink"
+                for key in key_list:
+                    self._declared.append(
+                        self._sessions[asking].declare_queryable(key, self._on_query(direction)))
+            for island in ISLANDS:
+                self._declared.append(self._sessions[island].declare_queryable(keys.LINK_CONTROL, self._on_control))
+                self._declared.append(declare_token(self._sessions[island], keys.LINK_ALIVE))
+        except BaseException:
+            self._close_sessions()
+            raise
+        self._worker = threading.Thread(target=self._run, name="fathom-link", daemon=True)
+        self._worker.start()
+        log.info("link up: onshore %s, offshore %s, profile %s", s.onshore, s.offshore, self.core.profile.name)
+        return self
+
+    def stop(self) -> dict:
+        """Stop forwarding, close both sessions, write and return the final accounting."""
+        if self.final_stats is not None:
+            return self.final_stats
+        self._stopping.set()
+        self._wake.set()
+        if self._worker is not None:
+            self._worker.join(timeout=5.0)
+        with self._lock:
+            self.final_stats = self._stats_body(timeline=True)
+        for pending in self._pending.values():
+            pending.query.drop()
+        self._pending.clear()
+        self._close_sessions()
+        path = self.settings.stats_file or Path(self.settings.run_dir) / "link_stats.json"
+        try:
+            path.parent.mkdir(parents=True, exist_ok=True)
+            path.write_text(json.dumps(self.final_stats, indent=1))
+            log.info("link stats written to %s", path)
+        except OSError as exc:
+            log.error("cannot write link stats to %s: %s", path, exc)
+        return self.final_stats
+
+    def _close_sessions(self) -> None:
+        for obj in reversed(self._declared):
+            try:
+                obj.undeclare()
+            except Exception:  # already gone with its session
+                pass
+        self._declared.clear()
+        for session in self._sessions.values():
+            session.close()
+        self._sessions.clear()
+
+    def __enter__(self) -> "LinkService":
+        return self.start()
+
+    def __exit__(self, *exc) -> None:
+        self.stop()
+
+    # ---------------------------------------------------------------- Zenoh callbacks (microseconds)
+
+    def _enqueue(self, item: tuple) -> None:
+        self._ingress.append(item)
+        self._wake.set()
+
+    def _on_put(self, direction: str):
+        def callback(sample: zenoh.Sample) -> None:
+            att = sample.attachment
+            self._enqueue(("put", direction, Received(
+                str(sample.key_expr), sample.payload.to_bytes(), None if att is None else att.to_bytes(),
+                self.clock(), "delete" if sample.kind == zenoh.SampleKind.DELETE else "put")))
+        return callback
+
+    def _on_query(self, direction: str):
+        def callback(query: zenoh.Query) -> None:
+            self._enqueue(("query", direction, query, self.clock()))
+        return callback
+
+    def _on_control(self, query: zenoh.Query) -> None:
+        self._enqueue(("control", None, query, self.clock()))
+
+    def _on_reply(self, direction: str, qid: int):
+        def callback(reply: zenoh.Reply) -> None:
+            if reply.ok is not None:
+                s = reply.ok
+                att = s.attachment
+                item = _ReplyItem(qid, str(s.key_expr), s.payload.to_bytes(), None if att is None else att.to_bytes())
+            else:
+                item = _ReplyItem(qid, None, reply.err.payload.to_bytes(), None)
+            self._enqueue(("reply", direction, item, self.clock()))
+
+        def done() -> None:
+            self._enqueue(("reply_done", direction, qid, self.clock()))
+
+        return zenoh.handlers.Callback(callback, done)
+
+    # ---------------------------------------------------------------- worker
+
+    def _run(self) -> None:
+        next_hb = self.clock()
+        next_stats = self.clock() + 1.0 / self.settings.stats_hz
+        while not self._stopping.is_set():
+            try:
+                now = self.clock()
+                with self._lock:
+                    self._take_ingress()
+                    if now >= next_hb:
+                        self._send_heartbeats(now)
+                        next_hb = now + 1.0 / self.core.profile.heartbeat_hz
+                    self._deliver(self.core.advance(self.clock()))
+                    self._forget_dropped()
+                    self._expire_queries(now)
+                    if now >= next_stats:
+                        self._publish_stats()
+                        next_stats = now + 1.0 / self.settings.stats_hz
+                    wake_at = self.core.next_event()
+                now = self.clock()
+                timeout = wait_time(wake_at, now, idle=min(next_hb, next_stats) - now)
+                if timeout > 0 and not self._ingress:
+                    self._wake.wait(timeout)
+                self._wake.clear()
+            except Exception:  # never let one bad message kill the link
+                log.exception("link worker error (continuing)")
+
+    def _take_ingress(self) -> None:
+        ingress = self._ingress
+        while ingress:
+            kind, direction, obj, *rest = ingress.popleft()
+            if kind == "put":
+                att = 0 if obj.attachment is None else len(obj.attachment)
+                self.core.offer(obj.t_recv, direction, obj.key, len(obj.payload), att, item=("put", obj))
+            elif kind == "query":
+                self._offer_query(direction, obj, rest[0])
+            elif kind == "reply":
+                self._offer_reply(direction, obj, rest[0])
+            elif kind == "reply_done":
+                pending = self._pending.get(obj)
+                if pending is not None:  # the end of replies crosses the link too (no payload)
+                    key = f"{_query_key(pending)}#end"
+                    self.core.offer(rest[0], direction, key, 0, 0, item=("reply_done", obj), key_len=0)
+            elif kind == "control":
+                self._control(obj)
+
+    def _offer_query(self, direction: str, query: zenoh.Query, t: float) -> None:
+        qid = next(self._qids)
+        self._pending[qid] = _PendingQuery(query, t + 2 * self.settings.query_timeout_s)
+        payload = None if query.payload is None else query.payload.to_bytes()
+        att = None if query.attachment is None else query.attachment.to_bytes()
+        selector = str(query.selector)
+        item = _QueryItem(qid, selector, payload, att)
+        size = len(payload or b"") + len(str(query.parameters))
+        key = str(query.key_expr)
+        # A query lost on the way leaves the asker to time out; its pending entry expires.
+        self.core.offer(t, direction, key + "?", size, len(att or b""), item=("query", item),
+                        key_len=len(key.encode()))
+
+    def _offer_reply(self, direction: str, item: _ReplyItem, t: float) -> None:
+        pending = self._pending.get(item.qid)
+        if pending is None:
+            return  # the query expired meanwhile
+        key = item.key if item.key is not None else f"{_query_key(pending)}#error"
+        att = 0 if item.attachment is None else len(item.attachment)
+        key_len = len(item.key.encode()) if item.key is not None else 0
+        if self.core.offer(t, direction, key, len(item.payload), att, item=("reply", item), key_len=key_len):
+            pending.outstanding += 1
+
+    def _deliver(self, deliveries) -> None:
+        for d in deliveries:
+            kind, obj = d.item
+            if kind == "put":
+                session = self._sessions[TARGET[d.direction]]
+                if obj.kind == "delete":
+                    session.delete(obj.key, attachment=obj.attachment)
+                else:
+                    session.put(obj.key, obj.payload, attachment=obj.attachment)
+            elif kind == "heartbeat":
+                self._sessions[TARGET[d.direction]].put(obj[0], obj[1], attachment=obj[2])
+            elif kind == "query":
+                self._sessions[TARGET[d.direction]].get(
+                    obj.selector, self._on_reply(_reverse(d.direction), obj.qid), payload=obj.payload,
+                    attachment=obj.attachment, consolidation=zenoh.ConsolidationMode.NONE,
+                    timeout=self.settings.query_timeout_s)
+            elif kind == "reply":
+                pending = self._pending.get(obj.qid)
+                if pending is None:
+                    continue
+                pending.outstanding -= 1
+                if obj.key is None:
+                    pending.query.reply_err(obj.payload)
+                else:
+                    pending.query.reply(obj.key, obj.payload, attachment=obj.attachment)
+                if pending.done and pending.outstanding == 0:
+                    self._finish_query(obj.qid)
+            elif kind == "reply_done":
+                pending = self._pending.get(obj)
+                if pending is not None:
+                    pending.done = True
+                    if pending.outstanding == 0:
+                        self._finish_query(obj)
+
+    def _forget_dropped(self) -> None:
+        # A reply the link lost never comes out: stop waiting for it, so the query can finish
+        # once its end marker has crossed. A lost query or end marker leaves the asker to time
+        # out, as over a real link; the pending entry expires.
+        dropped, self.core.dropped = self.core.dropped, []
+        for _direction, item, _cause in dropped:
+            if item is not None and item[0] == "reply":
+                pending = self._pending.get(item[1].qid)
+                if pending is not None:
+                    pending.outstanding -= 1
+                    if pending.done and pending.outstanding == 0:
+                        self._finish_query(item[1].qid)
+
+    def _finish_query(self, qid: int) -> None:
+        pending = self._pending.pop(qid, None)
+        if pending is not None:
+            pending.query.drop()
+
+    def _expire_queries(self, now: float) -> None:
+        for qid in [q for q, p in self._pending.items() if now > p.deadline]:
+            self._finish_query(qid)
+
+    def _send_heartbeats(self, now: float) -> None:
+        stamp = self.wall()
+        for direction, key in (("uplink", keys.LINK_HEARTBEAT_UP), ("downlink", keys.LINK_HEARTBEAT_DOWN)):
+            self._hb_seq[direction] += 1
+            payload = encode(Heartbeat(seq=self._hb_seq[direction] & 0xFFFFFFFF, stamp=stamp, direction=direction))
+            attachment = self._signer.sign(key, payload, stamp)
+            self.core.offer(now, direction, key, len(payload), len(attachment),
+                            item=("heartbeat", (key, payload, attachment)))
+
+    def _stats_body(self, timeline: bool = False) -> dict:
+        body = self.core.stats(self.clock(), timeline=timeline)
+        body["pending_queries"] = len(self._pending)
+        body["control_rejected"] = {k: v for k, v in self._control_verifier.counts.items() if k != "accepted"}
+        body["wall_time"] = self.wall()
+        return body
+
+    def _publish_stats(self) -> None:
+        payload = encode(LinkStats(stamp=self.wall(), body=self._stats_body()))
+        for session in self._sessions.values():
+            session.put(keys.LINK_STATS, payload)
+
+    # ---------------------------------------------------------------- control
+
+    def _control(self, query: zenoh.Query) -> None:
+        try:
+            payload = None if query.payload is None else query.payload.to_bytes()
+            if self.key is not None:
+                att = None if query.attachment is None else query.attachment.to_bytes()
+                cause = self._control_verifier.check(keys.LINK_CONTROL, payload or b"", att, self.wall())
+                if cause is not None:
+                    raise ControlError(f"request not authenticated ({cause})")
+            request = parse_request(payload, str(query.parameters))
+            reply = self._apply_control(request)
+            query.reply(keys.LINK_CONTROL, json.dumps(reply).encode())
+        except ValueError as exc:  # ControlError, ProfileError: the reply says what was wrong
+            query.reply_err(json.dumps({"ok": False, "error": str(exc)}).encode())
+        finally:
+            query.drop()
+
+    def _apply_control(self, request: dict) -> dict:
+        op, now = request["op"], self.clock()
+        if op == "cut":
+            self.core.cut(now, request.get("duration_s"))
+            log.warning("link CUT (%s)", f"{request['duration_s']} s" if request.get("duration_s") else "until restore")
+        elif op == "restore":
+            self.core.restore(now)
+            log.warning("link restored")
+        elif op == "set_profile":
+            spec = request["profile"]
+            profile = load_profile(spec) if isinstance(spec, str) else parse_profile(spec)
+            self.core.set_profile(now, profile)
+            log.warning("link profile set to %s", profile.name)
+        reply = {"ok": True, "op": op, "state": self.core.state(now), "profile": self.core.profile.name}
+        if op == "stats":
+            reply["stats"] = self._stats_body()
+        return reply
+
+
+def _query_key(pending: _PendingQuery) -> str:
+    return str(pending.query.key_expr)
+
+
+def _reverse(direction: str) -> str:
+    return "downlink" if direction == "uplink" else "uplink"
+
+
+def _check_no_loop(settings: LinkSettings) -> None:
+    """A key forwarded both ways would bounce between the islands forever."""
+    up = settings.uplink_keys + settings.offshore_queryables
+    down = settings.downlink_keys + settings.onshore_queryables
+    for a in up:
+        for b in down:
+            if zenoh.KeyExpr(a).intersects(zenoh.KeyExpr(b)):
+                raise ValueError(f"key expression {a!r} (uplink) overlaps {b!r} (downlink): it would loop")
+    reserved = zenoh.KeyExpr(f"{keys.ROOT}/link/**")
+    for k in up + down:
+        if zenoh.KeyExpr(k).intersects(reserved):
+            raise ValueError(f"{k!r} overlaps the link's own keys ({reserved})")
+
+
+def serve(settings: LinkSettings, profile: Profile, key: bytes | None, stop: threading.Event) -> dict:
+    """Run until ``stop`` is set; returns the final accounting."""
+    with LinkService(settings, profile, key) as link:
+        print(f"fathom link: onshore {settings.onshore} <-> offshore {settings.offshore}, "
+              f"profile {profile.name}", flush=True)
+        while not stop.wait(0.2):
+            pass
+    return link.final_stats

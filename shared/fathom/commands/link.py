@@ -1,0 +1,44 @@
+"""``fathom link --onshore tcp/...:7447 --offshore tcp/...:7448 --profile netem/geo-vsat.yaml``."""
+
+NAME = "link"
+HELP = "the satellite link: forward and shape traffic between the onshore and offshore islands"
+
+
+def add_arguments(parser) -> None:
+    parser.add_argument("--onshore", help="onshore island's router endpoint (default tcp/127.0.0.1:7447)")
+    parser.add_argument("--offshore", help="offshore island's router endpoint (default tcp/127.0.0.1:7448)")
+    parser.add_argument("--profile", help="link profile YAML (default netem/lab.yaml)")
+    parser.add_argument("--config", help="fathom config YAML (section 'link:')")
+    parser.add_argument("--seed", type=int, help="seed for jitter, loss and random outages")
+    parser.add_argument("--stats-file", help="where to write the JSON accounting at stop")
+    parser.add_argument("--run-dir", help="run directory (default runs/current)")
+    parser.add_argument("--auth-key-file", help="pre-shared key file (else $FATHOM_AUTH_KEY)")
+    parser.add_argument("--insecure-dev", action="store_true", default=None,
+                        help="run without a pre-shared key (development only)")
+
+
+def run(args) -> int:
+    import logging
+    import signal
+    import threading
+
+    from fathom.config import load_settings
+    from fathom.services.link.profile import load_profile
+    from fathom.services.link.service import LinkSettings, serve
+    from fathom.wire.auth import require_key
+
+    settings = load_settings(
+        LinkSettings, args.config, onshore=args.onshore, offshore=args.offshore, profile=args.profile,
+        seed=args.seed, stats_file=args.stats_file, run_dir=args.run_dir, auth_key_file=args.auth_key_file,
+        insecure_dev=args.insecure_dev,
+    )
+    logging.basicConfig(level=settings.log_level, format="%(asctime)s %(name)s %(levelname)s %(message)s")
+    key = require_key(settings)
+    profile = load_profile(settings.profile)
+    stop = threading.Event()
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(sig, lambda *_: stop.set())
+    stats = serve(settings, profile, key, stop)
+    path = settings.stats_file or settings.run_dir / "link_stats.json"
+    print(f"fathom link: stopped; accounting in {path}", flush=True)
+    return 0 if stats is not None else 1
