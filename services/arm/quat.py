@@ -61,13 +61,29 @@ def quat_exp(u: np.ndarray) -> np.ndarray:
 
 
 def rotvec_error(q_target: np.ndarray, q: np.ndarray) -> np.ndarray:
-    """World-frame rotation vector taking q to q_target: 2 log(q_target * conj(q)) (Eq. 10)."""
-    return 2.0 * quat_log(quat_mul(q_target, quat_conj(q)))
+    """World-frame rotation vector taking q to q_target: 2 log(q_target * conj(q)) (Eq. 10).
+
+    Written out on Python floats: this runs every control step, where numpy's per-call
+    overhead on 4-vectors would dominate."""
+    aw, ax, ay, az = q_target.tolist()
+    bw, bx, by, bz = q.tolist()
+    # a * conj(b)
+    w = aw * bw + ax * bx + ay * by + az * bz
+    x = -aw * bx + ax * bw - ay * bz + az * by
+    y = -aw * by + ax * bz + ay * bw - az * bx
+    z = -aw * bz - ax * by + ay * bx + az * bw
+    if w < 0.0:  # hemisphere check: q and -q are one rotation, take the short way
+        w, x, y, z = -w, -x, -y, -z
+    s = math.sqrt(x * x + y * y + z * z)
+    k = 2.0 if s < 1e-12 else 2.0 * math.atan2(s, w) / s
+    return np.array([x * k, y * k, z * k])
 
 
 def quat_angle(a: np.ndarray, b: np.ndarray) -> float:
     """Angle (rad, 0..pi) of the rotation between two orientations, sign-blind."""
-    d = abs(float(np.dot(a, b)))
+    aw, ax, ay, az = a.tolist() if isinstance(a, np.ndarray) else a
+    bw, bx, by, bz = b.tolist() if isinstance(b, np.ndarray) else b
+    d = abs(aw * bw + ax * bx + ay * by + az * bz)
     return 2.0 * math.acos(min(1.0, d))
 
 

@@ -1,0 +1,334 @@
+"""The arm core: Cartesian impedance torque control of the MuJoCo ROV arm at 1 kHz.
+
+Pure and clock-injected: ``ArmCore(config).step(now, target) -> ArmOutputs`` advances the
+physics by one ``dt``; ``now`` (seconds, any clock) is used only to age the target. No wall
+clock, no sleeping, no transport: the service shell (service.py) and the in-process simulator
+drive it.
+
+Per step: measure q, dq (MuJoCo) -> tool pose, Jacobian J and gravity tau_G from Pinocchio ->
+reference (fresh target, else a latched hold pose) -> wrench (impedance.py, Eqs. 9-10) ->
+tau = J^T f + tau_G (Eq. 8) with joint-velocity braking and torque limits -> mj_step.
+Grasp: with the tool within tolerance of the handle, the weld "grasp" engages at the current
+relative pose (no jump); the valve then turns with the tool about the valve axis.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import mujoco
+import numpy as np
+import pinocchio as pin
+
+from . import scene
+from .config import ArmConfig
+from .impedance import WrenchLimits, impedance_wrench
+from .perception import FramePerception
+from .quat import quat_angle, quat_conj, quat_from_matrix, quat_mul, quat_normalize
+
+MODES = ("mixed", "autonomous", "hold", "direct")
+
+
+@dataclass(frozen=True)
+class Target:
+    """An impedance target (the core's form of the wire ArmTarget)."""
+
+    pose: np.ndarray  # (7,) [p, q wxyz]
+    twist: np.ndarray = field(default_factory=lambda: np.zeros(6))  # feed-forward [v; w]
+    stiffness: np.ndarray | None = None  # (6, 6); None or all zeros: the configured default
+    damping: np.ndarray | None = None
+    mode: str = "mixed"
+
+    @classmethod
+    def make(cls, pose, twist=None, stiffness=None, damping=None, mode: str = "mixed") -> "Target":
+        """Validated target; a ValueError names the bad field."""
+        p = scene.as_pose(pose, "target pose")
+        tw = np.zeros(6) if twist is None else np.asarray(twist, dtype=float).reshape(-1)
+        if tw.shape != (6,) or not np.all(np.isfinite(tw)):
+            raise ValueError(f"target twist: expected 6 finite numbers, got {twist!r}")
+        mats = []
+        for name, m in (("stiffness", stiffness), ("damping", damping)):
+            if m is None:
+                mats.append(None)
+                continue
+            a = np.asarray(m, dtype=float)
+            if a.size != 36 or not np.all(np.isfinite(a)):
+                raise ValueError(f"target {name}: expected a finite 6x6 matrix (36 numbers), got shape {a.shape}")
+            a = a.reshape(6, 6)
+            mats.append(None if not np.any(a) else a)
+        if mode not in MODES:
+            raise ValueError(f"target mode {mode!r} is not one of {MODES}")
+        return cls(p, tw, mats[0], mats[1], mode)
+
+
+@dataclass(frozen=True)
+class ArmOutputs:
+    """What the arm measured at ``stamp`` and the torque it applied from then for one dt."""
+
+    stamp: float
+    sim_time: float
+    q: np.ndarray
+    dq: np.ndarray
+    tool_pose: np.ndarray  # [p, q] world, qw >= 0
+    tool_twist: np.ndarray  # [v; w] world-aligned
+    tau: np.ndarray  # applied joint torques (after limits)
+    grasped: bool
+    valve_angle: float  # rad, 0 .. pi/2
+    holding: bool  # True: tracking a latched hold pose, not a target
+    hold_reason: str  # "" | "no_target" | "stale" | "hold_mode"
+    target_age: float  # s since the last target arrived (inf if none)
+    handle_pos_error: float  # m, tool to the handle grasp pose
+    handle_rot_error: float  # rad
+
+
+class ArmCore:
+    def __init__(self, config: ArmConfig | None = None, **overrides):
+        if config is None:
+            config = ArmConfig(**overrides)
+        elif overrides:
+            config = config.model_copy(update=overrides)
+            config = ArmConfig(**config.model_dump())  # re-validate
+        self.config = config
+        c = config
+        self.dt = c.dt
+        self.valve_pose = np.asarray(c.valve_pose, dtype=float)
+        models = scene.build_scene(self.valve_pose, c.buoyancy)
+        self.mj_model = models.mj_model
+        self.mj_model.opt.timestep = c.dt
+        self.mj_data = mujoco.MjData(self.mj_model)
+        self.pin_model = models.pin_model
+        self.pin_data = self.pin_model.createData()
+        self._fid = self.pin_model.getFrameId(scene.TOOL_SITE)
+        self._valve_qadr = self.mj_model.jnt_qposadr[self.mj_model.joint(scene.VALVE_JOINT).id]
+        self._weld = self.mj_model.equality(scene.GRASP_WELD).id
+        self._b_grip = self.mj_model.body(scene.GRIPPER_BODY).id
+        self._b_handle = self.mj_model.body(scene.HANDLE_BODY).id
+        base_site = self.mj_model.site(scene.BASE_SITE).id
+        mujoco.mj_kinematics(self.mj_model, self.mj_data)
+        self.base_pose = np.concatenate([self.mj_data.site_xpos[base_site], quat_from_matrix(self.mj_data.site_xmat[base_site].reshape(3, 3))])
+
+        self._limits = WrenchLimits(c.max_pos_error, c.max_rot_error, c.max_force, c.max_moment)
+        self._K_default, self._D_default = np.diag(c.default_stiffness), np.diag(c.default_damping)
+        self._KD_hold = np.hstack([np.diag(c.hold_stiffness), np.diag(c.hold_damping)])
+        self._tau_max = np.minimum(np.asarray(c.torque_limit), self.mj_model.actuator_ctrlrange[:6, 1])
+        self._tau_min = -self._tau_max
+        self._qd_max = np.asarray(c.joint_velocity_limit)
+        self._qd_min = -self._qd_max
+        self._vlim_gain = float(c.velocity_limit_gain)
+        self._qd_max_l = self._qd_max.tolist()
+        self._tau_max_l = self._tau_max.tolist()
+        self._zero6 = [0.0] * 6
+        self._timeout = float(c.target_timeout_s)
+        self._ws_lo, self._ws_hi = np.asarray(c.workspace_min), np.asarray(c.workspace_max)
+        self._ws_c = np.asarray(c.workspace_center)
+        self._ws_r = tuple(c.workspace_radius)
+        self._grasp_rot_tol = math.radians(c.grasp_rot_tol_deg)
+        # grasp pose = valve (p, q) * Rz(angle) * GRASP_IN_VALVE, whose position part is zero
+        self._valve_q = self.valve_pose[3:].copy()
+        self._grasp_q = scene.GRASP_IN_VALVE[3:].copy()
+        self._handle_angle = math.nan
+        self._handle = np.zeros(7)
+        self._perception = FramePerception(c.frame_noise_pos_std, c.frame_noise_rot_std, c.frame_bias_pos, c.frame_bias_rot, c.seed)
+        self.reset(c.q0)
+
+    # ----------------------------------------------------------------- state
+
+    def reset(self, q0=None) -> None:
+        """Arm at rest at ``q0`` (default: config q0), valve closed, no grasp, no target."""
+        q0 = np.asarray(self.config.q0 if q0 is None else q0, dtype=float)
+        if q0.shape != (6,) or not np.all(np.isfinite(q0)):
+            raise ValueError(f"q0: expected 6 finite joint angles, got {q0!r}")
+        m, d = self.mj_model, self.mj_data
+        mujoco.mj_resetData(m, d)
+        d.qpos[:6] = q0
+        d.eq_active[self._weld] = 0
+        self._weld_on = False
+        mujoco.mj_forward(m, d)
+        self._target: Target | None = None
+        self._target_time = -math.inf
+        self._hold_pose: np.ndarray | None = None
+        self._dwell = 0.0
+        self._steps = 0
+
+    @property
+    def sim_time(self) -> float:
+        return float(self.mj_data.time)
+
+    @property
+    def grasped(self) -> bool:
+        return self._weld_on
+
+    @property
+    def valve_angle(self) -> float:
+        return float(self.mj_data.qpos[self._valve_qadr])
+
+    def handle_pose(self) -> np.ndarray:
+        """Tool pose that grasps the handle now (follows the valve's turn)."""
+        angle = self.valve_angle
+        if angle != self._handle_angle:  # recompute only when the valve has moved
+            turn = np.array([math.cos(angle / 2.0), 0.0, 0.0, math.sin(angle / 2.0)])
+            q = np.empty(4)
+            mujoco.mju_mulQuat(q, self._valve_q, turn)
+            mujoco.mju_mulQuat(q, q.copy(), self._grasp_q)
+            self._handle = np.concatenate([self.valve_pose[:3], q])
+            self._handle_lists = (self._handle[:3].tolist(), q.tolist())
+            self._handle_angle = angle
+        return self._handle
+
+    def handle_pose_lists(self) -> tuple[list[float], list[float]]:
+        self.handle_pose()
+        return self._handle_lists
+
+    def kinematics(self, q: np.ndarray):
+        """Tool pose (7 floats, qw >= 0), world-aligned Jacobian (6, 6) [v; w] and gravity
+        torques (6,) at q, from Pinocchio."""
+        pm, pd = self.pin_model, self.pin_data
+        tau_g = pin.computeGeneralizedGravity(pm, pd, q)
+        J = pin.computeFrameJacobian(pm, pd, q, self._fid, pin.LOCAL_WORLD_ALIGNED)  # also places the frame
+        x, y, z, qx, qy, qz, qw = pin.SE3ToXYZQUAT(pd.oMf[self._fid]).tolist()
+        if qw < 0.0:
+            qw, qx, qy, qz = -qw, -qx, -qy, -qz
+        return [x, y, z, qw, qx, qy, qz], J, tau_g
+
+    def perceived_frames(self) -> tuple[list[str], np.ndarray]:
+        """Task frames as perception reports them: names ["base", "valve"], poses (2, 7)."""
+        return ["base", "valve"], np.stack([self.base_pose.copy(), self._perception.perceive(self.valve_pose)])
+
+    # ----------------------------------------------------------------- control
+
+    def release(self) -> None:
+        """Open the gripper: drop the weld."""
+        self.mj_data.eq_active[self._weld] = 0
+        self._weld_on = False
+        self._dwell = 0.0
+
+    def _clamp_workspace(self, p: np.ndarray) -> np.ndarray:
+        p = np.minimum(np.maximum(p, self._ws_lo), self._ws_hi)
+        r = p - self._ws_c
+        n = math.sqrt(float(r @ r))
+        lo, hi = self._ws_r
+        if n > hi:
+            p = self._ws_c + r * (hi / n)
+        elif lo > n > 1e-9:
+            p = self._ws_c + r * (lo / n)
+        return p
+
+    def _accept(self, now: float, target: Target) -> None:
+        """Take a new target: workspace-clamped reference and its gains, computed once."""
+        if target is self._target:  # the same target again: only its age restarts
+            self._target_time = float(now)
+            return
+        if not isinstance(target, Target):
+            raise ValueError(f"target must be an arm Target, got {type(target).__name__}")
+        ref = target.pose.copy()
+        ref[:3] = self._clamp_workspace(ref[:3])
+        K = self._K_default if target.stiffness is None else target.stiffness
+        D = self._D_default if target.damping is None else target.damping
+        self._target, self._target_time = target, float(now)
+        self._ref = (ref[:3].tolist(), ref[3:].tolist(), target.twist.tolist(), np.hstack([K, D]))
+
+    def step(self, now: float, target: Target | None = None, grasp: bool | None = None) -> ArmOutputs:
+        """Advance one dt. ``target``: a target that arrived since the last step (or None).
+        ``grasp``: True requests the weld (needed in "manual" mode), False releases it."""
+        if target is not None:
+            self._accept(now, target)
+        if grasp is False:
+            self.release()
+
+        m, d = self.mj_model, self.mj_data
+        q = d.qpos[:6].copy()
+        dq = d.qvel[:6].copy()
+        pose, J, tau_g = self.kinematics(q)
+        twist = J @ dq
+        age = float(now) - self._target_time
+
+        tgt = self._target
+        if tgt is None:
+            reason = "no_target"
+        elif tgt.mode == "hold":
+            reason = "hold_mode"
+        elif age > self._timeout:
+            reason = "stale"
+        else:
+            reason = ""
+        pl, ql, twl = pose[:3], pose[3:], twist.tolist()
+        if reason:
+            if self._hold_pose is None:  # latch where the tool is: holding never moves the arm
+                self._hold_pose = (pl, ql)  # lists: fresh per step, safe to keep
+            ref_p, ref_q = self._hold_pose
+            ref_tw, KD = self._zero6, self._KD_hold
+        else:
+            self._hold_pose = None
+            ref_p, ref_q, ref_tw, KD = self._ref
+
+        f = impedance_wrench(pl, ql, twl, ref_p, ref_q, ref_tw, KD, self._limits)
+        tau = f @ J  # J^T f
+        tau += tau_g  # Eq. 8
+        dql = dq.tolist()
+        if any(abs(v) > lim for v, lim in zip(dql, self._qd_max_l)):
+            # brake only beyond the joint speed limit
+            tau -= self._vlim_gain * (dq - np.minimum(np.maximum(dq, self._qd_min), self._qd_max))
+        if any(abs(v) > lim for v, lim in zip(tau.tolist(), self._tau_max_l)):
+            np.minimum(np.maximum(tau, self._tau_min, out=tau), self._tau_max, out=tau)
+
+        # grasp check on the measured state, before the physics moves on
+        hp, hq = self.handle_pose_lists()
+        dx, dy, dz = hp[0] - pl[0], hp[1] - pl[1], hp[2] - pl[2]
+        pos_err = math.sqrt(dx * dx + dy * dy + dz * dz)
+        rot_err = quat_angle(hq, ql)
+        if not self._weld_on:
+            self._update_grasp(pos_err, rot_err, twl, grasp)
+
+        d.ctrl[:6] = tau
+        mujoco.mj_step(m, d)
+        self._steps += 1
+        return ArmOutputs(
+            stamp=float(now),
+            sim_time=float(d.time),
+            q=q,
+            dq=dq,
+            tool_pose=np.array(pose),
+            tool_twist=twist,
+            tau=tau,
+            grasped=self._weld_on,
+            valve_angle=self.valve_angle,
+            holding=bool(reason),
+            hold_reason=reason,
+            target_age=age,
+            handle_pos_error=pos_err,
+            handle_rot_error=rot_err,
+        )
+
+    def _update_grasp(self, pos_err: float, rot_err: float, twist: np.ndarray, request: bool | None) -> None:
+        c = self.config
+        if c.grasp == "off" or request is False:
+            return
+        allowed = c.grasp == "auto" or request is True
+        if (
+            allowed
+            and pos_err <= c.grasp_pos_tol
+            and rot_err <= self._grasp_rot_tol
+            and twist[0] ** 2 + twist[1] ** 2 + twist[2] ** 2 <= c.grasp_max_speed**2  # closing on a moving tool would yank it
+        ):
+            self._dwell += self.dt
+            if self._dwell >= self.config.grasp_dwell_s - 1e-12:
+                self._engage_weld()
+        else:
+            self._dwell = 0.0
+
+    def _engage_weld(self) -> None:
+        """Activate the weld at the current gripper-handle relative pose, so it holds the
+        handle where it is instead of yanking it into a reference offset."""
+        m, d = self.mj_model, self.mj_data
+        mujoco.mj_kinematics(m, d)
+        p1, q1 = d.xpos[self._b_grip], d.xquat[self._b_grip]
+        p2, q2 = d.xpos[self._b_handle], d.xquat[self._b_handle]
+        R1 = d.xmat[self._b_grip].reshape(3, 3)
+        # MuJoCo weld data: anchor(3), relpose pos(3) + quat(4) of body2 in body1, torquescale
+        m.eq_data[self._weld, 0:3] = 0.0
+        m.eq_data[self._weld, 3:6] = R1.T @ (p2 - p1)
+        m.eq_data[self._weld, 6:10] = quat_normalize(quat_mul(quat_conj(q1), q2))
+        d.eq_active[self._weld] = 1
+        self._weld_on = True
+        self._dwell = 0.0
