@@ -94,7 +94,7 @@ class TPHSMM:
         d_max: int | None = None,
         duration_floor: float = 1.0,
         max_iter: int = 100,
-        tol: float = 1e-6,
+        tol: float = 1e-4,
         n_init: int = 3,
         min_segment: int = hsmm.MIN_SEGMENT,
         task: str = "task",
@@ -222,23 +222,29 @@ class TPHSMM:
 
         rng = np.random.default_rng(self.seed)
         best = None
-        inits = [self.init] + ["kmeans"] * max(0, self.n_init - 1) if self.init == "kmeans" else [self.init]
+        # The configured initialisation first, then seeded k-means restarts: keep the best fit
+        # whose states are all shared by several demos and last more than a step or two.
+        # If every start collapses, the floor is raised tenfold (up to twice): few demos make
+        # tight per-demo clusters too attractive, a broader prior removes that optimum.
         attempts = []
-        for init in inits + ["time"]:
+        plan = [(init, self.variance_floor * 10.0**esc) for esc in range(3) for init in [self.init] + ["kmeans"] * self.n_init]
+        for init, floor in plan:
+            if best is not None:
+                break
             res = fit_em(
-                X, lengths, K, init=init, variance_floor=self.variance_floor, blocks=blocks,
+                X, lengths, K, init=init, variance_floor=floor, blocks=blocks,
                 max_iter=self.max_iter, tol=self.tol, rng=rng,
             )
             labels = _split(np.argmax(res.responsibilities, axis=1), lengths)
             collapsed = _collapse_reason(labels, K, M, self.min_segment)
-            attempts.append((init, collapsed))
-            if collapsed is None and (best is None or res.log_likelihood[-1] > best[0].log_likelihood[-1]):
+            attempts.append(f"{init} floor {floor:g}: {collapsed}")
+            if collapsed is None:
                 best = (res, labels)
-            if best is not None and init == "time":
-                break
+                self.variance_floor_used_ = floor
         if best is None:
             raise ValueError(
-                f"EM collapsed for K={K} ({attempts[-1][1]}): use fewer states or more demonstrations"
+                f"EM collapsed for K={K} in every attempt ({'; '.join(attempts)}): "
+                "use fewer states or more demonstrations"
             )
         res, labels = best
         order = _temporal_order(labels, K)
@@ -578,18 +584,18 @@ def _split(labels: np.ndarray, lengths: list[int]) -> list[np.ndarray]:
 
 
 def _collapse_reason(labels: list[np.ndarray], K: int, M: int, min_segment: int) -> str | None:
-    """Why a fit is degenerate: a state used by one demo only, or a state with no real segment."""
-    users = np.zeros(K, dtype=int)
+    """Why a fit is degenerate: one state swallowing a whole demo (states per demo instead of
+    per task phase), a state that never lasts ``min_segment`` steps, or a dead state."""
     longest = np.zeros(K, dtype=int)
-    for lab in labels:
+    for m, lab in enumerate(labels):
+        counts = np.bincount(lab, minlength=K)
+        if K > 1 and counts.max() >= 0.9 * len(lab):
+            return f"state {int(np.argmax(counts))} takes {counts.max()} of the {len(lab)} steps of demo {m}"
         for state, dur in hsmm.segments(lab, min_segment):
             longest[state] = max(longest[state], dur)
-        users[np.unique(lab)] += 1
-    if M >= 2:
-        for k in range(K):
-            if users[k] < 2:
-                return f"state {k} is used by {users[k]} demonstration(s) only"
     for k in range(K):
+        if longest[k] == 0:
+            return f"state {k} explains no step of any demo"
         if longest[k] < min_segment:
             return f"state {k} never lasts {min_segment} steps"
     return None

@@ -89,11 +89,13 @@ def align_hemisphere(q: np.ndarray, reference: np.ndarray) -> np.ndarray:
 
 def make_continuous(qs: np.ndarray) -> np.ndarray:
     """Sign-align a time series of quaternions so consecutive samples share a hemisphere."""
-    qs = np.array(qs, dtype=float, copy=True)
-    for t in range(1, len(qs)):
-        if np.dot(qs[t], qs[t - 1]) < 0.0:
-            qs[t] = -qs[t]
-    return qs
+    qs = np.asarray(qs, dtype=float)
+    if len(qs) < 2:
+        return qs.copy()
+    steps = np.sign(np.sum(qs[1:] * qs[:-1], axis=-1))
+    steps[steps == 0] = 1.0
+    signs = np.concatenate([[1.0], np.cumprod(steps)])
+    return qs * signs[:, None]
 
 
 def to_rotation_matrix(q: np.ndarray) -> np.ndarray:

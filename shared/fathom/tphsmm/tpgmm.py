@@ -10,10 +10,10 @@ log-likelihood it reports.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 from scipy.cluster.vq import kmeans2
-from scipy.special import logsumexp
 
 from fathom.tphsmm.gaussian import whitening
 
@@ -62,28 +62,53 @@ def floor_per_axis(X: np.ndarray, variance_floor: float, blocks: tuple[int, ...]
 
 def _log_component_densities(X: np.ndarray, means: np.ndarray, covs: np.ndarray) -> np.ndarray:
     """sum_j log N(X^(j) | mu_i^(j), Sigma_i^(j)) -> (N, K) (the product over frames in Eq. 16)."""
+    K, P, D = means.shape
+    N = X.shape[0]
     L_inv, lognorm = whitening(covs)  # (K, P, D, D), (K, P)
-    diff = X.transpose(1, 0, 2)[None, :, :, :] - means[:, :, None, :]  # (K, P, N, D)
-    z = diff @ np.swapaxes(L_inv, -1, -2)
-    maha = np.einsum("kpnd,kpnd->nk", z, z)
+    # per frame, all K whitening maps side by side: z = x W_p - c_p, (P, N, K*D); one matmul
+    W = L_inv.transpose(1, 3, 0, 2).reshape(P, D, K * D)
+    c = np.einsum("kpij,kpj->pki", L_inv, means).reshape(P, 1, K * D)
+    z = np.ascontiguousarray(X.transpose(1, 0, 2)) @ W
+    z -= c
+    z *= z
+    # sum over each state's D axes by a matmul with a block indicator, then over frames
+    maha = (z @ _block_ones(K, D)).sum(axis=0)  # (N, K)
     return lognorm.sum(axis=1)[None, :] - 0.5 * maha
 
 
-def _m_step(X, resp, floor_lambda, mask):
+@lru_cache(maxsize=16)
+def _block_ones(K: int, D: int) -> np.ndarray:
+    return np.kron(np.eye(K), np.ones((D, 1)))  # (K*D, K)
+
+
+def outer_products(X: np.ndarray) -> np.ndarray:
+    """x x^T of every sample in every frame, flattened: (P, N, D*D). Computed once per fit."""
     N, P, D = X.shape
+    Xt = X.transpose(1, 0, 2)
+    return (Xt[:, :, :, None] * Xt[:, :, None, :]).reshape(P, N, D * D)
+
+
+def _m_step(X, resp, floor_lambda, mask, outer=None):
+    N, P, D = X.shape
+    K = resp.shape[1]
+    if outer is None:
+        outer = outer_products(X)
     nk = resp.sum(axis=0) + 1e-300  # (K,)
     priors = nk / N  # Eq. 17
-    means = np.einsum("nk,npd->kpd", resp, X) / nk[:, None, None]  # Eq. 18
-    diff = X.transpose(1, 0, 2)[None] - means[:, :, None, :]  # (K, P, N, D)
-    weighted = diff * resp.T[:, None, :, None]
-    scatter = np.swapaxes(weighted, -1, -2) @ diff  # (K, P, D, D)
-    # Eq. 19 with the variance-floor prior: Sigma = (S + lambda I) / N_k
-    covs = scatter + floor_lambda[None, :, :, None] * np.eye(D)[None, None]
-    covs = covs / nk[:, None, None, None]
+    Xt = X.transpose(1, 0, 2)  # (P, N, D)
+    means = (resp.T[None] @ Xt).transpose(1, 0, 2) / nk[:, None, None]  # Eq. 18, (K, P, D)
+    # Eq. 19 from weighted second moments: S = sum_n h x x^T - N_k mu mu^T
+    second = (resp.T[None] @ outer).reshape(P, K, D, D).transpose(1, 0, 2, 3)
+    scatter = second - nk[:, None, None, None] * (means[..., :, None] * means[..., None, :])
+    # with the variance-floor prior: Sigma = (S + lambda I) / N_k
+    idx = np.arange(D)
+    scatter[..., idx, idx] += floor_lambda[None]
+    covs = scatter / nk[:, None, None, None]
     if mask is not None:
         covs = covs * mask
     covs = 0.5 * (covs + np.swapaxes(covs, -1, -2))
     return priors, means, covs
+
 
 def _trace_weighted_inverse(covs, floor_lambda):
     """sum over axes of lambda_d * (Sigma^{-1})_dd for each (k, p)."""
@@ -128,7 +153,7 @@ def fit_em(
     variance_floor: float = 1e-3,
     blocks: tuple[int, ...] | None = None,
     max_iter: int = 100,
-    tol: float = 1e-6,
+    tol: float = 1e-4,
     rng: np.random.Generator,
 ) -> EMResult:
     """EM for a TP-GMM. X: (N, P, D) data seen from each frame (Eq. 1); lengths: T_m per demo."""
@@ -136,19 +161,23 @@ def fit_em(
     mask = block_mask(D, blocks)
     floor_lambda = floor_per_axis(X, variance_floor, blocks) * (N / n_states)  # (P, D)
     resp = initial_responsibilities(X, lengths, n_states, init, rng)
-    priors, means, covs = _m_step(X, resp, floor_lambda, mask)
+    outer = outer_products(X)
+    priors, means, covs = _m_step(X, resp, floor_lambda, mask, outer)
     history = []
     converged = False
     it = 0
     for it in range(1, max_iter + 1):
         # E-step, Eq. 16, in the log domain
         log_rho = np.log(priors)[None, :] + _log_component_densities(X, means, covs)
-        log_norm = logsumexp(log_rho, axis=1)
-        resp = np.exp(log_rho - log_norm[:, None])
+        peak = log_rho.max(axis=1, keepdims=True)
+        resp = np.exp(log_rho - peak)
+        total = resp.sum(axis=1, keepdims=True)
+        resp /= total
+        log_norm = np.log(total[:, 0]) + peak[:, 0]  # log-sum-exp over states
         objective = float(log_norm.sum()) - 0.5 * float(np.sum(_trace_weighted_inverse(covs, floor_lambda)))
         history.append(objective)
-        if it > 1 and abs(history[-1] - history[-2]) <= tol * abs(history[-2]):
+        if it > 1 and abs(history[-1] - history[-2]) <= tol * N:  # nats per sample
             converged = True
             break
-        priors, means, covs = _m_step(X, resp, floor_lambda, mask)
+        priors, means, covs = _m_step(X, resp, floor_lambda, mask, outer)
     return EMResult(priors, means, covs, np.asarray(history), resp, it, converged)
