@@ -1,0 +1,52 @@
+"""``fathom demos record``: record scripted valve-reaching demonstrations in the MuJoCo scene."""
+
+from __future__ import annotations
+
+NAME = "demos"
+HELP = "record kinesthetic-like valve demonstrations (scripted expert in the MuJoCo scene)"
+
+
+def add_arguments(parser) -> None:
+    sub = parser.add_subparsers(dest="demos_action", metavar="<action>")
+    rec = sub.add_parser("record", help="record N demonstrations for random valve poses into an npz dataset")
+    rec.add_argument("--n", type=int, default=8, help="number of demonstrations (default 8)")
+    rec.add_argument("--seed", type=int, default=0, help="seed for valve poses, start poses and styles")
+    rec.add_argument("--T", dest="T", type=int, default=200, help="samples per demonstration (default 200)")
+    rec.add_argument("--dt", type=float, default=0.02, help="sample period in s (default 0.02)")
+    rec.add_argument("--start-jitter", type=float, default=0.1, help="uniform joint jitter of the start pose, rad")
+    rec.add_argument("--out", default="models/valve_demos.npz", help="output file (default models/valve_demos.npz)")
+    rec.add_argument("--quiet", action="store_true", help="no progress lines")
+    show = sub.add_parser("show", help="summarise a dataset file")
+    show.add_argument("path")
+
+
+def run(args) -> int:
+    import sys
+
+    from fathom.services.demos.recorder import load_dataset, record_dataset, save_dataset
+
+    action = getattr(args, "demos_action", None)
+    if action == "show":
+        data = load_dataset(args.path)
+        meta = data["meta"]
+        print(f"{args.path}: {data['x'].shape[0]} demos x {data['x'].shape[1]} samples, dt={data['dt']} s, "
+              f"frames {data['frame_names']}, seed {data['seed']}, task {meta.get('task')}")
+        for i, d in enumerate(meta.get("demos", [])):
+            print(f"  demo {i}: valve at {[round(v, 3) for v in d['valve_pose'][:3]]}, "
+                  f"end error {1000 * d['end_pos_error_m']:.2f} mm / {d['end_rot_error_deg']:.2f} deg")
+        return 0
+    if action != "record":
+        print("usage: fathom demos record|show ... (see fathom demos --help)", file=sys.stderr)
+        return 2
+
+    def progress(i, n, info):
+        if not args.quiet:
+            print(f"demo {i}/{n}: valve at {[round(v, 3) for v in info['valve_pose'][:3]]}, "
+                  f"motion {info['style']['onset_s'] + info['style']['approach_s'] + info['style']['pause_s'] + info['style']['final_s']:.2f} s, "
+                  f"end error {1000 * info['end_pos_error_m']:.2f} mm / {info['end_rot_error_deg']:.2f} deg",
+                  file=sys.stderr, flush=True)
+
+    data = record_dataset(n=args.n, seed=args.seed, T=args.T, dt=args.dt, start_jitter=args.start_jitter, progress=progress)
+    path = save_dataset(args.out, data)
+    print(f"wrote {path}: x {data['x'].shape}, frame_poses {data['frame_poses'].shape}, dt {float(data['dt'])} s")
+    return 0
