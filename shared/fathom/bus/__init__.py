@@ -1,12 +1,14 @@
 """Zenoh islands: session config and clean shutdown (:mod:`.session`), copy-and-enqueue
-subscribers (:mod:`.subscribe`), liveliness (:mod:`.liveliness`). Zenoh is imported only
+subscribers (:mod:`.subscribe`), liveliness (:mod:`.liveliness`), link health
+(:mod:`.health`). Zenoh is imported only
 here and in the services' shells."""
 
+from fathom.bus.health import LinkMonitor, classify
 from fathom.bus.liveliness import LivelinessWatch, declare_token, token_alive
 from fathom.bus.session import free_endpoint, free_port, open_session, session_config
 from fathom.bus.subscribe import Inbox, Received, copy_sample, subscribe
 
 __all__ = [
     "open_session", "session_config", "free_port", "free_endpoint", "Inbox", "Received",
-    "copy_sample", "subscribe", "LivelinessWatch", "declare_token", "token_alive",
+    "copy_sample", "subscribe", "LivelinessWatch", "declare_token", "token_alive", "LinkMonitor", "classify",
 ]

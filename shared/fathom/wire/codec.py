@@ -84,13 +84,13 @@ def encode(msg: WireMessage) -> bytes:
 def _decode_opstate(body: bytes) -> dict[str, Any]:
     fixed = _OPSTATE.size + 28
     if len(body) < fixed:
-        raise WireError(f"OperatorState: {len(body)} B is shorter than the fixed {fixed} B")
+        raise WireError(f"OperatorState: body of {len(body)} B is shorter than the fixed {fixed} B")
     seq, stamp, model_id, flags = _OPSTATE.unpack_from(body)
     p = flags & 0x03
     if flags & 0x7C:  # only the direct bit and a 2-bit P may be set
         raise WireError(f"OperatorState: bad flags byte 0x{flags:02x}")
     if len(body) != fixed + 4 * p:
-        raise WireError(f"OperatorState: expected {fixed + 4 * p} B for P={p}, got {len(body)} B")
+        raise WireError(f"OperatorState: body of {len(body)} B, expected {fixed + 4 * p} B for P={p}")
     floats = np.frombuffer(body, dtype="<f4", offset=_OPSTATE.size).astype(np.float64)
     return dict(
         seq=seq, stamp=stamp, model_id=model_id.hex(), pose=floats[:7], h=floats[7:], direct=bool(flags & _DIRECT_BIT)

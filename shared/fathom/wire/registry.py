@@ -3,18 +3,24 @@
 Keys (all under ``fathom.wire.keys.REGISTRY_PREFIX``, answered onshore, queried from offshore
 across the link with a plain ``session.get``):
 
-=======================  =====================  ==============================================
-key                      query payload          ok reply
-=======================  =====================  ==============================================
-``fathom/registry/list``     ListRequest        payload ListReply
-``fathom/registry/resolve``  ResolveRequest     payload ModelRef
-``fathom/registry/get``      GetRequest         payload = the model file bytes, attachment ModelRef
-``fathom/registry/publish``  PublishRequest     payload PublishReply
-=======================  =====================  ==============================================
+===========================  ================  ==========================
+key                          query payload     ok reply payload
+===========================  ================  ==========================
+``fathom/registry/list``     ListRequest       ListReply
+``fathom/registry/resolve``  ResolveRequest    ModelRef
+``fathom/registry/get``      GetRequest        GetReply (ModelRef + file bytes)
+``fathom/registry/publish``  PublishRequest    PublishReply
+===========================  ================  ==========================
 
-Any failure is a Zenoh error reply (``query.reply_err``) whose payload is an ErrorReply.
-Instead of a payload, a query may carry its request as selector parameters
-(``fathom/registry/get?task=valve;ref=active``), which is handy from command-line tools.
+Authentication is end to end, as for everything that crosses the link
+(:mod:`fathom.wire.auth`): the query's attachment is the asker's envelope over (query key,
+payload), and every ok reply's attachment is the registry's envelope over (reply key, reply
+payload). That is why the model's identity travels inside the GetReply payload rather than in
+the attachment. Any failure is a Zenoh error reply (``query.reply_err``) whose payload is an
+ErrorReply; error replies carry no envelope (Zenoh error replies have no attachment), which is
+safe because they never deliver data: at worst a forged one denies a fetch, as a dropped reply
+would. A registry running without a key (insecure development mode) also accepts unsigned
+queries with the request as selector parameters (``fathom/registry/get?task=valve;ref=2``).
 
 Encoding: msgpack of ``[SCHEMA_VERSION, type name, {field: value}]``. The compact codec of
 :mod:`fathom.wire.codec` is for the fixed set of streamed messages; registry traffic is rare,
@@ -114,6 +120,13 @@ class ModelRef(RegistryMessage):
     aliases: list[str] = []
 
 
+class GetReply(RegistryMessage):
+    """A model file and what it is (the client checks ``data`` against ``ref.sha256``)."""
+
+    ref: ModelRef
+    data: Annotated[bytes, Field(max_length=MAX_MODEL_BYTES)]
+
+
 class VersionEntry(RegistryMessage):
     """A version and its lineage, as listed."""
 
@@ -147,7 +160,7 @@ class PublishReply(RegistryMessage):
 
 class ErrorReply(RegistryMessage):
     """Payload of every Zenoh error reply. ``code``: bad_request, not_found, invalid_model,
-    corrupt, or error."""
+    corrupt, unauthorized, or error."""
 
     code: Annotated[str, Field(min_length=1, max_length=32)]
     message: Annotated[str, Field(max_length=4096)]
@@ -157,7 +170,7 @@ _TYPES: dict[str, type[RegistryMessage]] = {
     cls.__name__: cls
     for cls in (
         ListRequest, ResolveRequest, GetRequest, PublishRequest,
-        ModelRef, VersionEntry, TaskEntry, ListReply, PublishReply, ErrorReply,
+        ModelRef, GetReply, VersionEntry, TaskEntry, ListReply, PublishReply, ErrorReply,
     )
 }
 

@@ -1,0 +1,51 @@
+"""fathom.bus: sessions with explicit endpoints only; islands do not merge; clean close."""
+
+from __future__ import annotations
+
+import time
+
+import pytest
+
+from fathom.bus import Inbox, LivelinessWatch, declare_token, free_endpoint, open_session, session_config, subscribe
+
+pytestmark = pytest.mark.zenoh
+
+
+def test_config_refuses_what_would_not_work():
+    with pytest.raises(ValueError, match="router endpoint"):
+        session_config(mode="client")
+    with pytest.raises(ValueError, match="listen on"):
+        session_config(mode="router")
+    with pytest.raises(ValueError, match="not a Zenoh endpoint"):
+        session_config(connect=["localhost:7447"])
+
+
+def test_unreachable_router_is_a_clear_error():
+    with pytest.raises(ConnectionError, match="cannot open Zenoh client session"):
+        open_session(free_endpoint(), connect_timeout_ms=300)
+
+
+def test_two_islands_stay_apart_one_island_talks():
+    a_ep, b_ep = free_endpoint(), free_endpoint()
+    with open_session(listen=a_ep, mode="router"), open_session(listen=b_ep, mode="router"):
+        with open_session(a_ep) as a1, open_session(a_ep) as a2, open_session(b_ep) as b1:
+            _, same = subscribe(a2, "t/**")
+            _, other = subscribe(b1, "t/**")
+            watch = LivelinessWatch(b1, "alive/**")
+            token = declare_token(a1, "alive/a1")
+            time.sleep(0.3)
+            a1.put("t/x", b"hello", attachment=b"att")
+            got = same.get(timeout=2.0)
+            assert (got.key, got.payload, got.attachment) == ("t/x", b"hello", b"att")
+            assert other.get(timeout=1.0) is None
+            assert not watch.is_alive()
+            watch.close()
+            token.undeclare()
+    assert a1.is_closed() and b1.is_closed()
+
+
+def test_inbox_is_bounded():
+    inbox = Inbox(maxsize=2)
+    for i in range(5):
+        inbox.put(i)
+    assert inbox.drain() == [0, 1] and inbox.overflow == 3
