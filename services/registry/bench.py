@@ -57,8 +57,11 @@ def bench_registry(n_publish: int = 20, n_get: int = 200) -> dict:
                 store.read("valve", "active")
                 read.append(time.perf_counter() - t0)
 
+        from fathom.wire.auth import load_key, write_key_file
+
+        key_file = write_key_file(Path(tmp) / "key")  # measured with authentication on
         endpoint = free_endpoint()
-        settings = RegistrySettings(router=endpoint, store_dir=root)
+        settings = RegistrySettings(router=endpoint, store_dir=root, auth_key_file=key_file)
         stop, ready = threading.Event(), threading.Event()
         with open_session(listen=[endpoint], mode="router"):
             worker = threading.Thread(target=serve, args=(settings, stop), kwargs={"on_ready": ready.set}, daemon=True)
@@ -67,7 +70,7 @@ def bench_registry(n_publish: int = 20, n_get: int = 200) -> dict:
                 raise RuntimeError("registry service did not start")
             try:
                 with open_session(connect=[endpoint]) as session:
-                    client = RegistryClient(session, timeout=5.0)
+                    client = RegistryClient(session, key=load_key(key_file), timeout=5.0)
                     client.get("valve")  # warm up routes
                     get, resolve = [], []
                     for _ in range(n_get):

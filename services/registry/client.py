@@ -1,37 +1,63 @@
 """Client of the registry queryables (the engine uses it across the link).
 
 Every call is one plain ``session.get`` with a timeout, so the link can forward it like any
-other query. Model bytes are checked against the sha256 the registry sent (and the id asked
-for) before they are returned.
+other query. Requests are signed and replies verified with the pre-shared key
+(:mod:`fathom.wire.auth`, end to end through the link); model bytes are checked against the
+sha256 the registry sent (and the id asked for) before they are returned.
 """
 
 from __future__ import annotations
 
 import hashlib
+import time
+from collections.abc import Callable
 
-from fathom.services.registry.errors import CorruptBlobError, RegistryUnavailableError, error_from_code
+from fathom.services.registry.errors import (
+    CorruptBlobError,
+    RegistryUnavailableError,
+    UnauthorizedError,
+    error_from_code,
+)
 from fathom.wire import registry as wire
+from fathom.wire.auth import Signer, Verifier
 from fathom.wire.codec import WireError
 
 DEFAULT_TIMEOUT_S = 10.0  # GEO: ~0.6 s RTT plus tens of kB at a few hundred kbit/s
 
 
 class RegistryClient:
-    """``RegistryClient(session).get("valve", "active") -> bytes``."""
+    """``RegistryClient(session, key=key).get("valve", "active") -> bytes``.
 
-    def __init__(self, session, *, timeout: float = DEFAULT_TIMEOUT_S):
+    ``key``: the pre-shared key (``fathom.wire.auth.require_key(settings)``); ``None`` only in
+    insecure development mode, where replies' tags are not checked. ``clock`` stamps requests
+    and judges replies' freshness (wall clock: both islands' registry and engine share it).
+    """
+
+    def __init__(self, session, *, key: bytes | None = None, timeout: float = DEFAULT_TIMEOUT_S,
+                 max_age_s: float = 30.0, clock: Callable[[], float] = time.time):
         if not timeout > 0:
             raise ValueError(f"timeout must be positive, got {timeout}")
         self.session = session
         self.timeout = float(timeout)
+        self.clock = clock
+        self.signer = Signer(key)
+        self.verifier = Verifier(key, max_age_s=max_age_s)
 
-    def _query(self, key: str, request: wire.RegistryMessage, timeout: float | None):
-        """The first reply's sample; the registry's error re-raised as its own type."""
+    def _query(self, key: str, request: wire.RegistryMessage, timeout: float | None) -> bytes:
+        """The first reply's verified payload; the registry's error re-raised as its own type."""
         t = self.timeout if timeout is None else float(timeout)
-        replies = self.session.get(key, payload=wire.encode(request), encoding=wire.ENCODING, timeout=t)
+        payload = wire.encode(request)
+        envelope = self.signer.sign(key, payload, self.clock())
+        replies = self.session.get(key, payload=payload, encoding=wire.ENCODING, attachment=envelope, timeout=t)
         for reply in replies:
             if reply.ok is not None:
-                return reply.ok
+                sample = reply.ok
+                body = sample.payload.to_bytes()
+                att = b"" if sample.attachment is None else sample.attachment.to_bytes()
+                cause = self.verifier.check(str(sample.key_expr), body, att, self.clock())
+                if cause is not None:
+                    raise UnauthorizedError(f"reply on {sample.key_expr} rejected by authentication: {cause}")
+                return body
             raw = reply.err.payload.to_bytes()
             try:
                 err = wire.decode(raw, wire.ErrorReply)
@@ -41,12 +67,11 @@ class RegistryClient:
         raise RegistryUnavailableError(f"no registry answered {key} within {t:g} s")
 
     def list(self, task: str | None = None, *, timeout: float | None = None) -> wire.ListReply:
-        sample = self._query(wire.REGISTRY_LIST, wire.ListRequest(task=task), timeout)
-        return wire.decode(sample.payload.to_bytes(), wire.ListReply)
+        return wire.decode(self._query(wire.REGISTRY_LIST, wire.ListRequest(task=task), timeout), wire.ListReply)
 
     def resolve(self, task: str, ref: str | int = "active", *, timeout: float | None = None) -> wire.ModelRef:
-        sample = self._query(wire.REGISTRY_RESOLVE, wire.ResolveRequest(task=task, ref=str(ref)), timeout)
-        return wire.decode(sample.payload.to_bytes(), wire.ModelRef)
+        body = self._query(wire.REGISTRY_RESOLVE, wire.ResolveRequest(task=task, ref=str(ref)), timeout)
+        return wire.decode(body, wire.ModelRef)
 
     def fetch(
         self,
@@ -61,11 +86,8 @@ class RegistryClient:
             request = wire.GetRequest(model_id=model_id)
         else:
             request = wire.GetRequest(task=task, ref=None if ref is None else str(ref))
-        sample = self._query(wire.REGISTRY_GET, request, timeout)
-        if sample.attachment is None:
-            raise WireError("registry get reply has no ModelRef attachment")
-        ref_msg = wire.decode(sample.attachment.to_bytes(), wire.ModelRef)
-        data = sample.payload.to_bytes()
+        reply = wire.decode(self._query(wire.REGISTRY_GET, request, timeout), wire.GetReply)
+        ref_msg, data = reply.ref, reply.data
         actual = hashlib.sha256(data).hexdigest()
         if actual != ref_msg.sha256 or len(data) != ref_msg.size:
             raise CorruptBlobError(
@@ -95,5 +117,4 @@ class RegistryClient:
         timeout: float | None = None,
     ) -> wire.PublishReply:
         request = wire.PublishRequest(data=bytes(data), by=by, task=task, alias=alias, note=note)
-        sample = self._query(wire.REGISTRY_PUBLISH, request, timeout)
-        return wire.decode(sample.payload.to_bytes(), wire.PublishReply)
+        return wire.decode(self._query(wire.REGISTRY_PUBLISH, request, timeout), wire.PublishReply)

@@ -38,6 +38,12 @@ class CorruptBlobError(RegistryError):
     code = "corrupt"
 
 
+class UnauthorizedError(RegistryError):
+    """A query or reply without a valid authentication envelope (forged, stale, replayed)."""
+
+    code = "unauthorized"
+
+
 class RegistryUnavailableError(TimeoutError):
     """No registry answered a query within the timeout."""
 
@@ -46,7 +52,7 @@ class RegistryUnavailableError(TimeoutError):
 
 _BY_CODE = {
     cls.code: cls
-    for cls in (RegistryError, BadRequestError, NotFoundError, InvalidModelError, CorruptBlobError)
+    for cls in (RegistryError, BadRequestError, NotFoundError, InvalidModelError, CorruptBlobError, UnauthorizedError)
 }
 
 

@@ -17,21 +17,17 @@ from collections.abc import Callable
 
 from fathom.bus import open_session
 from fathom.services.registry.errors import RegistryError
-from fathom.services.registry.handlers import RegistryHandler, error_reply
+from fathom.services.registry.handlers import REPLY_KEYS, RegistryHandler, error_reply
 from fathom.services.registry.seed import seed_store
 from fathom.services.registry.settings import RegistrySettings
 from fathom.services.registry.store import Store
 from fathom.wire import registry as wire
+from fathom.wire.auth import require_key
 from fathom.wire.codec import WireError
 
 log = logging.getLogger("fathom.registry")
 
-QUERYABLES = {
-    "list": wire.REGISTRY_LIST,
-    "resolve": wire.REGISTRY_RESOLVE,
-    "get": wire.REGISTRY_GET,
-    "publish": wire.REGISTRY_PUBLISH,
-}
+QUERYABLES = REPLY_KEYS
 READY_LINE = "fathom registry ready"
 
 
@@ -62,8 +58,9 @@ def answer(handler: RegistryHandler, op: str, query, now: float) -> None:
     """Reply to one query: ok with the handler's bytes, or a Zenoh error reply."""
     try:
         payload = query.payload.to_bytes() if query.payload is not None else None
+        attachment = query.attachment.to_bytes() if query.attachment is not None else None
         params = dict(query.parameters)
-        response = handler.handle(op, payload, params, now=now)
+        response = handler.handle(op, payload, params, attachment, now=now)
     except (RegistryError, WireError, ValueError) as exc:
         log.info("%s: refused: %s", op, exc)
         query.reply_err(error_reply(exc), encoding=wire.ENCODING)
@@ -72,9 +69,7 @@ def answer(handler: RegistryHandler, op: str, query, now: float) -> None:
         log.exception("%s: internal error", op)
         query.reply_err(error_reply(exc), encoding=wire.ENCODING)
         return
-    key = QUERYABLES[op]
-    encoding = "application/octet-stream" if op == "get" else wire.ENCODING
-    query.reply(key, response.payload, encoding=encoding, attachment=response.attachment)
+    query.reply(response.key, response.payload, encoding=wire.ENCODING, attachment=response.attachment)
 
 
 def serve(
@@ -84,11 +79,14 @@ def serve(
     clock: Callable[[], float] = time.time,
     on_ready: Callable[[], None] | None = None,
 ) -> None:
-    """Run until ``stop`` is set."""
+    """Run until ``stop`` is set. Refuses to start without a pre-shared key unless the
+    settings say insecure_dev (the project's rule for everything that crosses the link)."""
+    key = require_key(settings)
     store = open_store(settings)
     try:
         seed(store, settings, clock())
-        handler = RegistryHandler(store, allow_publish=settings.allow_remote_publish)
+        handler = RegistryHandler(store, key=key, allow_publish=settings.allow_remote_publish,
+                                  max_age_s=settings.auth_max_age_s)
         inbox: queue.Queue = queue.Queue()
         with open_session(connect=[settings.router]) as session:
             queryables = [

@@ -22,4 +22,5 @@ class RegistrySettings(ServiceSettings):
     seed_alias: str = Field(default="active", description="alias given to a seeded model")
     publisher: str = Field(default="fathom-registry", description="'published by' recorded for seeded models")
     allow_remote_publish: bool = Field(default=True, description="accept publish queries over Zenoh")
+    auth_max_age_s: float = Field(default=30.0, gt=0, description="oldest signed request accepted (s)")
     max_model_bytes: int = Field(default=64 * 1024 * 1024, gt=0)

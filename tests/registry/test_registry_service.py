@@ -21,21 +21,27 @@ from fathom.services.registry.errors import (
     InvalidModelError,
     NotFoundError,
     RegistryUnavailableError,
+    UnauthorizedError,
 )
 from fathom.services.registry.service import READY_LINE
 from fathom.services.registry.store import Store, sha256_hex
 from fathom.wire import registry as wire
+from fathom.wire.auth import Signer
 
 pytestmark = pytest.mark.zenoh
+KEY = "registry-test-key-0123456789abcdef"
 needs_tphsmm = pytest.mark.skipif(not have_tphsmm(), reason="fathom.tphsmm not available yet")
 
 
 class RegistryProcess:
     """`python -m fathom registry ...` with its stdout watched for the ready line."""
 
-    def __init__(self, *args: str):
+    def __init__(self, *args: str, key: str | None = KEY):
         env = {**os.environ, "FATHOM_LOG_LEVEL": "INFO"}
-        env.pop("FATHOM_CONFIG", None)
+        for name in ("FATHOM_CONFIG", "FATHOM_AUTH_KEY", "FATHOM_AUTH_KEY_FILE", "FATHOM_INSECURE_DEV"):
+            env.pop(name, None)
+        if key is not None:
+            env["FATHOM_AUTH_KEY"] = key
         self.proc = subprocess.Popen(
             [sys.executable, "-m", "fathom", "registry", *args],
             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env,
@@ -90,7 +96,7 @@ def service(router, populated):
     reg = RegistryProcess("--router", router, "--store", str(root))
     reg.wait_ready()
     with open_session(connect=[router]) as session:
-        yield RegistryClient(session, timeout=5.0), session, root, models
+        yield RegistryClient(session, key=KEY.encode(), timeout=5.0), session, root, models
     assert reg.stop() == 0, "\n".join(reg.lines)
 
 
@@ -115,13 +121,45 @@ def test_list_resolve_get_across_zenoh(service):
     assert client.get_by_id(sha256_hex(models[1])[:16]) == models[1]
 
 
-def test_selector_parameters_work_without_a_payload(service):
-    _, session, _, models = service
+def test_wrong_key_is_refused(service):
+    _, session, _, _ = service
+    with pytest.raises(UnauthorizedError, match="rejected by authentication: bad_tag"):
+        RegistryClient(session, key=b"not-the-registry-key-0123456789", timeout=5.0).get("valve")
+
+
+def test_unsigned_selector_query_is_refused_when_the_registry_has_a_key(service):
+    _, session, _, _ = service
     replies = list(session.get(f"{wire.REGISTRY_GET}?task=valve;ref=2", timeout=5.0))
-    assert len(replies) == 1 and replies[0].ok is not None
-    assert replies[0].ok.payload.to_bytes() == models[1]
-    ref = wire.decode(replies[0].ok.attachment.to_bytes(), wire.ModelRef)
-    assert (ref.task, ref.version) == ("valve", 2)
+    assert len(replies) == 1 and replies[0].err is not None
+    err = wire.decode(replies[0].err.payload.to_bytes(), wire.ErrorReply)
+    assert err.code == "unauthorized"
+
+
+def test_insecure_dev_registry(router, populated):
+    """Without a key (explicit --insecure-dev) selector queries work, and a client holding a
+    key rejects the registry's untagged replies."""
+    root, models = populated
+    reg = RegistryProcess("--router", router, "--store", str(root), "--insecure-dev", key=None)
+    reg.wait_ready()
+    try:
+        with open_session(connect=[router]) as session:
+            replies = list(session.get(f"{wire.REGISTRY_GET}?task=valve;ref=2", timeout=5.0))
+            assert len(replies) == 1 and replies[0].ok is not None
+            got = wire.decode(replies[0].ok.payload.to_bytes(), wire.GetReply)
+            assert got.data == models[1] and (got.ref.task, got.ref.version) == ("valve", 2)
+            assert RegistryClient(session, key=None, timeout=5.0).get("valve") == models[0]
+            with pytest.raises(UnauthorizedError, match="reply on fathom/registry/get rejected by authentication: bad_tag"):
+                RegistryClient(session, key=KEY.encode(), timeout=5.0).get("valve")
+    finally:
+        assert reg.stop() == 0, "\n".join(reg.lines)
+
+
+def test_registry_without_a_key_refuses_to_start(router, populated):
+    root, _ = populated
+    reg = RegistryProcess("--router", router, "--store", str(root), key=None)
+    assert reg.proc.wait(timeout=30) == 2
+    time.sleep(0.2)
+    assert any("no pre-shared key" in line for line in reg.lines), reg.lines
 
 
 @pytest.mark.parametrize(
@@ -143,7 +181,9 @@ def test_errors_come_back_as_zenoh_error_replies(service, call, error, words):
 
 def test_raw_error_reply_carries_code_and_message(service):
     _, session, _, _ = service
-    replies = list(session.get(wire.REGISTRY_RESOLVE, payload=b"\x00 not msgpack", timeout=5.0))
+    garbage = b"\x00 not msgpack"
+    envelope = Signer(KEY.encode()).sign(wire.REGISTRY_RESOLVE, garbage, time.time())
+    replies = list(session.get(wire.REGISTRY_RESOLVE, payload=garbage, attachment=envelope, timeout=5.0))
     assert len(replies) == 1 and replies[0].err is not None
     err = wire.decode(replies[0].err.payload.to_bytes(), wire.ErrorReply)
     assert err.code == "bad_request" and "not valid msgpack" in err.message
@@ -163,7 +203,7 @@ def test_no_registry_means_a_timeout_error(router):
     with open_session(connect=[router]) as session:
         t0 = time.monotonic()
         with pytest.raises(RegistryUnavailableError, match="no registry answered"):
-            RegistryClient(session, timeout=1.0).get("valve")
+            RegistryClient(session, key=KEY.encode(), timeout=1.0).get("valve")
         assert time.monotonic() - t0 < 3.0
 
 
@@ -178,7 +218,7 @@ def test_remote_publish_and_seed_with_real_models(router, tmp_path):
     reg.wait_ready()
     try:
         with open_session(connect=[router]) as session:
-            client = RegistryClient(session, timeout=5.0)
+            client = RegistryClient(session, key=KEY.encode(), timeout=5.0)
             ref = client.resolve("valve", "active")
             assert (ref.version, ref.sha256) == (1, seeded.model_id)
             newer = real_model(seed=4)
@@ -199,3 +239,19 @@ def test_remote_publish_and_seed_with_real_models(router, tmp_path):
     assert reg.stop() == 0
     with Store(root) as s:
         assert [v.version for v in s.versions("valve")] == [1, 2] and s.resolve("valve", "active").version == 2
+
+
+def test_model_cli_remote_list_and_show(service, router, capsys, monkeypatch):
+    import json
+
+    from fathom.cli import main
+
+    _, _, _, models = service
+    monkeypatch.setenv("FATHOM_AUTH_KEY", KEY)
+    assert main(["model", "list", "--remote", "--router", router, "--json"]) == 0
+    tasks = json.loads(capsys.readouterr().out)
+    assert tasks[0]["aliases"] == {"active": 1, "latest": 2}
+    assert main(["model", "show", "valve@active", "--remote", "--router", router, "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["sha256"] == sha256_hex(models[0])
+    assert main(["model", "show", "valve@nightly", "--remote", "--router", router]) == 2
+    assert "no alias 'nightly'" in capsys.readouterr().err

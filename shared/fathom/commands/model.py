@@ -22,6 +22,8 @@ def _common(p: argparse.ArgumentParser, remote: bool = False) -> None:
         p.add_argument("--remote", action="store_true", help="talk to a running `fathom registry` over Zenoh")
         p.add_argument("--router", help="Zenoh router endpoint for --remote")
         p.add_argument("--timeout", type=float, default=10.0, help="seconds to wait for the registry (--remote)")
+        p.add_argument("--insecure-dev", action="store_const", const=True, dest="insecure_dev",
+                       help="--remote without a pre-shared key (development only)")
     p.add_argument("--json", action="store_true", help="machine-readable output")
 
 
@@ -63,7 +65,7 @@ def _settings(args):
     from fathom.services.registry.settings import RegistrySettings
 
     return load_settings(RegistrySettings, args.config, store_dir=args.store_dir,
-                         router=getattr(args, "router", None))
+                         router=getattr(args, "router", None), insecure_dev=getattr(args, "insecure_dev", None))
 
 
 def _open_store(args, *, create: bool):
@@ -89,10 +91,23 @@ def _print_json(obj) -> None:
     print(json.dumps(obj, indent=2, sort_keys=True))
 
 
-def _remote(args):
-    from fathom.bus import open_session
+def _client(args):
+    """An open session and a RegistryClient with the pre-shared key (use in a ``with``)."""
+    from contextlib import contextmanager
 
-    return open_session(connect=[_settings(args).router])
+    from fathom.bus import open_session
+    from fathom.services.registry.client import RegistryClient
+    from fathom.wire.auth import require_key
+
+    settings = _settings(args)
+    key = require_key(settings)
+
+    @contextmanager
+    def session_and_client():
+        with open_session(connect=[settings.router]) as session:
+            yield RegistryClient(session, key=key, timeout=args.timeout)
+
+    return session_and_client()
 
 
 def _entry_dict(info) -> dict:
@@ -120,11 +135,8 @@ def _publish(args) -> int:
     data = path.read_bytes()
     by = _who(args.by)
     if args.remote:
-        from fathom.services.registry.client import RegistryClient
-
-        with _remote(args) as session:
-            reply = RegistryClient(session, timeout=args.timeout).publish(
-                data, by=by, task=args.task, alias=args.alias, note=args.note)
+        with _client(args) as client:
+            reply = client.publish(data, by=by, task=args.task, alias=args.alias, note=args.note)
         out, created = reply.ref.model_dump(), reply.created
     else:
         with _open_store(args, create=True) as store:
@@ -140,10 +152,8 @@ def _publish(args) -> int:
 
 def _list(args) -> int:
     if args.remote:
-        from fathom.services.registry.client import RegistryClient
-
-        with _remote(args) as session:
-            reply = RegistryClient(session, timeout=args.timeout).list(args.task)
+        with _client(args) as client:
+            reply = client.list(args.task)
         tasks = [t.model_dump() for t in reply.tasks]
     else:
         from fathom.services.registry.store import LATEST
@@ -172,10 +182,7 @@ def _show(args) -> int:
 
     task, ref = split_task_ref(args.ref)
     if args.remote:
-        from fathom.services.registry.client import RegistryClient
-
-        with _remote(args) as session:
-            client = RegistryClient(session, timeout=args.timeout)
+        with _client(args) as client:
             version = client.resolve(task, ref).version
             entry = next(v for v in client.list(task).tasks[0].versions if v.version == version)
         out = entry.model_dump()
