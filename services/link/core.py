@@ -107,20 +107,23 @@ class LinkCore:
 
     # ---------------------------------------------------------------- control
 
-    def cut(self, now: float, duration_s: float | None = None) -> None:
+    def _settle(self, now: float) -> float:
         now = self._tick(now)
-        self.advance(now)  # what was due before the cut still goes out
+        for shaper in self.shapers.values():
+            shaper.settle(now)
+        return now
+
+    def cut(self, now: float, duration_s: float | None = None) -> None:
+        self._settle(now)  # what was sent before the cut still arrives
         self.outages.cut(now, duration_s)
 
     def restore(self, now: float) -> None:
-        now = self._tick(now)
-        self.advance(now)
+        self._settle(now)
         self.outages.restore()
 
     def set_profile(self, now: float, profile: Profile) -> None:
         """Switch profiles; the new one's scheduled outages count from ``now``."""
-        now = self._tick(now)
-        self.advance(now)
+        now = self._settle(now)
         self._apply(profile, now)
 
     def state(self, now: float) -> str:

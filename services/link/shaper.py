@@ -144,6 +144,10 @@ class DirectionShaper:
         h = self.handover
         return h is not None and (t - self.t0 - h.offset_s) % h.period_s < h.duration_s
 
+    def settle(self, now: float) -> None:
+        """Decide every transmission due by ``now`` under the current state (before a change)."""
+        self._transmit_until(now)
+
     def _transmit_until(self, now: float) -> None:
         self._now = max(self._now, now)
         while self.queue:
