@@ -1,0 +1,117 @@
+"""The arm service on real Zenoh (router on a free loopback port, scouting off)."""
+
+import json
+import math
+import subprocess
+import sys
+import threading
+import time
+
+import numpy as np
+import pytest
+
+from fathom.bus import free_endpoint, open_session, subscribe
+from fathom.config import load_settings
+from fathom.services.arm import scene
+from fathom.services.arm.core import Target
+from fathom.services.arm.service import ArmService
+from fathom.services.arm.settings import ArmSettings
+from fathom.services.arm.wire_convert import target_to_wire
+from fathom.wire import codec, keys
+from fathom.wire.messages import ArmState, PerceivedFrames
+
+pytestmark = pytest.mark.zenoh
+
+
+@pytest.fixture()
+def router():
+    ep = free_endpoint()
+    with open_session(listen=[ep], mode="router"):
+        yield ep
+
+
+def _run_arm(settings):
+    stop = threading.Event()
+    arm = ArmService(settings)
+    result = {}
+    th = threading.Thread(target=lambda: result.update(arm.run(stop)), daemon=True)
+    th.start()
+    return arm, stop, th, result
+
+
+def test_realtime_arm_reaches_and_grasps_over_zenoh(router):
+    settings = load_settings(ArmSettings, None, router=router, state_rate_hz=200, frames_rate_hz=10, stats_interval_s=100)
+    V = np.asarray(settings.valve_pose)
+    arm, stop, th, result = _run_arm(settings)
+    try:
+        with open_session(connect=[router]) as client:
+            _, states = subscribe(client, keys.ARM_STATE)
+            _, frames = subscribe(client, keys.ARM_FRAMES)
+            pub = client.declare_publisher(keys.ARM_TARGET)
+            goal = Target.make(scene.grasp_pose(V), mode="autonomous")
+            t0 = time.monotonic()
+            seq = 0
+            while time.monotonic() - t0 < 3.0:  # targets at ~100 Hz for 3 s
+                seq += 1
+                pub.put(codec.encode(target_to_wire(goal, seq, time.time())))
+                time.sleep(0.01)
+            got = [codec.decode(r.payload, ArmState) for r in states.drain()]
+            fr = [codec.decode(r.payload, PerceivedFrames) for r in frames.drain()]
+            pub.put(b"\x00garbage")  # a bad target is counted, not fatal
+            time.sleep(0.1)
+    finally:
+        stop.set()
+        th.join(5)
+        arm.close()
+    elapsed = got[-1].stamp - got[0].stamp
+    assert len(got) / elapsed >= 100.0  # >= 100 Hz of state
+    assert 5.0 <= len(fr) / elapsed <= 15.0
+    assert fr[-1].names == ["base", "valve"]
+    np.testing.assert_allclose(fr[-1].poses[1], V, atol=1e-6)
+    last = got[-1]
+    grasp = scene.grasp_pose(V)
+    assert np.linalg.norm(np.asarray(last.tool_pose[:3]) - grasp[:3]) < 0.01
+    assert last.grasped
+    seqs = [m.seq for m in got]
+    assert seqs == sorted(seqs) and len(set(seqs)) == len(seqs)
+    assert result["targets"] >= 200 and result["targets_rejected"] == 1
+    assert result["steps"] > 2500
+
+
+def test_headless_arm_holds_without_targets(router):
+    settings = load_settings(ArmSettings, None, router=router, headless=True, time_scale=4.0, duration_s=2.0, state_rate_hz=100)
+    arm, stop, th, result = _run_arm(settings)
+    with open_session(connect=[router]) as client:
+        _, states = subscribe(client, keys.ARM_STATE)
+        th.join(10)
+        time.sleep(0.1)
+        got = [codec.decode(r.payload, ArmState) for r in states.drain()]
+    arm.close()
+    assert result["steps"] == 2000  # 2 s of virtual time at 1 kHz
+    assert len(got) > 50
+    p = np.array([m.tool_pose[:3] for m in got])
+    assert np.abs(p - p[0]).max() < 1e-3  # holding still
+    # stamps follow the virtual clock: 100 Hz -> 10 ms apart
+    assert np.median(np.diff([m.stamp for m in got])) == pytest.approx(0.01, abs=1e-6)
+
+
+def test_cli_runs_and_stops_cleanly(tmp_path):
+    router = free_endpoint()
+    r = subprocess.Popen([sys.executable, "-m", "fathom", "router", "--listen", router], stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+    try:
+        time.sleep(1.0)
+        stats = tmp_path / "stats.json"
+        res = subprocess.run(
+            [sys.executable, "-m", "fathom", "arm", "--router", router, "--duration", "1.5", "--stats-file", str(stats)],
+            capture_output=True, text=True, timeout=60,
+        )
+        assert res.returncode == 0, res.stderr
+        s = json.loads(stats.read_text())
+        assert 1400 <= s["steps"] <= 1501 + s["skipped"]
+        assert s["state"] >= 280
+        bad = subprocess.run([sys.executable, "-m", "fathom", "arm", "--router", router, "--valve-pose", "1 2 3"],
+                             capture_output=True, text=True, timeout=60)
+        assert bad.returncode == 2 and "valve_pose" in bad.stderr
+    finally:
+        r.terminate()
+        r.wait(10)
