@@ -9,10 +9,16 @@ distinct files cheaply). The registry's default validator is the real one
 from __future__ import annotations
 
 import json
+import os
+import signal
+import subprocess
+import sys
+import threading
 
 import numpy as np
 
 from fathom.services.registry.errors import InvalidModelError
+from fathom.services.registry.service import READY_LINE
 from fathom.services.registry.validate import CheckedModel
 
 STANDIN_FORMAT = "standin-model/1"
@@ -149,3 +155,47 @@ def set_array(doc: dict, name: str, index: tuple, value: float) -> None:
     a = np.frombuffer(spec["data"], dtype="<f8").reshape(spec["shape"]).copy()
     a[index] = value
     spec["data"] = a.tobytes()
+
+
+KEY = "registry-test-key-0123456789abcdef"  # pre-shared key of the Zenoh tests
+
+
+class RegistryProcess:
+    """`python -m fathom registry ...` with its stdout watched for the ready line."""
+
+    def __init__(self, *args: str, key: str | None = KEY):
+        env = {**os.environ, "FATHOM_LOG_LEVEL": "INFO"}
+        for name in ("FATHOM_CONFIG", "FATHOM_AUTH_KEY", "FATHOM_AUTH_KEY_FILE", "FATHOM_INSECURE_DEV"):
+            env.pop(name, None)
+        if key is not None:
+            env["FATHOM_AUTH_KEY"] = key
+        self.proc = subprocess.Popen(
+            [sys.executable, "-m", "fathom", "registry", *args],
+            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env,
+        )
+        self.lines: list[str] = []
+        self.ready = threading.Event()
+        threading.Thread(target=self._pump, daemon=True).start()
+
+    def _pump(self) -> None:
+        for line in self.proc.stdout:
+            self.lines.append(line.rstrip())
+            if line.strip() == READY_LINE:
+                self.ready.set()
+
+    def wait_ready(self, timeout: float = 30.0) -> None:
+        if not self.ready.wait(timeout):
+            self.stop()
+            raise AssertionError("registry did not become ready:\n" + "\n".join(self.lines))
+
+    def stop(self) -> int:
+        if self.proc.poll() is None:
+            self.proc.send_signal(signal.SIGTERM)
+            try:
+                self.proc.wait(timeout=15)
+            except subprocess.TimeoutExpired:
+                self.proc.kill()
+                self.proc.wait()
+        return self.proc.returncode
+
+

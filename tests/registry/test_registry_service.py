@@ -2,16 +2,10 @@
 
 from __future__ import annotations
 
-import os
-import signal
-import subprocess
-import sys
-import threading
 import time
-from pathlib import Path
 
 import pytest
-from registry_testlib import have_tphsmm, real_model, standin_model, standin_validator
+from registry_testlib import KEY, RegistryProcess, have_tphsmm, real_model, standin_model, standin_validator
 
 from fathom.bus import free_endpoint, open_session
 from fathom.services.registry.client import RegistryClient
@@ -23,53 +17,12 @@ from fathom.services.registry.errors import (
     RegistryUnavailableError,
     UnauthorizedError,
 )
-from fathom.services.registry.service import READY_LINE
 from fathom.services.registry.store import Store, sha256_hex
 from fathom.wire import registry as wire
 from fathom.wire.auth import Signer
 
 pytestmark = pytest.mark.zenoh
-KEY = "registry-test-key-0123456789abcdef"
 needs_tphsmm = pytest.mark.skipif(not have_tphsmm(), reason="fathom.tphsmm not available yet")
-
-
-class RegistryProcess:
-    """`python -m fathom registry ...` with its stdout watched for the ready line."""
-
-    def __init__(self, *args: str, key: str | None = KEY):
-        env = {**os.environ, "FATHOM_LOG_LEVEL": "INFO"}
-        for name in ("FATHOM_CONFIG", "FATHOM_AUTH_KEY", "FATHOM_AUTH_KEY_FILE", "FATHOM_INSECURE_DEV"):
-            env.pop(name, None)
-        if key is not None:
-            env["FATHOM_AUTH_KEY"] = key
-        self.proc = subprocess.Popen(
-            [sys.executable, "-m", "fathom", "registry", *args],
-            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env,
-        )
-        self.lines: list[str] = []
-        self.ready = threading.Event()
-        threading.Thread(target=self._pump, daemon=True).start()
-
-    def _pump(self) -> None:
-        for line in self.proc.stdout:
-            self.lines.append(line.rstrip())
-            if line.strip() == READY_LINE:
-                self.ready.set()
-
-    def wait_ready(self, timeout: float = 30.0) -> None:
-        if not self.ready.wait(timeout):
-            self.stop()
-            raise AssertionError("registry did not become ready:\n" + "\n".join(self.lines))
-
-    def stop(self) -> int:
-        if self.proc.poll() is None:
-            self.proc.send_signal(signal.SIGTERM)
-            try:
-                self.proc.wait(timeout=15)
-            except subprocess.TimeoutExpired:
-                self.proc.kill()
-                self.proc.wait()
-        return self.proc.returncode
 
 
 @pytest.fixture
