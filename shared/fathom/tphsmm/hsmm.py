@@ -201,6 +201,82 @@ def forward(
     return ForwardResult(alpha, seg_end, joint, loglik)
 
 
+def topological_order(transitions: np.ndarray) -> list[int] | None:
+    """States ordered so every transition between non-terminal states goes forward, or None
+    when the transition graph has a cycle (then only the step recursion applies)."""
+    K = transitions.shape[0]
+    terminal = np.isclose(np.diag(transitions), 1.0)
+    edges = (transitions > 0) & ~np.eye(K, dtype=bool)
+    indeg = edges.sum(axis=0)
+    order, ready = [], [i for i in range(K) if indeg[i] == 0]
+    while ready:
+        i = ready.pop(0)
+        order.append(i)
+        for j in np.flatnonzero(edges[i]):
+            indeg[j] -= 1
+            if indeg[j] == 0:
+                ready.append(j)
+    if len(order) < K or np.any(np.diag(transitions)[~terminal] > 0):
+        return None
+    return order
+
+
+def generative(
+    transitions: np.ndarray,
+    pmf: np.ndarray,
+    n_steps: int,
+    *,
+    initial: np.ndarray | None = None,
+    joint0: np.ndarray | None = None,
+    order: list[int] | None | str = "auto",
+) -> ForwardResult:
+    """The generative forward variable (N_{s,i} = 1) without a per-step loop.
+
+    Without observations the recursion is linear, and for a task model (transitions without
+    cycles, terminal states that keep their mass) it unrolls into convolutions, one state at a
+    time in topological order:
+        enter_i(t) = sum_j a_ji end_j(t-1),        end_j = end0_j + enter_j * p_j
+        alpha_i(t) = occ0_i(t) + (enter_i * S_i)(t),   S_i(k) = P(d_i > k)
+    Falls back to :func:`forward` when the graph has a cycle. Equal to it to rounding.
+    """
+    K, d_max = pmf.shape
+    if isinstance(order, str):
+        order = topological_order(transitions)
+    if order is None:
+        return forward(transitions, pmf, n_steps, initial=initial, joint0=joint0)
+    if (initial is None) == (joint0 is None):
+        raise ValueError("give exactly one of initial (a new task) or joint0 (a continuation)")
+    start = initial[:, None] * pmf if initial is not None else _advance(joint0, np.ascontiguousarray(transitions.T), pmf)
+    T = n_steps
+    # the segment in progress at step 0: it ends at t with probability start(i, t+1)
+    end0 = np.zeros((K, T))
+    n0 = min(d_max, T)
+    end0[:, :n0] = start[:, :n0]
+    tail = np.cumsum(start[:, ::-1], axis=1)[:, ::-1]  # tail[i, r-1] = sum_{r' >= r} start(i, r')
+    occ0 = np.zeros((K, T))
+    occ0[:, :n0] = tail[:, :n0]
+    survival = np.concatenate([np.ones((K, 1)), 1.0 - np.cumsum(pmf, axis=1)[:, :-1]], axis=1)  # S(k), k = 0..d_max-1
+    terminal = np.isclose(np.diag(transitions), 1.0)
+    enter = np.zeros((K, T))
+    end = np.zeros((K, T))
+    alpha = np.empty((T, K))
+    for i in order:
+        for j in np.flatnonzero(transitions[:, i] > 0):
+            if j != i:
+                enter[i, 1:] += transitions[j, i] * end[j, :-1]
+        if terminal[i]:
+            alpha[:, i] = start[i].sum() + np.cumsum(enter[i])
+            continue
+        end[i] = end0[i] + np.convolve(enter[i], pmf[i])[:T]
+        alpha[:, i] = occ0[i] + np.convolve(enter[i], survival[i])[:T]
+    seg_end = end.T.copy()
+    seg_end[:, terminal] = 0.0
+    total = alpha.sum(axis=1, keepdims=True)
+    alpha /= total
+    # the (state, remaining) joint at the last step is only needed to continue a pass
+    return ForwardResult(alpha, seg_end / total, np.zeros((0, 0)), 0.0)
+
+
 def _advance(joint: np.ndarray, a_t: np.ndarray, pmf: np.ndarray) -> np.ndarray:
     """One step of the duration clock: shift remaining durations, re-enter after ends."""
     enter = a_t @ joint[:, 0]  # sum_j joint(j, 1) a_ji

@@ -110,6 +110,46 @@ def rollout(F: np.ndarray, g: np.ndarray, states: np.ndarray, xi0: np.ndarray) -
     return out
 
 
+class ClosedLoopPowers:
+    """Segment-wise rollout: within a run of one state, xi_k = F^k xi_0 + (sum_{m<k} F^m) g.
+
+    Powers are grown on demand and kept, so a plan costs one small batched product per state
+    segment instead of one per step. Equal to :func:`rollout` to rounding.
+    """
+
+    def __init__(self, F: np.ndarray, g: np.ndarray):
+        self.F, self.g = F, g
+        K, n, _ = F.shape
+        self._pow = np.broadcast_to(np.eye(n), (K, 1, n, n)).copy()  # F^0
+        self._acc = np.zeros((K, 1, n))  # sum_{m<0} F^m g = 0
+
+    def _grow(self, length: int) -> None:
+        have = self._pow.shape[1]
+        if length <= have:
+            return
+        K, _, n, _ = self._pow.shape
+        pw = np.empty((K, length, n, n))
+        acc = np.empty((K, length, n))
+        pw[:, :have], acc[:, :have] = self._pow, self._acc
+        for k in range(have, length):
+            pw[:, k] = self.F @ pw[:, k - 1]
+            acc[:, k] = acc[:, k - 1] + np.einsum("kij,kj->ki", pw[:, k - 1], self.g)
+        self._pow, self._acc = pw, acc
+
+    def rollout(self, states: np.ndarray, xi0: np.ndarray) -> np.ndarray:
+        T = len(states)
+        bounds = np.concatenate([[0], np.flatnonzero(np.diff(states)) + 1, [T]])
+        self._grow(int(np.max(np.diff(bounds))) + 1)
+        out = np.empty((T, xi0.shape[0]))
+        xi = xi0
+        for a, b in zip(bounds[:-1], bounds[1:]):
+            q, L = states[a], b - a
+            seg = self._pow[q, : L + 1] @ xi + self._acc[q, : L + 1]
+            out[a:b] = seg[:L]
+            xi = seg[L]
+        return out
+
+
 def batch_lqt(
     mus: np.ndarray, precisions: np.ndarray, xi0: np.ndarray, dt: float, r: float
 ) -> np.ndarray:

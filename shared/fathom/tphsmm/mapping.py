@@ -61,6 +61,55 @@ class FrameMapper:
             self._b_r = np.stack([f.b for f in robot_frames])
         else:
             self._A_r = None
+        self._prepare_single()
+
+    def _prepare_single(self) -> None:
+        """Flat block matrices for one sample at a time: a few dense products in all."""
+        from scipy.linalg import block_diag
+
+        K, P, D = self.K, self.P, self.D
+        self._s_Ainv = self._A_inv.reshape(P * D, D)  # y = A^-1 x - A^-1 b, all frames stacked
+        self._s_Ainv_b = self._Ainv_b.reshape(P * D)
+        self._s_W = block_diag(*self._W)  # (P*K*D, P*D)
+        self._s_c = self._c.reshape(P * K * D)
+        self._s_sum = np.kron(np.eye(P * K), np.ones(D))  # (P*K, P*K*D): sums each state's axes
+        self._s_frame = np.kron(np.eye(P), np.ones(K))  # (P, P*K): sums each frame's states
+        self._s_logw = self._logw.reshape(P * K)
+        if self._A_r is not None:
+            self._s_Ar = block_diag(*self._A_r)
+            self._s_br = self._b_r.reshape(P * D)
+        self._s_quat = self._q is not None and self._refs is not None
+        if self._s_quat:
+            sel = np.zeros((P, P * D))  # picks each frame's quaternion ...
+            for p in range(P):
+                sel[p, p * D + self._q.start : p * D + self._q.stop] = 1.0
+            self._s_qsel = sel
+            self._s_ref = sel * np.concatenate([np.pad(r, (self._q.start, D - self._q.stop)) for r in self._refs])
+
+    def step(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray | None]:
+        """(h, mapped state) for one state x (D,): the hot path of mixed teleoperation."""
+        y = self._s_Ainv @ x - self._s_Ainv_b  # Eq. 13, every frame
+        if self._s_quat:
+            dots = self._s_ref @ y  # local quaternion . the frame's learned hemisphere
+            if dots.min() < 0.0:
+                y = y * (1.0 - self._s_qsel.T @ (2.0 * (dots < 0.0)))
+        z = self._s_W @ y - self._s_c
+        logp = self._s_logw - 0.5 * (self._s_sum @ (z * z))  # log pi_i N(.) per (frame, state)
+        w = self._s_frame @ np.exp(logp - logp.max())  # Eq. 11, up to a common factor
+        h = w / w.sum()  # Eq. 12
+        if self._A_r is None:
+            return h, None
+        per = (self._s_Ar @ y + self._s_br).reshape(self.P, self.D)  # Eq. 14
+        if self._s_quat:
+            q = per[:, self._q]
+            dots = q @ q[h.argmax()]
+            if dots.min() < 0.0:
+                per[:, self._q] = q * np.where(dots < 0.0, -1.0, 1.0)[:, None]
+        out = h @ per  # Eq. 15
+        if self._s_quat:
+            qo = out[self._q]
+            out[self._q] = qo / np.sqrt(qo @ qo)
+        return h, out
 
     def _local(self, x: np.ndarray) -> np.ndarray:
         """Eq. 13 for every frame: (N, P, D), local quaternions on the learned hemisphere."""
@@ -84,6 +133,8 @@ class FrameMapper:
         """Eq. 12: h (P,) for x (D,), or (N, P) for x (N, D)."""
         x = np.asarray(x, dtype=float)
         single = x.ndim == 1
+        if single:
+            return self.step(x)[0]
         y = self._local(np.atleast_2d(x))
         logp = self._log_frame_likelihood(y)
         logp -= logp.max(axis=1, keepdims=True)
@@ -97,6 +148,8 @@ class FrameMapper:
             raise ValueError("this mapper has no robot frames")
         x = np.asarray(x, dtype=float)
         single = x.ndim == 1
+        if single and h is None:
+            return self.step(x)
         xs = np.atleast_2d(x)
         y = self._local(xs)
         if h is None:

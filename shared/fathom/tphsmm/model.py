@@ -510,6 +510,8 @@ class Planner:
         L_inv, lognorm = whitening(self.sigma)
         self._L_inv, self._lognorm = L_inv, lognorm
         self._D = D
+        self._order = hsmm.topological_order(model.transitions_)
+        self._powers = lqt.ClosedLoopPowers(self.F, self.g)
 
     def _align(self, x: np.ndarray) -> np.ndarray:
         """Observed quaternions onto the hemisphere the states' means live on."""
@@ -540,12 +542,12 @@ class Planner:
         dx0 = np.zeros(m.dim_) if dx0 is None else m._check_state(dx0, "dx0")
         if observed is not None:
             located = self.locate(observed)
-            fw = hsmm.forward(m.transitions_, m.duration_pmf_, n_steps, joint0=located.joint)
+            fw = hsmm.generative(m.transitions_, m.duration_pmf_, n_steps, joint0=located.joint, order=self._order)
         else:
-            fw = hsmm.forward(m.transitions_, m.duration_pmf_, n_steps, initial=m.initial_)
+            fw = hsmm.generative(m.transitions_, m.duration_pmf_, n_steps, initial=m.initial_, order=self._order)
         states = np.argmax(fw.alpha, axis=1)
         xi0 = np.concatenate([self._align(x0[None])[0], dx0])
-        xi = lqt.rollout(self.F, self.g, states, xi0)
+        xi = self._powers.rollout(states, xi0)
         D = m.dim_
         x = xi[:, :D]
         if m.layout_ == "pose":
