@@ -102,8 +102,11 @@ def serve(
                         op, query = inbox.get(timeout=0.1)
                     except queue.Empty:
                         continue
-                    with query:  # drops (finalizes) the query once answered
-                        answer(handler, op, query, clock())
+                    try:
+                        with query:  # drops (finalizes) the query once answered
+                            answer(handler, op, query, clock())
+                    except Exception:  # e.g. the querier went away: keep serving the others
+                        log.exception("%s: could not reply", op)
             finally:
                 for q in queryables:
                     q.undeclare()
@@ -116,5 +119,9 @@ def main(settings: RegistrySettings) -> int:
     stop = threading.Event()
     for sig in (signal.SIGINT, signal.SIGTERM):
         signal.signal(sig, lambda *_: stop.set())
-    serve(settings, stop, on_ready=lambda: print(READY_LINE, flush=True))
+    try:
+        serve(settings, stop, on_ready=lambda: print(READY_LINE, flush=True))
+    except ConnectionError as exc:  # no router: not bad input, but nothing to serve on either
+        log.error("%s", exc)
+        return 1
     return 0

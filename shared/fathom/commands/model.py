@@ -22,6 +22,7 @@ def _common(p: argparse.ArgumentParser, remote: bool = False) -> None:
         p.add_argument("--remote", action="store_true", help="talk to a running `fathom registry` over Zenoh")
         p.add_argument("--router", help="Zenoh router endpoint for --remote")
         p.add_argument("--timeout", type=float, default=10.0, help="seconds to wait for the registry (--remote)")
+        p.add_argument("--auth-key-file", dest="auth_key_file", help="pre-shared key file for --remote")
         p.add_argument("--insecure-dev", action="store_const", const=True, dest="insecure_dev",
                        help="--remote without a pre-shared key (development only)")
     p.add_argument("--json", action="store_true", help="machine-readable output")
@@ -65,7 +66,8 @@ def _settings(args):
     from fathom.services.registry.settings import RegistrySettings
 
     return load_settings(RegistrySettings, args.config, store_dir=args.store_dir,
-                         router=getattr(args, "router", None), insecure_dev=getattr(args, "insecure_dev", None))
+                         router=getattr(args, "router", None), insecure_dev=getattr(args, "insecure_dev", None),
+                         auth_key_file=getattr(args, "auth_key_file", None))
 
 
 def _open_store(args, *, create: bool):
