@@ -16,12 +16,13 @@
 
   <visual>
     <global offwidth="640" offheight="480"/>
-    <quality shadowsize="0"/>
+    <quality shadowsize="0" offsamples="0"/>
   </visual>
 
   <worldbody>
     <light name="flood" pos="1.2 0 1.5" dir="0 0 -1" directional="true"/>
-    <camera name="arm_cam" pos="0.55 0 0.15" xyaxes="0 -1 0 0.3 0 1" fovy="70"/>
+    <!-- the ROV camera for the direct-teleop baseline, aimed at the valve -->
+    <camera name="arm_cam" pos="0.75 0.5 0.25" mode="targetbody" target="valve" fovy="55"/>
 
     <body name="valve" pos="1.5 0 -0.2" quat="0.7071067811865476 0 -0.7071067811865476 0">
       <inertial pos="0 0 -0.1" mass="10" diaginertia="0.1 0.1 0.1"/>

@@ -62,9 +62,12 @@ class Target:
         return cls(p, tw, mats[0], mats[1], mode)
 
 
-@dataclass(frozen=True)
+@dataclass(slots=True)
 class ArmOutputs:
-    """What the arm measured at ``stamp`` and the torque it applied from then for one dt."""
+    """What the arm measured at ``stamp`` and the torque it applied from then for one dt.
+
+    Fresh arrays every step (the core keeps no reference to them); not frozen only because a
+    frozen dataclass costs microseconds per step to build."""
 
     stamp: float
     sim_time: float
@@ -97,6 +100,8 @@ class ArmCore:
         self.mj_model = models.mj_model
         self.mj_model.opt.timestep = c.dt
         self.mj_data = mujoco.MjData(self.mj_model)
+        if self.mj_model.nu != len(scene.ARM_JOINTS):
+            raise ValueError(f"scene has {self.mj_model.nu} actuators; the arm core drives exactly the {len(scene.ARM_JOINTS)} arm motors")
         self.pin_model = models.pin_model
         self.pin_data = self.pin_model.createData()
         self._fid = self.pin_model.getFrameId(scene.TOOL_SITE)
@@ -116,9 +121,9 @@ class ArmCore:
         self._qd_max = np.asarray(c.joint_velocity_limit)
         self._qd_min = -self._qd_max
         self._vlim_gain = float(c.velocity_limit_gain)
-        self._qd_max_l = self._qd_max.tolist()
-        self._tau_max_l = self._tau_max.tolist()
-        self._zero6 = [0.0] * 6
+        self._qd_screen = float(self._qd_max.min())
+        self._tau_screen = float(self._tau_max.min())
+        self._zero6 = np.zeros(6)
         self._timeout = float(c.target_timeout_s)
         self._ws_lo, self._ws_hi = np.asarray(c.workspace_min), np.asarray(c.workspace_max)
         self._ws_c = np.asarray(c.workspace_center)
@@ -128,7 +133,7 @@ class ArmCore:
         self._valve_q = self.valve_pose[3:].copy()
         self._grasp_q = scene.GRASP_IN_VALVE[3:].copy()
         self._handle_angle = math.nan
-        self._handle = np.zeros(7)
+        self._handle_lists: tuple[list[float], list[float]] = ([], [])
         self._perception = FramePerception(c.frame_noise_pos_std, c.frame_noise_rot_std, c.frame_bias_pos, c.frame_bias_rot, c.seed)
         self.reset(c.q0)
 
@@ -165,19 +170,17 @@ class ArmCore:
 
     def handle_pose(self) -> np.ndarray:
         """Tool pose that grasps the handle now (follows the valve's turn)."""
-        angle = self.valve_angle
+        hp, hq = self._handle_lists_at(self.valve_angle)
+        return np.array(hp + hq)
+
+    def _handle_lists_at(self, angle: float) -> tuple[list[float], list[float]]:
         if angle != self._handle_angle:  # recompute only when the valve has moved
             turn = np.array([math.cos(angle / 2.0), 0.0, 0.0, math.sin(angle / 2.0)])
             q = np.empty(4)
             mujoco.mju_mulQuat(q, self._valve_q, turn)
             mujoco.mju_mulQuat(q, q.copy(), self._grasp_q)
-            self._handle = np.concatenate([self.valve_pose[:3], q])
-            self._handle_lists = (self._handle[:3].tolist(), q.tolist())
+            self._handle_lists = (self.valve_pose[:3].tolist(), q.tolist())
             self._handle_angle = angle
-        return self._handle
-
-    def handle_pose_lists(self) -> tuple[list[float], list[float]]:
-        self.handle_pose()
         return self._handle_lists
 
     def kinematics(self, q: np.ndarray):
@@ -240,7 +243,7 @@ class ArmCore:
         q = d.qpos[:6].copy()
         dq = d.qvel[:6].copy()
         pose, J, tau_g = self.kinematics(q)
-        twist = J @ dq
+        twist = np.dot(J, dq)
         age = float(now) - self._target_time
 
         tgt = self._target
@@ -252,7 +255,7 @@ class ArmCore:
             reason = "stale"
         else:
             reason = ""
-        pl, ql, twl = pose[:3], pose[3:], twist.tolist()
+        pl, ql = pose[:3], pose[3:]
         if reason:
             if self._hold_pose is None:  # latch where the tool is: holding never moves the arm
                 self._hold_pose = (pl, ql)  # lists: fresh per step, safe to keep
@@ -262,25 +265,28 @@ class ArmCore:
             self._hold_pose = None
             ref_p, ref_q, ref_tw, KD = self._ref
 
-        f = impedance_wrench(pl, ql, twl, ref_p, ref_q, ref_tw, KD, self._limits)
+        f = impedance_wrench(pl, ql, twist, ref_p, ref_q, ref_tw, KD, self._limits)
         tau = f @ J  # J^T f
         tau += tau_g  # Eq. 8
+        # cheap screens on the smallest limit first; the exact per-joint work only when needed
         dql = dq.tolist()
-        if any(abs(v) > lim for v, lim in zip(dql, self._qd_max_l)):
+        if max(dql) > self._qd_screen or min(dql) < -self._qd_screen:
             # brake only beyond the joint speed limit
             tau -= self._vlim_gain * (dq - np.minimum(np.maximum(dq, self._qd_min), self._qd_max))
-        if any(abs(v) > lim for v, lim in zip(tau.tolist(), self._tau_max_l)):
+        tl = tau.tolist()
+        if max(tl) > self._tau_screen or min(tl) < -self._tau_screen:
             np.minimum(np.maximum(tau, self._tau_min, out=tau), self._tau_max, out=tau)
 
         # grasp check on the measured state, before the physics moves on
-        hp, hq = self.handle_pose_lists()
+        valve_angle = float(d.qpos[self._valve_qadr])
+        hp, hq = self._handle_lists_at(valve_angle)
         dx, dy, dz = hp[0] - pl[0], hp[1] - pl[1], hp[2] - pl[2]
         pos_err = math.sqrt(dx * dx + dy * dy + dz * dz)
         rot_err = quat_angle(hq, ql)
         if not self._weld_on:
-            self._update_grasp(pos_err, rot_err, twl, grasp)
+            self._update_grasp(pos_err, rot_err, twist, grasp)
 
-        d.ctrl[:6] = tau
+        d.ctrl[:] = tau  # the six arm motors are the model's only actuators
         mujoco.mj_step(m, d)
         self._steps += 1
         return ArmOutputs(
@@ -292,7 +298,7 @@ class ArmCore:
             tool_twist=twist,
             tau=tau,
             grasped=self._weld_on,
-            valve_angle=self.valve_angle,
+            valve_angle=valve_angle,
             holding=bool(reason),
             hold_reason=reason,
             target_age=age,

@@ -59,10 +59,12 @@ def pose_error(pos, quat, pos_ref, quat_ref, limits: WrenchLimits) -> list[float
 def impedance_wrench(pos, quat, twist, pos_ref, quat_ref, twist_ref, KD: np.ndarray, limits: WrenchLimits) -> np.ndarray:
     """Wrench [f_p; f_o] of Eqs. 9-10 at the tool point, world-aligned.
 
-    ``KD`` is [K D] (6x12); pos/quat/twist and refs are sequences of floats."""
-    e = pose_error(pos, quat, pos_ref, quat_ref, limits)
-    e.extend(a - b for a, b in zip(twist_ref, twist))
-    f = KD @ np.array(e)
+    ``KD`` is [K D] (6x12); pos/quat/pos_ref/quat_ref are sequences of floats, twist and
+    twist_ref arrays (6,)."""
+    e = np.empty(12)
+    e[:6] = pose_error(pos, quat, pos_ref, quat_ref, limits)
+    np.subtract(twist_ref, twist, out=e[6:])
+    f = KD @ e
     fx, fy, fz, mx, my, mz = f.tolist()
     kf = _scale_to(fx, fy, fz, limits.max_force)
     km = _scale_to(mx, my, mz, limits.max_moment)

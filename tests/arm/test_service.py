@@ -115,3 +115,41 @@ def test_cli_runs_and_stops_cleanly(tmp_path):
     finally:
         r.terminate()
         r.wait(10)
+
+
+def _egl_renders() -> bool:
+    probe = "import mujoco; m = mujoco.MjModel.from_xml_string('<mujoco/>'); mujoco.Renderer(m, 8, 8).render()"
+    res = subprocess.run([sys.executable, "-c", probe], env={**__import__("os").environ, "MUJOCO_GL": "egl"}, capture_output=True, timeout=60)
+    return res.returncode == 0
+
+
+def test_camera_publishes_jpeg_frames(tmp_path):
+    if not _egl_renders():
+        pytest.skip("no offscreen EGL rendering on this machine (needs libegl1 + a Mesa driver)")
+    from fathom.wire.messages import CameraFrame
+
+    router = free_endpoint()
+    with open_session(listen=[router], mode="router"):
+        with open_session(connect=[router]) as client:
+            _, frames = subscribe(client, keys.ARM_CAMERA)
+            stats = tmp_path / "stats.json"
+            res = subprocess.run(
+                [sys.executable, "-m", "fathom", "arm", "--router", router, "--duration", "2", "--camera-rate", "25",
+                 "--stats-file", str(stats)],
+                capture_output=True, text=True, timeout=90, env={**__import__("os").environ, "MUJOCO_GL": "egl"},
+            )
+            assert res.returncode == 0, res.stderr
+            time.sleep(0.2)
+            got = [codec.decode(r.payload, CameraFrame) for r in frames.drain()]
+    assert len(got) >= 35  # ~25 fps for 2 s
+    f = got[-1]
+    assert (f.width, f.height) == (320, 240)
+    assert f.jpeg[:2] == b"\xff\xd8" and 1000 < len(f.jpeg) < 20000
+    from io import BytesIO
+
+    from PIL import Image
+
+    img = Image.open(BytesIO(f.jpeg))
+    assert img.size == (320, 240)
+    assert np.asarray(img).std() > 5  # not a blank frame
+    assert json.loads(stats.read_text())["camera"] == len(got)
