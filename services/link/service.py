@@ -179,6 +179,11 @@ class LinkService:
             session.close()
         self._sessions.clear()
 
+    def stats_now(self) -> dict:
+        """The accounting right now (what ``fathom/link/stats`` publishes)."""
+        with self._lock:
+            return self._stats_body()
+
     def __enter__(self) -> "LinkService":
         return self.start()
 

@@ -42,6 +42,8 @@ def session_config(
     cfg.insert_json5("listen/endpoints", json.dumps(listen))
     cfg.insert_json5("scouting/multicast/enabled", "false")
     cfg.insert_json5("scouting/gossip/enabled", "false")
+    # With scouting off there is nothing to wait for (a router otherwise waits 500 ms at open).
+    cfg.insert_json5("scouting/delay", "0")
     if connect_timeout_ms is not None:
         cfg.insert_json5("connect/timeout_ms", json.dumps(connect_timeout_ms))
     return cfg

@@ -1,0 +1,322 @@
+"""The link service on real Zenoh: two routers on free loopback ports, the link between."""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import struct
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pytest
+import yaml
+import zenoh
+
+from conftest import TEST_KEY, running_link, wait_until
+from fathom.bus import LinkMonitor, open_session, subscribe
+from fathom.services.link.control import ControlError, request_link
+from fathom.wire import keys
+from fathom.wire.auth import Signer, Verifier
+from fathom.wire.codec import encode
+from fathom.wire.messages import OperatorState
+
+pytestmark = pytest.mark.zenoh
+
+STAMP = struct.Struct("<d")
+
+
+def put_stamped(session, key=keys.OPERATOR_STATE, pad: int = 0) -> float:
+    t = time.monotonic()
+    session.put(key, STAMP.pack(t) + bytes(pad))
+    return t
+
+
+def sent_at(received) -> float:
+    return STAMP.unpack_from(received.payload)[0]
+
+
+def test_without_the_link_nothing_crosses(islands):
+    with open_session(islands.onshore) as on, open_session(islands.offshore) as off:
+        _, offshore_in = subscribe(off, "fathom/**")
+        _, onshore_in = subscribe(on, "fathom/**")
+        time.sleep(0.3)
+        on.put(keys.OPERATOR_STATE, b"hello offshore")
+        off.put(keys.ENGINE_STATUS, b"hello onshore")
+        time.sleep(1.0)
+        assert [r.key for r in offshore_in.drain()] == [keys.ENGINE_STATUS]  # only its own put
+        assert [r.key for r in onshore_in.drain()] == [keys.OPERATOR_STATE]
+
+
+def test_forwards_configured_keys_only_both_ways(islands, tmp_path):
+    with running_link(islands, tmp_path, {"name": "lab"}):
+        with open_session(islands.onshore) as on, open_session(islands.offshore) as off:
+            _, up = subscribe(off, "fathom/operator/**")
+            _, local = subscribe(off, keys.ARM_TARGET)
+            _, down = subscribe(on, "fathom/engine/**")
+            _, on_local = subscribe(on, keys.ARM_TARGET)
+            time.sleep(0.3)
+            on.put(keys.OPERATOR_COMMAND, b"cmd", attachment=b"tag")
+            on.put(keys.ARM_TARGET, b"not forwarded")
+            off.put(keys.ENGINE_STATUS, b"status")
+            got = up.get(timeout=2.0)
+            assert (got.key, got.payload, got.attachment) == (keys.OPERATOR_COMMAND, b"cmd", b"tag")
+            assert down.get(timeout=2.0).payload == b"status"
+            assert local.get(timeout=0.5) is None
+            assert on_local.get(timeout=0.1).payload == b"not forwarded"  # it stays onshore
+
+
+def test_300_ms_latency_median(islands, tmp_path):
+    profile = {"name": "geo", "uplink": {"latency_ms": 300, "jitter": {"distribution": "normal", "ms": 2}}}
+    with running_link(islands, tmp_path, profile):
+        with open_session(islands.onshore) as on, open_session(islands.offshore) as off:
+            _, inbox = subscribe(off, keys.OPERATOR_STATE)
+            time.sleep(0.3)
+            for _ in range(80):
+                put_stamped(on)
+                time.sleep(0.025)
+            assert wait_until(lambda: inbox.queue.qsize() >= 80, timeout=3.0)
+            delays = [(r.t_recv - sent_at(r)) * 1e3 for r in inbox.drain()]
+    assert len(delays) == 80
+    assert np.median(delays) == pytest.approx(300.0, abs=5.0)
+    assert min(delays) > 290.0
+
+
+def test_64_kbit_cap_over_10_s(islands, tmp_path):
+    profile = {"name": "thin", "overhead_bytes": 40,
+               "uplink": {"bandwidth_kbps": 64, "bucket_bytes": 1000, "queue_bytes": 6000}}
+    size = 200 + len(keys.OPERATOR_STATE) + 40  # payload + key + overhead per message
+    with running_link(islands, tmp_path, profile) as link:
+        with open_session(islands.onshore) as on, open_session(islands.offshore) as off:
+            _, inbox = subscribe(off, keys.OPERATOR_STATE)
+            time.sleep(0.3)
+            t_end = time.monotonic() + 11.5
+            while time.monotonic() < t_end:  # ~2.6x the cap
+                put_stamped(on, pad=200 - STAMP.size)
+                time.sleep(0.012)
+            time.sleep(0.2)
+            arrivals = np.array([r.t_recv for r in inbox.drain()])
+        stats = link.stats_now()
+    t0 = arrivals[0] + 1.0  # skip the initial bucket burst
+    n = np.sum((arrivals >= t0) & (arrivals < t0 + 10.0))
+    rate = n * size * 8 / 10.0
+    assert rate == pytest.approx(64_000, rel=0.05)
+    assert stats["directions"]["uplink"]["totals"]["dropped"]["queue_full"]["messages"] > 0
+
+
+def test_scheduled_outage_starts_and_ends_on_time(islands, tmp_path):
+    profile = {"name": "gap", "uplink": {"latency_ms": 50}, "outages": {"scheduled": [{"start_s": 1.2, "duration_s": 1.0}]}}
+    with running_link(islands, tmp_path, profile) as link:
+        t_start = link.core.t_start
+        with open_session(islands.onshore) as on, open_session(islands.offshore) as off:
+            _, inbox = subscribe(off, keys.OPERATOR_STATE)
+            time.sleep(0.2)
+            sends = []
+            while time.monotonic() < t_start + 3.0:
+                sends.append(put_stamped(on))
+                time.sleep(0.004)
+            time.sleep(0.3)
+            got = {sent_at(r) for r in inbox.drain()}
+    lost = np.array([t - t_start for t in sends if t not in got])
+    assert len(lost) > 100
+    assert lost.min() == pytest.approx(1.2, abs=0.015)
+    assert lost.max() == pytest.approx(2.2, abs=0.015)
+    # Everything sent outside the window arrived.
+    assert np.all((lost >= 1.2 - 0.015) & (lost <= 2.2 + 0.015))
+
+
+def test_cut_and_restore_through_the_control_api(islands, tmp_path):
+    with running_link(islands, tmp_path, {"name": "lab", "uplink": {"latency_ms": 20}}):
+        with open_session(islands.onshore) as on, open_session(islands.offshore) as off:
+            _, inbox = subscribe(off, keys.OPERATOR_STATE)
+            time.sleep(0.3)
+            assert request_link(on, "state", key=TEST_KEY)["state"] == "up"
+            assert request_link(on, "cut", key=TEST_KEY)["state"] == "cut"
+            for _ in range(20):
+                put_stamped(on)
+                time.sleep(0.02)
+            assert inbox.get(timeout=0.3) is None
+            assert request_link(off, "restore", key=TEST_KEY)["state"] == "up"  # from either island
+            put_stamped(on)
+            assert inbox.get(timeout=1.0) is not None
+            # A timed cut ends by itself.
+            request_link(on, "cut", key=TEST_KEY, duration_s=0.5)
+            put_stamped(on)
+            assert inbox.get(timeout=0.3) is None
+            time.sleep(0.3)
+            put_stamped(on)
+            assert inbox.get(timeout=1.0) is not None
+            # A profile switch at runtime.
+            reply = request_link(on, "set_profile", key=TEST_KEY, profile={"name": "slow", "uplink": {"latency_ms": 200}})
+            assert reply["profile"] == "slow"
+            t = put_stamped(on)
+            r = inbox.get(timeout=1.0)
+            assert r.t_recv - t == pytest.approx(0.2, abs=0.01)
+            # Refused: unauthenticated, and nonsense; each says why and is counted.
+            with pytest.raises(ControlError, match="not authenticated"):
+                request_link(on, "cut", key=b"someone-else-entirely-0000")
+            with pytest.raises(ControlError, match="unknown control op"):
+                request_link(on, "explode", key=TEST_KEY)
+            with pytest.raises(ControlError, match="not found"):
+                request_link(on, "set_profile", key=TEST_KEY, profile="netem/nope.yaml")
+            stats = request_link(on, "stats", key=TEST_KEY)["stats"]
+            assert stats["state"] == "up" and stats["control_rejected"]["bad_tag"] == 1
+            assert stats["directions"]["uplink"]["keys"][keys.OPERATOR_STATE]["dropped"]["cut"]["messages"] == 21
+
+
+def test_queries_cross_with_the_shaped_delay_both_ways(islands, tmp_path):
+    profile = {"name": "q", "uplink": {"latency_ms": 100}, "downlink": {"latency_ms": 200}}
+    with running_link(islands, tmp_path, profile):
+        with open_session(islands.onshore) as on, open_session(islands.offshore) as off:
+            def answer(query):
+                name = query.parameters.get("name")
+                if name == "missing":
+                    query.reply_err(b"no such model")
+                else:
+                    body = query.payload.to_bytes() if query.payload else b""
+                    query.reply(keys.REGISTRY_GET, b"model:" + body, attachment=b"sig1")
+                    query.reply(keys.REGISTRY_GET, b"second", attachment=query.attachment)
+            qa = on.declare_queryable(keys.REGISTRY_ALL, answer)
+            time.sleep(0.3)
+            t = time.monotonic()
+            replies = list(off.get(f"{keys.REGISTRY_GET}?name=valve", payload=b"P", attachment=b"A", timeout=3.0,
+                                   consolidation=zenoh.ConsolidationMode.NONE))  # both replies, same key
+            elapsed = time.monotonic() - t
+            ok = [(r.ok.payload.to_bytes(), r.ok.attachment.to_bytes()) for r in replies if r.ok is not None]
+            assert elapsed == pytest.approx(0.300, abs=0.03)
+            assert sorted(ok) == [(b"model:P", b"sig1"), (b"second", b"A")]
+            errs = [r.err.payload.to_bytes() for r in off.get(f"{keys.REGISTRY_GET}?name=missing", timeout=3.0)
+                    if r.err is not None]
+            assert errs == [b"no such model"]
+            # During a cut the query gets no answer; the asker's own timeout ends it.
+            request_link(on, "cut", key=TEST_KEY)
+            t = time.monotonic()
+            replies = list(off.get(keys.REGISTRY_GET, timeout=0.8))
+            assert [r.err.payload.to_bytes() for r in replies] == [b"Timeout"]  # Zenoh's own timeout reply
+            assert time.monotonic() - t >= 0.7
+            qa.undeclare()
+
+
+def _write_profile(tmp_path, data) -> str:
+    path = tmp_path / "profile.yaml"
+    path.write_text(yaml.safe_dump(data))
+    return str(path)
+
+
+def test_heartbeat_and_liveliness_tell_outage_from_crash(islands, tmp_path):
+    profile = _write_profile(tmp_path, {"name": "hb", "heartbeat_hz": 20, "uplink": {"latency_ms": 50}})
+    env = dict(os.environ, FATHOM_AUTH_KEY=TEST_KEY.decode())
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "fathom", "link", "--onshore", islands.onshore, "--offshore", islands.offshore,
+         "--profile", profile, "--run-dir", str(tmp_path)], env=env,
+        stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    try:
+        with open_session(islands.onshore) as on, open_session(islands.offshore) as off:
+            with LinkMonitor(off, TEST_KEY, "uplink", timeout_s=0.3) as monitor:
+                assert wait_until(lambda: monitor.state() == "up", timeout=20.0), proc.stderr.read1().decode()
+                request_link(on, "cut", key=TEST_KEY)
+                assert wait_until(lambda: monitor.state() == "outage", timeout=1.0)
+                time.sleep(0.5)
+                assert monitor.state() == "outage"  # stays an outage: the link is alive
+                request_link(on, "restore", key=TEST_KEY)
+                assert wait_until(lambda: monitor.state() == "up", timeout=1.0)
+                beats = monitor.heartbeats
+                time.sleep(0.5)
+                assert monitor.heartbeats - beats >= 7  # 20 Hz through the shaped path
+                assert monitor.verifier.rejected == 0  # signed with the shared key
+                proc.send_signal(signal.SIGKILL)
+                proc.wait(timeout=5)
+                assert wait_until(lambda: monitor.state() == "down", timeout=5.0)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
+
+
+def test_accounting_totals_are_exact(islands, tmp_path):
+    profile = {"name": "lossy", "overhead_bytes": 33, "uplink": {"latency_ms": 20, "loss": {"model": "bernoulli", "p": 0.3}},
+               "downlink": {"loss": {"model": "gilbert_elliott", "loss_rate": 0.2, "mean_burst": 3}}}
+    rng = np.random.default_rng(1)
+    sent = {}
+    received = {}
+    with running_link(islands, tmp_path, profile) as link:
+        with open_session(islands.onshore) as on, open_session(islands.offshore) as off:
+            _, up = subscribe(off, "fathom/operator/**")
+            _, down = subscribe(on, "fathom/engine/**")
+            time.sleep(0.3)
+            for i in range(1500):
+                direction = "uplink" if i % 4 else "downlink"
+                key = [keys.OPERATOR_STATE, keys.OPERATOR_FRAMES][i % 2] if direction == "uplink" else keys.ENGINE_STATUS
+                payload, att = bytes(int(rng.integers(1, 400))), bytes(int(rng.integers(0, 50)))
+                (on if direction == "uplink" else off).put(key, payload, attachment=att or None)
+                s = sent.setdefault((direction, key), [0, 0, 0])
+                s[0] += 1; s[1] += len(payload); s[2] += len(att)
+                if i % 50 == 0:
+                    time.sleep(0.005)
+            time.sleep(0.5)
+            for direction, inbox in (("uplink", up), ("downlink", down)):
+                for r in inbox.drain():
+                    g = received.setdefault((direction, r.key), [0, 0, 0])
+                    g[0] += 1; g[1] += len(r.payload); g[2] += len(r.attachment or b"")
+    body = json.loads((tmp_path / "link_stats.json").read_text())
+    for (direction, key), (count, payload, att) in sent.items():
+        k = body["directions"][direction]["keys"][key]
+        got = received[(direction, key)]
+        dropped = k["dropped"]["loss"]
+        assert (k["offered"]["messages"], k["offered"]["payload"], k["offered"]["attachment"]) == (count, payload, att)
+        assert [k["delivered"]["messages"], k["delivered"]["payload"], k["delivered"]["attachment"]] == got
+        assert k["delivered"]["messages"] == count - dropped["messages"]
+        assert k["delivered"]["payload"] == payload - dropped["payload"]
+        assert k["delivered"]["bytes"] == got[1] + got[2] + got[0] * (len(key) + 33)
+        assert 0 < dropped["messages"] < count
+    assert body["directions"]["uplink"]["queued"] == body["directions"]["uplink"]["in_flight"] == 0
+    assert body["directions"]["uplink"]["timeline"]["rows"]
+
+
+def test_ten_thousand_forged_tampered_replayed_through_the_link(islands, tmp_path):
+    rng = np.random.default_rng(7)
+    signer, attacker = Signer(TEST_KEY), Signer(b"attacker-guessing-the-key-xx")
+    mid = "00112233445566ff"
+    genuine, attacks, expected = 0, 0, {"bad_tag": 0, "replay": 0, "malformed": 0, "stale": 0}
+    with running_link(islands, tmp_path, {"name": "lab", "uplink": {"queue_bytes": 1e8}}):
+        with open_session(islands.onshore) as on, open_session(islands.offshore) as off:
+            _, inbox = subscribe(off, keys.OPERATOR_STATE)
+            time.sleep(0.3)
+            history = []
+            for i in range(12_000):
+                now = time.time()
+                if i % 6 == 0:  # genuine
+                    p = encode(OperatorState(seq=i, stamp=now, model_id=mid, pose=(0, 0, 0, 1, 0, 0, 0), h=(1.0,)))
+                    a = signer.sign(keys.OPERATOR_STATE, p, now)
+                    history.append((p, a))
+                    genuine += 1
+                else:
+                    p, a = history[int(rng.integers(len(history)))]
+                    kind = i % 6
+                    if kind == 1:
+                        a, cause = attacker.sign(keys.OPERATOR_STATE, p, now), "bad_tag"
+                    elif kind == 2:
+                        b = bytearray(p); b[int(rng.integers(len(b)))] ^= 0x40
+                        p, cause = bytes(b), "bad_tag"
+                    elif kind == 3:
+                        b = bytearray(a); b[int(rng.integers(len(b)))] ^= 0x01
+                        a, cause = bytes(b), ("bad_tag" if b[0] == 1 else "malformed")
+                    elif kind == 4:
+                        cause = "replay"
+                    else:
+                        a, cause = a[:20], "malformed"
+                    expected[cause] += 1
+                    attacks += 1
+                on.put(keys.OPERATOR_STATE, p, attachment=a)
+                if i % 200 == 0:
+                    time.sleep(0.01)
+            assert wait_until(lambda: inbox.queue.qsize() >= 12_000, timeout=10.0)
+            verifier = Verifier(TEST_KEY, max_age_s=30.0)
+            for r in inbox.drain():
+                verifier.check(r.key, r.payload, r.attachment, time.time())
+    assert attacks >= 10_000
+    assert verifier.counts["accepted"] == genuine
+    assert verifier.rejected == attacks
+    assert {c: verifier.counts[c] for c in expected} == expected
