@@ -1,0 +1,60 @@
+"""`fathom learn`: fit a TP-HSMM to a recorded demonstration set and write the model file."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+NAME = "learn"
+HELP = "learn a TP-HSMM from a demonstration set (fathom demos record) and write a model file"
+
+
+def add_arguments(p):
+    p.add_argument("demos", type=Path, help="dataset .npz with x (M,T,7), frame_poses (M,P,7), frame_names, dt")
+    p.add_argument("--out", type=Path, required=True, help="model file to write")
+    p.add_argument("--states", type=int, default=5, help="K, the number of states (paper Sect. 5.3: 5)")
+    p.add_argument("--train", type=int, default=None, help="use only the first N demos (the rest are held out)")
+    p.add_argument("--task", default="valve")
+    p.add_argument("--seed", type=int, default=0)
+
+
+def load_dataset(path: Path):
+    """(demos, frames, frame_names, dt) from a demonstration file, with clear errors."""
+    import numpy as np
+
+    from fathom.tphsmm import Frame
+
+    try:
+        d = np.load(path, allow_pickle=False)
+    except FileNotFoundError:
+        raise FileNotFoundError(f"demonstration set not found: {path}") from None
+    except (OSError, ValueError) as exc:
+        raise ValueError(f"{path} is not a demonstration set (.npz): {exc}") from None
+    for key in ("x", "frame_poses", "frame_names", "dt"):
+        if key not in d.files:
+            raise ValueError(f"{path}: demonstration set lacks '{key}'")
+    x, fp = d["x"], d["frame_poses"]
+    if x.ndim != 3 or fp.ndim != 3 or fp.shape[0] != x.shape[0] or fp.shape[2] != 7:
+        raise ValueError(f"{path}: x must be (M, T, D) and frame_poses (M, P, 7), got {x.shape} and {fp.shape}")
+    demos = [x[m] for m in range(x.shape[0])]
+    frames = [[Frame.from_pose(p) for p in fp[m]] for m in range(len(demos))]
+    return demos, frames, [str(n) for n in d["frame_names"]], float(d["dt"])
+
+
+def run(args) -> int:
+    import time
+
+    from fathom.tphsmm import TPHSMM
+
+    demos, frames, names, dt = load_dataset(args.demos)
+    n = args.train or len(demos)
+    if not 2 <= n <= len(demos):
+        raise ValueError(f"--train must be between 2 and {len(demos)}, got {n}")
+    t0 = time.perf_counter()
+    model = TPHSMM(n_states=args.states, seed=args.seed, dt=dt, task=args.task, frame_names=names)
+    model.fit(demos[:n], frames[:n])
+    ms = (time.perf_counter() - t0) * 1e3
+    args.out.parent.mkdir(parents=True, exist_ok=True)
+    model.save(args.out)
+    print(f"learned {model!r} from {n} demos in {ms:.1f} ms ({model.n_iter_} EM iterations) -> {args.out}")
+    print(f"model id {model.model_id}")
+    return 0
