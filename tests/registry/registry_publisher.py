@@ -1,8 +1,9 @@
 """Child process for the durability tests: publishes stand-in models until it is killed.
 
-    python registry_publisher.py STORE FIRST_SEED [CRASH_POINT]
+    python registry_publisher.py STORE FIRST_SEED [CRASH_POINT|tphsmm]
 
-Prints ``ready`` once the store is open (recovery done), then one line
+With ``tphsmm`` it publishes real fitted TP-HSMMs through the default validator instead of
+stand-in files. Prints ``ready`` once the store is open (recovery done), then one line
 ``committed <version> <sha256>`` after each publish returns. With CRASH_POINT the process
 SIGKILLs itself at that point of its first publish:
   before-rename  the temp blob is written and fsynced, not yet renamed
@@ -20,7 +21,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).parent))
 
-from registry_testlib import standin_model, standin_validator  # noqa: E402
+from registry_testlib import real_model, standin_model, standin_validator  # noqa: E402
 
 from fathom.services.registry import store as store_mod  # noqa: E402
 
@@ -54,15 +55,20 @@ def arm_crash(point: str) -> None:
 
 def main() -> None:
     root, first = sys.argv[1], int(sys.argv[2])
-    crash = sys.argv[3] if len(sys.argv) > 3 else None
-    store = store_mod.Store(root, standin_validator)
+    mode = sys.argv[3] if len(sys.argv) > 3 else None
+    real = mode == "tphsmm"
+    crash = None if real else mode
+    store = store_mod.Store(root) if real else store_mod.Store(root, standin_validator)
+    if real:  # import and warm up the learning library first, so kills land in publishes
+        store.validator(real_model(seed=999_999).to_bytes())  # never published
     print("ready", flush=True)
     if crash:
         arm_crash(crash)
     seed = first
     while True:
         alias = "active" if seed % 3 == 0 else None
-        r = store.publish(standin_model(seed=seed), by="durability", now=float(seed), alias=alias)
+        data = real_model(seed=seed).to_bytes() if real else standin_model(seed=seed)
+        r = store.publish(data, by="durability", now=float(seed), alias=alias)
         print(f"committed {r.info.version} {r.info.sha256}", flush=True)
         seed += 1
 

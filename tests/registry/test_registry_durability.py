@@ -8,9 +8,10 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from registry_testlib import debris, standin_model, standin_validator
+from registry_testlib import debris, have_tphsmm, standin_model, standin_validator
 
 from fathom.services.registry.store import Store, sha256_hex
+from fathom.services.registry.validate import tphsmm_validator
 
 CHILD = Path(__file__).with_name("registry_publisher.py")
 KILLS = 20
@@ -35,9 +36,9 @@ def _committed(proc: subprocess.Popen) -> list[tuple[int, str]]:
     return out
 
 
-def _check_store(root: Path, reported: dict[int, str]) -> int:
+def _check_store(root: Path, reported: dict[int, str], validator=standin_validator) -> int:
     """Reopen (recovery runs), then check everything; returns the number of versions."""
-    with Store(root, standin_validator) as store:
+    with Store(root, validator) as store:
         versions = store.versions("valve") if store.tasks() else []
         numbers = [v.version for v in versions]
         assert numbers == list(range(1, len(numbers) + 1)), "versions must be 1..N with no gap"
@@ -47,7 +48,7 @@ def _check_store(root: Path, reported: dict[int, str]) -> int:
         for v in versions:  # ...and every committed row has its complete, valid file
             info, data = store.read("valve", v.version)
             assert sha256_hex(data) == v.sha256 and len(data) == v.size
-            standin_validator(data)
+            validator(data)
         assert store.verify() == []
         if "active" in store.aliases("valve"):
             store.resolve("valve", "active")
@@ -56,7 +57,11 @@ def _check_store(root: Path, reported: dict[int, str]) -> int:
 
 
 @pytest.mark.slow
-def test_sigkill_at_random_moments_never_loses_or_half_writes_a_version(tmp_path):
+@pytest.mark.parametrize("kind", ["standin", "tphsmm"])
+def test_sigkill_at_random_moments_never_loses_or_half_writes_a_version(tmp_path, kind):
+    if kind == "tphsmm" and not have_tphsmm():
+        pytest.skip("fathom.tphsmm not available yet")
+    validator = standin_validator if kind == "standin" else tphsmm_validator
     rng = np.random.default_rng(20261213)
     root = tmp_path / "store"
     reported: dict[int, str] = {}
@@ -64,7 +69,7 @@ def test_sigkill_at_random_moments_never_loses_or_half_writes_a_version(tmp_path
     mid_publish = 0  # kills that left a temp file or an uncommitted blob behind
     seed = 0
     for _ in range(KILLS):
-        proc = _start(root, seed)
+        proc = _start(root, seed, "tphsmm" if kind == "tphsmm" else None)
         # After "ready" the child publishes back to back (a few ms each), so a random delay
         # lands the kill at a random point inside some publish.
         try:
@@ -78,12 +83,12 @@ def test_sigkill_at_random_moments_never_loses_or_half_writes_a_version(tmp_path
             assert reported.setdefault(version, sha) == sha, "a version number was reused"
         killed_with_progress += bool(got)
         mid_publish += bool(debris(root))
-        n = _check_store(root, reported)
+        n = _check_store(root, reported, validator)
         assert n >= len(reported)
         seed += 10_000  # fresh, distinct model files for the next run
     assert killed_with_progress >= KILLS // 2, "most runs should have published something before the kill"
     assert len(reported) >= KILLS
-    print(f"{KILLS} kills, {len(reported)} versions reported committed, {mid_publish} kills left debris")
+    print(f"{kind}: {KILLS} kills, {len(reported)} versions reported committed, {mid_publish} kills left debris")
 
 
 @pytest.mark.parametrize("point", ["before-rename", "after-rename", "before-commit"])
