@@ -141,7 +141,7 @@ class EngineCore:
             self._history.popleft()
 
     def on_link_health(self, now: float, health: str) -> None:
-        """'up', 'outage' (link alive, no heartbeat) or 'dead' (link process gone)."""
+        """'up', 'outage' (link alive, no heartbeat) or 'down' (link process gone)."""
         self._link_health = health
 
     # ------------------------------------------------------------------ helpers
@@ -164,7 +164,7 @@ class EngineCore:
         return self._op is not None and now - self._op_arrival <= self.config.operator_timeout_s
 
     def _link_lost(self, now: float) -> bool:
-        if self._link_health in ("outage", "dead"):
+        if self._link_health in ("outage", "down", "dead"):
             return True
         return self._op is not None and not self._operator_fresh(now)
 

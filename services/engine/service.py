@@ -1,0 +1,178 @@
+"""``fathom engine``: the cognitive engine's Zenoh shell around :class:`EngineCore`.
+
+Offshore island client. Subscribes to the operator's state, frames and commands (arriving
+through the link, verified with the pre-shared key), the arm's state and perceived frames
+(local), and watches the link's health; runs the core at ``rate_hz`` and publishes arm targets
+(local), status and predictions (down through the link, signed). Models come from the registry
+across the link, are checked (sha256 by the client, full validation by the loader) and cached.
+"""
+
+from __future__ import annotations
+
+import logging
+import signal
+import threading
+import time
+
+from fathom.bus import open_session
+from fathom.bus.health import LinkMonitor
+from fathom.bus.subscribe import Inbox, subscribe
+from fathom.tphsmm import TPHSMM
+from fathom.wire import keys
+from fathom.wire.auth import Signer, Verifier, require_key
+from fathom.wire.codec import WireError, decode, encode
+from fathom.wire.messages import ArmState, OperatorCommand, OperatorFrames, OperatorState, PerceivedFrames
+
+from .cache import ModelCache
+from .core import EngineCore
+from .settings import EngineSettings
+
+log = logging.getLogger("fathom.engine")
+READY_LINE = "fathom engine ready"
+
+_UPLINK = {keys.OPERATOR_STATE: OperatorState, keys.OPERATOR_FRAMES: OperatorFrames, keys.OPERATOR_COMMAND: OperatorCommand}
+
+
+class EngineService:
+    def __init__(self, settings: EngineSettings, clock=time.monotonic, wall=time.time):
+        self.settings = settings
+        self.key = require_key(settings)
+        self.clock, self.wall = clock, wall
+        self.core = EngineCore(settings)
+        self.cache = ModelCache(settings.cache_dir)
+        self.verifier = Verifier(self.key)
+        self.signer = Signer(self.key)
+        self.decode_errors = 0
+        self._fetching = threading.Lock()
+        self._wanted: str | None = None
+        self._last_fetch = -1e9
+        self._stop = threading.Event()
+
+    # -------------------------------------------------------------- models
+    def _initial_model(self) -> TPHSMM | None:
+        s = self.settings
+        if s.model_file is not None:
+            return self.cache.put(s.model_file.read_bytes())
+        return self.cache.latest(s.task)
+
+    def _fetch(self, session, model_id: str | None) -> None:
+        """Fetch a model in the background (a GEO link takes seconds for tens of kB)."""
+        from fathom.services.registry.client import RegistryClient
+
+        def work():
+            try:
+                client = RegistryClient(session, key=self.key, timeout=self.settings.fetch_timeout_s)
+                if model_id is not None:
+                    data = client.get_by_id(model_id)
+                else:
+                    data = client.get(self.settings.task, self.settings.model_ref)
+                model = self.cache.put(data)
+                log.info("model %s fetched and verified (%d B)", model.short_id, len(data))
+                self.core.set_model(model)
+            except Exception as exc:  # registry down, link cut, bad file: keep holding, retry later
+                log.warning("model fetch (%s) failed: %s", model_id or f"{self.settings.task}@{self.settings.model_ref}", exc)
+            finally:
+                self._fetching.release()
+
+        if not self._fetching.acquire(blocking=False):
+            return
+        self._last_fetch = self.clock()
+        threading.Thread(target=work, name="engine-fetch", daemon=True).start()
+
+    def _maybe_fetch(self, session, want: str | None) -> None:
+        if self.clock() - self._last_fetch < self.settings.fetch_retry_s:
+            return
+        if want is not None:
+            cached = self.cache.get(want)
+            if cached is not None:
+                self.core.set_model(cached)
+                return
+            self._fetch(session, want)
+        elif self.core.model is None:
+            self._fetch(session, None)
+
+    # -------------------------------------------------------------- loop
+    def _feed(self, inbox: Inbox) -> None:
+        now = self.clock()
+        for item in inbox.drain():
+            cls = _UPLINK.get(item.key)
+            try:
+                if cls is not None:
+                    if not self.verifier.verify(item.key, item.payload, item.attachment, self.wall()):
+                        continue
+                    msg = decode(item.payload, cls)
+                    if cls is OperatorState:
+                        self.core.on_operator_state(item.t_recv, msg)
+                    elif cls is OperatorFrames:
+                        self.core.on_operator_frames(now, msg)
+                    else:
+                        self.core.on_command(now, msg)
+                elif item.key == keys.ARM_STATE:
+                    self.core.on_arm_state(item.t_recv, decode(item.payload, ArmState))
+                elif item.key == keys.ARM_FRAMES:
+                    self.core.on_perceived_frames(now, decode(item.payload, PerceivedFrames))
+            except WireError as exc:
+                self.decode_errors += 1
+                log.debug("dropped a malformed message on %s: %s", item.key, exc)
+
+    def _put_signed(self, session, key: str, payload: bytes) -> None:
+        session.put(key, payload, attachment=self.signer.sign(key, payload, self.wall()))
+
+    def serve(self, on_ready=None) -> None:
+        s = self.settings
+        model = self._initial_model()
+        if model is not None:
+            self.core.set_model(model)
+            log.info("starting with cached model %s", model.short_id)
+        with open_session(s.router) as session:
+            inbox = Inbox()
+            subs = [subscribe(session, k, inbox)[0] for k in (*_UPLINK, keys.ARM_STATE, keys.ARM_FRAMES)]
+            monitor = LinkMonitor(session, self.key, "uplink", timeout_s=s.heartbeat_timeout_s)
+            try:
+                period = 1.0 / s.rate_hz
+                next_t = self.clock()
+                if on_ready:
+                    on_ready()
+                last_mode = None
+                while not self._stop.is_set():
+                    self._feed(inbox)
+                    now = self.clock()
+                    self.core.on_link_health(now, monitor.state())
+                    out = self.core.step(now)
+                    for event in out.events:
+                        log.info("%s", event)
+                    if self.core.mode != last_mode:
+                        last_mode = self.core.mode
+                    if out.target is not None:
+                        session.put(keys.ARM_TARGET, encode(out.target))
+                    if out.status is not None:
+                        self._put_signed(session, keys.ENGINE_STATUS, encode(out.status))
+                    if out.prediction is not None:
+                        self._put_signed(session, keys.ENGINE_PREDICTION, encode(out.prediction))
+                    self._maybe_fetch(session, out.want_model)
+                    next_t += period
+                    delay = next_t - self.clock()
+                    if delay > 0:
+                        self._stop.wait(delay)
+                    else:
+                        next_t = self.clock()  # overran: do not try to catch up in a burst
+            finally:
+                monitor.close()
+                for sub in subs:
+                    sub.undeclare()
+
+    def stop(self) -> None:
+        self._stop.set()
+
+
+def main(settings: EngineSettings) -> int:
+    logging.basicConfig(level=settings.log_level.upper(), format="%(asctime)s %(name)s %(levelname)s %(message)s")
+    service = EngineService(settings)
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(sig, lambda *_: service.stop())
+    try:
+        service.serve(on_ready=lambda: print(READY_LINE, flush=True))
+    except ConnectionError as exc:
+        log.error("%s", exc)
+        return 1
+    return 0
