@@ -119,9 +119,12 @@ def _entry_dict(info) -> dict:
 
 
 def _describe(d: dict) -> str:
+    from datetime import datetime, timezone
+
     aliases = f" [{', '.join(d['aliases'])}]" if d.get("aliases") else ""
+    when = datetime.fromtimestamp(d["published_at"], timezone.utc).strftime("%Y-%m-%d %H:%M:%SZ")
     return (f"{d['task']} v{d['version']}{aliases}  id {d['model_id']}  {d['size']} B  "
-            f"by {d['published_by']}  at {d['published_at']:.0f}")
+            f"by {d['published_by']}  at {when}")
 
 
 # --------------------------------------------------------------------------- actions
