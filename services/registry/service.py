@@ -90,8 +90,8 @@ def serve(
         inbox: queue.Queue = queue.Queue()
         with open_session(connect=[settings.router]) as session:
             queryables = [
-                session.declare_queryable(key, lambda q, op=op: inbox.put((op, q)), complete=True)
-                for op, key in QUERYABLES.items()
+                session.declare_queryable(key_expr, lambda q, op=op: inbox.put((op, q)), complete=True)
+                for op, key_expr in QUERYABLES.items()
             ]
             log.info("serving %s from %s", ", ".join(QUERYABLES.values()), settings.store_dir)
             if on_ready is not None:
