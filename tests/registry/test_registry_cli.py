@@ -58,6 +58,12 @@ def test_publish_list_show_promote(tmp_path, files, capsys, monkeypatch):
     rc, out, _ = fathom(capsys, "model", "verify", "--store", store)
     assert rc == 0 and "2 of 2 versions intact" in out
 
+    exported = tmp_path / "exported.tphsmm"
+    rc, out, _ = fathom(capsys, "model", "get", "valve", "-o", str(exported), "--store", store)
+    assert rc == 0 and out.startswith("wrote valve v2") and exported.read_bytes() == f2.read_bytes()
+    rc, _, _ = fathom(capsys, "model", "get", m1.short_id, "-o", str(exported), "--store", store)
+    assert rc == 0 and exported.read_bytes() == f1.read_bytes()
+
 
 @pytest.mark.parametrize(
     "argv, words",

@@ -194,7 +194,7 @@ def test_remote_publish_and_seed_with_real_models(router, tmp_path):
         assert [v.version for v in s.versions("valve")] == [1, 2] and s.resolve("valve", "active").version == 2
 
 
-def test_model_cli_remote_list_and_show(service, router, capsys, monkeypatch):
+def test_model_cli_remote_list_show_get(service, router, capsys, monkeypatch, tmp_path):
     import json
 
     from fathom.cli import main
@@ -206,5 +206,9 @@ def test_model_cli_remote_list_and_show(service, router, capsys, monkeypatch):
     assert tasks[0]["aliases"] == {"active": 1, "latest": 2}
     assert main(["model", "show", "valve@active", "--remote", "--router", router, "--json"]) == 0
     assert json.loads(capsys.readouterr().out)["sha256"] == sha256_hex(models[0])
+    out_file = tmp_path / "fetched.tphsmm"
+    assert main(["model", "get", "valve@2", "-o", str(out_file), "--remote", "--router", router]) == 0
+    assert out_file.read_bytes() == models[1]
+    capsys.readouterr()
     assert main(["model", "show", "valve@nightly", "--remote", "--router", router]) == 2
     assert "no alias 'nightly'" in capsys.readouterr().err

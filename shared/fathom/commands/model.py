@@ -1,4 +1,4 @@
-"""``fathom model publish|list|show|promote|verify``: manage the model registry.
+"""``fathom model publish|list|show|get|promote|verify``: manage the model registry.
 
 Works directly on a store directory (``--store``, else the ``registry`` settings), or, for
 publish/list/show with ``--remote``, through a running ``fathom registry`` over Zenoh.
@@ -45,6 +45,11 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
     p = sub.add_parser("show", help="one version and its lineage: TASK[@REF], REF = version, alias or latest")
     p.add_argument("ref", metavar="TASK[@REF]")
+    _common(p, remote=True)
+
+    p = sub.add_parser("get", help="write a stored model file (sha256 checked): TASK[@REF] or a model id")
+    p.add_argument("ref", metavar="TASK[@REF]|MODEL_ID")
+    p.add_argument("-o", "--output", required=True, help="file to write")
     _common(p, remote=True)
 
     p = sub.add_parser("promote", help="point an alias at a version")
@@ -207,6 +212,36 @@ def _show(args) -> int:
     return 0
 
 
+def _get(args) -> int:
+    import re
+    from pathlib import Path
+
+    from fathom.services.registry.store import split_task_ref
+
+    by_id = re.fullmatch(r"[0-9a-f]{16,64}", args.ref) is not None
+    target = None if by_id else split_task_ref(args.ref, default_ref="active")
+    if args.remote:
+        with _client(args) as client:
+            if by_id:
+                ref, data = client.fetch(model_id=args.ref)
+            else:
+                ref, data = client.fetch(target[0], target[1])
+        out = ref.model_dump()
+    else:
+        with _open_store(args, create=False) as store:
+            info, data = store.read_id(args.ref) if by_id else store.read(*target)
+        out = _entry_dict(info)
+    path = Path(args.output)
+    tmp = path.with_name(path.name + ".tmp")
+    tmp.write_bytes(data)
+    tmp.replace(path)
+    if args.json:
+        _print_json({**out, "path": str(path)})
+    else:
+        print(f"wrote {out['task']} v{out['version']}  id {out['model_id']}  to {path}")
+    return 0
+
+
 def _promote(args) -> int:
     import time
 
@@ -237,7 +272,8 @@ def _verify(args) -> int:
 def run(args) -> int:
     import sys
 
-    action = {"publish": _publish, "list": _list, "show": _show, "promote": _promote, "verify": _verify}[args.action]
+    action = {"publish": _publish, "list": _list, "show": _show, "promote": _promote, "verify": _verify,
+              "get": _get}[args.action]
     try:
         return action(args)
     except (ConnectionError, TimeoutError) as exc:  # registry unreachable: not bad input, status 1
