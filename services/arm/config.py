@@ -13,15 +13,13 @@ from pydantic import BaseModel, ConfigDict, Field, field_validator
 from .scene import ARM_LINKS, DEFAULT_VALVE_POSE, HOME_Q, as_pose, buoyancy_map
 
 
-def _vec(n: int, name: str, positive: bool = False):
-    def check(v):
-        if len(v) != n:
-            raise ValueError(f"{name} needs {n} numbers, got {len(v)}")
-        if positive and any(x <= 0 for x in v):
-            raise ValueError(f"{name} must be positive, got {list(v)}")
-        return [float(x) for x in v]
-
-    return check
+def _floats(v, n: int, name: str, positive: bool = False) -> list[float]:
+    """``v`` as n floats, or a ValueError naming the setting."""
+    if len(v) != n:
+        raise ValueError(f"{name} needs {n} numbers, got {len(v)}")
+    if positive and any(x <= 0 for x in v):
+        raise ValueError(f"{name} must be positive, got {list(v)}")
+    return [float(x) for x in v]
 
 
 class ArmConfig(BaseModel):
@@ -73,15 +71,28 @@ class ArmConfig(BaseModel):
         buoyancy_map(v)  # raises a clear error
         return v
 
-    _q0 = field_validator("q0")(classmethod(lambda cls, v: _vec(6, "q0")(v)))
-    _ks = field_validator("default_stiffness", "hold_stiffness", "default_damping", "hold_damping")(
-        classmethod(lambda cls, v: _vec(6, "gain diagonal")(v))
-    )
-    _tl = field_validator("torque_limit", "joint_velocity_limit")(classmethod(lambda cls, v: _vec(6, "joint limit", positive=True)(v)))
-    _w3 = field_validator("workspace_min", "workspace_max", "workspace_center", "frame_bias_pos", "frame_bias_rot")(
-        classmethod(lambda cls, v: _vec(3, "3-vector")(v))
-    )
-    _wr = field_validator("workspace_radius")(classmethod(lambda cls, v: _vec(2, "workspace_radius", positive=True)(v)))
+    @field_validator("q0", "default_stiffness", "hold_stiffness", "default_damping", "hold_damping")
+    @classmethod
+    def _six(cls, v, info):
+        return _floats(v, 6, info.field_name)
+
+    @field_validator("torque_limit", "joint_velocity_limit")
+    @classmethod
+    def _six_positive(cls, v, info):
+        return _floats(v, 6, info.field_name, positive=True)
+
+    @field_validator("workspace_min", "workspace_max", "workspace_center", "frame_bias_pos", "frame_bias_rot")
+    @classmethod
+    def _three(cls, v, info):
+        return _floats(v, 3, info.field_name)
+
+    @field_validator("workspace_radius")
+    @classmethod
+    def _radius(cls, v, info):
+        lo, hi = _floats(v, 2, info.field_name, positive=True)
+        if lo >= hi:
+            raise ValueError(f"workspace_radius: min {lo} must be below max {hi}")
+        return [lo, hi]
 
 
 __all__ = ["ArmConfig", "ARM_LINKS"]

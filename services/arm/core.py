@@ -20,6 +20,7 @@ from dataclasses import dataclass, field
 import mujoco
 import numpy as np
 import pinocchio as pin
+from pydantic import ValidationError
 
 from . import scene
 from .config import ArmConfig
@@ -87,11 +88,14 @@ class ArmOutputs:
 
 class ArmCore:
     def __init__(self, config: ArmConfig | None = None, **overrides):
-        if config is None:
-            config = ArmConfig(**overrides)
-        elif overrides:
-            config = config.model_copy(update=overrides)
-            config = ArmConfig(**config.model_dump())  # re-validate
+        try:
+            if config is None:
+                config = ArmConfig(**overrides)
+            elif overrides:
+                config = ArmConfig(**{**config.model_dump(), **overrides})  # re-validated
+        except ValidationError as exc:
+            problems = "; ".join(f"{'.'.join(str(p) for p in e['loc'])}: {e['msg']}" for e in exc.errors())
+            raise ValueError(f"invalid arm config: {problems}") from None
         self.config = config
         c = config
         self.dt = c.dt
@@ -150,6 +154,9 @@ class ArmCore:
         d.eq_active[self._weld] = 0
         self._weld_on = False
         mujoco.mj_forward(m, d)
+        # views stay valid: MjData never reallocates its arrays
+        self._qpos_arm = d.qpos[:6]
+        self._qvel_arm = d.qvel[:6]
         self._target: Target | None = None
         self._target_time = -math.inf
         self._hold_pose: np.ndarray | None = None
@@ -240,9 +247,16 @@ class ArmCore:
             self.release()
 
         m, d = self.mj_model, self.mj_data
-        q = d.qpos[:6].copy()
-        dq = d.qvel[:6].copy()
-        pose, J, tau_g = self.kinematics(q)
+        q = self._qpos_arm.copy()
+        dq = self._qvel_arm.copy()
+        # kinematics(q), inlined: this is the hot path
+        pm, pd, fid = self.pin_model, self.pin_data, self._fid
+        tau_g = pin.computeGeneralizedGravity(pm, pd, q)
+        J = pin.computeFrameJacobian(pm, pd, q, fid, pin.LOCAL_WORLD_ALIGNED)
+        x, y, z, qx, qy, qz, qw = pin.SE3ToXYZQUAT(pd.oMf[fid]).tolist()
+        if qw < 0.0:
+            qw, qx, qy, qz = -qw, -qx, -qy, -qz
+        pose = [x, y, z, qw, qx, qy, qz]
         twist = np.dot(J, dq)
         age = float(now) - self._target_time
 
