@@ -9,6 +9,7 @@ sha256 the registry sent (and the id asked for) before they are returned.
 from __future__ import annotations
 
 import hashlib
+import threading
 import time
 from collections.abc import Callable
 
@@ -42,19 +43,22 @@ class RegistryClient:
         self.clock = clock
         self.signer = Signer(key)
         self.verifier = Verifier(key, max_age_s=max_age_s)
+        self._auth_lock = threading.Lock()  # Signer/Verifier keep counters: one thread at a time
 
     def _query(self, key: str, request: wire.RegistryMessage, timeout: float | None) -> bytes:
         """The first reply's verified payload; the registry's error re-raised as its own type."""
         t = self.timeout if timeout is None else float(timeout)
         payload = wire.encode(request)
-        envelope = self.signer.sign(key, payload, self.clock())
+        with self._auth_lock:
+            envelope = self.signer.sign(key, payload, self.clock())
         replies = self.session.get(key, payload=payload, encoding=wire.ENCODING, attachment=envelope, timeout=t)
         for reply in replies:
             if reply.ok is not None:
                 sample = reply.ok
                 body = sample.payload.to_bytes()
                 att = b"" if sample.attachment is None else sample.attachment.to_bytes()
-                cause = self.verifier.check(str(sample.key_expr), body, att, self.clock())
+                with self._auth_lock:
+                    cause = self.verifier.check(str(sample.key_expr), body, att, self.clock())
                 if cause is not None:
                     raise UnauthorizedError(f"reply on {sample.key_expr} rejected by authentication: {cause}")
                 return body
