@@ -14,12 +14,12 @@ replies, crosses back (shaped) before the original query is answered and finaliz
 from __future__ import annotations
 
 import itertools
+import queue
 import json
 import logging
 import math
 import threading
 import time
-from collections import deque
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -28,7 +28,6 @@ import zenoh
 from pydantic import Field
 
 from fathom.bus import declare_token, open_session
-from fathom.bus.subscribe import Received
 from fathom.config import ServiceSettings, settings_config
 from fathom.services.link.control import ControlError, parse_request
 from fathom.services.link.core import LinkCore, wait_time
@@ -71,6 +70,20 @@ class _PendingQuery:
 
 
 @dataclass(slots=True)
+class _PutItem:
+    """A put (or delete) copied out of Zenoh, with its QoS so it leaves as it came."""
+
+    key: str
+    payload: bytes
+    attachment: bytes | None
+    t_recv: float
+    delete: bool
+    congestion_control: Any
+    priority: Any
+    express: bool
+
+
+@dataclass(slots=True)
 class _QueryItem:
     qid: int
     selector: str
@@ -103,8 +116,8 @@ class LinkService:
         self.clock, self.wall = clock, wall
         self.core = LinkCore(profile, clock(), seed=settings.seed)
         self._lock = threading.Lock()  # guards the core between worker and stop()
-        self._ingress: deque = deque()
-        self._wake = threading.Event()
+        # Callbacks put, the worker gets: SimpleQueue is C code, the cheapest wake-up there is.
+        self._ingress: queue.SimpleQueue = queue.SimpleQueue()
         self._stopping = threading.Event()
         self._worker: threading.Thread | None = None
         self._sessions: dict[str, zenoh.Session] = {}
@@ -150,7 +163,7 @@ class LinkService:
         if self.final_stats is not None:
             return self.final_stats
         self._stopping.set()
-        self._wake.set()
+        self._ingress.put(("wake", None, None))
         if self._worker is not None:
             self._worker.join(timeout=5.0)
         with self._lock:
@@ -193,15 +206,15 @@ class LinkService:
     # ---------------------------------------------------------------- Zenoh callbacks (microseconds)
 
     def _enqueue(self, item: tuple) -> None:
-        self._ingress.append(item)
-        self._wake.set()
+        self._ingress.put(item)
 
     def _on_put(self, direction: str):
         def callback(sample: zenoh.Sample) -> None:
             att = sample.attachment
-            self._enqueue(("put", direction, Received(
+            self._enqueue(("put", direction, _PutItem(
                 str(sample.key_expr), sample.payload.to_bytes(), None if att is None else att.to_bytes(),
-                self.clock(), "delete" if sample.kind == zenoh.SampleKind.DELETE else "put")))
+                self.clock(), sample.kind == zenoh.SampleKind.DELETE,
+                sample.congestion_control, sample.priority, sample.express)))
         return callback
 
     def _on_query(self, direction: str):
@@ -232,11 +245,13 @@ class LinkService:
     def _run(self) -> None:
         next_hb = self.clock()
         next_stats = self.clock() + 1.0 / self.settings.stats_hz
+        first = None
         while not self._stopping.is_set():
             try:
                 now = self.clock()
                 with self._lock:
-                    self._take_ingress()
+                    self._take_ingress(first)
+                    first = None
                     if now >= next_hb:
                         self._send_heartbeats(now)
                         next_hb = now + 1.0 / self.core.profile.heartbeat_hz
@@ -249,16 +264,19 @@ class LinkService:
                     wake_at = self.core.next_event()
                 now = self.clock()
                 timeout = wait_time(wake_at, now, idle=min(next_hb, next_stats) - now)
-                if timeout > 0 and not self._ingress:
-                    self._wake.wait(timeout)
-                self._wake.clear()
+                if timeout > 0:
+                    try:
+                        first = self._ingress.get(timeout=timeout)
+                    except queue.Empty:
+                        pass
             except Exception:  # never let one bad message kill the link
                 log.exception("link worker error (continuing)")
 
-    def _take_ingress(self) -> None:
+    def _take_ingress(self, first: tuple | None) -> None:
         ingress = self._ingress
-        while ingress:
-            kind, direction, obj, *rest = ingress.popleft()
+        while first is not None or not ingress.empty():
+            item, first = (first if first is not None else ingress.get_nowait()), None
+            kind, direction, obj, *rest = item
             if kind == "put":
                 att = 0 if obj.attachment is None else len(obj.attachment)
                 self.core.offer(obj.t_recv, direction, obj.key, len(obj.payload), att, item=("put", obj))
@@ -302,10 +320,11 @@ class LinkService:
             kind, obj = d.item
             if kind == "put":
                 session = self._sessions[TARGET[d.direction]]
-                if obj.kind == "delete":
-                    session.delete(obj.key, attachment=obj.attachment)
+                qos = dict(congestion_control=obj.congestion_control, priority=obj.priority, express=obj.express)
+                if obj.delete:
+                    session.delete(obj.key, attachment=obj.attachment, **qos)
                 else:
-                    session.put(obj.key, obj.payload, attachment=obj.attachment)
+                    session.put(obj.key, obj.payload, attachment=obj.attachment, **qos)
             elif kind == "heartbeat":
                 self._sessions[TARGET[d.direction]].put(obj[0], obj[1], attachment=obj[2])
             elif kind == "query":

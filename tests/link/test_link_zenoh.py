@@ -309,7 +309,7 @@ def test_ten_thousand_forged_tampered_replayed_through_the_link(islands, tmp_pat
                         a, cause = a[:20], "malformed"
                     expected[cause] += 1
                     attacks += 1
-                on.put(keys.OPERATOR_STATE, p, attachment=a)
+                on.put(keys.OPERATOR_STATE, p, attachment=a, congestion_control=zenoh.CongestionControl.BLOCK)
                 if i % 200 == 0:
                     time.sleep(0.01)
             assert wait_until(lambda: inbox.queue.qsize() >= 12_000, timeout=10.0)
