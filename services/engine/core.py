@@ -76,6 +76,7 @@ class EngineCore:
         self._op: OperatorState | None = None
         self._op_arrival = -1e9
         self._op_frames: list[Frame] | None = None
+        self._op_poses: dict[str, np.ndarray] = {}
         self._robot_frames: list[Frame] | None = None
         self._robot_poses: dict[str, np.ndarray] = {}
         self._arm: ArmState | None = None
@@ -100,6 +101,11 @@ class EngineCore:
         self.model = model
         self._mapper = None
         self._planner = None
+        # frames that arrived before the model can be ordered now
+        if self._robot_poses:
+            self._robot_frames = self._frames_from(list(self._robot_poses), list(self._robot_poses.values()))
+        if self._op_poses:
+            self._op_frames = self._frames_from(list(self._op_poses), list(self._op_poses.values()))
 
     def on_operator_state(self, now: float, msg: OperatorState) -> None:
         if self._op is not None and msg.seq <= self._op.seq and msg.stamp <= self._op.stamp:
@@ -108,6 +114,7 @@ class EngineCore:
         self._op_arrival = now
 
     def on_operator_frames(self, now: float, msg: OperatorFrames) -> None:
+        self._op_poses = {n: np.asarray(p, dtype=float) for n, p in zip(msg.names, msg.poses)}
         frames = self._frames_from(msg.names, msg.poses)
         if frames is not None:
             self._op_frames = frames
@@ -226,7 +233,8 @@ class EngineCore:
         c = self.config
         arm = self._arm
         if arm is None or self._get_planner() is None:
-            self._set_mode(now, HOLD, "autonomous: no arm state or perceived frames", out)
+            # keep the request: plan as soon as the arm state and the perceived frames are in
+            self._set_mode(now, AUTONOMOUS, "waiting for the arm state and perceived frames", out)
             return None
         if a.phase == "reach" and arm.grasped:
             a.phase = "turn"
