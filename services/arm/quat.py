@@ -136,14 +136,3 @@ def pose_compose(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 def pose_inverse(a: np.ndarray) -> np.ndarray:
     qc = quat_conj(np.asarray(a[3:], float))
     return np.concatenate([-(quat_to_matrix(qc) @ np.asarray(a[:3], float)), qc])
-
-
-def hemisphere_align(qs: np.ndarray, reference: np.ndarray | None = None) -> np.ndarray:
-    """Flip quaternions (N,4) sign by sign so consecutive ones (and the first vs reference) agree."""
-    out = np.array(qs, dtype=float, copy=True)
-    prev = out[0] if reference is None else np.asarray(reference, float)
-    for i in range(len(out)):
-        if float(out[i] @ prev) < 0.0:
-            out[i] = -out[i]
-        prev = out[i]
-    return out
