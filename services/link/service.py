@@ -168,6 +168,7 @@ class LinkService:
             self._worker.join(timeout=5.0)
         with self._lock:
             self.final_stats = self._stats_body(timeline=True)
+            self.final_stats["profile_config"] = self.core.profile.model_dump(mode="json")
         for pending in self._pending.values():
             pending.query.drop()
         self._pending.clear()
