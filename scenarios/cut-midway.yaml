@@ -1,0 +1,13 @@
+# The link is cut for good at ~40 % of the task: the engine finishes it autonomously.
+description: GEO link cut at 40 % of the reach; autonomous completion from the model
+link:
+  profile: netem/geo-vsat.yaml
+  cut_at_fraction: 0.4
+scene:
+  operator_valve: [1.5, 0.0, -0.2, 0.7071067811865476, 0.0, -0.7071067811865476, 0.0]
+  robot_valve: [1.47, 0.06, -0.23, 0.6941152, 0.0123407, -0.7069991, -0.1349223]
+operator:
+  mode: mixed
+success:
+  require_autonomous: true
+time_limit_s: 40

@@ -1,0 +1,10 @@
+# Mixed teleoperation over a GEO VSAT link; the robot's valve is not where the operator's is.
+description: mixed teleop over GEO; robot-side valve moved 6.5 cm, yawed 12 and rolled 15 degrees
+link:
+  profile: netem/geo-vsat.yaml
+scene:
+  operator_valve: [1.5, 0.0, -0.2, 0.7071067811865476, 0.0, -0.7071067811865476, 0.0]
+  robot_valve: [1.53, -0.05, -0.17, 0.6875694, -0.0185099, -0.7068645, 0.1650708]
+operator:
+  mode: mixed
+time_limit_s: 40

@@ -1,0 +1,123 @@
+"""Scenario files (``scenarios/*.yaml``): one run of the whole system, validated by pydantic.
+
+The same file drives ``fathom up`` (real processes), ``docker compose`` and ``fathom sim`` (one
+process, virtual clock), so a scenario's verdict can be compared between them.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Literal
+
+import numpy as np
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
+
+ROOT = Path(__file__).resolve().parents[2]
+SCENARIO_DIR = ROOT / "scenarios"
+DEFAULT_VALVE = [1.5, 0.0, -0.2, 0.7071067811865476, 0.0, -0.7071067811865476, 0.0]
+
+
+def _pose(v):
+    a = np.asarray(v, dtype=float)
+    if a.shape != (7,) or not np.all(np.isfinite(a)):
+        raise ValueError(f"a pose is 7 finite numbers [x, y, z, qw, qx, qy, qz], got {v!r}")
+    n = np.linalg.norm(a[3:])
+    if abs(n - 1.0) > 1e-3:
+        raise ValueError(f"the quaternion of pose {v!r} has norm {n:.4f}, not 1")
+    a[3:] /= n
+    return a.tolist()
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+
+class Outage(_Strict):
+    start_s: float = Field(ge=0.0, description="seconds after the operator starts")
+    duration_s: float = Field(gt=0.0)
+
+
+class LinkPlan(_Strict):
+    profile: str = Field(default="netem/lab.yaml", description="link profile file, relative to the project")
+    outages: list[Outage] = Field(default_factory=list, description="cuts through the control API")
+    cut_at_fraction: float | None = Field(default=None, gt=0.0, lt=1.0, description="cut (for good) at this fraction of the operator's nominal task time")
+    seed: int = 0
+
+
+class ScenePlan(_Strict):
+    operator_valve: list[float] = Field(default_factory=lambda: list(DEFAULT_VALVE), description="valve pose in the operator's (VR) scene")
+    robot_valve: list[float] = Field(default_factory=lambda: list(DEFAULT_VALVE), description="true valve pose offshore")
+    perception_noise_m: float = Field(default=0.0, ge=0.0)
+    perception_bias_m: list[float] = Field(default_factory=lambda: [0.0, 0.0, 0.0])
+
+    _poses = field_validator("operator_valve", "robot_valve")(classmethod(lambda cls, v: _pose(v)))
+
+
+class OperatorPlan(_Strict):
+    mode: Literal["mixed", "direct"] = "mixed"
+    behaviour: Literal["scripted", "replay"] = "scripted"
+    rate_hz: float = Field(default=50.0, gt=0.0, le=500.0)
+    start_delay_s: float = Field(default=1.0, ge=0.0)
+    speed: float = Field(default=1.0, gt=0.0, description="multiplies the operator's pace")
+    hesitations: int = Field(default=1, ge=0, le=10, description="pauses during the reach")
+    tremor_m: float = Field(default=0.002, ge=0.0)
+    request_autonomous_at_s: float | None = Field(default=None, ge=0.0)
+    confirm_after_restore: bool = False
+    seed: int = 0
+
+
+class EnginePlan(_Strict):
+    restore_policy: Literal["resume_mixed", "finish_autonomous"] = "resume_mixed"
+    operator_timeout_s: float = Field(default=1.5, gt=0.0)
+
+
+class Success(_Strict):
+    pos_tol_m: float = Field(default=0.01, gt=0.0)
+    rot_tol_deg: float = Field(default=5.0, gt=0.0)
+    turn_deg: float = Field(default=89.0, gt=0.0, description="valve angle that counts as turned")
+    require_autonomous: bool = False
+
+
+class Scenario(_Strict):
+    name: str
+    description: str = ""
+    link: LinkPlan = Field(default_factory=LinkPlan)
+    scene: ScenePlan = Field(default_factory=ScenePlan)
+    operator: OperatorPlan = Field(default_factory=OperatorPlan)
+    engine: EnginePlan = Field(default_factory=EnginePlan)
+    time_limit_s: float = Field(default=60.0, gt=0.0)
+    success: Success = Field(default_factory=Success)
+    model: str = Field(default="models/valve.tphsmm", description="example model seeded into an empty registry")
+
+    @model_validator(mode="after")
+    def _check(self):
+        if self.link.cut_at_fraction is not None and self.link.outages:
+            raise ValueError("give either link.outages or link.cut_at_fraction, not both")
+        return self
+
+    def path(self, relative: str) -> Path:
+        p = Path(relative)
+        return p if p.is_absolute() else ROOT / p
+
+
+def load_scenario(name_or_path: str | Path) -> Scenario:
+    """A scenario by name (``scenarios/<name>.yaml``) or path, with a clear error if invalid."""
+    p = Path(name_or_path)
+    if not p.suffix:
+        p = SCENARIO_DIR / f"{p.name}.yaml"
+    try:
+        doc = yaml.safe_load(p.read_text())
+    except FileNotFoundError:
+        known = ", ".join(sorted(f.stem for f in SCENARIO_DIR.glob("*.yaml")))
+        raise FileNotFoundError(f"scenario not found: {name_or_path} (known: {known})") from None
+    except yaml.YAMLError as exc:
+        raise ValueError(f"scenario {p} is not valid YAML: {exc}") from None
+    if not isinstance(doc, dict):
+        raise ValueError(f"scenario {p}: expected a mapping")
+    doc.setdefault("name", p.stem)
+    try:
+        return Scenario(**doc)
+    except ValidationError as exc:
+        problems = "; ".join(f"{'.'.join(str(x) for x in e['loc'])}: {e['msg']}" for e in exc.errors())
+        raise ValueError(f"scenario {p}: {problems}") from None
