@@ -17,10 +17,9 @@ import itertools
 import queue
 import json
 import logging
-import math
 import threading
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -31,7 +30,7 @@ from fathom.bus import declare_token, open_session
 from fathom.config import ServiceSettings, settings_config
 from fathom.services.link.control import ControlError, parse_request
 from fathom.services.link.core import LinkCore, wait_time
-from fathom.services.link.profile import Profile, ProfileError, load_profile, parse_profile
+from fathom.services.link.profile import Profile, load_profile, parse_profile
 from fathom.wire import keys
 from fathom.wire.auth import Signer, Verifier
 from fathom.wire.codec import encode
@@ -58,6 +57,7 @@ class LinkSettings(ServiceSettings):
     offshore_queryables: list[str] = Field(default_factory=list, description="answered offshore, asked from onshore")
     query_timeout_s: float = Field(default=10.0, gt=0)
     stats_hz: float = Field(default=1.0, gt=0)
+    connect_wait_s: float = Field(default=30.0, ge=0, description="how long to wait for each island's router at start")
     stats_file: Path | None = Field(default=None, description="JSON written at stop; default run_dir/link_stats.json")
 
 
@@ -99,12 +99,6 @@ class _ReplyItem:
     attachment: bytes | None
 
 
-@dataclass(slots=True)
-class _Stats:
-    forwarded: int = 0
-    control_rejected: dict = field(default_factory=dict)
-
-
 class LinkService:
     """Start with :meth:`start` (or ``with``), stop with :meth:`stop` (returns final stats)."""
 
@@ -135,7 +129,7 @@ class LinkService:
         s = self.settings
         try:
             for island, endpoint in (("onshore", s.onshore), ("offshore", s.offshore)):
-                self._sessions[island] = open_session(connect=[endpoint])
+                self._sessions[island] = open_session(connect=[endpoint], retry_s=s.connect_wait_s)
             for direction, key_list in (("uplink", s.uplink_keys), ("downlink", s.downlink_keys)):
                 session = self._sessions[SOURCE[direction]]
                 for key in key_list:

@@ -241,7 +241,7 @@ def test_accounting_totals_are_exact(islands, tmp_path):
     rng = np.random.default_rng(1)
     sent = {}
     received = {}
-    with running_link(islands, tmp_path, profile) as link:
+    with running_link(islands, tmp_path, profile):
         with open_session(islands.onshore) as on, open_session(islands.offshore) as off:
             _, up = subscribe(off, "fathom/operator/**")
             _, down = subscribe(on, "fathom/engine/**")

@@ -49,3 +49,21 @@ def test_inbox_is_bounded():
     for i in range(5):
         inbox.put(i)
     assert inbox.drain() == [0, 1] and inbox.overflow == 3
+
+
+def test_client_waits_for_a_late_router():
+    import threading
+
+    ep = free_endpoint()
+    routers = []
+    starter = threading.Timer(0.6, lambda: routers.append(open_session(listen=ep, mode="router")))
+    starter.start()
+    t0 = time.monotonic()
+    try:
+        with open_session(ep, retry_s=5.0) as client:
+            assert time.monotonic() - t0 >= 0.5
+            assert not client.is_closed()
+    finally:
+        starter.join()
+        for r in routers:
+            r.close()

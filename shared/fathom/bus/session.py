@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import json
 import socket
+import time
 from collections.abc import Iterable
 from typing import Literal
 
@@ -53,20 +54,30 @@ def open_session(
     connect: Iterable[str] | str | None = None,
     listen: Iterable[str] | str | None = None,
     mode: Mode = "client",
+    *,
+    retry_s: float = 0.0,
     **kwargs,
 ) -> zenoh.Session:
     """Open a session (usable as ``with open_session(...) as s:``, which closes it).
 
-    A callback subscriber keeps a non-daemon thread alive, so always close the session (the
-    ``with`` form does); an unclosed one hangs process exit.
+    A client cannot open while its router is unreachable; ``retry_s`` keeps trying that long
+    (services started before their island's router). A callback subscriber keeps a non-daemon
+    thread alive, so always close the session (the ``with`` form does); an unclosed one hangs
+    process exit.
     """
-    cfg = session_config(connect, listen, mode, **kwargs)
-    try:
-        return zenoh.open(cfg)
-    except zenoh.ZError as exc:
-        where = ", ".join(list([connect] if isinstance(connect, str) else connect or []) + list(
-            [listen] if isinstance(listen, str) else listen or []))
-        raise ConnectionError(f"cannot open Zenoh {mode} session ({where}): {exc}") from None
+    deadline = time.monotonic() + retry_s
+    while True:
+        cfg = session_config(connect, listen, mode, **kwargs)  # zenoh.open consumes its config
+        try:
+            return zenoh.open(cfg)
+        except zenoh.ZError as exc:
+            if time.monotonic() >= deadline:
+                error = str(exc)
+                break
+        time.sleep(0.2)
+    endpoints = [connect] if isinstance(connect, str) else list(connect or [])
+    endpoints += [listen] if isinstance(listen, str) else list(listen or [])
+    raise ConnectionError(f"cannot open Zenoh {mode} session ({', '.join(endpoints)}): {error}")
 
 
 def free_port(host: str = "127.0.0.1") -> int:

@@ -20,6 +20,7 @@ def add_arguments(parser) -> None:
 def run(args) -> int:
     import logging
     import signal
+    import sys
     import threading
 
     from fathom.config import load_settings
@@ -38,7 +39,11 @@ def run(args) -> int:
     stop = threading.Event()
     for sig in (signal.SIGINT, signal.SIGTERM):
         signal.signal(sig, lambda *_: stop.set())
-    stats = serve(settings, profile, key, stop)
+    try:
+        stats = serve(settings, profile, key, stop)
+    except ConnectionError as exc:
+        print(f"fathom link: error: {exc}", file=sys.stderr)
+        return 1
     path = settings.stats_file or settings.run_dir / "link_stats.json"
     print(f"fathom link: stopped; accounting in {path}", flush=True)
     return 0 if stats is not None else 1
