@@ -26,7 +26,7 @@ from . import scene
 from .config import ArmConfig
 from .impedance import WrenchLimits, impedance_wrench
 from .perception import FramePerception
-from .quat import quat_angle, quat_conj, quat_from_matrix, quat_mul, quat_normalize
+from .quat import quat_conj, quat_from_matrix, quat_mul, quat_normalize
 
 MODES = ("mixed", "autonomous", "hold", "direct")
 
@@ -133,6 +133,7 @@ class ArmCore:
         self._ws_c = np.asarray(c.workspace_center)
         self._ws_r = tuple(c.workspace_radius)
         self._grasp_rot_tol = math.radians(c.grasp_rot_tol_deg)
+        self._grasp_pos_tol = float(c.grasp_pos_tol)
         # grasp pose = valve (p, q) * Rz(angle) * GRASP_IN_VALVE, whose position part is zero
         self._valve_q = self.valve_pose[3:].copy()
         self._grasp_q = scene.GRASP_IN_VALVE[3:].copy()
@@ -161,7 +162,6 @@ class ArmCore:
         self._target_time = -math.inf
         self._hold_pose: np.ndarray | None = None
         self._dwell = 0.0
-        self._steps = 0
 
     @property
     def sim_time(self) -> float:
@@ -292,32 +292,23 @@ class ArmCore:
             np.minimum(np.maximum(tau, self._tau_min, out=tau), self._tau_max, out=tau)
 
         # grasp check on the measured state, before the physics moves on
-        valve_angle = float(d.qpos[self._valve_qadr])
+        valve_angle = d.qpos[self._valve_qadr].item()
         hp, hq = self._handle_lists_at(valve_angle)
         dx, dy, dz = hp[0] - pl[0], hp[1] - pl[1], hp[2] - pl[2]
         pos_err = math.sqrt(dx * dx + dy * dy + dz * dz)
-        rot_err = quat_angle(hq, ql)
+        cos_half = abs(hq[0] * ql[0] + hq[1] * ql[1] + hq[2] * ql[2] + hq[3] * ql[3])
+        rot_err = 2.0 * math.acos(cos_half if cos_half < 1.0 else 1.0)
         if not self._weld_on:
-            self._update_grasp(pos_err, rot_err, twist, grasp)
+            if pos_err <= self._grasp_pos_tol:
+                self._update_grasp(pos_err, rot_err, twist, grasp)
+            else:
+                self._dwell = 0.0
 
         d.ctrl[:] = tau  # the six arm motors are the model's only actuators
         mujoco.mj_step(m, d)
-        self._steps += 1
         return ArmOutputs(
-            stamp=float(now),
-            sim_time=float(d.time),
-            q=q,
-            dq=dq,
-            tool_pose=np.array(pose),
-            tool_twist=twist,
-            tau=tau,
-            grasped=self._weld_on,
-            valve_angle=valve_angle,
-            holding=bool(reason),
-            hold_reason=reason,
-            target_age=age,
-            handle_pos_error=pos_err,
-            handle_rot_error=rot_err,
+            float(now), d.time, q, dq, np.array(pose), twist, tau, self._weld_on, valve_angle,
+            bool(reason), reason, age, pos_err, rot_err,
         )
 
     def _update_grasp(self, pos_err: float, rot_err: float, twist: np.ndarray, request: bool | None) -> None:
