@@ -36,7 +36,7 @@ class ArmService:
         core_fields = set(ArmConfig.model_fields)
         self.core = ArmCore(ArmConfig(**{k: v for k, v in settings.model_dump().items() if k in core_fields}))
         self._own_session = session is None
-        self.session = session if session is not None else open_session(connect=[settings.router])
+        self.session = session if session is not None else open_session(connect=[settings.router], retry_s=settings.connect_wait_s)
         self._sub, self._inbox = subscribe(self.session, keys.ARM_TARGET)
         self._pub_state = self.session.declare_publisher(keys.ARM_STATE)
         self._pub_frames = self.session.declare_publisher(keys.ARM_FRAMES)
@@ -145,5 +145,5 @@ class ArmService:
 def serve(settings: ArmSettings, stop: threading.Event) -> dict:
     with ArmService(settings) as arm:
         mode = "headless (virtual clock)" if settings.headless else "real time 1 kHz"
-        print(f"fathom arm: {mode}, router {settings.router}, valve at {[round(v, 3) for v in settings.valve_pose]}", flush=True)
+        print(f"fathom arm ready: {mode}, router {settings.router}, valve at {[round(v, 3) for v in settings.valve_pose]}", flush=True)
         return arm.run(stop)

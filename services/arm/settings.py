@@ -18,6 +18,7 @@ class ArmSettings(ServiceSettings, ArmConfig):
     section: str = Field(default="arm", exclude=True)
 
     router: str = Field(default="tcp/127.0.0.1:7448", description="the offshore island's Zenoh router")
+    connect_wait_s: float = Field(default=30.0, ge=0.0, description="how long to wait for the router at start")
     state_rate_hz: float = Field(default=200.0, gt=0.0, le=1000.0, description="ARM_STATE publish rate")
     frames_rate_hz: float = Field(default=10.0, gt=0.0, le=1000.0, description="ARM_FRAMES (perceived frames) rate")
     state_down_rate_hz: float = Field(default=5.0, ge=0.0, le=100.0, description="ARM_STATE_DOWN rate for the downlink (0: off)")

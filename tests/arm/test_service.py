@@ -153,3 +153,24 @@ def test_camera_publishes_jpeg_frames(tmp_path):
     assert img.size == (320, 240)
     assert np.asarray(img).std() > 5  # not a blank frame
     assert json.loads(stats.read_text())["camera"] == len(got)
+
+
+def test_cli_without_a_router_fails_in_one_line():
+    res = subprocess.run([sys.executable, "-m", "fathom", "arm", "--router", free_endpoint(), "--connect-wait", "0.5"],
+                         capture_output=True, text=True, timeout=60)
+    assert res.returncode == 1
+    assert "cannot open Zenoh" in res.stderr and "Traceback" not in res.stderr
+
+
+def test_settings_precedence_yaml_env_cli(tmp_path, monkeypatch):
+    cfg = tmp_path / "fathom.yaml"
+    cfg.write_text("common:\n  seed: 4\narm:\n  state_rate_hz: 150\n  buoyancy: 0.25\n  frame_noise_pos_std: 0.002\n"
+                   "  valve_pose: [1.4, 0.1, -0.25, 0.7071, 0.0, -0.7071, 0.0]\n")
+    monkeypatch.setenv("FATHOM_ARM_FRAME_NOISE_POS_STD", "0.005")
+    s = load_settings(ArmSettings, cfg, state_rate_hz=300)
+    assert s.state_rate_hz == 300  # CLI beats YAML
+    assert s.frame_noise_pos_std == 0.005  # env beats YAML
+    assert s.buoyancy == 0.25 and s.seed == 4
+    assert s.valve_pose[:3] == [1.4, 0.1, -0.25]
+    with pytest.raises(ValueError, match="state_rate_hz"):
+        load_settings(ArmSettings, cfg, state_rate_hz=-1)

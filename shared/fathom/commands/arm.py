@@ -28,6 +28,7 @@ def add_arguments(parser) -> None:
     parser.add_argument("--frame-noise", dest="frame_noise_pos_std", type=float, help="perceived valve position noise std, m")
     parser.add_argument("--seed", type=int, help="seed of the perception noise")
     parser.add_argument("--stats-file", help="write the final loop statistics (JSON) here")
+    parser.add_argument("--connect-wait", dest="connect_wait_s", type=float, help="seconds to wait for the router at start (default 30)")
     parser.add_argument("--log-level", dest="log_level")
 
 
@@ -36,6 +37,7 @@ def run(args) -> int:
     import logging
     import os
     import signal
+    import sys
     import threading
 
     # the camera renders offscreen; the GL backend is chosen when mujoco is first imported
@@ -51,12 +53,17 @@ def run(args) -> int:
         headless=args.headless, time_scale=args.time_scale, duration_s=args.duration_s,
         state_rate_hz=args.state_rate_hz, frames_rate_hz=args.frames_rate_hz, camera_rate_hz=args.camera_rate_hz,
         frame_noise_pos_std=args.frame_noise_pos_std, seed=args.seed, log_level=args.log_level,
+        connect_wait_s=args.connect_wait_s,
     )
     logging.basicConfig(level=settings.log_level, format="%(asctime)s %(name)s %(levelname)s %(message)s")
     stop = threading.Event()
     for sig in (signal.SIGINT, signal.SIGTERM):
         signal.signal(sig, lambda *_: stop.set())
-    stats = serve(settings, stop)
+    try:
+        stats = serve(settings, stop)
+    except ConnectionError as exc:  # no router within connect_wait_s: one line, not a traceback
+        print(f"fathom arm: error: {exc}", file=sys.stderr)
+        return 1
     print("fathom arm: stopped " + json.dumps({k: round(v, 3) if isinstance(v, float) else v for k, v in stats.items()}), flush=True)
     if args.stats_file:
         with open(args.stats_file, "w") as fh:
