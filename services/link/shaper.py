@@ -73,6 +73,7 @@ class DirectionShaper:
         self._order = itertools.count()
         self.queue: deque[Packet] = deque()
         self.queued_bytes = 0.0
+        self._bytes_by_priority: dict[int, float] = {}  # what is queued, per priority
         self._in_flight: list[tuple[float, int, Packet]] = []  # heap by delivery time
         self._last_deliver = -math.inf
         self._drops: list[Drop] = []
@@ -108,7 +109,7 @@ class DirectionShaper:
             drops = self._make_room(now, packet)
         if not drops or drops[-1].packet is not packet:
             self.queue.append(packet)
-            self.queued_bytes += packet.size
+            self._count(packet, +1)
         self._drops.extend(drops)
         self._transmit_until(now)
         return drops
@@ -117,6 +118,9 @@ class DirectionShaper:
         # Evict the least important queued messages (oldest first among equals), but only
         # those strictly less important than the newcomer; otherwise the newcomer is dropped.
         need = self.queued_bytes + packet.size - self.cfg.queue()
+        evictable = sum(b for prio, b in self._bytes_by_priority.items() if prio > packet.priority)
+        if evictable < need:  # the common case under saturation: decided without a scan
+            return [Drop(packet, "queue_full", now)]
         victims = sorted((p for p in self.queue if p.priority > packet.priority),
                          key=lambda p: (-p.priority, p.order))
         chosen, freed = [], 0.0
@@ -129,10 +133,15 @@ class DirectionShaper:
             return [Drop(packet, "queue_full", now)]
         gone = {id(p) for p in chosen}
         self.queue = deque(p for p in self.queue if id(p) not in gone)
-        self.queued_bytes -= freed
+        for victim in chosen:
+            self._count(victim, -1)
         return [Drop(p, "queue_full", now) for p in chosen]
 
     # ---------------------------------------------------------------- time
+
+    def _count(self, packet: Packet, sign: int) -> None:
+        self.queued_bytes += sign * packet.size
+        self._bytes_by_priority[packet.priority] = self._bytes_by_priority.get(packet.priority, 0.0) + sign * packet.size
 
     def _tx_time(self, head: Packet) -> float:
         if math.isinf(self.bucket.rate):
@@ -156,7 +165,7 @@ class DirectionShaper:
             if t_tx > self._now:
                 return
             self.queue.popleft()
-            self.queued_bytes -= head.size
+            self._count(head, -1)
             head.t_tx = t_tx
             down = self.outages.cause(t_tx)
             if down is not None:
