@@ -122,5 +122,11 @@ def test_cli_records_a_file(tmp_path):
     assert res.returncode == 0, res.stderr
     assert "demo 1/1" in res.stderr
     assert load_dataset(out)["x"].shape == (1, 50, 7)
+    png = tmp_path / "demos.png"
+    shown = subprocess.run([sys.executable, "-m", "fathom", "demos", "show", str(out), "--plot", str(png)],
+                           capture_output=True, text=True, timeout=120)
+    assert shown.returncode == 0, shown.stderr
+    assert "1 demos x 50 samples" in shown.stdout
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 10_000
     bad = subprocess.run([sys.executable, "-m", "fathom", "demos", "show", str(tmp_path / "nope.npz")], capture_output=True, text=True, timeout=60)
     assert bad.returncode == 2 and "not found" in bad.stderr

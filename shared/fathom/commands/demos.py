@@ -18,6 +18,7 @@ def add_arguments(parser) -> None:
     rec.add_argument("--quiet", action="store_true", help="no progress lines")
     show = sub.add_parser("show", help="summarise a dataset file")
     show.add_argument("path")
+    show.add_argument("--plot", help="also draw the demonstrations into this PNG")
 
 
 def run(args) -> int:
@@ -34,6 +35,10 @@ def run(args) -> int:
         for i, d in enumerate(meta.get("demos", [])):
             print(f"  demo {i}: valve at {[round(v, 3) for v in d['valve_pose'][:3]]}, "
                   f"end error {1000 * d['end_pos_error_m']:.2f} mm / {d['end_rot_error_deg']:.2f} deg")
+        if args.plot:
+            from fathom.services.demos.plot import plot_dataset
+
+            print(f"wrote {plot_dataset(data, args.plot)}")
         return 0
     if action != "record":
         print("usage: fathom demos record|show ... (see fathom demos --help)", file=sys.stderr)
