@@ -271,6 +271,12 @@ class EngineCore:
         planner = self._get_planner()
         if planner is None or self._arm is None:
             return
+        try:
+            self._prediction(now, planner, out)
+        except ValueError as exc:  # a state the model cannot place: no prediction this time
+            out.events.append(f"no prediction: {exc}")
+
+    def _prediction(self, now: float, planner, out: EngineOutputs) -> None:
         if self._auto is not None and self._auto.plan is not None:
             poses = self._auto.plan.x[min(int(round((now - self._auto.plan_t0) / self.model.dt)), len(self._auto.plan.x) - 1):]
         else:
@@ -305,6 +311,10 @@ class EngineCore:
                     self._set_mode(now, MIXED, "operator confirmed", out)
 
         target = None
+        c = self.config
+        if self._arm is not None and not self._done and np.degrees(self._arm.valve_angle) >= c.turn_angle_deg - c.turn_tol_deg:
+            self._done = True  # turned, whoever drove it (the operator in mixed mode, or autonomy)
+            self._auto = None
         if self.model is None:
             self._set_mode(now, HOLD, "no model", out)
         elif not self._model_matches():

@@ -16,6 +16,8 @@ import numpy as np
 
 # Durations shorter than this (in steps) are treated as label noise and merged.
 MIN_SEGMENT = 2
+# Emission ratios below e^-MIN_LOG_RATIO (vs the best state at that step) are floored.
+MIN_LOG_RATIO = 200.0
 
 
 @dataclass(frozen=True)
@@ -171,7 +173,9 @@ def forward(
     loglik = 0.0
     if log_obs is not None:
         m = log_obs.max(axis=1, keepdims=True)
-        obs = np.exp(log_obs - m)
+        # Relative to the best state at each step; a floor of e^-MIN_LOG_RATIO keeps an
+        # outlying sample (a disturbance, motion the model never saw) from zeroing every path.
+        obs = np.exp(np.maximum(log_obs - m, -MIN_LOG_RATIO))
         loglik = float(m.sum())
     else:
         obs = None

@@ -1,0 +1,117 @@
+"""The operator core: what the operator stand-in sends, step by step (pure, clock-injected).
+
+Mixed mode: the scripted performance in the operator's own scene, with h_t computed by the
+synchronized model (Eqs. 11-12), at ``rate_hz``. Direct mode: the move-and-wait person of the
+baseline, commanding the robot's pose unmapped from the (delayed) feedback.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from fathom.scenario import OperatorPlan
+from fathom.services.arm.scene import BASE_POSE
+from fathom.tphsmm import TPHSMM, Frame
+from fathom.wire.messages import ArmState, EnginePrediction, EngineStatus, OperatorCommand, OperatorFrames, OperatorState
+
+from .direct import MoveAndWait
+from .script import HOME_TOOL_POSE, TaskScript
+
+FRAMES_PERIOD_S = 2.0  # operator frames are re-sent so a late engine still gets them
+
+
+@dataclass
+class OperatorOutputs:
+    state: OperatorState | None = None
+    frames: OperatorFrames | None = None
+    command: OperatorCommand | None = None
+    events: list[str] = field(default_factory=list)
+
+
+class OperatorCore:
+    def __init__(self, plan: OperatorPlan, model: TPHSMM, operator_valve, *, robot_valve=None,
+                 start_time: float = 0.0, base_pose=BASE_POSE):
+        self.plan = plan
+        self.model = model
+        self.valve = np.asarray(operator_valve, dtype=float)
+        self.base = np.asarray(base_pose, dtype=float)
+        names = model.metadata["frame_names"]
+        self.frame_poses = dict(zip(names, [self.base, self.valve]))
+        self.mapper = model.mapper([Frame.from_pose(self.frame_poses[n]) for n in names])
+        self.t_start = start_time + plan.start_delay_s
+        self.script = TaskScript(self.valve, seed=plan.seed, speed=plan.speed, hesitations=plan.hesitations, tremor_m=plan.tremor_m)
+        self.direct = None
+        if plan.mode == "direct":
+            if robot_valve is None:
+                raise ValueError("direct teleoperation needs the robot's valve pose (what the video shows)")
+            self.direct = MoveAndWait(robot_valve, HOME_TOOL_POSE, seed=plan.seed)
+        self._period = 1.0 / plan.rate_hz
+        self._next = self.t_start
+        self._seq = 0
+        self._frames_at = -1e9
+        self._cmd_seq = 0
+        self._asked = False
+        self._confirmed = False
+        self._was_autonomous = False
+        self.engine_status: EngineStatus | None = None
+        self.prediction: EnginePrediction | None = None
+        self.pose_log: list[tuple[float, np.ndarray, np.ndarray]] = []  # (t, pose, h)
+
+    @property
+    def nominal_duration_s(self) -> float:
+        """How long the scripted performance takes (for cuts at a fraction of the task)."""
+        return self.script.duration_s
+
+    def finished(self, now: float) -> bool:
+        if self.direct is not None:
+            return self.direct.phase == "done"
+        return now >= self.t_start + self.script.duration_s
+
+    # inputs (arriving over the downlink)
+    def on_engine_status(self, now: float, msg: EngineStatus) -> None:
+        self.engine_status = msg
+
+    def on_prediction(self, now: float, msg: EnginePrediction) -> None:
+        self.prediction = msg
+
+    def on_arm_state(self, now: float, msg: ArmState) -> None:
+        if self.direct is not None:
+            self.direct.on_feedback(now, msg.tool_pose, msg.tool_twist, msg.grasped, msg.valve_angle)
+
+    def _command(self, now: float, what: str, out: OperatorOutputs) -> None:
+        self._cmd_seq += 1
+        out.command = OperatorCommand(seq=self._cmd_seq, stamp=now, command=what)
+        out.events.append(f"command: {what}")
+
+    def step(self, now: float) -> OperatorOutputs:
+        out = OperatorOutputs()
+        if now - self._frames_at >= FRAMES_PERIOD_S:
+            self._frames_at = now
+            names = list(self.frame_poses)
+            out.frames = OperatorFrames(seq=self._seq + 1, stamp=now, names=names, poses=[tuple(self.frame_poses[n]) for n in names])
+        p = self.plan
+        if p.request_autonomous_at_s is not None and not self._asked and now >= self.t_start + p.request_autonomous_at_s:
+            self._asked = True
+            self._command(now, "request_autonomous", out)
+        status = self.engine_status
+        if status is not None and status.mode == "autonomous":
+            self._was_autonomous = True
+        if p.confirm_after_restore and self._was_autonomous and status is not None and status.link_up and not self._confirmed:
+            self._confirmed = True
+            self._command(now, "confirm", out)
+        if now < self._next or now < self.t_start:
+            return out
+        self._next = max(self._next + self._period, now)
+        self._seq += 1
+        if self.direct is not None:
+            pose = self.direct.step(now)
+            h = np.zeros(0)
+        else:
+            pose = self.script.pose(now - self.t_start)
+            h = self.mapper.importance(pose)  # Eqs. 11-12 on the operator's side
+        self.pose_log.append((now, pose, h))
+        out.state = OperatorState(seq=self._seq, stamp=now, model_id=self.model.short_id, pose=tuple(pose),
+                                  h=tuple(float(v) for v in h), direct=self.direct is not None)
+        return out

@@ -1,0 +1,119 @@
+"""The simulated operator of the direct-teleoperation baseline (Sect. 5.4-5.5): move and wait.
+
+Without a local model of the task, a person under a ~0.6 s round trip watches the (delayed)
+video, makes a small move toward where the handle looks to be, waits until the picture shows
+the arm has settled, and repeats. The video is stood in for by what it would show: the delayed
+arm state and the valve pose estimated from the picture (with an estimation error). Pure and
+clock-injected.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from fathom.services.arm import scene
+from fathom.tphsmm import quaternion as quat
+
+from .script import minimum_jerk
+
+
+class MoveAndWait:
+    def __init__(self, robot_valve, start_pose, *, seed: int = 0, gain: float = 0.6, move_s: float = 0.7,
+                 max_step_m: float = 0.12, max_step_deg: float = 25.0, settle_speed: float = 0.01,
+                 pos_tol: float = 0.006, rot_tol_deg: float = 3.0, estimate_error_m: float = 0.003,
+                 turn_step_deg: float = 30.0, turn_deg: float = 95.0, reaction_s: float = 0.3):
+        rng = np.random.default_rng(seed)
+        valve = np.asarray(robot_valve, dtype=float)
+        seen = valve.copy()
+        seen[:3] += rng.normal(0.0, estimate_error_m, 3)  # where the handle looks to be
+        self.goal = scene.grasp_pose(seen)
+        self.axis = quat.to_rotation_matrix(valve[3:])[:, 2]
+        self.gain, self.move_s, self.reaction_s = gain, move_s, reaction_s
+        self.max_step_m, self.max_step = max_step_m, np.radians(max_step_deg)
+        self.settle_speed, self.pos_tol, self.rot_tol = settle_speed, pos_tol, np.radians(rot_tol_deg)
+        self.turn_step, self.turn_total = np.radians(turn_step_deg), np.radians(turn_deg)
+        self.command = np.asarray(start_pose, dtype=float)
+        self.phase = "look"  # look -> move -> wait -> ... -> turn moves -> done
+        self._from = self.command.copy()
+        self._to = self.command.copy()
+        self._t0 = 0.0
+        self._t_end = 0.0
+        self._seen: list[tuple[float, np.ndarray, bool, float, float]] = []  # (t_arrival, pose, grasped, angle, speed)
+        self.moves = 0
+        self.directions: list[np.ndarray] = []
+
+    def on_feedback(self, now: float, tool_pose, tool_twist, grasped: bool, valve_angle: float) -> None:
+        speed = float(np.linalg.norm(np.asarray(tool_twist[:3])))
+        self._seen.append((now, np.asarray(tool_pose, dtype=float), grasped, float(valve_angle), speed))
+        if len(self._seen) > 50:
+            del self._seen[:-50]
+
+    def _settled(self, now: float) -> bool:
+        """The picture shows the arm at rest, in frames that arrived after the move ended."""
+        after = [s for s in self._seen if s[0] >= self._t_end + self.reaction_s]
+        return len(after) >= 2 and all(s[4] < self.settle_speed for s in after[-2:])
+
+    def _plan_move(self, now: float, target: np.ndarray) -> None:
+        seen_pose = self._seen[-1][1]
+        err_p = target[:3] - seen_pose[:3]
+        step_p = self.gain * err_p if np.linalg.norm(err_p) > 3 * self.pos_tol else err_p
+        n = np.linalg.norm(step_p)
+        if n > self.max_step_m:
+            step_p *= self.max_step_m / n
+        r = quat.rotation_error(target[3:], quat.align_hemisphere(seen_pose[3:], target[3:]))
+        step_r = self.gain * r if np.linalg.norm(r) > 3 * self.rot_tol else r
+        a = np.linalg.norm(step_r)
+        if a > self.max_step:
+            step_r *= self.max_step / a
+        self._from = self.command.copy()
+        self._to = np.concatenate([self.command[:3] + step_p, quat.mul(quat.exp(step_r / 2), quat.align_hemisphere(self.command[3:], target[3:]))])
+        if np.linalg.norm(step_p) > 1e-4:
+            self.directions.append(step_p / np.linalg.norm(step_p))
+        self._t0, self._t_end = now, now + self.move_s
+        self.moves += 1
+        self.phase = "move" if self.phase != "turn" else "turn-move"
+
+    def step(self, now: float) -> np.ndarray:
+        """The pose commanded to the robot now (sent unmapped: direct teleoperation)."""
+        if self.phase in ("move", "turn-move"):
+            u = minimum_jerk((now - self._t0) / self.move_s)
+            r = quat.log(quat.mul(self._to[3:], quat.conj(self._from[3:])))
+            self.command = np.concatenate([self._from[:3] + (self._to[:3] - self._from[:3]) * u, quat.mul(quat.exp(u * r), self._from[3:])])
+            if now >= self._t_end:
+                self.phase = "wait" if self.phase == "move" else "turn-wait"
+            return self.command
+        if not self._seen:
+            return self.command
+        t_seen, pose, grasped, angle, _ = self._seen[-1]
+        if self.phase == "done":
+            return self.command
+        if self.phase == "look" or (self.phase in ("wait", "turn-wait") and self._settled(now)):
+            if angle >= self.turn_total - np.radians(6.0):
+                self.phase = "done"
+                return self.command
+            if grasped:
+                # turn in steps about the valve axis, watching the valve each time
+                self.phase = "turn"
+                step = min(self.turn_step, self.turn_total - angle)
+                target = np.concatenate([pose[:3], quat.mul(quat.from_axis_angle(self.axis, step), pose[3:])])
+                self._from = self.command.copy()
+                self._to = np.concatenate([self.command[:3], quat.mul(quat.from_axis_angle(self.axis, step), self.command[3:])])
+                self._t0, self._t_end = now, now + self.move_s * 1.5
+                self.moves += 1
+                self.phase = "turn-move"
+                return self.command
+            close = np.linalg.norm(pose[:3] - self.goal[:3]) < self.pos_tol and quat.angle_between(pose[3:], self.goal[3:]) < self.rot_tol
+            if close:
+                self.phase = "wait"  # on the handle: the grasp closes by itself, keep still
+                self._t_end = now
+                return self.command
+            self._plan_move(now, self.goal)
+        return self.command
+
+    def direction_changes(self) -> float:
+        """Average change of direction between consecutive moves (rad), as in Fig. 11."""
+        if len(self.directions) < 2:
+            return 0.0
+        d = np.array(self.directions)
+        cos = np.clip(np.sum(d[1:] * d[:-1], axis=1), -1.0, 1.0)
+        return float(np.mean(np.arccos(cos)))

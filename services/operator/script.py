@@ -1,0 +1,102 @@
+"""A scripted, human-like valve task in the operator's local scene (pure, seeded).
+
+Reach: minimum-jerk from the rest pose to a stand-off in front of the handle, bowed through a
+via-point, with hesitations (pauses) and a physiological tremor; then straight in to the handle,
+a short dwell (the grasp), and a 90-degree turn about the valve axis.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from fathom.services.arm import scene
+from fathom.tphsmm import quaternion as quat
+
+#: the arm's tool pose at its home configuration (ROV frame); the operator starts there too.
+HOME_TOOL_POSE = np.array([1.218, 0.0, -0.1534, 0.0, 0.7071067811865476, 0.0, 0.7071067811865476])
+
+
+def minimum_jerk(s):
+    s = np.clip(s, 0.0, 1.0)
+    return 10 * s**3 - 15 * s**4 + 6 * s**5
+
+
+@dataclass(frozen=True)
+class Segment:
+    t0: float
+    t1: float
+    p0: np.ndarray
+    p1: np.ndarray
+    q0: np.ndarray
+    q1: np.ndarray
+    bulge: np.ndarray  # sideways via-point offset at mid-segment (m)
+    turn_axis: np.ndarray | None = None  # for the turn: rotate q0 about this axis by ...
+    turn_angle: float = 0.0
+
+
+class TaskScript:
+    """pose(t) of one scripted performance, t in seconds from the operator's start."""
+
+    def __init__(self, valve_pose, *, seed: int = 0, speed: float = 1.0, hesitations: int = 1,
+                 tremor_m: float = 0.002, turn_deg: float = 95.0, start_pose=HOME_TOOL_POSE):
+        rng = np.random.default_rng(seed)
+        valve = np.asarray(valve_pose, dtype=float)
+        start = np.asarray(start_pose, dtype=float)
+        standoff = rng.uniform(0.06, 0.10)
+        pre = scene.pregrasp_pose(valve, standoff)
+        grasp = scene.grasp_pose(valve)
+        approach_s = rng.uniform(1.4, 1.9) / speed
+        final_s = rng.uniform(0.8, 1.1) / speed
+        dwell_s = rng.uniform(0.3, 0.5)
+        turn_s = rng.uniform(2.2, 2.8) / speed
+        q_start = quat.align_hemisphere(start[3:], pre[3:])
+        segs: list[Segment] = []
+        t = 0.0
+        # the reach, cut where the operator hesitates
+        cuts = np.sort(rng.uniform(0.25, 0.75, hesitations))
+        bulge = rng.normal(0.0, 0.025, 3)
+        fractions = np.concatenate([[0.0], cuts, [1.0]])
+        path_p = lambda f: start[:3] + (pre[:3] - start[:3]) * f  # noqa: E731
+        path_q = lambda f: quat.mul(quat.exp(f * quat.log(quat.mul(pre[3:], quat.conj(q_start)))), q_start)  # noqa: E731
+        for a, b in zip(fractions[:-1], fractions[1:]):
+            dur = approach_s * (b - a)
+            segs.append(Segment(t, t + dur, path_p(a), path_p(b), path_q(a), path_q(b), bulge * np.sin(np.pi * (a + b) / 2) * (b - a) * 2))
+            t += dur
+            if b < 1.0:
+                pause = rng.uniform(0.2, 0.5) / speed
+                segs.append(Segment(t, t + pause, path_p(b), path_p(b), path_q(b), path_q(b), np.zeros(3)))
+                t += pause
+        segs.append(Segment(t, t + final_s, pre[:3], grasp[:3], pre[3:], quat.align_hemisphere(grasp[3:], pre[3:]), np.zeros(3)))
+        t += final_s
+        segs.append(Segment(t, t + dwell_s, grasp[:3], grasp[:3], segs[-1].q1, segs[-1].q1, np.zeros(3)))
+        t += dwell_s
+        self.reach_end_s = t
+        axis = quat.to_rotation_matrix(valve[3:])[:, 2]
+        segs.append(Segment(t, t + turn_s, grasp[:3], grasp[:3], segs[-1].q1, segs[-1].q1, np.zeros(3), axis, np.radians(turn_deg)))
+        t += turn_s
+        self.segments = segs
+        self.duration_s = t
+        self.grasp_pose = grasp
+        self.tremor_m = tremor_m
+        self._tremor_f = rng.uniform(1.0, 2.2, 3)
+        self._tremor_ph = rng.uniform(0, 2 * np.pi, 3)
+
+    def pose(self, t: float) -> np.ndarray:
+        seg = self.segments[-1]
+        for s in self.segments:
+            if t < s.t1:
+                seg = s
+                break
+        u = minimum_jerk((t - seg.t0) / max(seg.t1 - seg.t0, 1e-9))
+        p = seg.p0 + (seg.p1 - seg.p0) * u + seg.bulge * np.sin(np.pi * u)
+        if seg.turn_axis is not None:
+            q = quat.mul(quat.from_axis_angle(seg.turn_axis, seg.turn_angle * u), seg.q0)
+        else:
+            r = quat.log(quat.mul(seg.q1, quat.conj(seg.q0)))
+            q = quat.mul(quat.exp(u * r), seg.q0)
+        # tremor fades out at the handle (the hand rests on it)
+        fade = 1.0 if t < self.reach_end_s - 1.0 else max(0.0, self.reach_end_s - t)
+        p = p + fade * self.tremor_m * np.sin(2 * np.pi * self._tremor_f * t + self._tremor_ph)
+        return np.concatenate([p, quat.normalize(q)])

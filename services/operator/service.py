@@ -1,0 +1,114 @@
+"""``fathom operator``: the onshore VR stand-in's Zenoh shell around :class:`OperatorCore`.
+
+Gets the synchronized model from the onshore registry, then performs the scenario's task in
+its own scene and publishes its state (50 Hz), frames and commands, signed, to the link.
+Listens to what comes down: engine status and predicted motion (what the operator's display
+would show, Sect. 5.6), and in direct mode the arm state and camera frames it closes the loop on.
+"""
+
+from __future__ import annotations
+
+import logging
+import signal
+import threading
+import time
+
+from fathom.bus import open_session
+from fathom.bus.subscribe import Inbox, subscribe
+from fathom.scenario import load_scenario
+from fathom.tphsmm import TPHSMM
+from fathom.wire import keys
+from fathom.wire.auth import Signer, Verifier, require_key
+from fathom.wire.codec import WireError, decode, encode
+from fathom.wire.messages import ArmState, CameraFrame, EnginePrediction, EngineStatus
+
+from .core import OperatorCore
+from .settings import OperatorSettings
+
+log = logging.getLogger("fathom.operator")
+READY_LINE = "fathom operator ready"
+
+_DOWN = {keys.ENGINE_STATUS: EngineStatus, keys.ENGINE_PREDICTION: EnginePrediction, keys.ARM_STATE_DOWN: ArmState,
+         keys.ARM_CAMERA: CameraFrame}
+
+
+def fetch_model(session, settings: OperatorSettings, key, stop: threading.Event) -> TPHSMM | None:
+    from fathom.services.registry.client import RegistryClient
+
+    if settings.model_file is not None:
+        return TPHSMM.load(settings.model_file)
+    client = RegistryClient(session, key=key, timeout=5.0)
+    while not stop.is_set():
+        try:
+            return TPHSMM.from_bytes(client.get(settings.task, settings.model_ref))
+        except (TimeoutError, ValueError) as exc:
+            log.warning("model %s@%s not available yet: %s", settings.task, settings.model_ref, exc)
+            stop.wait(1.0)
+    return None
+
+
+def main(settings: OperatorSettings) -> int:
+    logging.basicConfig(level=settings.log_level.upper(), format="%(asctime)s %(name)s %(levelname)s %(message)s")
+    key = require_key(settings)
+    scenario = load_scenario(settings.scenario)
+    stop = threading.Event()
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(sig, lambda *_: stop.set())
+    signer, verifier = Signer(key), Verifier(key)
+    counts = {"video_frames": 0, "video_bytes": 0, "status": 0, "predictions": 0, "rejected": 0}
+    try:
+        session = open_session(settings.router)
+    except ConnectionError as exc:
+        log.error("%s", exc)
+        return 1
+    with session:
+        model = fetch_model(session, settings, key, stop)
+        if model is None:
+            return 1
+        log.info("model %s (%s) synchronized", model.short_id, model.task)
+        inbox = Inbox()
+        subs = [subscribe(session, k, inbox)[0] for k in _DOWN]
+        clock = time.monotonic
+        core = OperatorCore(scenario.operator, model, scenario.scene.operator_valve,
+                            robot_valve=scenario.scene.robot_valve, start_time=clock())
+        print(READY_LINE, flush=True)
+        end = clock() + (settings.run_for_s or scenario.time_limit_s + scenario.operator.start_delay_s)
+        period = 1.0 / settings.loop_hz
+        try:
+            while not stop.is_set() and clock() < end:
+                for item in inbox.drain():
+                    if not verifier.verify(item.key, item.payload, item.attachment, time.time()):
+                        counts["rejected"] += 1
+                        continue
+                    try:
+                        msg = decode(item.payload, _DOWN[item.key])
+                    except WireError:
+                        counts["rejected"] += 1
+                        continue
+                    if isinstance(msg, EngineStatus):
+                        counts["status"] += 1
+                        if core.engine_status is None or core.engine_status.mode != msg.mode:
+                            log.info("engine: %s (link %s)", msg.mode, msg.link_health)
+                        core.on_engine_status(item.t_recv, msg)
+                    elif isinstance(msg, EnginePrediction):
+                        counts["predictions"] += 1
+                        core.on_prediction(item.t_recv, msg)
+                    elif isinstance(msg, ArmState):
+                        core.on_arm_state(item.t_recv, msg)
+                    else:
+                        counts["video_frames"] += 1
+                        counts["video_bytes"] += len(msg.jpeg)
+                out = core.step(clock())
+                for event in out.events:
+                    log.info("%s", event)
+                for k, msg in ((keys.OPERATOR_FRAMES, out.frames), (keys.OPERATOR_STATE, out.state), (keys.OPERATOR_COMMAND, out.command)):
+                    if msg is not None:
+                        payload = encode(msg)
+                        session.put(k, payload, attachment=signer.sign(k, payload, time.time()))
+                stop.wait(period)
+        finally:
+            for sub in subs:
+                sub.undeclare()
+    log.info("stopped: %s", counts)
+    print(f"fathom operator: stopped {counts}", flush=True)
+    return 0

@@ -1,0 +1,222 @@
+"""``fathom sim``: the whole system in one process on a virtual clock (no Zenoh).
+
+The same cores as the services: operator, link shaper (LinkCore), engine and arm (ArmCore at
+1 kHz). Messages are the real wire messages, encoded to count their bytes; the link delays,
+drops and cuts them as the service would, heartbeats included. Deterministic for a seed.
+Not exercised here (``fathom up`` does): Zenoh transport, authentication (its 37 B envelope is
+counted), and model synchronisation through the registry (the engine starts with the model).
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+
+import numpy as np
+
+from fathom.runner.result import ScenarioResult, summarize_bandwidth
+from fathom.scenario import Scenario
+from fathom.services.arm import scene
+from fathom.services.arm.core import ArmCore
+from fathom.services.arm.wire_convert import frames_to_wire, state_to_wire, target_from_wire
+from fathom.services.engine.config import EngineConfig
+from fathom.services.engine.core import EngineCore
+from fathom.services.link.core import LinkCore
+from fathom.services.link.profile import load_profile
+from fathom.services.operator.core import OperatorCore
+from fathom.tphsmm import TPHSMM
+from fathom.tphsmm import quaternion as quat
+from fathom.wire import keys
+from fathom.wire.auth import ENVELOPE_BYTES
+from fathom.wire.codec import encode
+from fathom.wire.messages import CameraFrame, Heartbeat
+
+ARM_DT = 0.001
+ENGINE_RATE_HZ = 200.0
+STATE_DOWN_HZ = 5.0
+FRAMES_HZ = 10.0
+CAMERA_HZ = 25.0
+
+
+class _Camera:
+    """Offscreen wrist-camera JPEGs for the direct baseline (real bytes for the accounting)."""
+
+    def __init__(self, arm: ArmCore, width: int = 320, height: int = 240, quality: int = 70):
+        import mujoco
+
+        from fathom.services.arm.camera import encode_jpeg
+
+        self._mj = mujoco
+        self._encode = encode_jpeg
+        self._data = mujoco.MjData(arm.mj_model)
+        self._renderer = mujoco.Renderer(arm.mj_model, height, width)
+        self._arm = arm
+        self.quality = quality
+        self.size = (width, height)
+
+    def frame(self) -> bytes:
+        self._data.qpos[:] = self._arm.mj_data.qpos
+        self._mj.mj_forward(self._arm.mj_model, self._data)
+        self._renderer.update_scene(self._data, camera="arm_cam")
+        return self._encode(self._renderer.render(), self.quality)
+
+    def close(self) -> None:
+        self._renderer.close()
+
+
+def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None = None,
+            progress: Callable[[str], None] | None = None, video: bool | None = None) -> ScenarioResult:
+    t_wall = time.perf_counter()
+    seed = scenario.operator.seed if seed is None else seed
+    model = model or TPHSMM.load(scenario.path(scenario.model))
+    sc = scenario
+    robot_valve = np.asarray(sc.scene.robot_valve, dtype=float)
+    arm = ArmCore(valve_pose=robot_valve.tolist(), dt=ARM_DT, frame_noise_pos_std=sc.scene.perception_noise_m,
+                  frame_bias_pos=sc.scene.perception_bias_m, seed=seed)
+    engine = EngineCore(EngineConfig(restore_policy=sc.engine.restore_policy, operator_timeout_s=sc.engine.operator_timeout_s), model)
+    op_plan = sc.operator.model_copy(update={"seed": seed})
+    operator = OperatorCore(op_plan, model, sc.scene.operator_valve, robot_valve=robot_valve)
+    profile = load_profile(sc.path(sc.link.profile))
+    link = LinkCore(profile, 0.0, seed=sc.link.seed + seed)
+    direct = sc.operator.mode == "direct"
+    camera = None
+    if (direct if video is None else video):
+        try:
+            camera = _Camera(arm)
+        except Exception as exc:  # no offscreen GL here: the video bytes cannot be measured
+            if progress:
+                progress(f"no offscreen rendering ({exc}); video not simulated")
+    t0_op = operator.t_start
+    cuts = [(t0_op + o.start_s, o.duration_s) for o in sc.link.outages]
+    if sc.link.cut_at_fraction is not None:
+        cuts.append((t0_op + sc.link.cut_at_fraction * operator.nominal_duration_s, None))
+    cuts.sort(key=lambda c: c[0])
+    hb_period = 1.0 / profile.heartbeat_hz
+    last_hb_up = -1e9
+    hb_seq = 0
+    target = None
+    out = arm.step(0.0, None)
+    n_engine = int(round(1.0 / (ENGINE_RATE_HZ * ARM_DT)))
+    n_down = int(round(1.0 / (STATE_DOWN_HZ * ARM_DT)))
+    n_frames = int(round(1.0 / (FRAMES_HZ * ARM_DT)))
+    n_cam = int(round(1.0 / (CAMERA_HZ * ARM_DT)))
+    grasp = None  # (t, pos err, rot err)
+    done_at = None
+    seq = 0
+    limit = t0_op + sc.time_limit_s
+    steps = int(np.ceil(limit / ARM_DT))
+    next_progress = 5.0
+
+    def send(now, direction, key, msg, item=None):
+        payload = encode(msg) if not isinstance(msg, bytes) else msg
+        link.offer(now, direction, key, len(payload), ENVELOPE_BYTES, item=(key, msg if item is None else item))
+
+    for i in range(steps):
+        now = i * ARM_DT
+        # scheduled cuts through the control path
+        while cuts and now >= cuts[0][0]:
+            link.cut(now, cuts.pop(0)[1])
+        # the onshore operator
+        o_out = operator.step(now)
+        for key, msg in ((keys.OPERATOR_FRAMES, o_out.frames), (keys.OPERATOR_STATE, o_out.state), (keys.OPERATOR_COMMAND, o_out.command)):
+            if msg is not None:
+                send(now, "uplink", key, msg)
+        if now - last_hb_up >= hb_period:
+            last_hb_up = now
+            hb_seq += 1
+            for direction in ("uplink", "downlink"):
+                send(now, direction, keys.LINK_HEARTBEAT_UP if direction == "uplink" else keys.LINK_HEARTBEAT_DOWN,
+                     Heartbeat(seq=hb_seq, stamp=now, direction=direction))
+        # what the link delivers by now
+        for d in link.advance(now):
+            key, msg = d.item
+            if d.direction == "uplink":
+                if key == keys.OPERATOR_STATE:
+                    engine.on_operator_state(now, msg)
+                elif key == keys.OPERATOR_FRAMES:
+                    engine.on_operator_frames(now, msg)
+                elif key == keys.OPERATOR_COMMAND:
+                    engine.on_command(now, msg)
+                elif key == keys.LINK_HEARTBEAT_UP:
+                    engine.last_heartbeat = now
+            else:
+                if key == keys.ENGINE_STATUS:
+                    operator.on_engine_status(now, msg)
+                elif key == keys.ENGINE_PREDICTION:
+                    operator.on_prediction(now, msg)
+                elif key == keys.ARM_STATE_DOWN:
+                    operator.on_arm_state(now, msg)
+        # the offshore engine
+        if i % n_engine == 0:
+            seq += 1
+            state_msg = state_to_wire(out, seq, now)
+            engine.on_arm_state(now, state_msg)
+            if i % n_frames == 0:
+                names, poses = arm.perceived_frames()
+                engine.on_perceived_frames(now, frames_to_wire(names, poses, seq, now))
+            hb_age = now - getattr(engine, "last_heartbeat", -1e9)
+            engine.on_link_health(now, "up" if hb_age <= 1.5 else "outage")
+            e_out = engine.step(now)
+            if e_out.target is not None:
+                target = target_from_wire(e_out.target)
+            if e_out.status is not None:
+                send(now, "downlink", keys.ENGINE_STATUS, e_out.status)
+            if e_out.prediction is not None:
+                send(now, "downlink", keys.ENGINE_PREDICTION, e_out.prediction)
+        if i % n_down == 0:
+            send(now, "downlink", keys.ARM_STATE_DOWN, state_to_wire(out, seq, now))
+        if camera is not None and i % n_cam == 0:
+            jpeg = camera.frame()
+            frame = CameraFrame(seq=i, stamp=now, width=camera.size[0], height=camera.size[1], jpeg=jpeg)
+            send(now, "downlink", keys.ARM_CAMERA, frame)
+        # the arm, 1 kHz
+        out = arm.step(now, target)
+        if out.grasped and grasp is None:
+            handle = scene.grasp_pose(robot_valve)
+            grasp = (now, float(np.linalg.norm(out.tool_pose[:3] - handle[:3])), float(np.degrees(quat.angle_between(out.tool_pose[3:], handle[3:]))))
+        if np.degrees(out.valve_angle) >= sc.success.turn_deg and done_at is None:
+            done_at = now
+        if done_at is not None and now >= done_at + 0.5 and (not direct or operator.finished(now) or True):
+            break
+        if progress and now >= next_progress:
+            next_progress += 5.0
+            progress(f"t={now:5.1f}s mode={engine.mode:<10} link={link.state(now):<6} to-handle={out.handle_pos_error:.3f} m valve={np.degrees(out.valve_angle):5.1f} deg")
+    if camera is not None:
+        camera.close()
+    sim_s = now
+    modes = [(t - t0_op, m, r) for t, m, r in engine.timeline]
+    autonomous = any(m == "autonomous" for _, m, _ in modes)
+    success = done_at is not None
+    reason = "valve turned" if success else f"valve at {np.degrees(out.valve_angle):.1f} deg after {sc.time_limit_s:.0f} s"
+    if success and sc.success.require_autonomous and not autonomous:
+        success, reason = False, "finished without the autonomous mode the scenario asks for"
+    if success and grasp is not None and (grasp[1] > sc.success.pos_tol_m or grasp[2] > sc.success.rot_tol_deg):
+        success, reason = False, f"grasped {grasp[1]*100:.1f} cm / {grasp[2]:.1f} deg off the handle"
+    return ScenarioResult(
+        scenario=sc.name, runner="sim", success=success, reason=reason,
+        time_to_complete_s=None if done_at is None else done_at - t0_op,
+        grasp_time_s=None if grasp is None else grasp[0] - t0_op,
+        grasp_pos_error_m=None if grasp is None else grasp[1],
+        grasp_rot_error_deg=None if grasp is None else grasp[2],
+        valve_angle_deg=float(np.degrees(out.valve_angle)),
+        modes=modes, autonomous=autonomous,
+        operator_moves=operator.direct.moves if operator.direct is not None else None,
+        direction_change_rad=operator.direct.direction_changes() if operator.direct is not None else _direction_changes(operator.pose_log),
+        bandwidth=summarize_bandwidth(link.stats(now)), wall_s=time.perf_counter() - t_wall, sim_s=sim_s, seed=seed,
+    )
+
+
+def _direction_changes(pose_log, min_step: float = 0.01) -> float:
+    """Mean change of direction between successive ``min_step`` moves of the operator (rad)."""
+    pts = [p[:3] for _, p, _ in pose_log]
+    if len(pts) < 3:
+        return 0.0
+    kept = [pts[0]]
+    for p in pts[1:]:
+        if np.linalg.norm(p - kept[-1]) >= min_step:
+            kept.append(p)
+    d = np.diff(np.array(kept), axis=0)
+    if len(d) < 2:
+        return 0.0
+    d /= np.linalg.norm(d, axis=1, keepdims=True)
+    return float(np.mean(np.arccos(np.clip(np.sum(d[1:] * d[:-1], axis=1), -1.0, 1.0))))
