@@ -102,7 +102,6 @@ def reference(style: ExpertStyle, start: np.ndarray, valve_pose: np.ndarray, t: 
     t_a0 = style.onset_s
     t_a1 = t_a0 + style.approach_s
     t_f0 = t_a1 + style.pause_s
-    t_f1 = t_f0 + style.final_s
     tau_a = np.clip((t - t_a0) / style.approach_s, 0.0, 1.0)
     s_a = _min_jerk(tau_a**style.speed_skew)
     s_f = _min_jerk((t - t_f0) / style.final_s)

@@ -1,7 +1,6 @@
 """The arm service on real Zenoh (router on a free loopback port, scouting off)."""
 
 import json
-import math
 import subprocess
 import sys
 import threading
