@@ -109,6 +109,8 @@ class ArmService:
         """Run the loop until ``stop`` is set (or duration_s elapsed); returns the statistics."""
         s = self.settings
         dt = self.core.dt
+        if s.rt_priority and not s.headless:
+            _raise_priority(s.rt_priority)
         if s.headless:
             sched = VirtualSchedule(dt, self.stats, s.time_scale)
         else:
@@ -140,6 +142,18 @@ class ArmService:
         if self._camera is not None:
             self.counts["camera"] = self._camera.published
         return {**self.stats.summary(), **self.counts, "sim_time_s": self.core.sim_time}
+
+
+def _raise_priority(priority: int) -> None:
+    """SCHED_FIFO for the calling (loop) thread, so other processes cannot preempt a step.
+    Needs CAP_SYS_NICE; without it the loop runs on at normal priority, with a warning."""
+    import os
+
+    try:
+        os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(priority))
+        log.info("loop thread runs SCHED_FIFO priority %d", priority)
+    except (AttributeError, PermissionError, OSError) as exc:
+        log.warning("could not raise the loop to SCHED_FIFO %d (%s); running at normal priority", priority, exc)
 
 
 def serve(settings: ArmSettings, stop: threading.Event) -> dict:

@@ -28,6 +28,7 @@ def add_arguments(parser) -> None:
     parser.add_argument("--frame-noise", dest="frame_noise_pos_std", type=float, help="perceived valve position noise std, m")
     parser.add_argument("--seed", type=int, help="seed of the perception noise")
     parser.add_argument("--stats-file", help="write the final loop statistics (JSON) here")
+    parser.add_argument("--rt-priority", dest="rt_priority", type=int, help="SCHED_FIFO priority of the loop (needs CAP_SYS_NICE; default 0: off)")
     parser.add_argument("--connect-wait", dest="connect_wait_s", type=float, help="seconds to wait for the router at start (default 30)")
     parser.add_argument("--log-level", dest="log_level")
 
@@ -53,7 +54,7 @@ def run(args) -> int:
         headless=args.headless, time_scale=args.time_scale, duration_s=args.duration_s,
         state_rate_hz=args.state_rate_hz, frames_rate_hz=args.frames_rate_hz, camera_rate_hz=args.camera_rate_hz,
         frame_noise_pos_std=args.frame_noise_pos_std, seed=args.seed, log_level=args.log_level,
-        connect_wait_s=args.connect_wait_s,
+        connect_wait_s=args.connect_wait_s, rt_priority=args.rt_priority,
     )
     logging.basicConfig(level=settings.log_level, format="%(asctime)s %(name)s %(levelname)s %(message)s")
     stop = threading.Event()
