@@ -1,0 +1,27 @@
+"""``fathom up [SCENARIO]``: run the whole system locally (processes on loopback), in real time."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+NAME = "up"
+HELP = "start routers, registry, link, engine, arm and operator locally and run a scenario (default mixed-geo)"
+
+
+def add_arguments(parser) -> None:
+    parser.add_argument("scenario", nargs="?", default="mixed-geo", help="scenario name or file (default mixed-geo)")
+    parser.add_argument("--runs", type=Path, default=None, help="where runs/<id>/ go (default ./runs)")
+
+
+def run(args) -> int:
+    from fathom.runner.up import run_up
+    from fathom.scenario import ROOT, load_scenario
+
+    scenario = load_scenario(args.scenario)
+    result, run_dir = run_up(scenario, runs_dir=args.runs or ROOT / "runs")
+    verdict = "SUCCESS" if result.success else "FAILED"
+    t = "-" if result.time_to_complete_s is None else f"{result.time_to_complete_s:.1f} s"
+    print(f"[up] {scenario.name}: {verdict} ({result.reason}); time to complete {t}; modes: "
+          + " -> ".join(m for _, m, _ in result.modes))
+    print(f"[up] run folder: {run_dir}")
+    return 0 if result.success else 1

@@ -1,0 +1,236 @@
+"""``fathom up [SCENARIO]``: the whole system as local processes on loopback, in real time.
+
+Two routers (onshore, offshore), the registry (seeded with the example model when empty), the
+link with the scenario's profile, the arm, the engine and the operator, each its own process
+(:mod:`fathom.launch`). This process only supervises: it cuts the link through its control API
+when the scenario says so, watches progress (mode, link, distance to the handle, valve), stops
+everything (also on Ctrl-C) and writes ``runs/<id>/``: result.json, the link accounting and its
+bandwidth report, and the service logs.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import json
+import signal
+import threading
+import time
+from datetime import datetime, timezone
+from pathlib import Path
+
+import numpy as np
+
+from fathom.bus import free_port, open_session
+from fathom.launch import Deployment, ServiceSpec
+from fathom.runner.result import ScenarioResult, summarize_bandwidth
+from fathom.scenario import ROOT, Scenario
+from fathom.services.arm import scene
+from fathom.tphsmm import quaternion as quat
+from fathom.wire import keys
+from fathom.wire.auth import Verifier, write_key_file
+from fathom.wire.codec import decode
+from fathom.wire.messages import ArmState, EngineStatus, OperatorState
+
+
+def new_run_dir(scenario: Scenario, base: Path) -> Path:
+    stamp = datetime.now(timezone.utc).strftime("%Y%m%dT%H%M%S")
+    run = Path(base) / f"{stamp}-{scenario.name}"
+    n = 1
+    while run.exists():
+        n += 1
+        run = Path(base) / f"{stamp}-{scenario.name}-{n}"
+    run.mkdir(parents=True)
+    return run
+
+
+class _Watch:
+    """What the supervisor sees: arm states offshore, engine status and operator start onshore."""
+
+    def __init__(self, key: bytes):
+        self.verifier = Verifier(key)
+        self.lock = threading.Lock()
+        self.arm: ArmState | None = None
+        self.grasp: tuple[float, np.ndarray] | None = None
+        self.status: EngineStatus | None = None
+        self.modes: list[tuple[float, str, str]] = []
+        self.operator_start: float | None = None
+        self.done_at: float | None = None
+
+    def on_arm(self, sample) -> None:
+        msg = decode(sample.payload.to_bytes(), ArmState)
+        now = time.monotonic()
+        with self.lock:
+            self.arm = msg
+            if msg.grasped and self.grasp is None:
+                self.grasp = (now, np.asarray(msg.tool_pose))
+
+    def on_status(self, sample) -> None:
+        att = sample.attachment
+        payload = sample.payload.to_bytes()
+        if not self.verifier.verify(str(sample.key_expr), payload, None if att is None else att.to_bytes(), time.time()):
+            return
+        msg = decode(payload, EngineStatus)
+        with self.lock:
+            if self.status is None or self.status.mode != msg.mode:
+                self.modes.append((time.monotonic(), msg.mode, msg.link_health))
+            self.status = msg
+
+    def on_operator(self, sample) -> None:
+        if self.operator_start is None:
+            decode(sample.payload.to_bytes(), OperatorState)
+            self.operator_start = time.monotonic()
+
+
+def run_up(scenario: Scenario, *, runs_dir: Path = ROOT / "runs", registry_dir: Path = ROOT / "var" / "registry",
+           progress=print, ready_timeout_s: float = 60.0) -> tuple[ScenarioResult, Path]:
+    sc = scenario
+    t_wall = time.perf_counter()
+    run = new_run_dir(sc, runs_dir)
+    key_file = write_key_file(run / "link.key")
+    key = key_file.read_text().strip().encode()
+    ports = {"onshore": free_port(), "offshore": free_port()}
+    on, off = (f"tcp/127.0.0.1:{ports[i]}" for i in ("onshore", "offshore"))
+    env = {"FATHOM_AUTH_KEY_FILE": str(key_file), "FATHOM_RUN_DIR": str(run), "MUJOCO_GL": "egl"}
+    direct = sc.operator.mode == "direct"
+    specs = [
+        ServiceSpec("router-onshore", ["router", "--listen", on], ready_port=ports["onshore"]),
+        ServiceSpec("router-offshore", ["router", "--listen", off], ready_port=ports["offshore"]),
+        ServiceSpec("registry", ["registry", "--router", on, "--store", str(registry_dir), "--seed-from", str(sc.path(sc.model))],
+                    ready_line="fathom registry ready"),
+        ServiceSpec("link", ["link", "--onshore", on, "--offshore", off, "--profile", str(sc.path(sc.link.profile)),
+                             "--seed", str(sc.link.seed), "--run-dir", str(run), "--stats-file", str(run / "link_stats.json")],
+                    ready_line="fathom link:", settle_s=0.5),
+        ServiceSpec("arm", ["arm", "--router", off, "--valve-pose", " ".join(map(str, sc.scene.robot_valve)),
+                            "--frame-noise", str(sc.scene.perception_noise_m), "--camera-rate", "25" if direct else "0",
+                            "--stats-file", str(run / "arm_stats.json")], settle_s=0.5),
+        ServiceSpec("engine", ["engine", "--router", off, "--cache-dir", str(run / "engine-cache"),
+                               "--restore-policy", sc.engine.restore_policy], ready_line="fathom engine ready",
+                    env={"FATHOM_ENGINE_OPERATOR_TIMEOUT_S": str(sc.engine.operator_timeout_s)}),
+        ServiceSpec("operator", ["operator", "--router", on, "--scenario", str(_scenario_file(sc, run))],
+                    ready_line="fathom operator ready"),
+    ]
+    watch = _Watch(key)
+    stop = threading.Event()
+    previous = {s: signal.signal(s, lambda *_: stop.set()) for s in (signal.SIGINT, signal.SIGTERM)}
+    reason = "interrupted"
+    link_stats: dict = {}
+    try:
+        with contextlib.ExitStack() as stack:
+            dep = stack.enter_context(Deployment(run, env))
+            for spec in specs:
+                if stop.is_set():
+                    break
+                progress(f"[up] starting {spec.name}")
+                dep.start(spec, timeout=ready_timeout_s)
+                if spec.name == "router-offshore":  # both islands up: the supervisor watches them
+                    onshore = stack.enter_context(open_session(on))
+                    offshore = stack.enter_context(open_session(off))
+                    offshore.declare_subscriber(keys.ARM_STATE, watch.on_arm)
+                    offshore.declare_subscriber(keys.ENGINE_STATUS, watch.on_status)  # seen offshore: a cut hides it onshore
+                    onshore.declare_subscriber(keys.OPERATOR_STATE, watch.on_operator)
+            cuts = None
+            next_print = 0.0
+            while not stop.is_set():
+                now = time.monotonic()
+                dead = [r.spec.name for r in dep.running if not r.alive and r.spec.name != "operator"]
+                if dead:
+                    reason = f"service exited: {', '.join(dead)}"
+                    break
+                t0 = watch.operator_start
+                if t0 is not None and cuts is None:
+                    cuts = _cut_plan(sc, t0)
+                while cuts and now >= cuts[0][0]:
+                    _, duration = cuts.pop(0)
+                    _control(onshore, key, "cut", duration_s=duration)
+                    progress(f"[up] link cut{'' if duration is None else f' for {duration:g} s'}")
+                with watch.lock:
+                    arm, status = watch.arm, watch.status
+                if arm is not None and np.degrees(arm.valve_angle) >= sc.success.turn_deg and watch.done_at is None:
+                    watch.done_at = now
+                if watch.done_at is not None and now > watch.done_at + 0.5:
+                    reason = "valve turned"
+                    break
+                if t0 is not None and now > t0 + sc.time_limit_s:
+                    reason = f"time limit {sc.time_limit_s:g} s"
+                    break
+                if now >= next_print and arm is not None:
+                    next_print = now + 1.0
+                    dist = np.linalg.norm(np.asarray(arm.tool_pose[:3]) - scene.grasp_pose(sc.scene.robot_valve)[:3])
+                    t_rel = 0.0 if t0 is None else now - t0
+                    mode = status.mode if status else "?"
+                    link = status.link_health if status else "?"
+                    progress(f"[up] t={t_rel:5.1f}s mode={mode:<10} link={link:<7} to-handle={dist:.3f} m valve={np.degrees(arm.valve_angle):5.1f} deg")
+                time.sleep(0.05)
+            try:
+                link_stats = _control(onshore, key, "stats")
+            except Exception:
+                link_stats = {}
+    finally:
+        for s, h in previous.items():
+            signal.signal(s, h)
+    stats_path = run / "link_stats.json"
+    if stats_path.exists():
+        try:
+            link_stats = json.loads(stats_path.read_text()).get("body", link_stats) or link_stats
+        except (ValueError, AttributeError):
+            pass
+    result = _result(sc, watch, reason, link_stats, time.perf_counter() - t_wall)
+    result.write(run / "result.json")
+    if stats_path.exists():
+        from fathom.services.link.report import bandwidth_report
+
+        try:
+            bandwidth_report(stats_path, run)
+        except Exception as exc:  # a report is a convenience: the run's verdict stands
+            progress(f"[up] bandwidth report failed: {exc}")
+    return result, run
+
+
+def _scenario_file(sc: Scenario, run: Path) -> Path:
+    path = run / "scenario.json"
+    path.write_text(sc.model_dump_json(indent=2))
+    return path
+
+
+def _cut_plan(sc: Scenario, t0: float) -> list[tuple[float, float | None]]:
+    start = t0 + sc.operator.start_delay_s * 0.0  # t0 is the operator's first state
+    plan = [(start + o.start_s, o.duration_s) for o in sc.link.outages]
+    if sc.link.cut_at_fraction is not None:
+        from fathom.services.operator.script import TaskScript
+
+        nominal = TaskScript(sc.scene.operator_valve, seed=sc.operator.seed, speed=sc.operator.speed,
+                             hesitations=sc.operator.hesitations).duration_s
+        plan.append((start + sc.link.cut_at_fraction * nominal, None))
+    return sorted(plan, key=lambda c: c[0])
+
+
+def _control(session, key: bytes, op: str, **args) -> dict:
+    from fathom.services.link.control import request_link
+
+    return request_link(session, op, key=key, **args)
+
+
+def _result(sc: Scenario, watch: _Watch, reason: str, link_stats: dict, wall: float) -> ScenarioResult:
+    t0 = watch.operator_start or 0.0
+    arm = watch.arm
+    angle = float(np.degrees(arm.valve_angle)) if arm is not None else 0.0
+    success = reason == "valve turned"
+    grasp_err = (None, None)
+    if watch.grasp is not None:
+        handle = scene.grasp_pose(sc.scene.robot_valve)
+        pose = watch.grasp[1]
+        grasp_err = (float(np.linalg.norm(pose[:3] - handle[:3])), float(np.degrees(quat.angle_between(pose[3:], handle[3:]))))
+    modes = [(t - t0, m, why) for t, m, why in watch.modes]
+    autonomous = any(m == "autonomous" for _, m, _ in modes)
+    if success and sc.success.require_autonomous and not autonomous:
+        success, reason = False, "finished without the autonomous mode the scenario asks for"
+    if success and grasp_err[0] is not None and (grasp_err[0] > sc.success.pos_tol_m or grasp_err[1] > sc.success.rot_tol_deg):
+        success, reason = False, f"grasped {grasp_err[0]*100:.1f} cm / {grasp_err[1]:.1f} deg off the handle"
+    return ScenarioResult(
+        scenario=sc.name, runner="up", success=success, reason=reason,
+        time_to_complete_s=None if watch.done_at is None else watch.done_at - t0,
+        grasp_time_s=None if watch.grasp is None else watch.grasp[0] - t0,
+        grasp_pos_error_m=grasp_err[0], grasp_rot_error_deg=grasp_err[1], valve_angle_deg=angle,
+        modes=modes, autonomous=autonomous, bandwidth=summarize_bandwidth(link_stats) if link_stats else {},
+        wall_s=wall, sim_s=wall, seed=sc.operator.seed,
+    )
