@@ -25,8 +25,9 @@ class _Tally:
     key: int = 0
     overhead: float = 0.0
 
-    def add(self, parts: tuple[int, int, int, float]) -> None:
-        self.messages += 1
+    def add(self, parts: tuple[int, int, int, float], n: int = 1) -> None:
+        """Count ``n`` messages whose byte parts sum to ``parts``."""
+        self.messages += n
         self.payload += parts[0]
         self.attachment += parts[1]
         self.key += parts[2]
@@ -95,6 +96,13 @@ class Accounting:
         row = self.timeline[direction][self._bin(t_deliver)]
         row[0] += sum(parts)
         row[1] += 1
+
+    def refused(self, direction: str, key: str, n: int, parts, cause: str, t: float) -> None:
+        """``n`` messages offered and dropped at once (``parts``: their summed bytes)."""
+        ks = self.keys[direction][key]
+        ks.offered.add(parts, n)
+        ks.dropped[cause].add(parts, n)
+        self.timeline[direction][self._bin(t)][2] += n
 
     def dropped(self, direction: str, key: str, parts, cause: str, t: float) -> None:
         self.keys[direction][key].dropped[cause].add(parts)

@@ -8,7 +8,8 @@ subscriber on the offshore island live in this process.
   the same put through one router (client -> router -> client), medians/p99 of 64 B messages
   sent at 200 Hz.
 - ``max_rate_hz``: 64 B messages forwarded per second when the publisher sends as fast as it
-  can for ``burst_s`` seconds (counted at the offshore subscriber).
+  can for ``burst_s`` seconds: messages counted at the offshore subscriber over the time from
+  the first to the last arrival (measured last, so its backlog cannot load the CPU figure).
 - ``cpu_percent_at_1khz``: CPU of the link process (percent of one core) while forwarding
   1000 messages/s.
 """
@@ -75,28 +76,6 @@ def bench_link(n_latency: int = 1000, burst_s: float = 2.0, cpu_s: float = 3.0) 
                 time.sleep(0.3)
                 via = _delays(a, far, n_latency, 200.0)
 
-                # max rate: send flat out, count what arrives
-                far.drain()
-                count = [0]
-                stop = threading.Event()
-
-                def counter():
-                    while not stop.is_set() or far.queue.qsize():
-                        if far.get(timeout=0.1) is not None:
-                            count[0] += 1
-
-                th = threading.Thread(target=counter)
-                th.start()
-                sent, t0 = 0, time.monotonic()
-                while time.monotonic() - t0 < burst_s:
-                    for _ in range(100):
-                        a.put(KEY, PAYLOAD)
-                    sent += 100
-                time.sleep(1.0)  # let the link drain
-                stop.set()
-                th.join()
-                max_rate = count[0] / burst_s
-
                 # CPU of the link process at 1 kHz
                 link = psutil.Process(proc.pid)
                 link.cpu_percent(None)
@@ -108,6 +87,32 @@ def bench_link(n_latency: int = 1000, burst_s: float = 2.0, cpu_s: float = 3.0) 
                     time.sleep(max(0.0, t0 + k / 1000.0 - time.monotonic()))
                 cpu = link.cpu_percent(None)
                 rate_1k = k / (time.monotonic() - t0)
+                # max rate: send flat out for burst_s, count what arrives and over how long
+                far.drain()
+                arrivals: list[float] = []
+                stop = threading.Event()
+
+                def counter():
+                    while not stop.is_set():
+                        got = far.get(timeout=0.1)
+                        if got is not None:
+                            arrivals.append(got.t_recv)
+
+                th = threading.Thread(target=counter)
+                th.start()
+                sent, t0 = 0, time.monotonic()
+                while time.monotonic() - t0 < burst_s:
+                    for _ in range(100):
+                        a.put(KEY, PAYLOAD)
+                    sent += 100
+                n, deadline = -1, time.monotonic() + 20.0
+                while len(arrivals) != n and time.monotonic() < deadline:  # until the link has drained
+                    n = len(arrivals)
+                    time.sleep(0.5)
+                stop.set()
+                th.join()
+                span = arrivals[-1] - arrivals[0] if len(arrivals) > 1 else float("inf")
+                max_rate = len(arrivals) / span
                 far.drain()
                 sub_far.undeclare()
         finally:

@@ -85,6 +85,13 @@ class LinkCore:
         drops = self.shapers[direction].offer(now, packet)
         return not any(d.packet is packet for d in drops)
 
+    def refuse(self, now: float, direction: str, key: str, n: int, payload_bytes: int, attachment_bytes: int,
+               cause: str = "overload") -> None:
+        """Account ``n`` messages the shell had to drop before they reached the shaper."""
+        now = self._tick(now)
+        parts = (payload_bytes, attachment_bytes, n * len(key.encode()), n * float(self.profile.overhead_bytes))
+        self.accounting.refused(direction, key, n, parts, cause, now)
+
     def advance(self, now: float) -> list[Delivery]:
         """Everything delivered by ``now`` (both directions, in delivery order)."""
         now = self._tick(now)

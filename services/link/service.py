@@ -112,6 +112,11 @@ class LinkService:
         self._lock = threading.Lock()  # guards the core between worker and stop()
         # Callbacks put, the worker gets: SimpleQueue is C code, the cheapest wake-up there is.
         self._ingress: queue.SimpleQueue = queue.SimpleQueue()
+        # Beyond this backlog the callbacks stop copying and only count (drop cause "overload"),
+        # so a flood cannot grow the process without limit.
+        self.max_backlog = 100_000
+        self._overload: dict[tuple[str, str], list[int]] = {}
+        self._overload_lock = threading.Lock()
         self._stopping = threading.Event()
         self._worker: threading.Thread | None = None
         self._sessions: dict[str, zenoh.Session] = {}
@@ -161,6 +166,7 @@ class LinkService:
         if self._worker is not None:
             self._worker.join(timeout=5.0)
         with self._lock:
+            self._take_overload(self.clock())
             self.final_stats = self._stats_body(timeline=True)
             self.final_stats["profile_config"] = self.core.profile.model_dump(mode="json")
         for pending in self._pending.values():
@@ -206,11 +212,30 @@ class LinkService:
     def _on_put(self, direction: str):
         def callback(sample: zenoh.Sample) -> None:
             att = sample.attachment
+            if self._ingress.qsize() > self.max_backlog:
+                self._count_overload(direction, sample)
+                return
             self._enqueue(("put", direction, _PutItem(
                 str(sample.key_expr), sample.payload.to_bytes(), None if att is None else att.to_bytes(),
                 self.clock(), sample.kind == zenoh.SampleKind.DELETE,
                 sample.congestion_control, sample.priority, sample.express)))
         return callback
+
+    def _count_overload(self, direction: str, sample: zenoh.Sample) -> None:
+        att = sample.attachment
+        with self._overload_lock:
+            c = self._overload.setdefault((direction, str(sample.key_expr)), [0, 0, 0])
+            c[0] += 1
+            c[1] += len(sample.payload)
+            c[2] += 0 if att is None else len(att)
+
+    def _take_overload(self, now: float) -> None:
+        if not self._overload:
+            return
+        with self._overload_lock:
+            counts, self._overload = self._overload, {}
+        for (direction, key), (n, payload, att) in counts.items():
+            self.core.refuse(now, direction, key, n, payload, att)
 
     def _on_query(self, direction: str):
         def callback(query: zenoh.Query) -> None:
@@ -247,6 +272,7 @@ class LinkService:
                 with self._lock:
                     self._take_ingress(first)
                     first = None
+                    self._take_overload(now)
                     if now >= next_hb:
                         self._send_heartbeats(now)
                         next_hb = now + 1.0 / self.core.profile.heartbeat_hz

@@ -332,3 +332,23 @@ def test_ten_thousand_forged_tampered_replayed_through_the_link(islands, tmp_pat
     assert verifier.counts["accepted"] == genuine
     assert verifier.rejected == attacks
     assert {c: verifier.counts[c] for c in expected} == expected
+
+
+def test_a_flood_beyond_the_backlog_is_counted_not_buffered(islands, tmp_path):
+    with running_link(islands, tmp_path, {"name": "lab", "overhead_bytes": 5}) as link:
+        with open_session(islands.onshore) as on, open_session(islands.offshore) as off:
+            _, inbox = subscribe(off, keys.OPERATOR_STATE)
+            time.sleep(0.3)
+            link.max_backlog = -1  # as if the worker were hopelessly behind
+            for _ in range(50):
+                on.put(keys.OPERATOR_STATE, bytes(10), attachment=bytes(3),
+                       congestion_control=zenoh.CongestionControl.BLOCK)
+            time.sleep(0.3)
+            link.max_backlog = 100_000
+            on.put(keys.OPERATOR_STATE, bytes(10))
+            assert inbox.get(timeout=1.0) is not None and inbox.get(timeout=0.2) is None
+            k = link.stats_now()["directions"]["uplink"]["keys"][keys.OPERATOR_STATE]
+    assert k["offered"]["messages"] == 51 and k["delivered"]["messages"] == 1
+    over = k["dropped"]["overload"]
+    assert (over["messages"], over["payload"], over["attachment"]) == (50, 500, 150)
+    assert over["key"] == 50 * len(keys.OPERATOR_STATE) and over["overhead"] == 250
