@@ -94,3 +94,23 @@ def test_router_and_link_processes_exit_cleanly_on_sigterm(tmp_path):
         for r in routers:
             r.send_signal(signal.SIGTERM)
         assert [r.wait(timeout=10) for r in routers] == [0, 0]
+
+
+def test_link_settings_from_yaml_env_and_flags(tmp_path, monkeypatch):
+    from fathom.config import load_settings
+    from fathom.services.link.service import LinkService, LinkSettings
+
+    cfg = tmp_path / "fathom.yaml"
+    cfg.write_text("common: {seed: 7}\nlink:\n  profile: netem/leo.yaml\n  uplink_keys: [fathom/operator/state]\n")
+    s = load_settings(LinkSettings, cfg)
+    assert (s.profile, s.uplink_keys, s.seed) == ("netem/leo.yaml", ["fathom/operator/state"], 7)
+    monkeypatch.setenv("FATHOM_LINK_PROFILE", "netem/l-band.yaml")
+    assert load_settings(LinkSettings, cfg).profile == "netem/l-band.yaml"
+    assert load_settings(LinkSettings, cfg, profile="netem/lab.yaml").profile == "netem/lab.yaml"
+    with pytest.raises(ValueError, match="stats_hz"):
+        load_settings(LinkSettings, None, stats_hz=0)
+    looped = LinkSettings(uplink_keys=["fathom/engine/**"])  # also a downlink key
+    with pytest.raises(ValueError, match="would loop"):
+        LinkService(looped, parse_profile({"name": "x"}), None)
+    with pytest.raises(ValueError, match="link's own keys"):
+        LinkService(LinkSettings(uplink_keys=["fathom/link/**"]), parse_profile({"name": "x"}), None)
