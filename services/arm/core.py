@@ -127,7 +127,7 @@ class ArmCore:
         self._vlim_gain = float(c.velocity_limit_gain)
         self._qd_screen = float(self._qd_max.min())
         self._tau_screen = float(self._tau_max.min())
-        self._zero6 = np.zeros(6)
+        self._zero6 = [0.0] * 6
         self._timeout = float(c.target_timeout_s)
         self._ws_lo, self._ws_hi = np.asarray(c.workspace_min), np.asarray(c.workspace_max)
         self._ws_c = np.asarray(c.workspace_center)
@@ -279,7 +279,7 @@ class ArmCore:
             self._hold_pose = None
             ref_p, ref_q, ref_tw, KD = self._ref
 
-        f = impedance_wrench(pl, ql, twist, ref_p, ref_q, ref_tw, KD, self._limits)
+        f = impedance_wrench(pl, ql, twist.tolist(), ref_p, ref_q, ref_tw, KD, self._limits)
         tau = f @ J  # J^T f
         tau += tau_g  # Eq. 8
         # cheap screens on the smallest limit first; the exact per-joint work only when needed

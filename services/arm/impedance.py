@@ -59,12 +59,12 @@ def pose_error(pos, quat, pos_ref, quat_ref, limits: WrenchLimits) -> list[float
 def impedance_wrench(pos, quat, twist, pos_ref, quat_ref, twist_ref, KD: np.ndarray, limits: WrenchLimits) -> np.ndarray:
     """Wrench [f_p; f_o] of Eqs. 9-10 at the tool point, world-aligned.
 
-    ``KD`` is [K D] (6x12); pos/quat/pos_ref/quat_ref are sequences of floats, twist and
-    twist_ref arrays (6,)."""
-    e = np.empty(12)
-    e[:6] = pose_error(pos, quat, pos_ref, quat_ref, limits)
-    np.subtract(twist_ref, twist, out=e[6:])
-    f = KD @ e
+    ``KD`` is [K D] (6x12); all poses and twists are sequences of floats (lists are fastest)."""
+    e = pose_error(pos, quat, pos_ref, quat_ref, limits)
+    a0, a1, a2, a3, a4, a5 = twist_ref
+    b0, b1, b2, b3, b4, b5 = twist
+    e += (a0 - b0, a1 - b1, a2 - b2, a3 - b3, a4 - b4, a5 - b5)
+    f = KD @ np.array(e)
     fx, fy, fz, mx, my, mz = f.tolist()
     kf = _scale_to(fx, fy, fz, limits.max_force)
     km = _scale_to(mx, my, mz, limits.max_moment)
