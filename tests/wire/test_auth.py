@@ -113,7 +113,9 @@ def test_future_stamps_are_stale_too():
 
 def test_garbage_never_raises():
     verifier = Verifier(KEY)
-    for payload, att in [(None, None), (object(), b"x" * 37), (b"x", 12), (b"x", "y" * 37), (b"", b"\x00" * 37)]:
+    cases = [(None, None), (object(), b"x" * 37), (b"x", 12), (b"x", "y" * 37), (b"", b"\x00" * 37),
+             (10**12, b"x" * 37), (b"x", 10**12)]  # huge ints must not allocate
+    for payload, att in cases:
         assert verifier.check(keys.OPERATOR_STATE, payload, att, 0.0) in ("malformed", "bad_tag")
 
 

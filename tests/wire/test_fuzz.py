@@ -69,7 +69,7 @@ def test_mutated_valid_messages(data, draw):
 
 
 def test_non_bytes_input_is_a_wire_error():
-    for bad in (None, 12, "text", 3.5, object()):
+    for bad in (None, 12, 10**12, "text", 3.5, object()):
         try:
             decode_any(bad)
         except WireError:

@@ -32,6 +32,8 @@ from collections import Counter, OrderedDict
 from pathlib import Path
 from typing import Any, Mapping
 
+from fathom.wire.codec import WireError, as_bytes
+
 ENV_KEY = "FATHOM_AUTH_KEY"
 MIN_KEY_BYTES = 16
 TAG_BYTES = 16
@@ -199,11 +201,12 @@ class Verifier:
 
     def _check(self, key_expr: str, payload: Any, attachment: Any, now: float) -> str | None:
         try:
-            envelope = bytes(attachment)
-            payload = bytes(payload)
-            key_expr = str(key_expr)
-        except Exception:
+            envelope = as_bytes(attachment)
+            payload = as_bytes(payload)
+        except WireError:
             return "malformed"
+        if not isinstance(key_expr, str):
+            key_expr = str(key_expr)  # a zenoh.KeyExpr
         if len(envelope) != ENVELOPE_BYTES:
             return "malformed"
         head, tag = envelope[: _HEAD.size], envelope[_HEAD.size :]

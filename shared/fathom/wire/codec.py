@@ -49,6 +49,24 @@ def _from_f32_block(block: Any, field: str, width: int = 1) -> np.ndarray:
     return np.frombuffer(block, dtype="<f4").astype(np.float64)
 
 
+def as_bytes(data: Any) -> bytes:
+    """Bytes from bytes-like objects or Zenoh's ZBytes; anything else (an int would make
+    ``bytes(n)`` allocate n zero bytes) is a WireError."""
+    if isinstance(data, bytes):
+        return data
+    if isinstance(data, (bytearray, memoryview)):
+        return bytes(data)
+    to_bytes = getattr(data, "to_bytes", None)
+    if to_bytes is not None and not isinstance(data, int):
+        try:
+            out = to_bytes()
+        except Exception:
+            out = None
+        if isinstance(out, bytes):
+            return out
+    raise WireError(f"expected bytes, got {type(data).__name__}")
+
+
 # ---------------------------------------------------------------- encode
 
 
@@ -115,10 +133,7 @@ def _decode_generic(cls: type[WireMessage], body: bytes) -> dict[str, Any]:
 
 def decode_any(data: bytes | bytearray | memoryview) -> WireMessage:
     """Decode bytes to whichever message type their header names."""
-    try:
-        data = bytes(data)
-    except TypeError:
-        raise WireError(f"expected bytes, got {type(data).__name__}") from None
+    data = as_bytes(data)
     if len(data) < HEADER.size:
         raise WireError(f"message of {len(data)} B is shorter than its {HEADER.size} B header")
     version, type_id = HEADER.unpack_from(data)
