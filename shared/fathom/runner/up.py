@@ -81,6 +81,122 @@ class _Watch:
             self.operator_start = time.monotonic()
 
 
+class Supervisor:
+    """Watches a running deployment through both islands and judges the scenario.
+
+    Used by ``fathom up`` (after launching the processes) and by ``fathom watch`` (compose's
+    one-shot judge). Cuts the link through its control API as the scenario schedules.
+    """
+
+    def __init__(self, scenario: Scenario, onshore: str, offshore: str, key: bytes, progress=print):
+        self.sc = scenario
+        self.on, self.off, self.key = onshore, offshore, key
+        self.progress = progress
+        self.watch = _Watch(key)
+        self.link_stats: dict = {}
+        self._stack = contextlib.ExitStack()
+        self.onshore = self.offshore = None
+
+    def attach(self, timeout_s: float = 30.0) -> "Supervisor":
+        deadline = time.monotonic() + timeout_s
+        while True:
+            try:
+                self.onshore = self._stack.enter_context(open_session(self.on))
+                self.offshore = self._stack.enter_context(open_session(self.off))
+                break
+            except ConnectionError:
+                if time.monotonic() > deadline:
+                    raise
+                time.sleep(0.5)
+        w = self.watch
+        self.offshore.declare_subscriber(keys.ARM_STATE, w.on_arm)
+        self.offshore.declare_subscriber(keys.ENGINE_STATUS, w.on_status)  # offshore: a cut hides it onshore
+        self.onshore.declare_subscriber(keys.OPERATOR_STATE, w.on_operator)
+        return self
+
+    def close(self) -> None:
+        self._stack.close()
+
+    def __enter__(self) -> "Supervisor":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+    def run(self, stop: threading.Event, dead=lambda: []) -> str:
+        """Until success, the time limit, a dead service or ``stop``: the reason it ended."""
+        sc, watch = self.sc, self.watch
+        cuts = None
+        next_print = 0.0
+        start_wait = time.monotonic()
+        reason = "interrupted"
+        while not stop.is_set():
+            now = time.monotonic()
+            gone = dead()
+            if gone:
+                reason = f"service exited: {', '.join(gone)}"
+                break
+            t0 = watch.operator_start
+            if t0 is None and now - start_wait > 120.0:
+                reason = "the operator never started"
+                break
+            if t0 is not None and cuts is None:
+                cuts = _cut_plan(sc, t0)
+            while cuts and now >= cuts[0][0]:
+                _, duration = cuts.pop(0)
+                try:
+                    _control(self.onshore, self.key, "cut", duration_s=duration)
+                    self.progress(f"[up] link cut{'' if duration is None else f' for {duration:g} s'}")
+                except Exception as exc:
+                    self.progress(f"[up] link cut refused: {exc}")
+            with watch.lock:
+                arm, status = watch.arm, watch.status
+            if arm is not None and np.degrees(arm.valve_angle) >= sc.success.turn_deg and watch.done_at is None:
+                watch.done_at = now
+            if watch.done_at is not None and now > watch.done_at + 0.5:
+                reason = "valve turned"
+                break
+            if t0 is not None and now > t0 + sc.time_limit_s:
+                reason = f"time limit {sc.time_limit_s:g} s"
+                break
+            if now >= next_print and arm is not None:
+                next_print = now + 1.0
+                dist = np.linalg.norm(np.asarray(arm.tool_pose[:3]) - scene.grasp_pose(sc.scene.robot_valve)[:3])
+                t_rel = 0.0 if t0 is None else now - t0
+                mode = status.mode if status else "?"
+                link = status.link_health if status else "?"
+                self.progress(f"[up] t={t_rel:5.1f}s mode={mode:<10} link={link:<7} to-handle={dist:.3f} m valve={np.degrees(arm.valve_angle):5.1f} deg")
+            time.sleep(0.05)
+        try:  # the accounting, asked of the link (compose: its files are in its container)
+            reply = _control(self.onshore, self.key, "stats")
+            self.link_stats = reply.get("stats", reply)
+        except Exception:
+            self.link_stats = {}
+        return reason
+
+    def finish(self, reason: str, out_dir: Path, wall: float, stats_file: Path | None = None) -> ScenarioResult:
+        stats = self.link_stats
+        if stats_file is not None and stats_file.exists():
+            try:
+                doc = json.loads(stats_file.read_text())
+                stats = doc if "directions" in doc else doc.get("body", stats)
+            except (ValueError, AttributeError):
+                pass
+        elif stats and "directions" in stats:
+            stats_file = Path(out_dir) / "link_stats.json"
+            stats_file.write_text(json.dumps(stats, indent=1))
+        result = _result(self.sc, self.watch, reason, stats, wall)
+        result.write(Path(out_dir) / "result.json")
+        if stats_file is not None and stats_file.exists():
+            from fathom.services.link.report import bandwidth_report
+
+            try:
+                bandwidth_report(stats_file, out_dir)
+            except Exception as exc:  # a report is a convenience: the run's verdict stands
+                self.progress(f"[up] bandwidth report failed: {exc}")
+        return result
+
+
 def run_up(scenario: Scenario, *, runs_dir: Path = ROOT / "runs", registry_dir: Path = ROOT / "var" / "registry",
            progress=print, ready_timeout_s: float = 60.0) -> tuple[ScenarioResult, Path]:
     sc = scenario
@@ -109,80 +225,25 @@ def run_up(scenario: Scenario, *, runs_dir: Path = ROOT / "runs", registry_dir: 
         ServiceSpec("operator", ["operator", "--router", on, "--scenario", str(_scenario_file(sc, run))],
                     ready_line="fathom operator ready"),
     ]
-    watch = _Watch(key)
     stop = threading.Event()
     previous = {s: signal.signal(s, lambda *_: stop.set()) for s in (signal.SIGINT, signal.SIGTERM)}
     reason = "interrupted"
-    link_stats: dict = {}
+    sup = Supervisor(sc, on, off, key, progress)
     try:
-        with contextlib.ExitStack() as stack:
-            dep = stack.enter_context(Deployment(run, env))
+        with Deployment(run, env) as dep, sup:
             for spec in specs:
                 if stop.is_set():
                     break
                 progress(f"[up] starting {spec.name}")
                 dep.start(spec, timeout=ready_timeout_s)
                 if spec.name == "router-offshore":  # both islands up: the supervisor watches them
-                    onshore = stack.enter_context(open_session(on))
-                    offshore = stack.enter_context(open_session(off))
-                    offshore.declare_subscriber(keys.ARM_STATE, watch.on_arm)
-                    offshore.declare_subscriber(keys.ENGINE_STATUS, watch.on_status)  # seen offshore: a cut hides it onshore
-                    onshore.declare_subscriber(keys.OPERATOR_STATE, watch.on_operator)
-            cuts = None
-            next_print = 0.0
-            while not stop.is_set():
-                now = time.monotonic()
-                dead = [r.spec.name for r in dep.running if not r.alive and r.spec.name != "operator"]
-                if dead:
-                    reason = f"service exited: {', '.join(dead)}"
-                    break
-                t0 = watch.operator_start
-                if t0 is not None and cuts is None:
-                    cuts = _cut_plan(sc, t0)
-                while cuts and now >= cuts[0][0]:
-                    _, duration = cuts.pop(0)
-                    _control(onshore, key, "cut", duration_s=duration)
-                    progress(f"[up] link cut{'' if duration is None else f' for {duration:g} s'}")
-                with watch.lock:
-                    arm, status = watch.arm, watch.status
-                if arm is not None and np.degrees(arm.valve_angle) >= sc.success.turn_deg and watch.done_at is None:
-                    watch.done_at = now
-                if watch.done_at is not None and now > watch.done_at + 0.5:
-                    reason = "valve turned"
-                    break
-                if t0 is not None and now > t0 + sc.time_limit_s:
-                    reason = f"time limit {sc.time_limit_s:g} s"
-                    break
-                if now >= next_print and arm is not None:
-                    next_print = now + 1.0
-                    dist = np.linalg.norm(np.asarray(arm.tool_pose[:3]) - scene.grasp_pose(sc.scene.robot_valve)[:3])
-                    t_rel = 0.0 if t0 is None else now - t0
-                    mode = status.mode if status else "?"
-                    link = status.link_health if status else "?"
-                    progress(f"[up] t={t_rel:5.1f}s mode={mode:<10} link={link:<7} to-handle={dist:.3f} m valve={np.degrees(arm.valve_angle):5.1f} deg")
-                time.sleep(0.05)
-            try:
-                link_stats = _control(onshore, key, "stats")
-            except Exception:
-                link_stats = {}
+                    sup.attach()
+            if not stop.is_set():
+                reason = sup.run(stop, dead=lambda: [r.spec.name for r in dep.running if not r.alive and r.spec.name != "operator"])
     finally:
         for s, h in previous.items():
             signal.signal(s, h)
-    stats_path = run / "link_stats.json"
-    if stats_path.exists():
-        try:
-            link_stats = json.loads(stats_path.read_text()).get("body", link_stats) or link_stats
-        except (ValueError, AttributeError):
-            pass
-    result = _result(sc, watch, reason, link_stats, time.perf_counter() - t_wall)
-    result.write(run / "result.json")
-    if stats_path.exists():
-        from fathom.services.link.report import bandwidth_report
-
-        try:
-            bandwidth_report(stats_path, run)
-        except Exception as exc:  # a report is a convenience: the run's verdict stands
-            progress(f"[up] bandwidth report failed: {exc}")
+    result = sup.finish(reason, run, time.perf_counter() - t_wall, stats_file=run / "link_stats.json")
     return result, run
 
 
