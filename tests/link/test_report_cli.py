@@ -114,3 +114,22 @@ def test_link_settings_from_yaml_env_and_flags(tmp_path, monkeypatch):
         LinkService(looped, parse_profile({"name": "x"}), None)
     with pytest.raises(ValueError, match="link's own keys"):
         LinkService(LinkSettings(uplink_keys=["fathom/link/**"]), parse_profile({"name": "x"}), None)
+
+
+@pytest.mark.zenoh
+def test_link_control_from_the_command_line(islands, tmp_path, capsys):
+    from conftest import TEST_KEY, running_link
+
+    key_file = tmp_path / "k"
+    key_file.write_bytes(TEST_KEY)
+    with running_link(islands, tmp_path, {"name": "lab"}) as link:
+        base = ["link", "--onshore", islands.onshore, "--auth-key-file", str(key_file)]
+        assert main(base + ["--control", "cut", "--duration-s", "30"]) == 0
+        assert json.loads(capsys.readouterr().out)["state"] == "cut"
+        assert link.core.state(time.monotonic()) == "cut"
+        assert main(base + ["--control", "restore", "--via", islands.offshore]) == 0
+        assert json.loads(capsys.readouterr().out)["state"] == "up"
+        assert main(base + ["--control", "set_profile", "--profile", "netem/geo-vsat.yaml"]) == 0
+        assert json.loads(capsys.readouterr().out)["profile"] == "geo-vsat"
+        assert main(base + ["--control", "set_profile"]) == 2
+        assert "needs --profile" in capsys.readouterr().err

@@ -1,4 +1,8 @@
-"""``fathom link --onshore tcp/...:7447 --offshore tcp/...:7448 --profile netem/geo-vsat.yaml``."""
+"""``fathom link --onshore tcp/...:7447 --offshore tcp/...:7448 --profile netem/geo-vsat.yaml``.
+
+With ``--control OP`` it is a client instead: it sends one control request (cut, restore,
+set_profile, stats, state) to a running link through an island's router and prints the reply.
+"""
 
 NAME = "link"
 HELP = "the satellite link: forward and shape traffic between the onshore and offshore islands"
@@ -15,6 +19,10 @@ def add_arguments(parser) -> None:
     parser.add_argument("--auth-key-file", help="pre-shared key file (else $FATHOM_AUTH_KEY)")
     parser.add_argument("--insecure-dev", action="store_true", default=None,
                         help="run without a pre-shared key (development only)")
+    parser.add_argument("--control", choices=["cut", "restore", "set_profile", "stats", "state"],
+                        help="send this request to a running link instead of running one")
+    parser.add_argument("--via", help="router to send --control through (default: --onshore)")
+    parser.add_argument("--duration-s", type=float, help="with --control cut: restore after this long")
 
 
 def run(args) -> int:
@@ -35,6 +43,8 @@ def run(args) -> int:
     )
     logging.basicConfig(level=settings.log_level, format="%(asctime)s %(name)s %(levelname)s %(message)s")
     key = require_key(settings)
+    if args.control:
+        return _control(args, settings, key)
     profile = load_profile(settings.profile)
     stop = threading.Event()
     for sig in (signal.SIGINT, signal.SIGTERM):
@@ -47,3 +57,22 @@ def run(args) -> int:
     path = settings.stats_file or settings.run_dir / "link_stats.json"
     print(f"fathom link: stopped; accounting in {path}", flush=True)
     return 0 if stats is not None else 1
+
+
+def _control(args, settings, key) -> int:
+    import json
+
+    from fathom.bus import open_session
+    from fathom.services.link.control import request_link
+
+    extra = {}
+    if args.control == "cut" and args.duration_s is not None:
+        extra["duration_s"] = args.duration_s
+    if args.control == "set_profile":
+        if not args.profile:
+            raise ValueError("--control set_profile needs --profile FILE (a path the link can read)")
+        extra["profile"] = args.profile
+    with open_session(args.via or settings.onshore) as session:
+        reply = request_link(session, args.control, key=key, **extra)
+    print(json.dumps(reply, indent=1))
+    return 0
