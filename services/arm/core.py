@@ -103,6 +103,8 @@ class ArmCore:
         models = scene.build_scene(self.valve_pose, c.buoyancy)
         self.mj_model = models.mj_model
         self.mj_model.opt.timestep = c.dt
+        # no geom in the scene collides (all contype = conaffinity = 0): skip collision detection
+        self.mj_model.opt.disableflags |= mujoco.mjtDisableBit.mjDSBL_CONTACT
         self.mj_data = mujoco.MjData(self.mj_model)
         if self.mj_model.nu != len(scene.ARM_JOINTS):
             raise ValueError(f"scene has {self.mj_model.nu} actuators; the arm core drives exactly the {len(scene.ARM_JOINTS)} arm motors")
