@@ -57,6 +57,11 @@ class Target:
             if a.size != 36 or not np.all(np.isfinite(a)):
                 raise ValueError(f"target {name}: expected a finite 6x6 matrix (36 numbers), got shape {a.shape}")
             a = a.reshape(6, 6)
+            if np.any(a):
+                # a gain whose symmetric part has a negative direction injects energy: refuse it
+                eig = np.linalg.eigvalsh(0.5 * (a + a.T))
+                if eig[0] < -1e-9 * max(1.0, abs(eig[-1])):
+                    raise ValueError(f"target {name}: not positive semi-definite (smallest eigenvalue of its symmetric part {eig[0]:.3g})")
             mats.append(None if not np.any(a) else a)
         if mode not in MODES:
             raise ValueError(f"target mode {mode!r} is not one of {MODES}")

@@ -217,6 +217,11 @@ def test_bad_inputs_raise_clear_errors():
         Target.make([0, 0, 0, 0, 0, 0, 0])
     with pytest.raises(ValueError, match="stiffness"):
         Target.make(scene.DEFAULT_VALVE_POSE, stiffness=np.eye(5))
+    with pytest.raises(ValueError, match="positive semi-definite"):
+        Target.make(scene.DEFAULT_VALVE_POSE, stiffness=np.diag([100.0, 100.0, -5.0, 10.0, 10.0, 10.0]))
+    skew = np.diag([300.0] * 6)
+    skew[0, 1], skew[1, 0] = 50.0, -50.0  # non-symmetric but passive: accepted
+    assert Target.make(scene.DEFAULT_VALVE_POSE, stiffness=skew).stiffness is not None
     with pytest.raises(ValueError, match="mode"):
         Target.make(scene.DEFAULT_VALVE_POSE, mode="fly")
     with pytest.raises(ValueError, match="q0"):
