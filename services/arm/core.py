@@ -167,7 +167,7 @@ class ArmCore:
         self._qvel_arm = d.qvel[:6]
         self._target: Target | None = None
         self._target_time = -math.inf
-        self._hold_pose: np.ndarray | None = None
+        self._hold_pose: tuple[list[float], list[float]] | None = None  # latched (position, quaternion)
         self._dwell = 0.0
 
     @property
