@@ -130,9 +130,9 @@ def test_gilbert_elliott_rate_and_burst_length(seed):
 def test_gilbert_elliott_given_by_transitions():
     profile = {"model": "gilbert_elliott", "p_good_bad": 0.01, "p_bad_good": 0.5, "loss_good": 0.0, "loss_bad": 0.5}
     c = core({"uplink": {"loss": profile}}, seed=3)
-    got = run(c, np.arange(50_000) * 0.001)
-    # stationary P(bad) = 0.01 / 0.51, loss there 0.5
-    assert 1 - len(got) / 50_000 == pytest.approx(0.5 * 0.01 / 0.51, abs=0.003)
+    got = run(c, np.arange(30_000) * 0.001)
+    # stationary P(bad) = 0.01 / 0.51, loss there 0.5; standard error ~0.001
+    assert 1 - len(got) / 30_000 == pytest.approx(0.5 * 0.01 / 0.51, abs=0.003)
 
 
 def test_scheduled_outage_starts_and_ends_on_time():

@@ -45,7 +45,7 @@ json_like = st.recursive(
 )
 
 
-@FUZZ
+@settings(max_examples=250, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(st.sampled_from([m for m in ALL_MESSAGES]), st.lists(json_like, max_size=12))
 def test_well_formed_msgpack_with_wrong_content(msg_type, fields):
     body = msgpack.packb(fields, use_bin_type=True)
