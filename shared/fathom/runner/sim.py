@@ -17,8 +17,8 @@ import numpy as np
 from fathom.runner.result import ScenarioResult, summarize_bandwidth
 from fathom.scenario import Scenario
 from fathom.services.arm import scene
-from fathom.services.arm.core import ArmCore
-from fathom.services.arm.wire_convert import frames_to_wire, state_to_wire, target_from_wire
+from fathom.services.arm.core import ArmCore, Target
+from fathom.services.arm.wire_convert import frames_to_wire, state_to_wire
 from fathom.services.engine.config import EngineConfig
 from fathom.services.engine.core import EngineCore
 from fathom.services.link.core import LinkCore
@@ -31,8 +31,11 @@ from fathom.wire.auth import ENVELOPE_BYTES
 from fathom.wire.codec import encode
 from fathom.wire.messages import CameraFrame, Heartbeat
 
-ARM_DT = 0.001
-ENGINE_RATE_HZ = 200.0
+# Rates of the in-process run, chosen for speed: the arm's control and physics at 500 Hz (the
+# service runs 1 kHz) and the engine's targets at 50 Hz (the service: 200 Hz). A test checks
+# that verdicts agree with ``fathom up``.
+ARM_DT = 0.002
+ENGINE_RATE_HZ = 50.0
 STATE_DOWN_HZ = 5.0
 FRAMES_HZ = 10.0
 CAMERA_HZ = 25.0
@@ -158,7 +161,7 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
             engine.on_link_health(now, "up" if hb_age <= 1.5 else "outage")
             e_out = engine.step(now)
             if e_out.target is not None:
-                target = target_from_wire(e_out.target)
+                target = _core_target(e_out.target)
             if e_out.status is not None:
                 send(now, "downlink", keys.ENGINE_STATUS, e_out.status)
             if e_out.prediction is not None:
@@ -204,6 +207,12 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
         direction_change_rad=operator.direct.direction_changes() if operator.direct is not None else _direction_changes(operator.pose_log),
         bandwidth=summarize_bandwidth(link.stats(now)), wall_s=time.perf_counter() - t_wall, sim_s=sim_s, seed=seed,
     )
+
+
+def _core_target(msg) -> Target:
+    """The engine's ArmTarget as the arm core's Target, in process (already validated)."""
+    return Target(np.asarray(msg.pose), np.asarray(msg.twist), np.asarray(msg.stiffness).reshape(6, 6),
+                  np.asarray(msg.damping).reshape(6, 6), msg.mode)
 
 
 def _direction_changes(pose_log, min_step: float = 0.01) -> float:

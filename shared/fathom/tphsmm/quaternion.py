@@ -25,14 +25,29 @@ def conj(q: np.ndarray) -> np.ndarray:
 
 
 def mul(q1: np.ndarray, q2: np.ndarray) -> np.ndarray:
-    """Quaternion product q1 * q2 (Eq. 2)."""
+    """Quaternion product q1 * q2 (Eq. 2), written out (np.cross is slow on small arrays)."""
     q1 = np.asarray(q1, dtype=float)
     q2 = np.asarray(q2, dtype=float)
-    v1, u1 = q1[..., :1], q1[..., 1:]
-    v2, u2 = q2[..., :1], q2[..., 1:]
-    v = v1 * v2 - np.sum(u1 * u2, axis=-1, keepdims=True)
-    u = v1 * u2 + v2 * u1 + np.cross(u1, u2)
-    return np.concatenate([v, u], axis=-1)
+    if q1.ndim == 1 and q2.ndim == 1:  # one pair: plain floats are ~20x faster than array ops
+        w1, x1, y1, z1 = q1.tolist()
+        w2, x2, y2, z2 = q2.tolist()
+        return np.array([
+            w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2,
+            w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2,
+            w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2,
+            w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2,
+        ])
+    w1, x1, y1, z1 = q1[..., 0], q1[..., 1], q1[..., 2], q1[..., 3]
+    w2, x2, y2, z2 = q2[..., 0], q2[..., 1], q2[..., 2], q2[..., 3]
+    return np.stack(
+        [
+            w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2,
+            w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2,
+            w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2,
+            w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2,
+        ],
+        axis=-1,
+    )
 
 
 def matrix(q: np.ndarray) -> np.ndarray:
