@@ -152,6 +152,9 @@ class LinkService:
         except BaseException:
             self._close_sessions()
             raise
+        # Profile time (scheduled outages, handovers) starts when forwarding starts, not when
+        # this object was made (opening the sessions may have waited for the routers).
+        self.core = LinkCore(self.core.profile, self.clock(), seed=s.seed)
         self._worker = threading.Thread(target=self._run, name="fathom-link", daemon=True)
         self._worker.start()
         log.info("link up: onshore %s, offshore %s, profile %s", s.onshore, s.offshore, self.core.profile.name)
