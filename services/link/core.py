@@ -32,7 +32,7 @@ class Delivery:
 
 
 class LinkCore:
-    def __init__(self, profile: Profile, now: float, seed: int = 0):
+    def __init__(self, profile: Profile, now: float, seed: int = 0, keep_dropped: bool = False):
         self.seed = seed
         self.t_start = now
         self._now = now
@@ -40,8 +40,10 @@ class LinkCore:
         self.accounting = Accounting(now)
         self.shapers: dict[str, DirectionShaper] = {}
         self.outages: OutageSchedule | None = None
-        # (direction, item, cause) of every message dropped after it was accepted; the shell
-        # drains this when it must know (e.g. a query reply that will never come out).
+        # With keep_dropped: (direction, item, cause) of every message dropped after it was
+        # accepted, for a shell that must know (a query reply that will never come out) and
+        # drains this list; off by default so long simulations do not grow it.
+        self.keep_dropped = keep_dropped
         self.dropped: list[tuple[str, Any, str]] = []
         self._apply(profile, now)
 
@@ -100,7 +102,8 @@ class LinkCore:
             delivered, dropped = shaper.advance(now)
             for d in dropped:
                 self.accounting.dropped(name, d.packet.key, d.packet.item[0], d.cause, d.t)
-                self.dropped.append((name, d.packet.item[1], d.cause))
+                if self.keep_dropped:
+                    self.dropped.append((name, d.packet.item[1], d.cause))
             for p in delivered:
                 parts, item = p.item
                 self.accounting.delivered(name, p.key, parts, p.t_arrival, p.t_tx, p.t_deliver)

@@ -65,7 +65,7 @@ class LinkSettings(ServiceSettings):
 class _PendingQuery:
     query: Any  # zenoh.Query, answered on the asking island
     deadline: float
-    outstanding: int = 0  # replies accepted into the shaper but not yet out
+    outstanding: int = 0  # replies offered to the shaper, neither delivered nor dropped yet
     done: bool = False
 
 
@@ -108,7 +108,7 @@ class LinkService:
         self.settings = settings
         self.key = key
         self.clock, self.wall = clock, wall
-        self.core = LinkCore(profile, clock(), seed=settings.seed)
+        self.core = LinkCore(profile, clock(), seed=settings.seed, keep_dropped=True)
         self._lock = threading.Lock()  # guards the core between worker and stop()
         # Callbacks put, the worker gets: SimpleQueue is C code, the cheapest wake-up there is.
         self._ingress: queue.SimpleQueue = queue.SimpleQueue()
@@ -154,7 +154,7 @@ class LinkService:
             raise
         # Profile time (scheduled outages, handovers) starts when forwarding starts, not when
         # this object was made (opening the sessions may have waited for the routers).
-        self.core = LinkCore(self.core.profile, self.clock(), seed=s.seed)
+        self.core = LinkCore(self.core.profile, self.clock(), seed=s.seed, keep_dropped=True)
         self._worker = threading.Thread(target=self._run, name="fathom-link", daemon=True)
         self._worker.start()
         log.info("link up: onshore %s, offshore %s, profile %s", s.onshore, s.offshore, self.core.profile.name)
@@ -336,8 +336,10 @@ class LinkService:
         key = item.key if item.key is not None else f"{_query_key(pending)}#error"
         att = 0 if item.attachment is None else len(item.attachment)
         key_len = len(item.key.encode()) if item.key is not None else 0
-        if self.core.offer(t, direction, key, len(item.payload), att, item=("reply", item), key_len=key_len):
-            pending.outstanding += 1
+        # Counted before offering: a drop, on arrival or later, comes back through
+        # core.dropped and is taken off again in _forget_dropped.
+        pending.outstanding += 1
+        self.core.offer(t, direction, key, len(item.payload), att, item=("reply", item), key_len=key_len)
 
     def _deliver(self, deliveries) -> None:
         for d in deliveries:

@@ -352,3 +352,30 @@ def test_a_flood_beyond_the_backlog_is_counted_not_buffered(islands, tmp_path):
     over = k["dropped"]["overload"]
     assert (over["messages"], over["payload"], over["attachment"]) == (50, 500, 150)
     assert over["key"] == 50 * len(keys.OPERATOR_STATE) and over["overhead"] == 250
+
+
+def test_queries_whose_replies_are_lost_still_end(islands, tmp_path):
+    # (a) The reply does not fit the uplink queue but the end-of-replies marker does: the asker
+    # gets an empty answer as soon as the marker has crossed, not at its own timeout.
+    profile = {"name": "tiny-queue", "uplink": {"latency_ms": 50, "bandwidth_kbps": 64, "queue_bytes": 500}}
+    with running_link(islands, tmp_path, profile):
+        with open_session(islands.onshore) as on, open_session(islands.offshore) as off:
+            qa = on.declare_queryable(keys.REGISTRY_ALL, lambda q: q.reply(keys.REGISTRY_GET, bytes(5000)))
+            time.sleep(0.3)
+            t = time.monotonic()
+            assert list(off.get(keys.REGISTRY_GET, timeout=3.0)) == []
+            assert time.monotonic() - t < 0.5
+            qa.undeclare()
+    # (b) Everything uplink is lost, the end marker too: the asker's timeout ends the query and
+    # the link forgets it after twice its query timeout.
+    profile = {"name": "black-hole", "uplink": {"loss": {"model": "bernoulli", "p": 1.0}}}
+    with running_link(islands, tmp_path, profile, query_timeout_s=0.5) as link:
+        with open_session(islands.onshore) as on, open_session(islands.offshore) as off:
+            qa = on.declare_queryable(keys.REGISTRY_ALL, lambda q: q.reply(keys.REGISTRY_GET, b"lost"))
+            time.sleep(0.3)
+            replies = list(off.get(keys.REGISTRY_GET, timeout=1.0))
+            assert [r.err.payload.to_bytes() for r in replies] == [b"Timeout"]
+            assert wait_until(lambda: link.stats_now()["pending_queries"] == 0, timeout=3.0)
+            k = link.stats_now()["directions"]["uplink"]["keys"]
+            assert k[keys.REGISTRY_GET]["dropped"]["loss"]["messages"] == 1
+            qa.undeclare()
