@@ -172,3 +172,10 @@ def test_float32_overflow_is_a_wire_error_not_inf():
 def test_encode_refuses_non_messages():
     with pytest.raises(WireError):
         encode({"seq": 1})
+
+
+def test_unencodable_stats_body_is_a_wire_error():
+    with pytest.raises(WireError, match="cannot encode LinkStats"):
+        encode(LinkStats(stamp=1.0, body={"x": object()}))
+    with pytest.raises(WireError, match="cannot encode LinkStats"):
+        encode(LinkStats(stamp=1.0, body={"big": 2**70}))

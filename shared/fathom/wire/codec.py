@@ -85,7 +85,10 @@ def _encode_generic(msg: WireMessage) -> bytes:
         elif name in msg.WIRE_POSES:
             value = _f32_block(value)  # (n, 7) -> one block of 7n floats
         values.append(value)
-    return msgpack.packb(values, use_bin_type=True)
+    try:
+        return msgpack.packb(values, use_bin_type=True)
+    except (TypeError, ValueError, OverflowError) as exc:  # e.g. a LinkStats body that is not JSON-like
+        raise WireError(f"cannot encode {type(msg).__name__}: {exc}") from None
 
 
 def encode(msg: WireMessage) -> bytes:
