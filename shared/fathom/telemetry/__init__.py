@@ -1,0 +1,49 @@
+"""Rerun telemetry: every service logs into the run's recording.
+
+One ``rr.RecordingStream`` per process (:class:`Telemetry`, opened with
+``Telemetry.open(service, run_dir, recording_id)``) saves ``<run_dir>/rerun/<service>.rrd``
+under application id ``fathom`` and the run's shared recording id (setting ``recording_id`` /
+env ``FATHOM_RECORDING_ID``, set by ``fathom up``). Without a recording id, or with
+``FATHOM_TELEMETRY=0``, the object is a no-op and nothing is written. After the run the parts
+are merged into ``<run_dir>/recording.rrd`` (:func:`merge_run`); ``fathom view RUN`` opens it.
+
+Timeline: ``run_time`` (duration, seconds since the run started, each process's wall clock
+against the run's start instant ``FATHOM_RUN_START``). Rerun adds ``log_time`` to row logs.
+
+Entities (stable names; poses are Transform3D with axes, scalars are Scalars):
+
+==============================  =========  =====================================================
+entity                          logged by  what
+==============================  =========  =====================================================
+operator/pose                   operator   operator's tool pose in its own scene (<= 50 Hz)
+operator/h/<frame>              operator   h_t, importance of each task frame (Eqs. 11-12)
+operator/frames/<name>          operator   operator-side task frames (on change)
+robot/frames/<name>             engine     frames the robot perceives (<= 2 Hz)
+robot/target                    engine     pose the engine commands (<= 50 Hz)
+robot/tool                      arm        measured tool pose (<= 50 Hz)
+engine/mode                     engine     TextLog: mode on every change ("autonomous" as WARN)
+engine/mode_code                engine     0 hold, 1 mixed, 2 autonomous, 3 direct
+engine/phase                    engine     task progress 0..1
+engine/distance_to_goal         engine     m
+engine/link_up                  engine     1 while the engine hears the operator's link
+engine/prediction               engine     LineStrips3D: predicted tool path (EnginePrediction)
+model/info                      engine     TextLog: model id, task, states, frames (on change)
+model/<frame>                   engine     transform: that frame's pose on the robot side
+model/<frame>/state<i>          engine     Ellipsoids3D: state i's position Gaussian in the frame (1 sigma)
+model/product/state<i>          engine     Ellipsoids3D: product of Gaussians in the robot frames (Eqs. 4-5)
+arm/tau/j<i>                    arm        joint torque command, N m (<= 50 Hz)
+arm/valve_angle                 arm        rad
+arm/grasped                     arm        1 while the handle is held
+link/state                      link       0 up, 1 outage, 2 cut (1 Hz)
+link/<uplink|downlink>/kbps     link       delivered throughput over the last second
+link/<dir>/latency_s            link       mean one-way delay of what was delivered in that second
+link/<dir>/queued               link       messages waiting in the shaper
+link/<dir>/dropped              link       cumulative drops (all causes)
+==============================  =========  =====================================================
+"""
+
+from fathom.telemetry import entities
+from fathom.telemetry.merge import MERGED_NAME, RecordingError, merge_run
+from fathom.telemetry.recording import NullTelemetry, Telemetry
+
+__all__ = ["Telemetry", "NullTelemetry", "entities", "merge_run", "MERGED_NAME", "RecordingError"]

@@ -1,0 +1,245 @@
+"""One Rerun recording stream per process, saving to ``<run_dir>/rerun/<service>.rrd``.
+
+Every process of a run logs under the same application id ("fathom") and the same recording
+id, so the per-service files merge into one recording after the run (:mod:`.merge`). Time is
+one duration timeline, ``run_time``: seconds since the run started, read from this process's
+wall clock (``time.time()``) against the run's start instant, so the files line up without
+any clock exchange between processes. Cores never see any of this: only shells log.
+
+``rr.log`` costs ~0.1-0.2 ms per call here, too much for a 1 kHz loop. Scalars and poses are
+therefore appended to small per-entity buffers (a few µs) and sent as columns
+(``send_columns``) by a flusher thread every ``flush_s``; only rare things (text, model
+ellipsoids, predictions) are logged row by row.
+"""
+
+from __future__ import annotations
+
+import os
+import threading
+import time
+from pathlib import Path
+
+import numpy as np
+
+APPLICATION_ID = "fathom"
+TIMELINE = "run_time"
+ENV_RECORDING_ID = "FATHOM_RECORDING_ID"
+ENV_RUN_START = "FATHOM_RUN_START"
+ENV_SWITCH = "FATHOM_TELEMETRY"  # "0" / "off" / "false": telemetry off whatever else is set
+START_FILE = "run_start"  # in <run_dir>/rerun/: the run's start instant when no env gives it
+
+
+class NullTelemetry:
+    """Telemetry switched off: every call returns at once and nothing is written."""
+
+    enabled = False
+    path: Path | None = None
+
+    def now(self) -> float:
+        return 0.0
+
+    def due(self, key: str, hz: float) -> bool:
+        return False
+
+    def scalar(self, entity: str, value: float, t: float | None = None) -> None:
+        pass
+
+    def scalars(self, prefix: str, names, values, t: float | None = None) -> None:
+        pass
+
+    def pose(self, entity: str, pose, t: float | None = None, axis_length: float = 0.1) -> None:
+        pass
+
+    def log(self, entity: str, *archetypes, t: float | None = None, static: bool = False) -> None:
+        pass
+
+    def text(self, entity: str, text: str, level: str = "INFO", t: float | None = None) -> None:
+        pass
+
+    def flush(self) -> None:
+        pass
+
+    def close(self) -> None:
+        pass
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+
+class _Series:
+    """Buffered samples of one entity: times plus one value row per sample."""
+
+    __slots__ = ("kind", "t", "rows")
+
+    def __init__(self, kind: str):
+        self.kind = kind  # "scalar" or "pose"
+        self.t: list[float] = []
+        self.rows: list = []
+
+
+class Telemetry(NullTelemetry):
+    """The live recording of one service. Open with :meth:`open`, close with :meth:`close`."""
+
+    enabled = True
+
+    def __init__(self, service: str, path: Path, recording_id: str, start_time: float,
+                 flush_s: float = 0.5, wall=time.time):
+        import rerun as rr
+
+        self._rr = rr
+        self.service = service
+        self.path = Path(path)
+        self.recording_id = recording_id
+        self.start_time = float(start_time)
+        self._wall = wall
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        self.rec = rr.RecordingStream(APPLICATION_ID, recording_id=recording_id)
+        self.rec.save(str(self.path))
+        self._lock = threading.Lock()
+        self._series: dict[str, _Series] = {}
+        self._axes_sent: set[str] = set()
+        self._next_due: dict[str, float] = {}
+        self.samples = 0  # buffered samples so far (for the overhead benchmark)
+        self._closed = False
+        self._stop = threading.Event()
+        self._flusher = threading.Thread(target=self._flush_loop, args=(flush_s,), name=f"telemetry-{service}", daemon=True)
+        self._flusher.start()
+
+    # ------------------------------------------------------------------ opening
+    @classmethod
+    def open(cls, service: str, run_dir: str | Path | None, recording_id: str | None = None,
+             enabled: bool = True, start_time: float | None = None, flush_s: float = 0.5) -> NullTelemetry:
+        """The service's recording, or a :class:`NullTelemetry` when there is nothing to record into.
+
+        Off when ``enabled`` is false, env ``FATHOM_TELEMETRY`` says off, there is no run
+        folder, or no recording id (argument, else env ``FATHOM_RECORDING_ID``): a plain
+        service start, a test or ``fathom sim`` records nothing and pays nothing.
+        """
+        if not service or "/" in service:
+            raise ValueError(f"telemetry service name must be a plain non-empty name, got {service!r}")
+        switch = os.environ.get(ENV_SWITCH, "").strip().lower()
+        recording_id = recording_id or os.environ.get(ENV_RECORDING_ID) or None
+        if not enabled or switch in ("0", "off", "false", "no") or run_dir is None or recording_id is None:
+            return NullTelemetry()
+        folder = Path(run_dir) / "rerun"
+        folder.mkdir(parents=True, exist_ok=True)
+        if start_time is None:
+            start_time = run_start(folder)
+        return cls(service, folder / f"{service}.rrd", recording_id, start_time, flush_s=flush_s)
+
+    # ------------------------------------------------------------------ primitives
+    def now(self) -> float:
+        """Seconds since the run started (this process's wall clock)."""
+        return self._wall() - self.start_time
+
+    def due(self, key: str, hz: float) -> bool:
+        """Rate limiter for hot loops: true at most ``hz`` times a second per ``key``."""
+        t = time.monotonic()
+        if t < self._next_due.get(key, 0.0):
+            return False
+        self._next_due[key] = t + 1.0 / hz
+        return True
+
+    def _append(self, entity: str, kind: str, t: float | None, row) -> None:
+        t = self.now() if t is None else t
+        with self._lock:
+            s = self._series.get(entity)
+            if s is None:
+                s = self._series[entity] = _Series(kind)
+            elif s.kind != kind:
+                raise ValueError(f"telemetry entity {entity!r} holds {s.kind} samples, not {kind}")
+            s.t.append(t)
+            s.rows.append(row)
+            self.samples += 1
+
+    def scalar(self, entity: str, value: float, t: float | None = None) -> None:
+        """One number on a plot line (buffered)."""
+        self._append(entity, "scalar", t, float(value))
+
+    def scalars(self, prefix: str, names, values, t: float | None = None) -> None:
+        """``prefix/<name>`` = value for each pair, all at one time."""
+        t = self.now() if t is None else t
+        for name, value in zip(names, values):
+            self._append(f"{prefix}/{name}", "scalar", t, float(value))
+
+    def pose(self, entity: str, pose, t: float | None = None, axis_length: float = 0.1) -> None:
+        """A pose [x, y, z, qw, qx, qy, qz] as the entity's transform (buffered); axes drawn."""
+        p = np.asarray(pose, dtype=float)
+        if p.shape != (7,) or not np.all(np.isfinite(p)):
+            raise ValueError(f"telemetry pose for {entity!r} must be 7 finite numbers [x y z qw qx qy qz], got {p!r}")
+        if entity not in self._axes_sent:
+            self._axes_sent.add(entity)
+            self.log(entity, self._rr.TransformAxes3D(axis_length), static=True)
+        self._append(entity, "pose", t, p)
+
+    def log(self, entity: str, *archetypes, t: float | None = None, static: bool = False) -> None:
+        """Row-wise log of rare things (text, ellipsoids, strips); ``t`` defaults to now."""
+        if self._closed:
+            return
+        if not static:
+            self.rec.set_time(TIMELINE, duration=self.now() if t is None else t)  # per thread in Rerun
+        self.rec.log(entity, *archetypes, static=static)
+
+    def text(self, entity: str, text: str, level: str = "INFO", t: float | None = None) -> None:
+        self.log(entity, self._rr.TextLog(text, level=level), t=t)
+
+    # ------------------------------------------------------------------ flushing
+    def flush(self) -> None:
+        """Send everything buffered as columns (one ``send_columns`` per entity)."""
+        rr = self._rr
+        with self._lock:
+            taken, self._series = self._series, {}
+        for entity, s in taken.items():
+            if not s.t or self._closed:
+                continue
+            index = [rr.TimeColumn(TIMELINE, duration=np.asarray(s.t))]
+            if s.kind == "scalar":
+                columns = rr.Scalars.columns(scalars=np.asarray(s.rows))
+            else:
+                poses = np.asarray(s.rows)
+                columns = rr.Transform3D.columns(translation=poses[:, :3], quaternion=poses[:, [4, 5, 6, 3]])  # xyzw
+            self.rec.send_columns(entity, indexes=index, columns=columns)
+
+    def _flush_loop(self, period: float) -> None:
+        while not self._stop.wait(period):
+            try:
+                self.flush()
+            except Exception:  # telemetry must never take a service down
+                pass
+
+    def close(self) -> None:
+        """Flush, then close the file (its footer written): safe to read back afterwards."""
+        if self._closed:
+            return
+        self._stop.set()
+        self._flusher.join(timeout=5.0)
+        self.flush()
+        self._closed = True
+        self.rec.flush()
+        self.rec.disconnect()
+
+
+def run_start(folder: Path) -> float:
+    """The run's start instant (epoch s): env ``FATHOM_RUN_START``, else the first process of
+    the run to ask writes it into ``folder/run_start`` and the others read it back."""
+    env = os.environ.get(ENV_RUN_START)
+    if env:
+        try:
+            return float(env)
+        except ValueError:
+            raise ValueError(f"{ENV_RUN_START} must be seconds since the epoch, got {env!r}") from None
+    path = Path(folder) / START_FILE
+    now = time.time()
+    try:
+        fd = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o644)
+    except FileExistsError:
+        try:
+            return float(path.read_text().strip())
+        except ValueError:
+            return now  # a half-written file from a racing peer: fall back to our own start
+    with os.fdopen(fd, "w") as f:
+        f.write(repr(now))
+    return now

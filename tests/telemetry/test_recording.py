@@ -1,0 +1,204 @@
+"""The telemetry wrapper writes .rrd files that RrdReader reads back with the logged values."""
+
+from __future__ import annotations
+
+import uuid
+
+import numpy as np
+import pytest
+
+from fathom.telemetry import NullTelemetry, Telemetry, entities, merge_run
+from fathom.telemetry.readback import column, scalars, summarize, texts, translations
+from fathom.tphsmm import TPHSMM
+from fathom.scenario import ROOT
+from fathom.wire.messages import ArmState, EnginePrediction, EngineStatus, OperatorState
+
+RID = "c0ffee00-0000-4000-8000-000000000001"
+
+
+@pytest.fixture(autouse=True)
+def _clean_env(monkeypatch):
+    for name in ("FATHOM_RECORDING_ID", "FATHOM_RUN_START", "FATHOM_TELEMETRY"):
+        monkeypatch.delenv(name, raising=False)
+
+
+def _op_state(h=(0.25, 0.75), x=0.5):
+    return OperatorState(seq=1, stamp=0.0, model_id="0" * 16, pose=(x, 0.1, -0.2, 1.0, 0.0, 0.0, 0.0), h=h)
+
+
+def test_scalars_poses_and_text_come_back(tmp_path):
+    tel = Telemetry.open("operator", tmp_path, RID, start_time=1000.0)
+    assert tel.enabled and tel.path == tmp_path / "rerun" / "operator.rrd"
+    tel.scalars("operator/h", ["base", "valve"], (0.25, 0.75), t=1.5)
+    tel.scalar("operator/h/base", 0.4, t=2.0)
+    tel.pose("operator/pose", [0.5, 0.1, -0.2, np.cos(0.25), 0.0, 0.0, np.sin(0.25)], t=1.5)
+    tel.text("engine/mode", "autonomous (link outage)", level="WARN", t=3.0)
+    tel.close()
+
+    f = tmp_path / "rerun" / "operator.rrd"
+    t, base = scalars(f, "operator/h/base")
+    np.testing.assert_allclose(t, [1.5, 2.0], atol=1e-9)
+    np.testing.assert_allclose(base, [0.25, 0.4])
+    _, valve = scalars(f, "operator/h/valve")
+    np.testing.assert_allclose(valve, [0.75])
+    _, pos = translations(f, "operator/pose")
+    np.testing.assert_allclose(pos, [[0.5, 0.1, -0.2]], atol=1e-6)
+    _, q = column(f, "operator/pose", "Transform3D:quaternion")
+    # Rerun stores x, y, z, w; ours is w first
+    np.testing.assert_allclose(q[0][0], [0.0, 0.0, np.sin(0.25), np.cos(0.25)], atol=1e-6)
+    tt, text = texts(f, "engine/mode")
+    assert text == ["autonomous (link outage)"] and tt[0] == pytest.approx(3.0)
+    summary = summarize(f)
+    assert {"operator/h/base", "operator/h/valve", "operator/pose", "engine/mode"} <= set(summary)
+    assert summary["operator/h/base"].rows == 2
+
+
+def test_entities_from_messages(tmp_path):
+    tel = Telemetry.open("engine", tmp_path, RID)
+    entities.operator_state(tel, _op_state(), ["base", "valve"])
+    entities.operator_state(tel, _op_state(x=0.9), ["base", "valve"])  # within 1/50 s: rate-limited away
+    status = EngineStatus(seq=1, stamp=0.0, mode="autonomous", model_id="0" * 16, h=[0.25, 0.75], link_up=False,
+                          link_health="outage", phase=0.4, distance_to_goal=0.12)
+    last = entities.engine_status(tel, status, last_mode="mixed")
+    assert last == "autonomous"
+    entities.engine_status(tel, status, last_mode=last)  # no second text for the same mode
+    entities.engine_prediction(tel, EnginePrediction(seq=1, stamp=0.0, dt=0.1, poses=[
+        [1.0, 0.0, 0.0, 1, 0, 0, 0], [1.1, 0.0, 0.1, 1, 0, 0, 0], [1.2, 0.05, 0.2, 1, 0, 0, 0]]))
+    tau = [0.5, -1.0, 2.0, 0.0, 0.1, -0.2]
+    entities.arm_state(tel, ArmState(seq=1, stamp=0.0, q=[0.0] * 6, dq=[0.0] * 6, tool_pose=[1.2, 0.0, -0.1, 1, 0, 0, 0],
+                                     tool_twist=[0.0] * 6, tau=tau, grasped=True, valve_angle=0.3))
+    view = entities.LinkView(tel)
+    body = {"state": "up", "elapsed_s": 1.0, "directions": {"uplink": {
+        "totals": {"delivered": {"bytes": 1000}, "dropped": {}}, "queued": 2,
+        "keys": {"fathom/operator/state": {"latency_ms": {"n": 10, "mean": 300.0}}}}}}
+    view.update(body)
+    body = {"state": "cut", "elapsed_s": 2.0, "directions": {"uplink": {
+        "totals": {"delivered": {"bytes": 3500}, "dropped": {"outage": {"messages": 4}}}, "queued": 0,
+        "keys": {"fathom/operator/state": {"latency_ms": {"n": 20, "mean": 310.0}}}}}}
+    view.update(body)
+    tel.close()
+
+    f = tel.path
+    _, pos = translations(f, "operator/pose")
+    np.testing.assert_allclose(pos, [[0.5, 0.1, -0.2]], atol=1e-6)
+    np.testing.assert_allclose(scalars(f, "operator/h/valve")[1], [0.75])
+    assert texts(f, "engine/mode")[1] == ["autonomous (link outage)"]
+    np.testing.assert_allclose(scalars(f, "engine/mode_code")[1], [2, 2])
+    np.testing.assert_allclose(scalars(f, "engine/phase")[1], [0.4, 0.4])
+    _, strips = column(f, "engine/prediction", "LineStrips3D:strips")
+    np.testing.assert_allclose(strips[0][0], [[1.0, 0.0, 0.0], [1.1, 0.0, 0.1], [1.2, 0.05, 0.2]], atol=1e-6)
+    for i, v in enumerate(tau):
+        np.testing.assert_allclose(scalars(f, f"arm/tau/j{i}")[1], [v])
+    np.testing.assert_allclose(scalars(f, "arm/valve_angle")[1], [0.3])
+    np.testing.assert_allclose(scalars(f, "link/state")[1], [0, 2])
+    np.testing.assert_allclose(scalars(f, "link/uplink/kbps")[1], [8e-3 * 2500])  # 2500 B in 1 s
+    # first stats: 10 messages at 300 ms; the next 10 then average (20*310 - 10*300)/10 = 320 ms
+    np.testing.assert_allclose(scalars(f, "link/uplink/latency_s")[1], [0.300, 0.320])
+    np.testing.assert_allclose(scalars(f, "link/uplink/dropped")[1], [0, 4])
+
+
+def test_model_ellipsoids_match_the_covariances(tmp_path):
+    model = TPHSMM.load(ROOT / "models" / "valve.tphsmm")
+    names = model.metadata["frame_names"]
+    poses = [[0.0, 0.0, 0.0, 1, 0, 0, 0], [1.47, 0.06, -0.23, 0.6941152, 0.0123407, -0.7069991, -0.1349223]]
+    tel = Telemetry.open("engine", tmp_path, RID)
+    view = entities.ModelView(tel)
+    view.update(model, names, poses)
+    view.update(model, names, poses)  # same model, within 1 s: nothing new
+    tel.close()
+    f = tel.path
+    s = summarize(f)
+    K = model.means_.shape[0]
+    for j, name in enumerate(names):
+        for k in range(K):
+            ent = f"model/{name}/state{k}"
+            assert s[ent].rows == 1, ent
+            _, half = column(f, ent, "Ellipsoids3D:half_sizes")
+            _, centers = column(f, ent, "Ellipsoids3D:centers")
+            sigma = model.covariances_[k, j, :3, :3]
+            np.testing.assert_allclose(sorted(np.square(half[0][0])), sorted(np.linalg.eigvalsh(sigma)), rtol=1e-4, atol=1e-9)
+            np.testing.assert_allclose(centers[0][0], model.means_[k, j, :3], atol=1e-5)
+        _, placed = translations(f, f"model/{name}")
+        np.testing.assert_allclose(placed[0], poses[j][:3], atol=1e-6)
+    mu, _ = model.gaussians_in([__import__("fathom.tphsmm", fromlist=["Frame"]).Frame.from_pose(np.asarray(p)) for p in poses])
+    _, c = column(f, f"model/product/state{K - 1}", "Ellipsoids3D:centers")
+    np.testing.assert_allclose(c[0][0], mu[K - 1, :3], atol=1e-5)
+    assert texts(f, "model/info")[1][0].startswith(f"model {model.model_id[:16]}")
+
+
+def test_disabled_telemetry_writes_nothing(tmp_path, monkeypatch):
+    assert isinstance(Telemetry.open("arm", tmp_path, None), NullTelemetry)  # no recording id
+    assert not Telemetry.open("arm", None, RID).enabled  # no run folder
+    assert not Telemetry.open("arm", tmp_path, RID, enabled=False).enabled
+    monkeypatch.setenv("FATHOM_TELEMETRY", "off")
+    tel = Telemetry.open("arm", tmp_path, RID)
+    assert not tel.enabled
+    entities.operator_state(tel, _op_state(), ["base", "valve"])
+    tel.scalar("x", 1.0)
+    tel.close()
+    assert not (tmp_path / "rerun").exists()
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_env_recording_id_and_shared_start(tmp_path, monkeypatch):
+    monkeypatch.setenv("FATHOM_RECORDING_ID", RID)
+    a = Telemetry.open("a", tmp_path)
+    b = Telemetry.open("b", tmp_path)  # second process of the run: same start instant from the file
+    assert a.enabled and a.recording_id == RID
+    assert a.start_time == b.start_time
+    a.close(), b.close()
+
+
+def test_bad_input_is_refused_clearly(tmp_path):
+    with pytest.raises(ValueError, match="service name"):
+        Telemetry.open("a/b", tmp_path, RID)
+    tel = Telemetry.open("a", tmp_path, RID)
+    try:
+        with pytest.raises(ValueError, match="7 finite numbers"):
+            tel.pose("robot/tool", [1.0, 2.0, 3.0])
+        tel.scalar("x", 1.0)
+        with pytest.raises(ValueError, match="holds scalar samples"):
+            tel.pose("x", [0, 0, 0, 1, 0, 0, 0])
+        with pytest.raises(ValueError, match="side"):
+            entities.frames(tel, "world", ["a"], [[0, 0, 0, 1, 0, 0, 0]])
+    finally:
+        tel.close()
+    monkeypatch = pytest.MonkeyPatch()
+    monkeypatch.setenv("FATHOM_RUN_START", "yesterday")
+    try:
+        with pytest.raises(ValueError, match="FATHOM_RUN_START"):
+            Telemetry.open("c", tmp_path, RID)
+    finally:
+        monkeypatch.undo()
+
+
+def test_merge_joins_the_parts_on_one_timeline(tmp_path):
+    rid = str(uuid.uuid4())
+    a = Telemetry.open("operator", tmp_path, rid, start_time=0.0)
+    b = Telemetry.open("arm", tmp_path, rid, start_time=0.0)
+    a.scalar("operator/h/base", 0.25, t=1.0)
+    b.pose("robot/tool", [1.0, 0.5, -0.1, 1, 0, 0, 0], t=1.2)
+    a.close(), b.close()
+    out = merge_run(tmp_path)
+    assert out == tmp_path / "recording.rrd"
+    from rerun.chunk import RrdReader
+
+    recs = RrdReader(out).recordings()
+    assert [r.recording_id for r in recs] == [rid] and recs[0].application_id == "fathom"
+    np.testing.assert_allclose(scalars(out, "operator/h/base")[1], [0.25])
+    np.testing.assert_allclose(translations(out, "robot/tool")[1], [[1.0, 0.5, -0.1]], atol=1e-6)
+    assert merge_run(tmp_path / "empty") is None
+
+
+def test_merge_refuses_mixed_recordings(tmp_path):
+    from fathom.telemetry import RecordingError
+
+    for name, rid in (("a", str(uuid.uuid4())), ("b", str(uuid.uuid4()))):
+        tel = Telemetry.open(name, tmp_path, rid)
+        tel.scalar("x", 1.0, t=0.0)
+        tel.close()
+    with pytest.raises(RecordingError, match="different recordings"):
+        merge_run(tmp_path)
+    (tmp_path / "rerun" / "c.rrd").write_bytes(b"not a recording")
+    with pytest.raises(RecordingError, match="c.rrd"):
+        merge_run(tmp_path)
