@@ -17,6 +17,8 @@ import time
 from fathom.bus import open_session
 from fathom.bus.health import LinkMonitor
 from fathom.bus.subscribe import Inbox, subscribe
+from fathom.telemetry import NullTelemetry, Telemetry
+from fathom.telemetry import entities as te
 from fathom.tphsmm import TPHSMM
 from fathom.wire import keys
 from fathom.wire.auth import Signer, Verifier, require_key
@@ -47,6 +49,8 @@ class EngineService:
         self._wanted: str | None = None
         self._last_fetch = -1e9
         self._stop = threading.Event()
+        self.tel = NullTelemetry()  # the run's recording once serve() opens it
+        self._scene_view = te.ModelView(self.tel)
 
     # -------------------------------------------------------------- models
     def _initial_model(self) -> TPHSMM | None:
@@ -110,7 +114,9 @@ class EngineService:
                 elif item.key == keys.ARM_STATE:
                     self.core.on_arm_state(item.t_recv, decode(item.payload, ArmState))
                 elif item.key == keys.ARM_FRAMES:
-                    self.core.on_perceived_frames(now, decode(item.payload, PerceivedFrames))
+                    frames = decode(item.payload, PerceivedFrames)
+                    self.core.on_perceived_frames(now, frames)
+                    self._scene_view.frames(frames.names, frames.poses)
             except WireError as exc:
                 self.decode_errors += 1
                 log.debug("dropped a malformed message on %s: %s", item.key, exc)
@@ -128,6 +134,8 @@ class EngineService:
             inbox = Inbox()
             subs = [subscribe(session, k, inbox)[0] for k in (*_UPLINK, keys.ARM_STATE, keys.ARM_FRAMES)]
             monitor = LinkMonitor(session, self.key, "uplink", timeout_s=s.heartbeat_timeout_s)
+            tel = self.tel = Telemetry.open("engine", s.run_dir, s.recording_id)  # no-op outside a recorded run
+            self._scene_view, tel_mode = te.ModelView(tel), None
             try:
                 period = 1.0 / s.rate_hz
                 next_t = self.clock()
@@ -145,10 +153,14 @@ class EngineService:
                         last_mode = self.core.mode
                     if out.target is not None:
                         session.put(keys.ARM_TARGET, encode(out.target))
+                        te.arm_target(tel, out.target)
                     if out.status is not None:
                         self._put_signed(session, keys.ENGINE_STATUS, encode(out.status))
+                        tel_mode = te.engine_status(tel, out.status, tel_mode)
                     if out.prediction is not None:
                         self._put_signed(session, keys.ENGINE_PREDICTION, encode(out.prediction))
+                        te.engine_prediction(tel, out.prediction)
+                    self._scene_view.model(self.core.model)
                     self._maybe_fetch(session, out.want_model)
                     next_t += period
                     delay = next_t - self.clock()
@@ -157,6 +169,7 @@ class EngineService:
                     else:
                         next_t = self.clock()  # overran: do not try to catch up in a burst
             finally:
+                tel.close()
                 monitor.close()
                 for sub in subs:
                     sub.undeclare()

@@ -16,6 +16,8 @@ import time
 from fathom.bus import open_session
 from fathom.bus.subscribe import Inbox, subscribe
 from fathom.scenario import load_scenario
+from fathom.telemetry import Telemetry
+from fathom.telemetry import entities as te
 from fathom.tphsmm import TPHSMM
 from fathom.wire import keys
 from fathom.wire.auth import Signer, Verifier, require_key
@@ -71,6 +73,8 @@ def main(settings: OperatorSettings) -> int:
         clock = time.monotonic
         core = OperatorCore(scenario.operator, model, scenario.scene.operator_valve,
                             robot_valve=scenario.scene.robot_valve, start_time=clock())
+        tel = Telemetry.open("operator", settings.run_dir, settings.recording_id)  # no-op outside a recorded run
+        frame_names = model.metadata["frame_names"]
         print(READY_LINE, flush=True)
         end = clock() + (settings.run_for_s or scenario.time_limit_s + scenario.operator.start_delay_s)
         period = 1.0 / settings.loop_hz
@@ -105,8 +109,15 @@ def main(settings: OperatorSettings) -> int:
                     if msg is not None:
                         payload = encode(msg)
                         session.put(k, payload, attachment=signer.sign(k, payload, time.time()))
+                if out.state is not None:
+                    te.operator_state(tel, out.state, frame_names)
+                if out.frames is not None:
+                    te.frames(tel, "operator", out.frames.names, out.frames.poses)
+                if out.command is not None:
+                    tel.text("operator/command", out.command.command)
                 stop.wait(period)
         finally:
+            tel.close()
             for sub in subs:
                 sub.undeclare()
     log.info("stopped: %s", counts)

@@ -15,6 +15,7 @@ import json
 import signal
 import threading
 import time
+import uuid
 from datetime import datetime, timezone
 from pathlib import Path
 
@@ -206,7 +207,9 @@ def run_up(scenario: Scenario, *, runs_dir: Path = ROOT / "runs", registry_dir: 
     key = key_file.read_text().strip().encode()
     ports = {"onshore": free_port(), "offshore": free_port()}
     on, off = (f"tcp/127.0.0.1:{ports[i]}" for i in ("onshore", "offshore"))
-    env = {"FATHOM_AUTH_KEY_FILE": str(key_file), "FATHOM_RUN_DIR": str(run), "MUJOCO_GL": "egl"}
+    env = {"FATHOM_AUTH_KEY_FILE": str(key_file), "FATHOM_RUN_DIR": str(run), "MUJOCO_GL": "egl",
+           # one Rerun recording for the run: every service's part shares id and start (fathom.telemetry)
+           "FATHOM_RECORDING_ID": str(uuid.uuid4()), "FATHOM_RUN_START": repr(time.time())}
     direct = sc.operator.mode == "direct"
     specs = [
         ServiceSpec("router-onshore", ["router", "--listen", on], ready_port=ports["onshore"]),
@@ -243,6 +246,12 @@ def run_up(scenario: Scenario, *, runs_dir: Path = ROOT / "runs", registry_dir: 
     finally:
         for s, h in previous.items():
             signal.signal(s, h)
+    try:  # the services' parts (run/rerun/*.rrd) -> run/recording.rrd, for `fathom view RUN`
+        from fathom.telemetry import merge_run
+
+        merge_run(run)
+    except ValueError as exc:
+        progress(f"[up] recording merge failed: {exc}")
     result = sup.finish(reason, run, time.perf_counter() - t_wall, stats_file=run / "link_stats.json")
     return result, run
 

@@ -152,29 +152,41 @@ def model_gaussians(tel: NullTelemetry, model, names=None, poses=None, t: float 
 
 
 class ModelView:
-    """Logs the model when it changes, and its placement when the robot frames move (<= MODEL_HZ)."""
+    """The robot side's scene for the engine: ``robot/frames/<name>`` (<= FRAMES_HZ) and the
+    model's ellipsoids, logged whole when the model changes and re-placed when the perceived
+    frames move (<= MODEL_HZ). Call :meth:`model` every loop (an identity check when unchanged)
+    and :meth:`frames` with each PerceivedFrames."""
 
     def __init__(self, tel: NullTelemetry):
         self.tel = tel
-        self._model_id: str | None = None
-        self._frames: tuple | None = None
+        self._model = None
+        self._frames: tuple[list, list] | None = None
+
+    def model(self, model) -> None:
+        tel = self.tel
+        if not tel.enabled or model is None or model is self._model:
+            return
+        self._model = model
+        tel.text("model/info", f"model {model.model_id[:16]} ({model.metadata.get('task')}, "
+                               f"{model.means_.shape[0]} states, frames {model.metadata['frame_names']})")
+        names, poses = self._frames if self._frames is not None else (None, None)
+        model_gaussians(tel, model, names, poses, local=True)
+
+    def frames(self, names, poses) -> None:
+        tel = self.tel
+        if not tel.enabled:
+            return
+        self._frames = (list(names), [list(p) for p in poses])
+        if tel.due("robot/frames", FRAMES_HZ):
+            frames(tel, "robot", names, poses)
+        if self._model is not None and tel.due("model", MODEL_HZ):
+            model_gaussians(tel, self._model, *self._frames, local=False)
 
     def update(self, model, names=None, poses=None) -> None:
-        tel = self.tel
-        if not tel.enabled or model is None:
-            return
+        """Both at once (frames first, so a new model is placed at once)."""
         if names is not None:
-            self._frames = (list(names), [list(p) for p in poses])
-        changed = model.model_id != self._model_id
-        moved = names is not None and tel.due("model", MODEL_HZ)
-        if not changed and not moved:
-            return
-        self._model_id = model.model_id
-        fn, fp = self._frames if self._frames is not None else (None, None)
-        if changed:
-            tel.text("model/info", f"model {model.model_id[:16]} ({model.metadata.get('task')}, "
-                                   f"{model.means_.shape[0]} states, frames {model.metadata['frame_names']})")
-        model_gaussians(tel, model, fn, fp, local=changed)
+            self.frames(names, poses)
+        self.model(model)
 
 
 # ---------------------------------------------------------------------- link
