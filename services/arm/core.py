@@ -116,7 +116,7 @@ class ArmCore:
         self.pin_model = models.pin_model
         self.pin_data = self.pin_model.createData()
         self._fid = self.pin_model.getFrameId(scene.TOOL_SITE)
-        self._valve_qadr = self.mj_model.jnt_qposadr[self.mj_model.joint(scene.VALVE_JOINT).id]
+        self._valve_qadr = int(self.mj_model.jnt_qposadr[self.mj_model.joint(scene.VALVE_JOINT).id])  # a Python int indexes fastest
         self._weld = self.mj_model.equality(scene.GRASP_WELD).id
         self._b_grip = self.mj_model.body(scene.GRIPPER_BODY).id
         self._b_handle = self.mj_model.body(scene.HANDLE_BODY).id
@@ -180,7 +180,7 @@ class ArmCore:
 
     @property
     def valve_angle(self) -> float:
-        return float(self.mj_data.qpos[self._valve_qadr])
+        return self.mj_data.qpos.item(self._valve_qadr)
 
     def handle_pose(self) -> np.ndarray:
         """Tool pose that grasps the handle now (follows the valve's turn)."""
@@ -299,7 +299,7 @@ class ArmCore:
             np.minimum(np.maximum(tau, self._tau_min, out=tau), self._tau_max, out=tau)
 
         # grasp check on the measured state, before the physics moves on
-        valve_angle = d.qpos[self._valve_qadr].item()
+        valve_angle = d.qpos.item(self._valve_qadr)
         hp, hq = self._handle_lists_at(valve_angle)
         dx, dy, dz = hp[0] - pl[0], hp[1] - pl[1], hp[2] - pl[2]
         pos_err = math.sqrt(dx * dx + dy * dy + dz * dz)

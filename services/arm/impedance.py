@@ -61,14 +61,13 @@ def impedance_wrench(pos, quat, twist, pos_ref, quat_ref, twist_ref, KD: np.ndar
 
     ``KD`` is [K D] (6x12); all poses and twists are sequences of floats (lists are fastest)."""
     e = pose_error(pos, quat, pos_ref, quat_ref, limits)
-    a0, a1, a2, a3, a4, a5 = twist_ref
-    b0, b1, b2, b3, b4, b5 = twist
-    e += (a0 - b0, a1 - b1, a2 - b2, a3 - b3, a4 - b4, a5 - b5)
-    f = KD @ np.array(e)
+    e.extend([a - b for a, b in zip(twist_ref, twist)])
+    f = np.dot(KD, e)  # K e + D (twist_hat - twist)
     fx, fy, fz, mx, my, mz = f.tolist()
-    kf = _scale_to(fx, fy, fz, limits.max_force)
-    km = _scale_to(mx, my, mz, limits.max_moment)
-    if kf != 1.0 or km != 1.0:
-        f[:3] *= kf
-        f[3:] *= km
+    nf = math.sqrt(fx * fx + fy * fy + fz * fz)
+    nm = math.sqrt(mx * mx + my * my + mz * mz)
+    if nf > limits.max_force:
+        f[:3] *= limits.max_force / nf
+    if nm > limits.max_moment:
+        f[3:] *= limits.max_moment / nm
     return f
