@@ -1,0 +1,158 @@
+# fathom as containers: two Zenoh islands on two networks, the link (and the judge) on both.
+#
+#   docker build -t fathom:latest .              # or: docker compose build
+#   docker compose run --rm keygen               # once: the link's pre-shared key, into a volume
+#   docker compose up --exit-code-from watch     # runs $FATHOM_SCENARIO (default mixed-geo)
+#   docker compose down -v
+#
+# Same services, flags and settings (FATHOM_* env) as `fathom up`; docs/compose.md has the
+# chaos commands (cut the link through its control API, or unplug the link container).
+
+x-fathom: &fathom
+  image: fathom:latest
+  build:
+    context: .
+  init: true
+  environment:
+    FATHOM_AUTH_KEY_FILE: /data/keys/link.key
+    FATHOM_RUN_DIR: /data/run
+    FATHOM_SCENARIO: ${FATHOM_SCENARIO:-mixed-geo}
+  volumes:
+    - keys:/data/keys:ro
+
+# Healthchecks ask each service a real question (docker/healthcheck.py); after a success they
+# re-ask every 30 s and pass on the marker in between, so checking costs next to nothing.
+x-health: &health
+  interval: 2s
+  timeout: 15s
+  retries: 60
+  start_period: 5s
+
+x-scenario: &scenario_exec ["python", "/opt/fathom/docker/scenario_exec.py"]
+
+services:
+  keygen:  # one-shot, run before `up`: keeps an existing key, else writes a new random one
+    <<: *fathom
+    profiles: ["setup"]
+    volumes:
+      - keys:/data/keys
+    entrypoint: ["python", "-c"]
+    command:
+      - |
+        from pathlib import Path
+        from fathom.wire.auth import write_key_file
+        p = Path("/data/keys/link.key")
+        print("fathom keygen:", "kept the existing key" if p.exists() and p.stat().st_size else f"new key in {write_key_file(p)}")
+
+  router-onshore:
+    <<: *fathom
+    command: ["router", "--listen", "tcp/0.0.0.0:7447"]
+    networks: [onshore]
+    healthcheck:
+      <<: *health
+      test: ["CMD", "python", "/opt/fathom/docker/healthcheck.py", "tcp", "127.0.0.1:7447"]
+
+  router-offshore:
+    <<: *fathom
+    command: ["router", "--listen", "tcp/0.0.0.0:7447"]
+    networks: [offshore]
+    healthcheck:
+      <<: *health
+      test: ["CMD", "python", "/opt/fathom/docker/healthcheck.py", "tcp", "127.0.0.1:7447"]
+
+  registry:
+    <<: *fathom
+    entrypoint: *scenario_exec
+    command: ["registry", "--router", "tcp/router-onshore:7447", "--store", "/data/registry"]
+    networks: [onshore]
+    volumes:
+      - keys:/data/keys:ro
+      - registry:/data/registry
+    depends_on:
+      router-onshore: {condition: service_healthy}
+    healthcheck:
+      <<: *health
+      test: ["CMD", "python", "/opt/fathom/docker/healthcheck.py", "registry", "tcp/router-onshore:7447", "valve"]
+
+  link:
+    <<: *fathom
+    entrypoint: *scenario_exec
+    command: ["link", "--onshore", "tcp/router-onshore:7447", "--offshore", "tcp/router-offshore:7447",
+              "--run-dir", "/data/run", "--stats-file", "/data/run/link_stats.json"]
+    networks: [onshore, offshore]
+    depends_on:
+      router-onshore: {condition: service_healthy}
+      router-offshore: {condition: service_healthy}
+    healthcheck:
+      <<: *health
+      test: ["CMD", "python", "/opt/fathom/docker/healthcheck.py", "link", "tcp/router-onshore:7447"]
+
+  arm:
+    <<: *fathom
+    entrypoint: *scenario_exec
+    command: ["arm", "--router", "tcp/router-offshore:7447", "--stats-file", "/data/run/arm_stats.json"]
+    networks: [offshore]
+    depends_on:
+      router-offshore: {condition: service_healthy}
+    healthcheck:
+      <<: *health
+      test: ["CMD", "python", "/opt/fathom/docker/healthcheck.py", "sample", "tcp/router-offshore:7447", "fathom/arm/state"]
+
+  engine:
+    <<: *fathom
+    entrypoint: *scenario_exec
+    command: ["engine", "--router", "tcp/router-offshore:7447", "--cache-dir", "/data/cache"]
+    networks: [offshore]
+    volumes:
+      - keys:/data/keys:ro
+      - engine-cache:/data/cache
+    depends_on:
+      registry: {condition: service_healthy}
+      link: {condition: service_healthy}
+      arm: {condition: service_healthy}
+    healthcheck:
+      <<: *health
+      test: ["CMD", "python", "/opt/fathom/docker/healthcheck.py", "sample", "tcp/router-offshore:7447", "fathom/engine/status"]
+
+  # The judge: fathom up's supervisor on its own. Applies the scenario's cuts through the link's
+  # control API, prints progress, writes /data/run/result.json, exits 0 only on success.
+  watch:
+    <<: *fathom
+    entrypoint: ["fathom"]
+    command: ["watch", "${FATHOM_SCENARIO:-mixed-geo}", "--onshore", "tcp/router-onshore:7447",
+              "--offshore", "tcp/router-offshore:7447", "--out", "/data/run"]
+    networks: [onshore, offshore]
+    volumes:
+      - keys:/data/keys:ro
+      - runs:/data/run
+    depends_on:
+      link: {condition: service_healthy}
+      engine: {condition: service_healthy}
+    healthcheck:  # attached: sessions open to both islands' routers
+      <<: *health
+      test: ["CMD", "python", "/opt/fathom/docker/healthcheck.py", "connected", "2", "7447"]
+
+  operator:
+    <<: *fathom
+    entrypoint: *scenario_exec
+    command: ["operator", "--router", "tcp/router-onshore:7447"]
+    networks: [onshore]
+    depends_on:
+      registry: {condition: service_healthy}
+      engine: {condition: service_healthy}
+      watch: {condition: service_healthy}
+    healthcheck:
+      <<: *health
+      test: ["CMD", "python", "/opt/fathom/docker/healthcheck.py", "sample", "tcp/router-onshore:7447", "fathom/operator/state"]
+
+networks:
+  onshore:
+    internal: true
+  offshore:
+    internal: true
+
+volumes:
+  keys:
+  registry:
+  engine-cache:
+  runs:

@@ -1,0 +1,78 @@
+"""Start one fathom service for the scenario named by $FATHOM_SCENARIO (default mixed-geo).
+
+compose.yaml uses this as the entrypoint of the services whose settings come from the scenario
+(registry, link, arm, engine, operator), so ``FATHOM_SCENARIO=cut-midway docker compose up``
+runs any scenario, with the same flags ``fathom up`` gives the same services
+(fathom.runner.up.run_up). The scenario's flags go first; the flags compose.yaml gives (routers,
+paths) follow and so win. Then it execs ``fathom SERVICE ...``: the service is the container's
+main process, signals reach it directly.
+
+    python docker/scenario_exec.py arm --router tcp/router-offshore:7447
+    python docker/scenario_exec.py --print arm      # show the command instead of running it
+"""
+
+from __future__ import annotations
+
+import os
+import shlex
+import sys
+
+DEFAULT_SCENARIO = "mixed-geo"
+# The operator stops on its own after the scenario's time limit; under compose the judge (watch)
+# must see the end first, or compose's abort-on-exit would stop the judge before its verdict.
+OPERATOR_GRACE_S = 30.0
+
+
+def scenario_flags(service: str, sc, ref: str) -> tuple[list[str], dict[str, str]]:
+    """The flags and environment ``fathom up`` derives from scenario ``sc`` (named ``ref``) for ``service``."""
+    if service == "registry":
+        return ["--seed-from", str(sc.path(sc.model))], {}
+    if service == "link":
+        return ["--profile", str(sc.path(sc.link.profile)), "--seed", str(sc.link.seed)], {}
+    if service == "arm":
+        direct = sc.operator.mode == "direct"
+        return ["--valve-pose", " ".join(map(str, sc.scene.robot_valve)),
+                "--frame-noise", str(sc.scene.perception_noise_m),
+                "--camera-rate", "25" if direct else "0"], {}
+    if service == "engine":
+        return (["--restore-policy", sc.engine.restore_policy],
+                {"FATHOM_ENGINE_OPERATOR_TIMEOUT_S": str(sc.engine.operator_timeout_s)})
+    if service == "operator":
+        run_for = sc.time_limit_s + sc.operator.start_delay_s + OPERATOR_GRACE_S
+        return ["--scenario", ref, "--run-for", f"{run_for:g}"], {}
+    raise ValueError(f"no scenario settings for service {service!r} "
+                     "(expected registry, link, arm, engine or operator)")
+
+
+def command(argv: list[str], environ: dict[str, str]) -> tuple[list[str], dict[str, str]]:
+    if not argv:
+        raise ValueError("usage: scenario_exec.py [--print] SERVICE [FLAGS...]")
+    from fathom.scenario import load_scenario
+
+    service, given = argv[0], argv[1:]
+    ref = environ.get("FATHOM_SCENARIO") or DEFAULT_SCENARIO
+    sc = load_scenario(ref)
+    flags, env = scenario_flags(service, sc, ref)
+    return ["fathom", service, *flags, *given], {**env, **{k: v for k, v in environ.items() if k in env}}
+
+
+def main(argv: list[str]) -> int:
+    show = bool(argv) and argv[0] == "--print"
+    if show:
+        argv = argv[1:]
+    try:
+        cmd, env = command(argv, dict(os.environ))
+    except (ValueError, OSError) as exc:
+        print(f"scenario_exec: {exc}", file=sys.stderr)
+        return 2
+    if show:
+        print(" ".join([*(f"{k}={shlex.quote(v)}" for k, v in env.items()), shlex.join(cmd)]))
+        return 0
+    print(f"scenario_exec: {os.environ.get('FATHOM_SCENARIO') or DEFAULT_SCENARIO}: {shlex.join(cmd)}", flush=True)
+    os.environ.update(env)
+    os.execvp(cmd[0], cmd)
+    return 127  # not reached
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
