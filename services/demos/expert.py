@@ -6,7 +6,9 @@ The motion has three parts, each with its own randomly drawn timing:
    skewed minimum-jerk speed profile; the orientation turns to the grasp orientation on its own
    schedule (early or late), and a smooth hand tremor is added in the middle of the path;
 2. a short pause at the pre-grasp pose;
-3. the final straight-in approach along the valve axis to the handle.
+3. the final straight-in approach along the valve axis to the handle;
+4. optionally (``turn_s > 0``): a short dwell on the handle while the grasp closes, then the
+   quarter turn about the valve axis with a minimum-jerk profile.
 The result is a reference pose trajectory sampled at the control rate; the arm tracks it
 through the impedance controller, and what the arm actually does is the demonstration.
 """
@@ -39,16 +41,24 @@ class ExpertStyle:
     tremor_rot_rad: float
     tremor_freqs_hz: tuple[float, ...]
     tremor_phases: tuple[float, ...]
+    dwell_s: float = 0.0  # on the handle before turning
+    turn_s: float = 0.0  # the turn (0: reach only)
+    turn_rad: float = 0.0
+
+    @property
+    def reach_s(self) -> float:
+        return self.onset_s + self.approach_s + self.pause_s + self.final_s
 
     @property
     def motion_s(self) -> float:
-        return self.onset_s + self.approach_s + self.pause_s + self.final_s
+        return self.reach_s + self.dwell_s + self.turn_s
 
     def to_dict(self) -> dict:
         return asdict(self)
 
 
-def draw_style(rng: np.random.Generator, start: np.ndarray, pregrasp: np.ndarray, max_motion_s: float) -> ExpertStyle:
+def draw_style(rng: np.random.Generator, start: np.ndarray, pregrasp: np.ndarray, max_motion_s: float,
+               turn_rad: float = 0.0) -> ExpertStyle:
     """Draw a demonstration style that finishes moving within ``max_motion_s``."""
     line = pregrasp[:3] - start[:3]
     # a via-point offset perpendicular to the straight line, in a random direction
@@ -58,7 +68,8 @@ def draw_style(rng: np.random.Generator, start: np.ndarray, pregrasp: np.ndarray
     offset = d * rng.uniform(0.02, 0.07)
     onset, approach = rng.uniform(0.05, 0.3), rng.uniform(1.3, 1.9)
     pause, final = rng.uniform(0.0, 0.25), rng.uniform(0.8, 1.1)
-    scale = min(1.0, max_motion_s / (onset + approach + pause + final))
+    dwell, turn = (rng.uniform(0.6, 0.9), rng.uniform(2.0, 2.6)) if turn_rad > 0 else (0.0, 0.0)
+    scale = min(1.0, max_motion_s / (onset + approach + pause + final + dwell + turn))
     return ExpertStyle(
         onset_s=onset * scale,
         approach_s=approach * scale,
@@ -73,6 +84,9 @@ def draw_style(rng: np.random.Generator, start: np.ndarray, pregrasp: np.ndarray
         tremor_rot_rad=rng.uniform(0.005, 0.02),
         tremor_freqs_hz=tuple(rng.uniform(0.4, 2.0, size=6).tolist()),
         tremor_phases=tuple(rng.uniform(0.0, 2 * math.pi, size=6).tolist()),
+        dwell_s=dwell * scale,
+        turn_s=turn * scale,
+        turn_rad=float(turn_rad),
     )
 
 
@@ -118,6 +132,12 @@ def reference(style: ExpertStyle, start: np.ndarray, valve_pose: np.ndarray, t: 
     pos = pos + style.tremor_pos_m * window[:, None] * waves[:, :3]
     wobble = 0.5 * style.tremor_rot_rad * window[:, None] * waves[:, 3:]  # log-map (half-angle) units
     quat = Q.mul(Q.exp(wobble), quat)
+    if style.turn_s > 0:
+        # the turn: the grasp rotates about the valve axis (world), the tool point stays put
+        t_t0 = style.reach_s + style.dwell_s
+        s_t = _min_jerk((t - t_t0) / style.turn_s)
+        axis = Q.to_rotation_matrix(valve_pose[3:])[:, 2]
+        quat = Q.mul(Q.exp((0.5 * style.turn_rad * s_t)[:, None] * axis[None, :]), quat)
     quat = Q.make_continuous(Q.align_hemisphere(quat, grasp[3:]))
     return np.concatenate([pos, quat], axis=1)
 

@@ -65,15 +65,19 @@ def sample_valve_pose(rng: np.random.Generator, span: ValveRange = ValveRange())
     return np.concatenate([p, q if q[0] >= 0 else -q])
 
 
-def record_demo(valve_pose: np.ndarray, q0: np.ndarray, rng: np.random.Generator, T: int, dt: float) -> tuple[np.ndarray, dict]:
-    """One demonstration: (x (T, 7), info)."""
-    core = ArmCore(valve_pose=valve_pose.tolist(), q0=q0.tolist(), grasp="off", target_timeout_s=0.05)
+def record_demo(valve_pose: np.ndarray, q0: np.ndarray, rng: np.random.Generator, T: int, dt: float,
+                turn_deg: float = 0.0) -> tuple[np.ndarray, dict]:
+    """One demonstration: (x (T, 7), info). With ``turn_deg`` the expert grasps and turns."""
+    turning = turn_deg > 0
+    core = ArmCore(valve_pose=valve_pose.tolist(), q0=q0.tolist(), grasp="auto" if turning else "off", target_timeout_s=0.05)
     every = int(round(dt / core.dt))
     if abs(every * core.dt - dt) > 1e-9 or every < 1:
         raise ValueError(f"dt={dt} must be a whole multiple of the control step {core.dt}")
     n_steps = T * every
     start = np.array(core.kinematics(core.mj_data.qpos[:6].copy())[0])
-    style = draw_style(rng, start, scene.pregrasp_pose(valve_pose, 0.11), max_motion_s=T * dt - 0.6)
+    # commanded a little past the end stop, so the valve seats at its quarter turn
+    turn_rad = math.radians(turn_deg + 3.0) if turning else 0.0
+    style = draw_style(rng, start, scene.pregrasp_pose(valve_pose, 0.11), max_motion_s=T * dt - 0.6, turn_rad=turn_rad)
     t = np.arange(n_steps) * core.dt
     ref = reference(style, start, valve_pose, t)
     twist = reference_twist(ref, core.dt)
@@ -86,10 +90,11 @@ def record_demo(valve_pose: np.ndarray, q0: np.ndarray, rng: np.random.Generator
         out = core.step(t[k], target)
         if k % every == 0:
             x[k // every] = out.tool_pose
-    grasp = scene.grasp_pose(valve_pose)
+    grasp = scene.grasp_pose(valve_pose, core.valve_angle if turning else 0.0)
     info = {
         "style": style.to_dict(),
         "q0": q0.tolist(),
+        "valve_angle_deg": math.degrees(core.valve_angle),
         "end_pos_error_m": float(np.linalg.norm(x[-1, :3] - grasp[:3])),
         "end_rot_error_deg": math.degrees(float(Q.angle_between(x[-1, 3:], grasp[3:]))),
     }
@@ -104,6 +109,7 @@ def record_dataset(
     start_jitter: float = 0.1,
     span: ValveRange = ValveRange(),
     progress: Callable[[int, int, dict], None] | None = None,
+    turn_deg: float = 0.0,
 ) -> dict:
     """Record ``n`` demonstrations; returns the dataset's arrays (see the module doc)."""
     if n < 1 or T < 2 or dt <= 0:
@@ -115,7 +121,7 @@ def record_dataset(
     for i in range(n):
         valve = sample_valve_pose(rng, span)
         q0 = scene.HOME_Q + rng.uniform(-start_jitter, start_jitter, 6)
-        x, info = record_demo(valve, q0, rng, T, dt)
+        x, info = record_demo(valve, q0, rng, T, dt, turn_deg)
         info["valve_pose"] = valve.tolist()
         xs.append(x)
         frames.append(np.stack([scene.BASE_POSE, valve]))
@@ -132,7 +138,8 @@ def record_dataset(
     models = scene.models_dir()
     meta = {
         "format": FORMAT,
-        "task": "valve_reach",
+        "task": "valve_turn" if turn_deg > 0 else "valve_reach",
+        "turn_deg": turn_deg,
         "n_demos": n,
         "T": T,
         "dt": dt,

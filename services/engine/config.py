@@ -34,4 +34,5 @@ class EngineConfig(BaseModel):
     turn_duration_s: float = Field(default=3.0, gt=0.0)
     turn_tol_deg: float = Field(default=1.0, gt=0.0, description="done when the valve is within this of the turn angle")
     turn_overshoot_deg: float = Field(default=5.0, ge=0.0, description="commanded past the end stop so the valve seats")
+    grasped_frame: str | None = Field(default="valve", description="mixed mode: frame that maps the operator while the arm holds the handle (None: always the operator's h)")
     frame_map: dict[str, str] = Field(default_factory=dict, description="perceived frame name -> model frame name (default: same)")

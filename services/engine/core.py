@@ -236,12 +236,13 @@ class EngineCore:
             # keep the request: plan as soon as the arm state and the perceived frames are in
             self._set_mode(now, AUTONOMOUS, "waiting for the arm state and perceived frames", out)
             return None
-        if a.phase == "reach" and arm.grasped:
+        if a.phase == "reach" and arm.grasped and self._plan_at_end(now):
+            # a model of the reach alone ends at the handle: finish with a scripted turn
             a.phase = "turn"
             a.turn_t0 = now
             a.turn_q0 = np.asarray(arm.tool_pose[3:], dtype=float)
             a.turn_p = np.asarray(arm.tool_pose[:3], dtype=float)
-            out.events.append("grasped: turning the valve")
+            out.events.append("grasped, plan done: turning the valve about its axis")
         if a.phase == "turn":
             if np.degrees(arm.valve_angle) >= c.turn_angle_deg - c.turn_tol_deg:
                 a.phase = "done"
@@ -264,6 +265,14 @@ class EngineCore:
         D = to_impedance(plan.damping[k], x[3:], c.virtual_mass, c.virtual_inertia, [1e-6, 1e-6], c.max_damping)
         twist = np.concatenate([dx[:3], angular_velocity(x[3:], dx[3:])]) if k < len(plan.x) - 1 else np.zeros(6)
         return self._target(now, x, K, D, "autonomous", twist)
+
+    def _plan_at_end(self, now: float) -> bool:
+        """The plan is in the task's last state (one the model never leaves)."""
+        a = self._auto
+        if a is None or a.plan is None:
+            return False
+        k = min(int(round((now - a.plan_t0) / self.model.dt)), len(a.plan.x) - 1)
+        return bool(np.isclose(self.model.transitions_[a.plan.states[k], a.plan.states[k]], 1.0))
 
     def _offer_prediction(self, now: float, out: EngineOutputs, force: bool = False) -> None:
         if not force and now - self._last_prediction < self.config.prediction_period_s:
@@ -355,6 +364,12 @@ class EngineCore:
                     self._set_mode(now, MIXED, "operator in control", out)
                     h = np.asarray(self._op.h, dtype=float)
                     x = np.asarray(self._op.pose, dtype=float)
+                    if self._arm is not None and self._arm.grasped and c.grasped_frame:
+                        # Holding the handle, the robot can only move with the valve: the
+                        # grasped object's frame is the relevant one, whatever a model of the
+                        # reach says about motion it never saw (the turn).
+                        h = np.zeros(mapper.P)
+                        h[self.model.metadata["frame_names"].index(c.grasped_frame)] = 1.0
                     if len(h) == mapper.P and np.isclose(h.sum(), 1.0, atol=1e-3):
                         _, pose = mapper.map(x, h)  # h as computed onshore (Eqs. 11-12)
                     else:

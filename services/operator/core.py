@@ -20,6 +20,7 @@ from .direct import MoveAndWait
 from .script import HOME_TOOL_POSE, TaskScript
 
 FRAMES_PERIOD_S = 2.0  # operator frames are re-sent so a late engine still gets them
+HAND_OVER_AFTER_S = 2.0  # finished locally, robot not done for this long: ask for autonomy
 
 
 @dataclass
@@ -56,6 +57,7 @@ class OperatorCore:
         self._confirmed = False
         self._was_autonomous = False
         self.engine_status: EngineStatus | None = None
+        self._status_at = -1e9
         self.prediction: EnginePrediction | None = None
         self.pose_log: list[tuple[float, np.ndarray, np.ndarray]] = []  # (t, pose, h)
 
@@ -72,6 +74,7 @@ class OperatorCore:
     # inputs (arriving over the downlink)
     def on_engine_status(self, now: float, msg: EngineStatus) -> None:
         self.engine_status = msg
+        self._status_at = now
 
     def on_prediction(self, now: float, msg: EnginePrediction) -> None:
         self.prediction = msg
@@ -101,6 +104,12 @@ class OperatorCore:
         if p.confirm_after_restore and self._was_autonomous and status is not None and status.link_up and not self._confirmed:
             self._confirmed = True
             self._command(now, "confirm", out)
+        if (self.direct is None and not self._asked and self.finished(now) and status is not None
+                and status.link_up and status.phase < 1.0 and status.mode != "autonomous"
+                and now - self._status_at < 1.0 and now > self.t_start + self.script.duration_s + HAND_OVER_AFTER_S):
+            # done locally but the robot is not (a cut hid part of the motion): hand it the rest
+            self._asked = True
+            self._command(now, "request_autonomous", out)
         if now < self._next or now < self.t_start:
             return out
         self._next = max(self._next + self._period, now)

@@ -130,3 +130,15 @@ def test_cli_records_a_file(tmp_path):
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 10_000
     bad = subprocess.run([sys.executable, "-m", "fathom", "demos", "show", str(tmp_path / "nope.npz")], capture_output=True, text=True, timeout=60)
     assert bad.returncode == 2 and "not found" in bad.stderr
+
+
+def test_expert_can_grasp_and_turn_the_valve():
+    """With --turn the expert closes on the handle and turns it a quarter turn."""
+    d = record_dataset(n=1, seed=5, T=320, dt=0.02, turn_deg=90.0)
+    info = json.loads(str(d["meta"]))["demos"][0]
+    assert info["valve_angle_deg"] >= 89.0
+    end = d["x"][0, -1]
+    turned = scene.grasp_pose(d["frame_poses"][0, 1], np.radians(info["valve_angle_deg"]))
+    assert np.linalg.norm(end[:3] - turned[:3]) < 0.01
+    assert np.degrees(Q.angle_between(end[3:], turned[3:])) < 5.0
+    assert info["end_pos_error_m"] < 0.01

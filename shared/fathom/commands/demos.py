@@ -11,7 +11,8 @@ def add_arguments(parser) -> None:
     rec = sub.add_parser("record", help="record N demonstrations for random valve poses into an npz dataset")
     rec.add_argument("--n", type=int, default=8, help="number of demonstrations (default 8)")
     rec.add_argument("--seed", type=int, default=0, help="seed for valve poses, start poses and styles")
-    rec.add_argument("--T", dest="T", type=int, default=200, help="samples per demonstration (default 200)")
+    rec.add_argument("--T", dest="T", type=int, default=200, help="samples per demonstration (default 200; 320 with --turn 90)")
+    rec.add_argument("--turn", dest="turn_deg", type=float, default=0.0, help="also grasp and turn the valve this far (degrees; default 0: reach only)")
     rec.add_argument("--dt", type=float, default=0.02, help="sample period in s (default 0.02)")
     rec.add_argument("--start-jitter", type=float, default=0.1, help="uniform joint jitter of the start pose, rad")
     rec.add_argument("--out", default="models/valve_demos.npz", help="output file (default models/valve_demos.npz)")
@@ -48,10 +49,12 @@ def run(args) -> int:
         if not args.quiet:
             print(f"demo {i}/{n}: valve at {[round(v, 3) for v in info['valve_pose'][:3]]}, "
                   f"motion {info['style']['onset_s'] + info['style']['approach_s'] + info['style']['pause_s'] + info['style']['final_s']:.2f} s, "
-                  f"end error {1000 * info['end_pos_error_m']:.2f} mm / {info['end_rot_error_deg']:.2f} deg",
+                  f"end error {1000 * info['end_pos_error_m']:.2f} mm / {info['end_rot_error_deg']:.2f} deg, "
+                  f"valve {info['valve_angle_deg']:.1f} deg",
                   file=sys.stderr, flush=True)
 
-    data = record_dataset(n=args.n, seed=args.seed, T=args.T, dt=args.dt, start_jitter=args.start_jitter, progress=progress)
+    data = record_dataset(n=args.n, seed=args.seed, T=args.T, dt=args.dt, start_jitter=args.start_jitter, progress=progress,
+                          turn_deg=args.turn_deg)
     path = save_dataset(args.out, data)
     print(f"wrote {path}: x {data['x'].shape}, frame_poses {data['frame_poses'].shape}, dt {float(data['dt'])} s")
     return 0
