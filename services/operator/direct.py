@@ -18,16 +18,19 @@ from .script import minimum_jerk
 
 
 class MoveAndWait:
-    def __init__(self, robot_valve, start_pose, *, seed: int = 0, gain: float = 0.6, move_s: float = 0.7,
-                 max_step_m: float = 0.12, max_step_deg: float = 25.0, settle_speed: float = 0.01,
-                 pos_tol: float = 0.006, rot_tol_deg: float = 3.0, estimate_error_m: float = 0.003,
-                 turn_step_deg: float = 30.0, turn_deg: float = 95.0, reaction_s: float = 0.3):
-        rng = np.random.default_rng(seed)
-        valve = np.asarray(robot_valve, dtype=float)
-        seen = valve.copy()
-        seen[:3] += rng.normal(0.0, estimate_error_m, 3)  # where the handle looks to be
-        self.goal = scene.grasp_pose(seen)
-        self.axis = quat.to_rotation_matrix(valve[3:])[:, 2]
+    # Defaults: a cautious person on a delayed monocular wrist camera. Each move covers about
+    # half of what remains (people undershoot when they cannot see depth well), at most 6 cm or
+    # 12 degrees, over a second; the next one is decided about a second after the picture shows
+    # the arm has stopped. Where the handle is, is read off the picture with ~1 cm of error.
+    def __init__(self, robot_valve, start_pose, *, seed: int = 0, gain: float = 0.5, move_s: float = 1.0,
+                 max_step_m: float = 0.06, max_step_deg: float = 12.0, settle_speed: float = 0.01,
+                 pos_tol: float = 0.006, rot_tol_deg: float = 3.0, estimate_error_m: float = 0.01,
+                 turn_step_deg: float = 30.0, turn_deg: float = 95.0, reaction_s: float = 1.0):
+        self.rng = np.random.default_rng(seed)
+        self.valve = np.asarray(robot_valve, dtype=float)
+        self.estimate_error_m = estimate_error_m
+        self.goal = self._estimate(None)
+        self.axis = quat.to_rotation_matrix(self.valve[3:])[:, 2]
         self.gain, self.move_s, self.reaction_s = gain, move_s, reaction_s
         self.max_step_m, self.max_step = max_step_m, np.radians(max_step_deg)
         self.settle_speed, self.pos_tol, self.rot_tol = settle_speed, pos_tol, np.radians(rot_tol_deg)
@@ -41,6 +44,15 @@ class MoveAndWait:
         self._seen: list[tuple[float, np.ndarray, bool, float, float]] = []  # (t_arrival, pose, grasped, angle, speed)
         self.moves = 0
         self.directions: list[np.ndarray] = []
+
+    def _estimate(self, tool_pose) -> np.ndarray:
+        """Where the handle looks to be in the latest picture: the error scales with distance
+        (a wrist camera judges depth better up close), at least 2 mm."""
+        dist = 0.3 if tool_pose is None else float(np.linalg.norm(tool_pose[:3] - self.valve[:3]))
+        sigma = max(0.002, self.estimate_error_m * dist / 0.3)
+        seen = self.valve.copy()
+        seen[:3] += self.rng.normal(0.0, sigma, 3)
+        return scene.grasp_pose(seen)
 
     def on_feedback(self, now: float, tool_pose, tool_twist, grasped: bool, valve_angle: float) -> None:
         speed = float(np.linalg.norm(np.asarray(tool_twist[:3])))
@@ -102,6 +114,7 @@ class MoveAndWait:
                 self.moves += 1
                 self.phase = "turn-move"
                 return self.command
+            self.goal = self._estimate(pose)
             close = np.linalg.norm(pose[:3] - self.goal[:3]) < self.pos_tol and quat.angle_between(pose[3:], self.goal[3:]) < self.rot_tol
             if close:
                 self.phase = "wait"  # on the handle: the grasp closes by itself, keep still

@@ -16,6 +16,9 @@ def add_arguments(parser) -> None:
 
 
 def run(args) -> int:
+    import os
+
+    os.environ.setdefault("MUJOCO_GL", "egl")  # offscreen camera for the direct baseline's video
     from fathom.runner.sim import run_sim
     from fathom.scenario import load_scenario
 

@@ -204,7 +204,7 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
         valve_angle_deg=float(np.degrees(out.valve_angle)),
         modes=modes, autonomous=autonomous,
         operator_moves=operator.direct.moves if operator.direct is not None else None,
-        direction_change_rad=operator.direct.direction_changes() if operator.direct is not None else _direction_changes(operator.pose_log),
+        direction_change_rad=_direction_changes(operator.pose_log),
         bandwidth=summarize_bandwidth(link.stats(now)), wall_s=time.perf_counter() - t_wall, sim_s=sim_s, seed=seed,
     )
 

@@ -1,0 +1,410 @@
+"""``fathom eval``: the paper's evaluations, reproduced on simulated operators (Sect. 4-5).
+
+Writes ``eval/<id>/report.md``, figures and ``results.json``. Every number comes from a run
+made here: recorded valve demonstrations (``models/valve_demos.npz``), the in-process simulator
+(:mod:`fathom.runner.sim`, the same cores as the services) and the core benchmark. The operators
+are simulated (scripted humans and a move-and-wait person), not people.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import time
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import asdict
+from datetime import datetime, timezone
+from pathlib import Path
+
+import numpy as np
+
+from fathom.scenario import ROOT, Scenario, load_scenario
+
+# (full, quick) sizes
+SIZES = {
+    "planar_cases": (50, 10),
+    "discrepancy_cases": (50, 6),
+    "cut_cases": (100, 8),
+    "teleop_trials": (15, 3),
+}
+TARGETS = {
+    "test_rmse_pos_m": 0.02,
+    "test_rmse_rot_rad": 0.1,
+    "discrepancy_success": 1.0,
+    "cut_completion": 0.99,
+    "mixed_speedup_vs_direct": 5.0,
+}
+
+
+# ---------------------------------------------------------------- 1. Sect. 5.3 reproduction RMSE
+def reproduction_rmse(demos_file: Path, model_file: Path, n_train: int) -> dict:
+    from fathom.commands.learn import load_dataset
+    from fathom.tphsmm import TPHSMM
+    from fathom.tphsmm import quaternion as quat
+
+    demos, frames, _, _ = load_dataset(demos_file)
+    model = TPHSMM.load(model_file)
+    rows = []
+    for k, (x, fs) in enumerate(zip(demos, frames)):
+        plan = model.reproduce(fs, x[0], n_steps=len(x))
+        pos = float(np.sqrt(np.mean(np.sum((plan.x[:, :3] - x[:, :3]) ** 2, axis=1))))
+        rot = float(np.sqrt(np.mean(quat.angle_between(plan.x[:, 3:], x[:, 3:]) ** 2)))
+        end = float(np.linalg.norm(plan.x[-1, :3] - x[-1, :3]))
+        rows.append({"demo": k, "set": "train" if k < n_train else "test", "pos_m": pos, "rot_rad": rot, "end_m": end,
+                     "plan": plan.x.tolist(), "demo_x": x.tolist()})
+    # the floor no time-indexed reproduction can beat: each test demo vs the training demos'
+    # mean path, all expressed in the valve frame (the demos' own spread)
+    valve = [fs[-1] for fs in frames]
+    local = np.array([valve[k].project(demos[k])[:, :3] for k in range(len(demos))])
+    mean = local[:n_train].mean(axis=0)
+    spread = [float(np.sqrt(np.mean(np.sum((local[k] - mean) ** 2, axis=1)))) for k in range(n_train, len(demos))]
+
+    def agg(which, field):
+        vals = [r[field] for r in rows if r["set"] == which]
+        return float(np.sqrt(np.mean(np.square(vals)))) if vals else float("nan")
+
+    return {
+        "train_pos_m": agg("train", "pos_m"), "train_rot_rad": agg("train", "rot_rad"),
+        "test_pos_m": agg("test", "pos_m"), "test_rot_rad": agg("test", "rot_rad"),
+        "test_spread_floor_m": float(np.sqrt(np.mean(np.square(spread)))) if spread else float("nan"),
+        "rows": rows, "paper": {"train": [0.047, 0.31], "test": [0.053, 0.38]},
+    }
+
+
+# ---------------------------------------------------------------- 2. Sect. 4 planar
+def planar_success(cases: int, seed: int = 0) -> dict:
+    from fathom.planar import example, tasks
+    from fathom.tphsmm import TPHSMM
+
+    out = {}
+    for n_frames in (2, 3):
+        n_demos, K = example.SETUPS[n_frames]
+        demos, frames, _ = tasks.make_task(n_frames, n_demos, seed=seed)
+        model = TPHSMM(n_states=K, seed=seed).fit(demos, frames)
+        rng = np.random.default_rng(seed + 100 + n_frames)
+        ok_plan = ok_map = 0
+        for _ in range(cases):
+            op_scene = tasks.random_scene(n_frames, rng)
+            rb_scene = example.changed_scene(op_scene, rng)
+            op_path = tasks.demo_path(op_scene, 200, rng)
+            _, mapped = model.mapper(op_scene.frames, rb_scene.frames).map(op_path)
+            plan = model.reproduce(rb_scene.frames, mapped[0], 300).x
+            goal = rb_scene.poses[1]
+            good_plan, good_map = tasks.reached(plan, goal), tasks.reached(mapped, goal)
+            if n_frames == 3:
+                good_plan &= tasks.passes_between_lines(plan, rb_scene.poses[2])
+                good_map &= tasks.passes_between_lines(mapped, rb_scene.poses[2])
+            ok_plan += good_plan
+            ok_map += good_map
+        out[f"{n_frames}frames"] = {"cases": cases, "autonomous_success": ok_plan / cases, "mapped_success": ok_map / cases}
+    return out
+
+
+# ---------------------------------------------------------------- scenario cases (simulated)
+def _moved_valve(rng: np.random.Generator, base: list[float], max_m: float, max_deg: float) -> list[float]:
+    from fathom.tphsmm import quaternion as quat
+
+    v = np.asarray(base, dtype=float)
+    d = rng.normal(size=3)
+    d *= rng.uniform(0, max_m) / np.linalg.norm(d)
+    axis = rng.normal(size=3)
+    q = quat.mul(quat.from_axis_angle(axis, np.radians(rng.uniform(-max_deg, max_deg))), v[3:])
+    return np.concatenate([v[:3] + d, q]).tolist()
+
+
+def _run_case(args) -> dict:
+    os.environ.setdefault("MUJOCO_GL", "egl")
+    from fathom.runner.sim import run_sim
+
+    scenario_json, seed = args
+    sc = Scenario.model_validate_json(scenario_json)
+    r = run_sim(sc, seed=seed)
+    d = asdict(r)
+    d["modes"] = [list(m) for m in r.modes]
+    return d
+
+
+def _run_cases(scenarios: list[tuple[Scenario, int]], workers: int, progress) -> list[dict]:
+    jobs = [(sc.model_dump_json(), seed) for sc, seed in scenarios]
+    results = []
+    with ProcessPoolExecutor(max_workers=workers) as pool:
+        for i, r in enumerate(pool.map(_run_case, jobs), 1):
+            results.append(r)
+            if progress and (i % max(1, len(jobs) // 5) == 0 or i == len(jobs)):
+                progress(f"  {i}/{len(jobs)} done")
+    return results
+
+
+def discrepancy_sweep(cases: int, workers: int, progress, seed: int = 0) -> dict:
+    """Mixed teleop with the robot's valve moved up to 20 cm and turned up to 45 degrees."""
+    base = load_scenario("mixed-geo")
+    rng = np.random.default_rng(seed + 7)
+    scs = []
+    for i in range(cases):
+        scene = base.scene.model_copy(update={"robot_valve": _moved_valve(rng, base.scene.operator_valve, 0.20, 45.0)})
+        scs.append((base.model_copy(update={"scene": scene, "name": f"discrepancy-{i}"}), seed + i))
+    res = _run_cases(scs, workers, progress)
+    ok = [r["success"] for r in res]
+    err = [r["grasp_pos_error_m"] for r in res if r["grasp_pos_error_m"] is not None]
+    return {"cases": cases, "success_rate": float(np.mean(ok)), "grasp_error_m_mean": float(np.mean(err)) if err else None,
+            "failures": [r["reason"] for r in res if not r["success"]][:10], "runs": res}
+
+
+def cut_sweep(cases: int, workers: int, progress, seed: int = 0) -> dict:
+    """Sect. 5.6: the link cut at a uniformly random moment of the task."""
+    base = load_scenario("cut-midway")
+    rng = np.random.default_rng(seed + 11)
+    scs = []
+    for i in range(cases):
+        link = base.link.model_copy(update={"cut_at_fraction": float(rng.uniform(0.02, 0.98))})
+        scene = base.scene.model_copy(update={"robot_valve": _moved_valve(rng, base.scene.operator_valve, 0.10, 20.0)})
+        scs.append((base.model_copy(update={"link": link, "scene": scene, "name": f"cut-{i}"}), seed + i))
+    res = _run_cases(scs, workers, progress)
+    done = [r for r in res if r["success"]]
+    return {"cases": cases, "completion_rate": len(done) / cases,
+            "time_to_complete_s_mean": float(np.mean([r["time_to_complete_s"] for r in done])) if done else None,
+            "failures": [r["reason"] for r in res if not r["success"]][:10], "runs": res}
+
+
+def teleop_comparison(trials: int, workers: int, progress, seed: int = 0) -> dict:
+    """Sects. 5.4-5.5: direct teleop with video over GEO (move-and-wait) vs mixed teleop."""
+    rng = np.random.default_rng(seed + 13)
+    valves = [_moved_valve(rng, load_scenario("mixed-geo").scene.operator_valve, 0.08, 15.0) for _ in range(trials)]
+    out = {}
+    for mode, name in (("direct", "direct-geo"), ("mixed", "mixed-geo")):
+        base = load_scenario(name)
+        scs = [(base.model_copy(update={"scene": base.scene.model_copy(update={"robot_valve": v}), "name": f"{mode}-{i}"}), seed + i)
+               for i, v in enumerate(valves)]
+        progress(f" {mode}: {trials} trials")
+        res = _run_cases(scs, workers, progress)
+        times = [r["time_to_complete_s"] for r in res if r["success"]]
+        dirs = [r["direction_change_rad"] for r in res if r["direction_change_rad"] is not None]
+        out[mode] = {"trials": trials, "success_rate": float(np.mean([r["success"] for r in res])),
+                     "time_s_mean": float(np.mean(times)) if times else None, "time_s_std": float(np.std(times)) if times else None,
+                     "direction_change_rad_mean": float(np.mean(dirs)) if dirs else None,
+                     "bandwidth": _mean_bandwidth(res), "runs": res}
+    if out["direct"]["time_s_mean"] and out["mixed"]["time_s_mean"]:
+        out["speedup"] = out["direct"]["time_s_mean"] / out["mixed"]["time_s_mean"]
+    out["paper"] = {"direct_s": [58.9, 24.4], "mixed_s": [5.69, 1.9]}
+    return out
+
+
+def _mean_bandwidth(results: list[dict]) -> dict:
+    out = {}
+    for direction in ("uplink", "downlink"):
+        kbps = [r["bandwidth"].get(direction, {}).get("kbit_s_mean", 0.0) for r in results]
+        out[direction] = {"kbit_s_mean": float(np.mean(kbps)) if kbps else 0.0}
+    return out
+
+
+def bandwidth_by_profile(workers: int, progress, seed: int = 0, quick: bool = False) -> dict:
+    """Mixed-mode traffic on each link profile (one run each), plus the direct baseline on GEO."""
+    profiles = ["lab", "geo-vsat", "leo"] if quick else ["lab", "geo-vsat", "leo", "l-band", "degraded"]
+    base = load_scenario("mixed-geo")
+    scs = [(base.model_copy(update={"link": base.link.model_copy(update={"profile": f"netem/{p}.yaml"}), "name": f"bw-{p}"}), seed)
+           for p in profiles]
+    res = _run_cases(scs, workers, progress)
+    return {p: {"success": r["success"], **{d: r["bandwidth"].get(d, {}).get("kbit_s_mean", 0.0) for d in ("uplink", "downlink")}}
+            for p, r in zip(profiles, res)}
+
+
+# ---------------------------------------------------------------- report
+def run_eval(quick: bool = False, out_base: Path = ROOT / "eval", workers: int = 2, progress=print, seed: int = 0) -> tuple[dict, Path]:
+    os.environ.setdefault("MUJOCO_GL", "egl")
+    from fathom.tphsmm.bench import bench_core
+
+    t0 = time.perf_counter()
+    idx = 1 if quick else 0
+    n = {k: v[idx] for k, v in SIZES.items()}
+    stamp = datetime.now(timezone.utc).strftime("%Y%m%dT%H%M%S")
+    out = Path(out_base) / f"{stamp}{'-quick' if quick else ''}"
+    out.mkdir(parents=True, exist_ok=True)
+    results: dict = {"quick": quick, "sizes": n, "targets": TARGETS, "simulated_operators": True}
+    progress("[eval] 1/7 reproduction RMSE (Sect. 5.3)")
+    results["rmse"] = reproduction_rmse(ROOT / "models" / "valve_demos.npz", ROOT / "models" / "valve.tphsmm", n_train=6)
+    progress("[eval] 2/7 planar examples (Sect. 4)")
+    results["planar"] = planar_success(n["planar_cases"], seed)
+    progress(f"[eval] 3/7 discrepancy sweep, {n['discrepancy_cases']} cases (Sect. 3.5)")
+    results["discrepancy"] = discrepancy_sweep(n["discrepancy_cases"], workers, progress, seed)
+    progress(f"[eval] 4/7 link cut at a random moment, {n['cut_cases']} cases (Sect. 5.6)")
+    results["cut"] = cut_sweep(n["cut_cases"], workers, progress, seed)
+    progress(f"[eval] 5/7 direct vs mixed over GEO, {n['teleop_trials']} trials each (Sects. 5.4-5.5)")
+    results["teleop"] = teleop_comparison(n["teleop_trials"], workers, progress, seed)
+    progress("[eval] 6/7 bandwidth per link profile")
+    results["bandwidth"] = bandwidth_by_profile(workers, progress, seed, quick)
+    progress("[eval] 7/7 fitting and replanning times")
+    results["bench_core"] = bench_core(repeats=5 if quick else 20)
+    results["wall_s"] = time.perf_counter() - t0
+    results["checks"] = checks(results)
+    (out / "results.json").write_text(json.dumps(_strip(results), indent=1))
+    figures(results, out)
+    (out / "report.md").write_text(report_md(results))
+    return results, out
+
+
+def checks(r: dict) -> dict:
+    tele = r["teleop"]
+    return {
+        "test_rmse_pos": r["rmse"]["test_pos_m"] <= TARGETS["test_rmse_pos_m"],
+        "test_rmse_rot": r["rmse"]["test_rot_rad"] <= TARGETS["test_rmse_rot_rad"],
+        "planar": all(v["autonomous_success"] == 1.0 and v["mapped_success"] == 1.0 for v in r["planar"].values()),
+        "discrepancy": r["discrepancy"]["success_rate"] >= TARGETS["discrepancy_success"],
+        "cut": r["cut"]["completion_rate"] >= TARGETS["cut_completion"],
+        "speedup": (tele.get("speedup") or 0.0) >= TARGETS["mixed_speedup_vs_direct"],
+    }
+
+
+def _strip(r: dict) -> dict:
+    """results.json without the bulky per-run traces."""
+    r = json.loads(json.dumps(r, default=float))
+    for row in r["rmse"]["rows"]:
+        row.pop("plan", None)
+        row.pop("demo_x", None)
+    for key in ("discrepancy", "cut"):
+        for run in r[key]["runs"]:
+            run.pop("bandwidth", None)
+    for mode in ("direct", "mixed"):
+        for run in r["teleop"][mode]["runs"]:
+            run.pop("bandwidth", None)
+    return r
+
+
+def figures(r: dict, out: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    # Fig. 9-like: reproduced vs demonstrated positions for the test demos
+    rows = [row for row in r["rmse"]["rows"] if row["set"] == "test"]
+    fig, axes = plt.subplots(1, 3, figsize=(13, 3.8))
+    for row in rows:
+        plan, demo = np.asarray(row["plan"]), np.asarray(row["demo_x"])
+        for a, ax in enumerate(axes):
+            ax.plot(demo[:, a], "r-", lw=1)
+            ax.plot(plan[:, a], "b-", lw=1)
+    for row in r["rmse"]["rows"]:
+        if row["set"] == "train":
+            demo = np.asarray(row["demo_x"])
+            for a, ax in enumerate(axes):
+                ax.plot(demo[:, a], "k-", lw=0.5, alpha=0.5)
+    for a, ax in enumerate(axes):
+        ax.set_title(f"tool {'xyz'[a]} (m): train (black), test (red), model (blue)")
+        ax.set_xlabel("step")
+    fig.tight_layout()
+    fig.savefig(out / "reproduction.png", dpi=100)
+    plt.close(fig)
+    # Fig. 11-like: time to complete and change of direction, direct vs mixed
+    tele = r["teleop"]
+    fig, axes = plt.subplots(1, 2, figsize=(9, 3.6))
+    modes = ["direct", "mixed"]
+    means = [tele[m]["time_s_mean"] or 0 for m in modes]
+    stds = [tele[m]["time_s_std"] or 0 for m in modes]
+    axes[1].bar(modes, means, yerr=stds, color=["tab:grey", "tab:blue"], ecolor="red")
+    axes[1].set_ylabel("time to complete (s)")
+    axes[0].bar(modes, [tele[m]["direction_change_rad_mean"] or 0 for m in modes], color=["tab:grey", "tab:blue"])
+    axes[0].set_ylabel("mean change of direction per motion (rad)")
+    fig.suptitle("simulated operators over GEO")
+    fig.tight_layout()
+    fig.savefig(out / "teleop.png", dpi=100)
+    plt.close(fig)
+    # bandwidth per profile
+    bw = r["bandwidth"]
+    fig, ax = plt.subplots(figsize=(7, 3.6))
+    names = list(bw)
+    x = np.arange(len(names))
+    ax.bar(x - 0.2, [bw[p]["uplink"] for p in names], 0.4, label="uplink")
+    ax.bar(x + 0.2, [bw[p]["downlink"] for p in names], 0.4, label="downlink")
+    ax.set_xticks(x, names)
+    ax.set_ylabel("mean kbit/s (mixed mode)")
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(out / "bandwidth.png", dpi=100)
+    plt.close(fig)
+
+
+def _fmt(v, spec=".3f"):
+    return "-" if v is None else format(v, spec)
+
+
+def report_md(r: dict) -> str:
+    rm, tele, c = r["rmse"], r["teleop"], r["checks"]
+    mark = lambda ok: "met" if ok else "**not met**"  # noqa: E731
+    lines = [
+        f"# fathom evaluation{' (quick)' if r['quick'] else ''}",
+        "",
+        "All operators here are **simulated** (a scripted human in the local scene; a move-and-wait",
+        "person for direct teleoperation), not the paper's volunteers. Runs use the in-process",
+        "simulator on the same cores as the services. Wall time: " + f"{r['wall_s']:.0f} s.",
+        "",
+        "## 1. Reproduction RMSE (Sect. 5.3)",
+        "",
+        "| set | position (m) | orientation (rad) | paper |",
+        "|---|---:|---:|---|",
+        f"| train | {rm['train_pos_m']:.3f} | {rm['train_rot_rad']:.3f} | 0.047 / 0.31 |",
+        f"| test | {rm['test_pos_m']:.3f} | {rm['test_rot_rad']:.3f} | 0.053 / 0.38 |",
+        "",
+        f"Targets: test <= {TARGETS['test_rmse_pos_m']} m ({mark(c['test_rmse_pos'])}) and <= {TARGETS['test_rmse_rot_rad']} rad ({mark(c['test_rmse_rot'])}).",
+        f"The demonstrations' own spread around the training mean path is {rm['test_spread_floor_m']:.3f} m (test demos, valve frame):",
+        "a time-indexed reproduction that does not see the test demo cannot get far below it.",
+        "",
+        "![reproduction](reproduction.png)",
+        "",
+        "## 2. Planar examples (Sect. 4)",
+        "",
+        "| task | cases | autonomous success | mapped operator success |",
+        "|---|---:|---:|---:|",
+    ]
+    for k, v in r["planar"].items():
+        lines.append(f"| {k} | {v['cases']} | {v['autonomous_success']:.0%} | {v['mapped_success']:.0%} |")
+    d, cu = r["discrepancy"], r["cut"]
+    lines += [
+        "",
+        "## 3. Discrepancy sweep (Sect. 3.5)",
+        "",
+        f"Mixed teleop over GEO, robot valve moved up to 20 cm and turned up to 45 degrees from the operator's: "
+        f"**{d['success_rate']:.0%}** of {d['cases']} cases (target 100 %: {mark(c['discrepancy'])}); mean grasp error {_fmt(d['grasp_error_m_mean'], '.4f')} m.",
+        "",
+        "## 4. Link cut at a random moment (Sect. 5.6)",
+        "",
+        f"Autonomous completion **{cu['completion_rate']:.0%}** of {cu['cases']} cases (target >= 99 %: {mark(c['cut'])}); "
+        f"mean time to finish {_fmt(cu['time_to_complete_s_mean'], '.1f')} s from the operator's start.",
+        "",
+        "## 5. Direct vs mixed teleoperation over GEO (Sects. 5.4-5.5)",
+        "",
+        "| mode | trials | success | time to complete (s) | change of direction (rad) | up kbit/s | down kbit/s |",
+        "|---|---:|---:|---:|---:|---:|---:|",
+    ]
+    for m in ("direct", "mixed"):
+        t = tele[m]
+        lines.append(f"| {m} | {t['trials']} | {t['success_rate']:.0%} | {_fmt(t['time_s_mean'], '.1f')} +- {_fmt(t['time_s_std'], '.1f')} | "
+                     f"{_fmt(t['direction_change_rad_mean'])} | {t['bandwidth']['uplink']['kbit_s_mean']:.1f} | {t['bandwidth']['downlink']['kbit_s_mean']:.1f} |")
+    lines += [
+        "",
+        f"Mixed is {_fmt(tele.get('speedup'), '.1f')}x faster (target >= 5x: {mark(c['speedup'])}). The paper's volunteers: "
+        "58.9 +- 24.4 s direct, 5.69 +- 1.9 s mixed.",
+        "",
+        "![teleop](teleop.png)",
+        "",
+        "## 6. Bandwidth per link profile (mixed mode)",
+        "",
+        "| profile | success | uplink kbit/s | downlink kbit/s |",
+        "|---|---|---:|---:|",
+    ]
+    for p, v in r["bandwidth"].items():
+        lines.append(f"| {p} | {v['success']} | {v['uplink']:.1f} | {v['downlink']:.1f} |")
+    b = r["bench_core"]
+    lines += [
+        "",
+        "![bandwidth](bandwidth.png)",
+        "",
+        "## 7. Fitting and replanning (fathom bench core)",
+        "",
+        "| fit (ms) | product (us) | forward T=200 (ms) | LQT gains (ms) | replan (ms) | h + map (us) |",
+        "|---:|---:|---:|---:|---:|---:|",
+        f"| {b['fit_ms']} | {b['product_us']} | {b['forward_ms_T200']} | {b['lqt_gains_ms']} | {b['replan_ms']} | {b['importance_map_us']} |",
+        "",
+        "The paper: ~3 s to fit, sampling below 1 ms.",
+        "",
+    ]
+    return "\n".join(lines)
