@@ -13,6 +13,8 @@ import threading
 import time
 
 from fathom.bus import open_session, subscribe
+from fathom.telemetry import Telemetry
+from fathom.telemetry import entities as te
 from fathom.wire import codec, keys
 from fathom.wire.messages import ArmTarget
 
@@ -55,9 +57,11 @@ class ArmService:
         self.counts = {"targets": 0, "targets_rejected": 0, "state": 0, "frames": 0, "state_down": 0, "camera": 0}
         self._seq = {"state": 0, "frames": 0, "state_down": 0}
         self._last_reject_log = -1e9
+        self._tel = Telemetry.open("arm", settings.run_dir, settings.recording_id)  # no-op outside a recorded run
 
     # -- context management: close what we opened
     def close(self) -> None:
+        self._tel.close()
         if self._camera is not None:
             self._camera.close()
         for ent in (self._sub, self._pub_state, self._pub_frames, self._pub_down):
@@ -91,7 +95,9 @@ class ArmService:
     def _publish(self, k: int, out, stamp: float) -> None:
         if k % self._n_state == 0:
             self._seq["state"] += 1
-            self._pub_state.put(codec.encode(state_to_wire(out, self._seq["state"], stamp)))
+            msg = state_to_wire(out, self._seq["state"], stamp)
+            self._pub_state.put(codec.encode(msg))
+            te.arm_state(self._tel, msg)  # <= 50 Hz, buffered: a few µs
             self.counts["state"] += 1
         if k % self._n_frames == 0:
             self._seq["frames"] += 1

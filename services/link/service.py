@@ -31,6 +31,8 @@ from fathom.config import ServiceSettings, settings_config
 from fathom.services.link.control import ControlError, parse_request
 from fathom.services.link.core import LinkCore, wait_time
 from fathom.services.link.profile import Profile, load_profile, parse_profile
+from fathom.telemetry import Telemetry
+from fathom.telemetry.entities import LinkView
 from fathom.wire import keys
 from fathom.wire.auth import Signer, Verifier
 from fathom.wire.codec import encode
@@ -127,6 +129,7 @@ class LinkService:
         self._control_verifier = Verifier(key)
         self._hb_seq = {d: 0 for d in SOURCE}
         self.final_stats: dict | None = None
+        self._telemetry = LinkView(Telemetry.open("link", settings.run_dir, settings.recording_id))  # no-op outside a recorded run
 
     # ---------------------------------------------------------------- lifecycle
 
@@ -176,6 +179,7 @@ class LinkService:
             pending.query.drop()
         self._pending.clear()
         self._close_sessions()
+        self._telemetry.tel.close()
         path = self.settings.stats_file or Path(self.settings.run_dir) / "link_stats.json"
         try:
             path.parent.mkdir(parents=True, exist_ok=True)
@@ -415,7 +419,9 @@ class LinkService:
         return body
 
     def _publish_stats(self) -> None:
-        payload = encode(LinkStats(stamp=self.wall(), body=self._stats_body()))
+        body = self._stats_body()
+        payload = encode(LinkStats(stamp=self.wall(), body=body))
+        self._telemetry.update(body)
         for session in self._sessions.values():
             session.put(keys.LINK_STATS, payload)
 
