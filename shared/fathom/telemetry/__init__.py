@@ -18,6 +18,7 @@ entity                          logged by  what
 operator/pose                   operator   operator's tool pose in its own scene (<= 50 Hz)
 operator/h/<frame>              operator   h_t, importance of each task frame (Eqs. 11-12)
 operator/frames/<name>          operator   operator-side task frames (on change)
+operator/command                operator   TextLog: request_autonomous / confirm / abort as sent
 robot/frames/<name>             engine     frames the robot perceives (<= 2 Hz)
 robot/target                    engine     pose the engine commands (<= 50 Hz)
 robot/tool                      arm        measured tool pose (<= 50 Hz)

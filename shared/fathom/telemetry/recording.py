@@ -14,6 +14,7 @@ ellipsoids, predictions) are logged row by row.
 
 from __future__ import annotations
 
+import math
 import os
 import threading
 import time
@@ -167,9 +168,12 @@ class Telemetry(NullTelemetry):
 
     def pose(self, entity: str, pose, t: float | None = None, axis_length: float = 0.1) -> None:
         """A pose [x, y, z, qw, qx, qy, qz] as the entity's transform (buffered); axes drawn."""
-        p = np.asarray(pose, dtype=float)
-        if p.shape != (7,) or not np.all(np.isfinite(p)):
-            raise ValueError(f"telemetry pose for {entity!r} must be 7 finite numbers [x y z qw qx qy qz], got {p!r}")
+        try:  # plain floats: a numpy round trip per sample costs more than the rest of this call
+            p = tuple(map(float, pose))
+        except (TypeError, ValueError):
+            p = ()
+        if len(p) != 7 or not all(map(math.isfinite, p)):
+            raise ValueError(f"telemetry pose for {entity!r} must be 7 finite numbers [x y z qw qx qy qz], got {pose!r}")
         if entity not in self._axes_sent:
             self._axes_sent.add(entity)
             self.log(entity, self._rr.TransformAxes3D(axis_length), static=True)
