@@ -17,8 +17,13 @@ x-fathom: &fathom
     FATHOM_AUTH_KEY_FILE: /data/keys/link.key
     FATHOM_RUN_DIR: /data/run
     FATHOM_SCENARIO: ${FATHOM_SCENARIO:-mixed-geo}
-  volumes:
+    # One Rerun recording for the run (fathom.telemetry): every service's part shares the id
+    # and the start instant (unset: the first service to start writes it into the run folder).
+    FATHOM_RECORDING_ID: ${FATHOM_RECORDING_ID:-fathom-compose}
+    FATHOM_RUN_START: ${FATHOM_RUN_START:-}
+  volumes: &volumes  # the key, read-only, and the run folder all services write their parts into
     - keys:/data/keys:ro
+    - runs:/data/run
 
 # Healthchecks ask each service a real question (docker/healthcheck.py); after a success they
 # re-ask every 30 s and pass on the marker in between, so checking costs next to nothing.
@@ -67,6 +72,7 @@ services:
     networks: [onshore]
     volumes:
       - keys:/data/keys:ro
+      - runs:/data/run
       - registry:/data/registry
     depends_on:
       router-onshore: {condition: service_healthy}
@@ -105,6 +111,7 @@ services:
     networks: [offshore]
     volumes:
       - keys:/data/keys:ro
+      - runs:/data/run
       - engine-cache:/data/cache
     depends_on:
       registry: {condition: service_healthy}
@@ -115,16 +122,15 @@ services:
       test: ["CMD", "python", "/opt/fathom/docker/healthcheck.py", "sample", "tcp/router-offshore:7447", "fathom/engine/status"]
 
   # The judge: fathom up's supervisor on its own. Applies the scenario's cuts through the link's
-  # control API, prints progress, writes /data/run/result.json, exits 0 only on success.
+  # control API, prints progress, writes /data/run/result.json (+ the bandwidth report), exits 0
+  # only on success.
   watch:
     <<: *fathom
     entrypoint: ["fathom"]
     command: ["watch", "${FATHOM_SCENARIO:-mixed-geo}", "--onshore", "tcp/router-onshore:7447",
               "--offshore", "tcp/router-offshore:7447", "--out", "/data/run"]
     networks: [onshore, offshore]
-    volumes:
-      - keys:/data/keys:ro
-      - runs:/data/run
+    volumes: *volumes
     depends_on:
       link: {condition: service_healthy}
       engine: {condition: service_healthy}

@@ -21,6 +21,9 @@ ca="${FATHOM_CA_BUNDLE:-/etc/ssl/certs/ca-certificates.crt}"
 out="${FATHOM_CI_OUT:-runs/compose-ci}"
 project="fathom-ci"
 export FATHOM_SCENARIO="$scenario" COMPOSE_PROJECT_NAME="$project"
+# A fresh Rerun recording id per run; the first service to start writes the run's start instant.
+FATHOM_RECORDING_ID="$(cat /proc/sys/kernel/random/uuid)"
+export FATHOM_RECORDING_ID
 mkdir -p "$(dirname "$out")"
 
 say() { echo "[ci-compose $((SECONDS - t_start))s] $*"; }
@@ -97,6 +100,10 @@ rc=$?
 set -e
 say "compose up: exit $rc after $((SECONDS - t)) s"
 
+# The services' recording parts -> /data/run/recording.rrd, as fathom up does (fathom view RUN).
+"${compose[@]}" run --rm --no-deps --entrypoint python watch -c \
+    "from fathom.telemetry import merge_run; print('recording:', merge_run('/data/run'))" \
+    || echo "[ci-compose] recording merge failed (the verdict stands)" >&2
 rm -rf "$out" && mkdir -p "$out"
 watch_id="$("${compose[@]}" ps -q watch 2>/dev/null || true)"
 [ -n "$watch_id" ] && "$docker" cp "$watch_id:/data/run/." "$out/" 2>/dev/null || true
