@@ -1,0 +1,80 @@
+"""fathom up: the whole system as real processes on loopback (the README's main command)."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import psutil
+import pytest
+
+from fathom.runner.sim import run_sim
+from fathom.scenario import load_scenario
+
+ROOT = Path(__file__).resolve().parents[2]
+pytestmark = [pytest.mark.zenoh, pytest.mark.slow, pytest.mark.timeout(400)]
+
+
+def _up(name: str, runs: Path) -> tuple[int, dict, Path, str]:
+    proc = subprocess.run([sys.executable, "-m", "fathom", "up", name, "--runs", str(runs)], cwd=ROOT,
+                          capture_output=True, text=True, timeout=300)
+    run_dir = sorted(p for p in runs.iterdir() if p.is_dir())[-1]
+    result = json.loads((run_dir / "result.json").read_text())
+    return proc.returncode, result, run_dir, proc.stdout + proc.stderr
+
+
+def _leftovers(runs: Path) -> list[str]:
+    """fathom processes still running that belong to these runs."""
+    left = []
+    for p in psutil.process_iter(["cmdline"]):
+        cmd = " ".join(p.info["cmdline"] or [])
+        if "fathom" in cmd and str(runs) in cmd:
+            left.append(cmd)
+    return left
+
+
+@pytest.fixture(scope="module")
+def runs(tmp_path_factory):
+    return tmp_path_factory.mktemp("runs")
+
+
+@pytest.fixture(scope="module")
+def mixed(runs):
+    return _up("mixed-geo", runs)
+
+
+@pytest.fixture(scope="module")
+def cut(runs):
+    return _up("cut-midway", runs)
+
+
+def test_up_mixed_geo_succeeds(mixed, runs):
+    rc, result, run_dir, out = mixed
+    assert rc == 0, out[-3000:]
+    assert result["success"] and result["runner"] == "up"
+    assert result["grasp_pos_error_m"] < 0.01 and result["grasp_rot_error_deg"] < 5.0
+    assert "mixed" in [m for _, m, _ in result["modes"]]
+    for name in ("link_stats.json", "link_stats-bandwidth.md", "link_stats-bandwidth.png", "result.json"):
+        assert (run_dir / name).exists(), name
+    assert "mode=" in out and "to-handle=" in out  # progress was shown
+    assert not _leftovers(runs)
+
+
+def test_up_cut_midway_finishes_autonomously(cut, runs):
+    rc, result, run_dir, out = cut
+    assert rc == 0, out[-3000:]
+    modes = [m for _, m, _ in result["modes"]]
+    assert "autonomous" in modes and modes[-1] == "hold"
+    assert result["valve_angle_deg"] >= 89.0
+    assert not _leftovers(runs)
+
+
+def test_sim_and_up_agree_on_cut_midway(cut):
+    """Same scenario, same verdict; the times to complete agree within 2.5 s (the real run
+    adds process start-up jitter, GEO latency on the cut time and the engine's 200 Hz)."""
+    _, up_result, _, _ = cut
+    sim_result = run_sim(load_scenario("cut-midway"))
+    assert sim_result.success == up_result["success"] == True  # noqa: E712
+    assert abs(sim_result.time_to_complete_s - up_result["time_to_complete_s"]) < 2.5
