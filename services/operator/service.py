@@ -97,11 +97,13 @@ def main(settings: OperatorSettings) -> int:
                     elif isinstance(msg, EnginePrediction):
                         counts["predictions"] += 1
                         core.on_prediction(item.t_recv, msg)
+                        te.engine_prediction(tel, msg, entity="operator/prediction")
                     elif isinstance(msg, ArmState):
                         core.on_arm_state(item.t_recv, msg)
                     else:
                         counts["video_frames"] += 1
                         counts["video_bytes"] += len(msg.jpeg)
+                        te.camera_frame(tel, msg)
                 out = core.step(clock())
                 for event in out.events:
                     log.info("%s", event)

@@ -202,3 +202,60 @@ def test_merge_refuses_mixed_recordings(tmp_path):
     (tmp_path / "rerun" / "c.rrd").write_bytes(b"not a recording")
     with pytest.raises(RecordingError, match="c.rrd"):
         merge_run(tmp_path)
+
+
+def test_a_killed_writer_still_merges(tmp_path):
+    """A service SIGKILLed mid-run leaves a file without footer: what it flushed is kept."""
+    import os
+    import signal
+    import subprocess
+    import sys
+    import time
+    import warnings
+
+    code = (
+        "from fathom.telemetry import Telemetry\n"
+        "import time, sys\n"
+        f"tel = Telemetry.open('victim', {str(tmp_path)!r}, {RID!r}, start_time=0.0, flush_s=0.1)\n"
+        "print('open', flush=True)\n"
+        "i = 0\n"
+        "while True:\n"
+        "    tel.scalar('x', float(i), t=i * 0.01); i += 1\n"
+        "    time.sleep(0.002)\n"
+    )
+    p = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, text=True)
+    try:
+        assert p.stdout.readline().strip() == "open"
+        time.sleep(1.5)
+    finally:
+        os.kill(p.pid, signal.SIGKILL)
+        p.wait()
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # "no footer": expected for a killed writer
+        out = merge_run(tmp_path)
+        _, v = scalars(out, "x")
+    assert len(v) > 50
+    np.testing.assert_allclose(v, np.arange(len(v)))  # in order, nothing invented, nothing skipped
+
+
+def test_camera_frames_and_the_operator_side_prediction(tmp_path):
+    import io
+
+    from PIL import Image
+
+    from fathom.wire.messages import CameraFrame
+
+    buf = io.BytesIO()
+    Image.new("RGB", (32, 24), (200, 30, 30)).save(buf, format="JPEG")
+    jpeg = buf.getvalue()
+    tel = Telemetry.open("operator", tmp_path, RID)
+    frame = CameraFrame(seq=1, stamp=0.0, width=32, height=24, jpeg=jpeg)
+    entities.camera_frame(tel, frame)
+    entities.camera_frame(tel, frame)  # 25 fps in, <= 5 Hz logged
+    entities.engine_prediction(tel, EnginePrediction(seq=1, stamp=0.0, dt=0.1, poses=[[1, 0, 0, 1, 0, 0, 0], [1.1, 0, 0, 1, 0, 0, 0]]),
+                               entity="operator/prediction")
+    tel.close()
+    s = summarize(tel.path)
+    assert s["operator/camera"].rows == 1 and s["operator/prediction"].rows == 1
+    _, blobs = column(tel.path, "operator/camera", "EncodedImage:blob")
+    assert bytes(blobs[0][0]) == jpeg

@@ -28,6 +28,8 @@ engine/phase                    engine     task progress 0..1
 engine/distance_to_goal         engine     m
 engine/link_up                  engine     1 while the engine hears the operator's link
 engine/prediction               engine     LineStrips3D: predicted tool path (EnginePrediction)
+operator/prediction             operator   LineStrips3D: the same prediction as it reached the operator
+operator/camera                 operator   EncodedImage: direct mode's video as received (<= 5 Hz)
 model/info                      engine     TextLog: model id, task, states, frames (on change)
 model/<frame>                   engine     transform: that frame's pose on the robot side
 model/<frame>/state<i>          engine     Ellipsoids3D: state i's position Gaussian in the frame (1 sigma)

@@ -18,6 +18,7 @@ TARGET_HZ = 50.0
 OPERATOR_HZ = 50.0
 FRAMES_HZ = 2.0  # perceived frames arrive ~10 Hz with noise: a slower view is enough
 MODEL_HZ = 1.0  # the product Gaussians move with the perceived frames
+CAMERA_HZ = 5.0  # video reaches the operator at 25 fps; a few frames a second show what it saw
 
 MODE_CODES = {"hold": 0, "mixed": 1, "autonomous": 2, "direct": 3}
 LINK_STATE_CODES = {"up": 0, "outage": 1, "cut": 2}
@@ -69,14 +70,25 @@ def engine_status(tel: NullTelemetry, msg, last_mode: str | None) -> str:
     return msg.mode
 
 
-def engine_prediction(tel: NullTelemetry, msg) -> None:
-    """``engine/prediction``: the predicted tool path as one line strip."""
+def engine_prediction(tel: NullTelemetry, msg, entity: str = "engine/prediction") -> None:
+    """``engine/prediction`` (as sent; ``operator/prediction``: as it reached the operator's
+    display, a link delay later): the predicted tool path as one line strip."""
     if not tel.enabled or not msg.poses:
         return
     import rerun as rr
 
     points = np.asarray(msg.poses, dtype=float)[:, :3]
-    tel.log("engine/prediction", rr.LineStrips3D([points], radii=0.004, colors=[255, 160, 0]))
+    color = [255, 160, 0] if entity.startswith("engine") else [0, 170, 255]
+    tel.log(entity, rr.LineStrips3D([points], radii=0.004, colors=color))
+
+
+def camera_frame(tel: NullTelemetry, msg, entity: str = "operator/camera") -> None:
+    """``operator/camera``: the JPEG the direct-mode operator watches (<= CAMERA_HZ)."""
+    if not tel.due(entity, CAMERA_HZ):
+        return
+    import rerun as rr
+
+    tel.log(entity, rr.EncodedImage(contents=bytes(msg.jpeg), media_type="image/jpeg"))
 
 
 def arm_target(tel: NullTelemetry, msg) -> None:
