@@ -15,7 +15,7 @@ import pytest
 import yaml
 import zenoh
 
-from conftest import TEST_KEY, running_link, wait_until
+from linktestlib import TEST_KEY, running_link, wait_until
 from fathom.bus import LinkMonitor, open_session, subscribe
 from fathom.services.link.control import ControlError, request_link
 from fathom.wire import keys

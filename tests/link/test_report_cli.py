@@ -118,7 +118,7 @@ def test_link_settings_from_yaml_env_and_flags(tmp_path, monkeypatch):
 
 @pytest.mark.zenoh
 def test_link_control_from_the_command_line(islands, tmp_path, capsys):
-    from conftest import TEST_KEY, running_link
+    from linktestlib import TEST_KEY, running_link
 
     key_file = tmp_path / "k"
     key_file.write_bytes(TEST_KEY)
