@@ -100,10 +100,19 @@ rc=$?
 set -e
 say "compose up: exit $rc after $((SECONDS - t)) s"
 
-# The services' recording parts -> /data/run/recording.rrd, as fathom up does (fathom view RUN).
-"${compose[@]}" run --rm --no-deps --entrypoint python watch -c \
-    "from fathom.telemetry import merge_run; print('recording:', merge_run('/data/run'))" \
-    || echo "[ci-compose] recording merge failed (the verdict stands)" >&2
+# After the stop: the services' recording parts -> /data/run/recording.rrd (as fathom up does,
+# for `fathom view RUN`), and the bandwidth report again from the accounting the link wrote as it
+# stopped (complete, with the profile's caps; the judge's copy came from a live stats request).
+"${compose[@]}" run --rm --no-deps --entrypoint python watch -c "$(cat <<'PY'
+from pathlib import Path
+from fathom.telemetry import merge_run
+from fathom.services.link.report import bandwidth_report
+print("recording:", merge_run("/data/run"))
+stats = Path("/data/run/link_stats.json")
+if stats.exists():
+    bandwidth_report(stats, stats.parent)
+PY
+)" || echo "[ci-compose] recording merge / bandwidth report failed (the verdict stands)" >&2
 rm -rf "$out" && mkdir -p "$out"
 watch_id="$("${compose[@]}" ps -q watch 2>/dev/null || true)"
 [ -n "$watch_id" ] && "$docker" cp "$watch_id:/data/run/." "$out/" 2>/dev/null || true
