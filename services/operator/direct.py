@@ -25,10 +25,12 @@ class MoveAndWait:
     def __init__(self, robot_valve, start_pose, *, seed: int = 0, gain: float = 0.5, move_s: float = 1.0,
                  max_step_m: float = 0.06, max_step_deg: float = 12.0, settle_speed: float = 0.01,
                  pos_tol: float = 0.006, rot_tol_deg: float = 3.0, estimate_error_m: float = 0.01,
-                 turn_step_deg: float = 30.0, turn_deg: float = 95.0, reaction_s: float = 1.0):
+                 turn_step_deg: float = 30.0, turn_deg: float = 95.0, reaction_s: float = 1.0,
+                 motor_noise: float = 0.2):
         self.rng = np.random.default_rng(seed)
         self.valve = np.asarray(robot_valve, dtype=float)
         self.estimate_error_m = estimate_error_m
+        self.motor_noise = motor_noise
         self.goal = self._estimate(None)
         self.axis = quat.to_rotation_matrix(self.valve[3:])[:, 2]
         self.gain, self.move_s, self.reaction_s = gain, move_s, reaction_s
@@ -72,6 +74,9 @@ class MoveAndWait:
         n = np.linalg.norm(step_p)
         if n > self.max_step_m:
             step_p *= self.max_step_m / n
+            n = self.max_step_m
+        # motor noise: a hand-made move is off by ~20 % of its length, sideways and along
+        step_p = step_p + self.rng.normal(0.0, self.motor_noise * n, 3)
         r = quat.rotation_error(target[3:], quat.align_hemisphere(seen_pose[3:], target[3:]))
         step_r = self.gain * r if np.linalg.norm(r) > 3 * self.rot_tol else r
         a = np.linalg.norm(step_r)
