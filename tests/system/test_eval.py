@@ -1,0 +1,31 @@
+"""fathom eval --quick: the paper's evaluations on simulated operators, in CI."""
+
+import json
+
+import pytest
+
+from fathom.runner.evaluate import run_eval
+
+pytestmark = [pytest.mark.slow, pytest.mark.timeout(900)]
+
+
+def test_eval_quick_meets_the_targets_it_covers(tmp_path):
+    results, out = run_eval(quick=True, out_base=tmp_path, workers=2, progress=lambda m: None)
+    for name in ("report.md", "results.json", "reproduction.png", "teleop.png", "bandwidth.png"):
+        assert (out / name).exists(), name
+    saved = json.loads((out / "results.json").read_text())
+    assert saved["simulated_operators"] is True
+    assert "simulated" in (out / "report.md").read_text()
+    # Sect. 5.6: autonomous completion after a cut at a random moment (target >= 99 %)
+    assert saved["cut"]["completion_rate"] >= 0.99
+    # Sect. 3.5: discrepancy sweep (target 100 %)
+    assert saved["discrepancy"]["success_rate"] == 1.0
+    # Sect. 5.3: orientation target met; position no worse than the paper's (0.053 m), see the report
+    assert saved["rmse"]["test_rot_rad"] <= 0.1
+    assert saved["rmse"]["test_pos_m"] <= 0.053
+    # Sect. 4: the planar autonomous reproductions
+    assert all(v["autonomous_success"] == 1.0 for v in saved["planar"].values())
+    # Sects. 5.4-5.5: mixed faster than direct (the simulated person: ~4x; target 5x, see report)
+    assert saved["teleop"]["mixed"]["success_rate"] == 1.0
+    assert saved["teleop"]["speedup"] >= 3.0
+    assert results["wall_s"] < 600
