@@ -1,0 +1,113 @@
+"""compose.yaml keeps the deployment's shape, and every command it runs parses with the real CLI."""
+
+import re
+
+import pytest
+
+from fathom.cli import build_parser
+from fathom.scenario import SCENARIO_DIR, load_scenario
+
+from composetestlib import ROOT, load_script
+
+SERVICES = {"router-onshore", "router-offshore", "registry", "link", "arm", "engine", "operator", "watch"}
+ISLAND = {"router-onshore": "onshore", "registry": "onshore", "operator": "onshore",
+          "router-offshore": "offshore", "arm": "offshore", "engine": "offshore"}
+SCENARIOS = sorted(p.stem for p in SCENARIO_DIR.glob("*.yaml"))
+
+
+def _running(doc):
+    return {name: svc for name, svc in doc["services"].items() if "setup" not in svc.get("profiles", [])}
+
+
+def test_services_and_islands(compose_doc):
+    services = _running(compose_doc)
+    assert set(services) == SERVICES
+    assert compose_doc["networks"]["onshore"]["internal"] and compose_doc["networks"]["offshore"]["internal"]
+    for name, svc in services.items():
+        nets = set(svc["networks"])
+        if name in ("link", "watch"):  # only the link (and the judge) see both islands
+            assert nets == {"onshore", "offshore"}, name
+        else:
+            assert nets == {ISLAND[name]}, name
+
+
+def test_health_init_and_ordering(compose_doc):
+    services = _running(compose_doc)
+    for name, svc in services.items():
+        assert svc["init"] is True, name
+        test = svc["healthcheck"]["test"]
+        assert test[0] == "CMD" and test[2].endswith("docker/healthcheck.py"), name
+        for dep, cond in svc.get("depends_on", {}).items():
+            assert dep in services and cond == {"condition": "service_healthy"}, (name, dep)
+    # the start order of fathom up: routers, registry and link, arm, engine, judge, operator
+    assert "router-onshore" in services["registry"]["depends_on"]
+    assert {"router-onshore", "router-offshore"} <= set(services["link"]["depends_on"])
+    assert {"registry", "link", "arm"} <= set(services["engine"]["depends_on"])
+    assert "watch" in services["operator"]["depends_on"]
+
+
+def test_auth_on_and_state_in_volumes(compose_doc):
+    for name, svc in compose_doc["services"].items():
+        env = svc.get("environment", {})
+        assert env.get("FATHOM_AUTH_KEY_FILE") == "/data/keys/link.key", name
+        assert "FATHOM_INSECURE_DEV" not in env and "FATHOM_AUTH_KEY" not in env, name
+    mounts = {name: {m.split(":")[0]: m.split(":")[1] for m in svc["volumes"]} for name, svc in compose_doc["services"].items()}
+    assert mounts["registry"]["registry"] == "/data/registry"
+    assert mounts["engine"]["engine-cache"] == "/data/cache"
+    assert set(compose_doc["volumes"]) >= {"keys", "registry", "engine-cache", "runs"}
+    text = (ROOT / "compose.yaml").read_text() + (ROOT / "Dockerfile").read_text()
+    assert not re.search(r"-----BEGIN|[0-9a-f]{64}", text), "no key or certificate is committed"
+
+
+def _expand(arg: str, scenario: str) -> str:
+    return arg.replace("${FATHOM_SCENARIO:-mixed-geo}", scenario)
+
+
+@pytest.mark.parametrize("scenario", SCENARIOS)
+def test_every_command_parses(compose_doc, scenario):
+    exec_mod = load_script("scenario_exec")
+    parser = build_parser()
+    for name, svc in _running(compose_doc).items():
+        given = [_expand(a, scenario) for a in svc["command"]]
+        if svc.get("entrypoint") == ["fathom"] or "entrypoint" not in svc:
+            argv = given
+        else:
+            assert svc["entrypoint"][-1].endswith("docker/scenario_exec.py"), name
+            argv, _env = exec_mod.command(given, {"FATHOM_SCENARIO": scenario})
+            argv = argv[1:]  # drop the program name
+        args = parser.parse_args(argv)
+        assert args.command == given[0], name
+
+
+@pytest.mark.parametrize("scenario", SCENARIOS)
+def test_scenario_flags_are_the_scenarios(scenario):
+    exec_mod = load_script("scenario_exec")
+    sc = load_scenario(scenario)
+    parser = build_parser()
+    arm = parser.parse_args(exec_mod.command(["arm"], {"FATHOM_SCENARIO": scenario})[0][1:])
+    assert [float(v) for v in arm.valve_pose.split()] == pytest.approx(sc.scene.robot_valve, abs=1e-12)
+    assert arm.frame_noise_pos_std == sc.scene.perception_noise_m
+    assert arm.camera_rate_hz == (25.0 if sc.operator.mode == "direct" else 0.0)
+    link = parser.parse_args(exec_mod.command(["link"], {"FATHOM_SCENARIO": scenario})[0][1:])
+    assert link.profile == str(sc.path(sc.link.profile)) and (ROOT / link.profile).exists()
+    cmd, env = exec_mod.command(["engine"], {"FATHOM_SCENARIO": scenario})
+    assert parser.parse_args(cmd[1:]).restore_policy == sc.engine.restore_policy
+    assert float(env["FATHOM_ENGINE_OPERATOR_TIMEOUT_S"]) == sc.engine.operator_timeout_s
+    # compose's own environment wins over the scenario's
+    _, env = exec_mod.command(["engine"], {"FATHOM_SCENARIO": scenario, "FATHOM_ENGINE_OPERATOR_TIMEOUT_S": "9"})
+    assert env["FATHOM_ENGINE_OPERATOR_TIMEOUT_S"] == "9"
+    op = parser.parse_args(exec_mod.command(["operator"], {"FATHOM_SCENARIO": scenario})[0][1:])
+    assert op.scenario == scenario and op.run_for_s > sc.time_limit_s + sc.operator.start_delay_s
+
+
+def test_scenario_exec_rejects_bad_input(capsys, monkeypatch):
+    exec_mod = load_script("scenario_exec")
+    with pytest.raises(ValueError, match="no scenario settings for service 'watch'"):
+        exec_mod.command(["watch"], {})
+    monkeypatch.delenv("FATHOM_SCENARIO", raising=False)
+    assert exec_mod.main(["--print", "arm"]) == 0  # --print: shows the command, never execs
+    assert "--valve-pose" in capsys.readouterr().out
+    monkeypatch.setenv("FATHOM_SCENARIO", "no-such-scenario")
+    assert exec_mod.main(["--print", "arm"]) == 2
+    assert "scenario not found: no-such-scenario" in capsys.readouterr().err
+    assert exec_mod.main([]) == 2
