@@ -215,15 +215,11 @@ class EngineCore:
         tw = np.asarray(arm.tool_twist, dtype=float)
         dx0 = np.concatenate([tw[:3], quaternion_rate(x0[3:], tw[3:])])
         observed = self._observed()
-        expected = float(np.sum(m.duration_mean_))
-        if observed is not None:
-            located = m.locate(observed, self._robot_frames)
-            k = int(located.states[-1])
-            remaining = float(np.sum(m.duration_mean_[k:]))
-        else:
-            remaining = expected
+        located = planner.locate(observed) if observed is not None else None  # where in the task
+        k = 0 if located is None else int(located.states[-1])
+        remaining = float(np.sum(m.duration_mean_[k:]))
         n = int(max(50, np.ceil(self.config.plan_margin * remaining)))
-        plan = planner.plan(x0, n, dx0=dx0, observed=observed)
+        plan = planner.plan(x0, n, dx0=dx0, located=located)
         self._auto.plan = plan
         self._auto.plan_t0 = now
         self._auto.last_replan = now

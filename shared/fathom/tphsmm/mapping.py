@@ -86,17 +86,20 @@ class FrameMapper:
             self._s_qsel = sel
             self._s_ref = sel * np.concatenate([np.pad(r, (self._q.start, D - self._q.stop)) for r in self._refs])
 
-    def step(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray | None]:
-        """(h, mapped state) for one state x (D,): the hot path of mixed teleoperation."""
+    def step(self, x: np.ndarray, h: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray | None]:
+        """(h, mapped state) for one state x (D,): the hot path of mixed teleoperation.
+
+        With ``h`` given (the operator's, from the wire) only Eqs. 13-15 are computed."""
         y = self._s_Ainv @ x - self._s_Ainv_b  # Eq. 13, every frame
         if self._s_quat:
             dots = self._s_ref @ y  # local quaternion . the frame's learned hemisphere
             if dots.min() < 0.0:
                 y = y * (1.0 - self._s_qsel.T @ (2.0 * (dots < 0.0)))
-        z = self._s_W @ y - self._s_c
-        logp = self._s_logw - 0.5 * (self._s_sum @ (z * z))  # log pi_i N(.) per (frame, state)
-        w = self._s_frame @ np.exp(logp - logp.max())  # Eq. 11, up to a common factor
-        h = w / w.sum()  # Eq. 12
+        if h is None:
+            z = self._s_W @ y - self._s_c
+            logp = self._s_logw - 0.5 * (self._s_sum @ (z * z))  # log pi_i N(.) per (frame, state)
+            w = self._s_frame @ np.exp(logp - logp.max())  # Eq. 11, up to a common factor
+            h = w / w.sum()  # Eq. 12
         if self._A_r is None:
             return h, None
         per = (self._s_Ar @ y + self._s_br).reshape(self.P, self.D)  # Eq. 14
@@ -148,8 +151,12 @@ class FrameMapper:
             raise ValueError("this mapper has no robot frames")
         x = np.asarray(x, dtype=float)
         single = x.ndim == 1
-        if single and h is None:
-            return self.step(x)
+        if single:
+            if h is not None:
+                h = np.asarray(h, dtype=float)
+                if h.shape != (self.P,):
+                    raise ValueError(f"h must have shape ({self.P},), got {h.shape}")
+            return self.step(x, h)
         xs = np.atleast_2d(x)
         y = self._local(xs)
         if h is None:

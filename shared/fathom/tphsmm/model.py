@@ -532,8 +532,9 @@ class Planner:
         x = np.atleast_2d(x)
         return hsmm.forward(m.transitions_, m.duration_pmf_, len(x), initial=m.initial_, log_obs=self.log_observation(x))
 
-    def plan(self, x0, n_steps: int = 200, *, dx0=None, observed=None, time_scale: float = 1.0) -> Plan:
-        """``time_scale`` stretches every state's duration (2.0: the task at half the pace)."""
+    def plan(self, x0, n_steps: int = 200, *, dx0=None, observed=None, located=None, time_scale: float = 1.0) -> Plan:
+        """``time_scale`` stretches every state's duration (2.0: the task at half the pace);
+        ``located``: a :meth:`locate` result to continue from (instead of ``observed``)."""
         m = self.model
         if not isinstance(n_steps, (int, np.integer)) or n_steps < 1:
             raise ValueError(f"n_steps must be a positive integer, got {n_steps!r}")
@@ -545,12 +546,13 @@ class Planner:
             raise ValueError(f"time_scale must be a positive number, got {time_scale!r}")
         pmf = m.duration_pmf_
         if time_scale != 1.0:
-            if observed is not None:
+            if observed is not None or located is not None:
                 raise ValueError("time_scale applies to a plan from the start, not to a continuation")
             d_max = int(np.ceil(m.d_max_ * time_scale)) + 1
             pmf = hsmm.duration_pmf(m.duration_mean_ * time_scale, m.duration_var_ * time_scale**2, d_max)
-        if observed is not None:
+        if observed is not None and located is None:
             located = self.locate(observed)
+        if located is not None:
             fw = hsmm.generative(m.transitions_, pmf, n_steps, joint0=located.joint, order=self._order)
         else:
             fw = hsmm.generative(m.transitions_, pmf, n_steps, initial=m.initial_, order=self._order)

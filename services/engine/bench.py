@@ -1,0 +1,68 @@
+"""``fathom bench engine``: the engine core's step costs (medians), in mixed and autonomous mode."""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+
+
+def bench_engine(repeats: int = 400, progress=None) -> dict:
+    from fathom.scenario import load_scenario
+    from fathom.services.arm.scene import BASE_POSE
+    from fathom.services.engine.config import EngineConfig
+    from fathom.services.engine.core import EngineCore
+    from fathom.services.operator.script import HOME_TOOL_POSE, TaskScript
+    from fathom.tphsmm import TPHSMM, Frame
+    from fathom.wire.messages import ArmState, OperatorCommand, OperatorFrames, OperatorState, PerceivedFrames
+
+    say = progress or (lambda m: None)
+    sc = load_scenario("mixed-geo")
+    model = TPHSMM.load(sc.path(sc.model))
+    names = model.metadata["frame_names"]
+    op_poses = [tuple(BASE_POSE), tuple(sc.scene.operator_valve)]
+    rb_poses = [tuple(BASE_POSE), tuple(sc.scene.robot_valve)]
+    script = TaskScript(sc.scene.operator_valve)
+    mapper = model.mapper([Frame.from_pose(np.asarray(p)) for p in op_poses])
+
+    def arm(t):
+        return ArmState(seq=int(t * 1000) + 1, stamp=t, q=(0.0,) * 6, dq=(0.0,) * 6, tool_pose=tuple(HOME_TOOL_POSE),
+                        tool_twist=(0.0,) * 6, tau=(0.0,) * 6, grasped=False, valve_angle=0.0)
+
+    eng = EngineCore(EngineConfig(status_hz=0.001, prediction_period_s=1e9), model)
+    eng.on_operator_frames(0.0, OperatorFrames(seq=1, stamp=0.0, names=names, poses=op_poses))
+    eng.on_perceived_frames(0.0, PerceivedFrames(seq=1, stamp=0.0, names=names, poses=rb_poses))
+    eng.on_arm_state(0.0, arm(0.0))
+    say("mixed step (map onto the robot's frames)")
+    steps, maps = [], []
+    for i in range(repeats):
+        t = 0.01 * (i + 1)
+        x = script.pose(min(t, 3.0))
+        h = mapper.importance(x)
+        eng.on_operator_state(t, OperatorState(seq=i + 1, stamp=t, model_id=model.short_id, pose=tuple(x), h=tuple(h)))
+        m = eng._get_mapper()
+        t0 = time.perf_counter()
+        m.map(x, h)
+        maps.append(time.perf_counter() - t0)
+        t0 = time.perf_counter()
+        eng.step(t)
+        steps.append(time.perf_counter() - t0)
+    say("autonomous replan inside the engine loop")
+    eng2 = EngineCore(EngineConfig(status_hz=0.001, prediction_period_s=1e9), model)
+    eng2.on_perceived_frames(0.0, PerceivedFrames(seq=1, stamp=0.0, names=names, poses=rb_poses))
+    for i in range(200):
+        eng2.on_arm_state(0.02 * i, arm(0.02 * i))
+    eng2.on_command(4.0, OperatorCommand(seq=1, stamp=4.0, command="request_autonomous"))
+    eng2.step(4.0)
+    replans = []
+    for i in range(max(20, repeats // 20)):
+        t0 = time.perf_counter()
+        eng2._replan(4.0 + i)
+        replans.append(time.perf_counter() - t0)
+    return {
+        "map_us": round(float(np.median(maps)) * 1e6, 2),
+        "mixed_step_us": round(float(np.median(steps)) * 1e6, 2),
+        "replan_ms": round(float(np.median(replans)) * 1e3, 3),
+        "replan_ms_p90": round(float(np.percentile(replans, 90)) * 1e3, 3),
+        "observed_history_steps": len(eng2._history),
+    }
