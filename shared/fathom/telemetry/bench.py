@@ -81,6 +81,15 @@ def bench_telemetry(n: int = 20_000, loop_steps: int = 5_000, work_us: float = 5
         res["arm_state_flush_us"] = (time.perf_counter() - t) / arm_n * 1e6
         res["arm_state_rate_capped_us"] = _per_call_us(lambda i: te.arm_state(tel, msg), n)  # mostly skipped
         tel.flush()
+        durations = []  # what the flusher does each second in the arm: 50 states, 9 entities
+        for _ in range(10):
+            for _ in range(50):
+                tel._next_due.clear()
+                te.arm_state(tel, msg)
+            t = time.perf_counter()
+            tel.flush(yield_gil=True)
+            durations.append((time.perf_counter() - t) * 1e3)
+        res["arm_flush_per_second_ms"] = float(np.median(durations))
 
         m = 2000
 
@@ -90,7 +99,7 @@ def bench_telemetry(n: int = 20_000, loop_steps: int = 5_000, work_us: float = 5
 
         res["rr_log_scalar_us"] = _per_call_us(row, m)  # what a naive per-row log would cost
         tel.close()
-        res["file_bytes_per_sample"] = tel.path.stat().st_size / (2 * n + 9 * arm_n + m)
+        res["file_bytes_per_sample"] = tel.path.stat().st_size / (2 * n + 9 * (arm_n + 500) + m)
 
         off = _loop_steps_us(NullTelemetry(), loop_steps, work_us)
         on_tel = Telemetry.open("bench-loop", run, "bench-recording", start_time=time.time())

@@ -87,7 +87,7 @@ class Telemetry(NullTelemetry):
     enabled = True
 
     def __init__(self, service: str, path: Path, recording_id: str, start_time: float,
-                 flush_s: float = 0.5, wall=time.time):
+                 flush_s: float = 2.0, wall=time.time):
         import rerun as rr
 
         self._rr = rr
@@ -112,7 +112,7 @@ class Telemetry(NullTelemetry):
     # ------------------------------------------------------------------ opening
     @classmethod
     def open(cls, service: str, run_dir: str | Path | None, recording_id: str | None = None,
-             enabled: bool = True, start_time: float | None = None, flush_s: float = 0.5) -> NullTelemetry:
+             enabled: bool = True, start_time: float | None = None, flush_s: float = 2.0) -> NullTelemetry:
         """The service's recording, or a :class:`NullTelemetry` when there is nothing to record into.
 
         Off when ``enabled`` is false, env ``FATHOM_TELEMETRY`` says off, there is no run
@@ -191,14 +191,20 @@ class Telemetry(NullTelemetry):
         self.log(entity, self._rr.TextLog(text, level=level), t=t)
 
     # ------------------------------------------------------------------ flushing
-    def flush(self) -> None:
-        """Send everything buffered as columns (one ``send_columns`` per entity)."""
+    def flush(self, yield_gil: bool = False) -> None:
+        """Send everything buffered as columns (one ``send_columns`` per entity).
+
+        ``yield_gil`` (the flusher thread): hand the interpreter back between entities, so a
+        real-time loop in this process waits for one entity's conversion at most, not all.
+        """
         rr = self._rr
         with self._lock:
             taken, self._series = self._series, {}
         for entity, s in taken.items():
             if not s.t or self._closed:
                 continue
+            if yield_gil:
+                time.sleep(0)
             index = [rr.TimeColumn(TIMELINE, duration=np.asarray(s.t))]
             if s.kind == "scalar":
                 columns = rr.Scalars.columns(scalars=np.asarray(s.rows))
@@ -210,7 +216,7 @@ class Telemetry(NullTelemetry):
     def _flush_loop(self, period: float) -> None:
         while not self._stop.wait(period):
             try:
-                self.flush()
+                self.flush(yield_gil=True)
             except Exception:  # telemetry must never take a service down
                 pass
 
