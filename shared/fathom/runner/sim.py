@@ -110,9 +110,13 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
     steps = int(np.ceil(limit / ARM_DT))
     next_progress = 5.0
 
+    next_link = None
+
     def send(now, direction, key, msg, item=None):
+        nonlocal next_link
         payload = encode(msg) if not isinstance(msg, bytes) else msg
         link.offer(now, direction, key, len(payload), ENVELOPE_BYTES, item=(key, msg if item is None else item))
+        next_link = None  # a new message may be due earlier than what was pending
 
     for i in range(steps):
         now = i * ARM_DT
@@ -130,8 +134,14 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
             for direction in ("uplink", "downlink"):
                 send(now, direction, keys.LINK_HEARTBEAT_UP if direction == "uplink" else keys.LINK_HEARTBEAT_DOWN,
                      Heartbeat(seq=hb_seq, stamp=now, direction=direction))
-        # what the link delivers by now
-        for d in link.advance(now):
+        # what the link delivers by now (only read when a receiver is about to step: the
+        # operator's and engine's ticks; deliveries keep their own timestamps)
+        if i % n_engine and (next_link is None or now < next_link):
+            deliveries = ()
+        else:
+            deliveries = link.advance(now)
+            next_link = link.next_event()
+        for d in deliveries:
             key, msg = d.item
             if d.direction == "uplink":
                 if key == keys.OPERATOR_STATE:
