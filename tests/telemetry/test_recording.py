@@ -181,6 +181,7 @@ def test_merge_joins_the_parts_on_one_timeline(tmp_path):
     a.close(), b.close()
     out = merge_run(tmp_path)
     assert out == tmp_path / "recording.rrd"
+    assert (tmp_path / "recording.rbl").is_file()  # the viewer layout beside it
     from rerun.chunk import RrdReader
 
     recs = RrdReader(out).recordings()

@@ -31,6 +31,14 @@ def test_merged_recording_holds_every_service(cut_midway_run):
     recs = RrdReader(merged).recordings()
     assert len(recs) == 1 and recs[0].application_id == "fathom"
 
+    # the SDK's own checker agrees the files load (recording and the viewer layout beside it)
+    import subprocess
+    import sys
+
+    for f in (merged, merged.with_suffix(".rbl")):
+        check = subprocess.run([sys.executable, "-m", "rerun", "rrd", "verify", str(f)], capture_output=True, text=True, timeout=60)
+        assert check.returncode == 0, check.stdout + check.stderr
+
     s = summarize(merged)
     for entity in ("operator/pose", "operator/h/base", "operator/h/valve", "operator/frames/valve",
                    "robot/tool", "robot/target", "robot/frames/valve", "engine/mode", "engine/mode_code",

@@ -80,5 +80,8 @@ def run(args) -> int:
         print(f"no display here: copy {path} to a machine with one and run `rerun {path.name}` "
               f"(or `fathom view {path}`), or use --summary", file=sys.stderr)
         return 1
-    # The viewer that rerun-sdk installs, from this interpreter's environment.
-    return subprocess.call([sys.executable, "-m", "rerun", str(path)])
+    # The viewer that rerun-sdk installs, from this interpreter's environment; with the layout
+    # (recording.rbl) that merge_run writes beside the recording.
+    layout = path.with_suffix(".rbl")
+    files = [str(path)] + ([str(layout)] if layout.exists() else [])
+    return subprocess.call([sys.executable, "-m", "rerun", *files])

@@ -56,4 +56,10 @@ def merge_run(run_dir: str | Path, out: str | Path | None = None) -> Path | None
         tmp.unlink(missing_ok=True)
         raise RecordingError(f"merging {len(parts)} recordings of {run_dir} failed: {exc}") from None
     tmp.replace(out)
+    try:  # the layout beside it (a convenience: a failure here leaves the recording as it is)
+        from .blueprint import save_blueprint
+
+        save_blueprint(out.with_suffix(".rbl"))
+    except Exception:
+        pass
     return out
