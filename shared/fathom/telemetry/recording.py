@@ -99,6 +99,7 @@ class Telemetry(NullTelemetry):
         self.path.parent.mkdir(parents=True, exist_ok=True)
         self.rec = rr.RecordingStream(APPLICATION_ID, recording_id=recording_id)
         self.rec.save(str(self.path))
+        self.rec.send_recording_name(self.path.parent.parent.name)  # the run folder's name, shown by the viewer
         self._lock = threading.Lock()
         self._series: dict[str, _Series] = {}
         self._axes_sent: set[str] = set()
