@@ -9,7 +9,7 @@ import pytest
 
 from fathom.telemetry import NullTelemetry, Telemetry, entities, merge_run
 from fathom.telemetry.readback import column, scalars, summarize, texts, translations
-from fathom.tphsmm import TPHSMM
+from fathom.tphsmm import TPHSMM, Frame
 from fathom.scenario import ROOT
 from fathom.wire.messages import ArmState, EnginePrediction, EngineStatus, OperatorState
 
@@ -120,7 +120,7 @@ def test_model_ellipsoids_match_the_covariances(tmp_path):
             np.testing.assert_allclose(centers[0][0], model.means_[k, j, :3], atol=1e-5)
         _, placed = translations(f, f"model/{name}")
         np.testing.assert_allclose(placed[0], poses[j][:3], atol=1e-6)
-    mu, _ = model.gaussians_in([__import__("fathom.tphsmm", fromlist=["Frame"]).Frame.from_pose(np.asarray(p)) for p in poses])
+    mu, _ = model.gaussians_in([Frame.from_pose(np.asarray(p)) for p in poses])
     _, c = column(f, f"model/product/state{K - 1}", "Ellipsoids3D:centers")
     np.testing.assert_allclose(c[0][0], mu[K - 1, :3], atol=1e-5)
     assert texts(f, "model/info")[1][0].startswith(f"model {model.model_id[:16]}")

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import pytest
 
 from fathom.cli import main
 from fathom.commands.view import EXPECTED
