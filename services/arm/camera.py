@@ -16,6 +16,7 @@ import mujoco
 import numpy as np
 
 from fathom.wire import codec, keys
+from fathom.wire.auth import Signer
 from fathom.wire.messages import CameraFrame
 
 log = logging.getLogger("fathom.arm.camera")
@@ -30,7 +31,8 @@ def encode_jpeg(rgb: np.ndarray, quality: int) -> bytes:
 
 
 class CameraPublisher:
-    def __init__(self, model, session, width: int, height: int, quality: int, camera: str = "arm_cam"):
+    def __init__(self, model, session, width: int, height: int, quality: int, camera: str = "arm_cam", signer=None):
+        self._signer = signer if signer is not None else Signer(None)
         self._model = model
         self._data = mujoco.MjData(model)
         self._pub = session.declare_publisher(keys.ARM_CAMERA)
@@ -77,7 +79,8 @@ class CameraPublisher:
                 jpeg = encode_jpeg(renderer.render(), self._quality)
                 self._seq += 1
                 msg = CameraFrame(seq=self._seq, stamp=stamp, width=width, height=height, jpeg=jpeg)
-                self._pub.put(codec.encode(msg))
+                payload = codec.encode(msg)
+                self._pub.put(payload, attachment=self._signer.sign(keys.ARM_CAMERA, payload, stamp))
                 self.published += 1
         finally:
             renderer.close()

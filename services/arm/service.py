@@ -16,6 +16,7 @@ from fathom.bus import open_session, subscribe
 from fathom.telemetry import Telemetry
 from fathom.telemetry import entities as te
 from fathom.wire import codec, keys
+from fathom.wire.auth import Signer, load_key
 from fathom.wire.messages import ArmTarget
 
 from .config import ArmConfig
@@ -43,6 +44,9 @@ class ArmService:
         self._pub_state = self.session.declare_publisher(keys.ARM_STATE)
         self._pub_frames = self.session.declare_publisher(keys.ARM_FRAMES)
         self._pub_down = self.session.declare_publisher(keys.ARM_STATE_DOWN)
+        # what goes down through the link is signed (with the link's key, when one is configured)
+        key = load_key(settings.auth_key_file)
+        self._signer = Signer(key)
         dt = self.core.dt
         self._n_state = _every(settings.state_rate_hz, dt)
         self._n_frames = _every(settings.frames_rate_hz, dt)
@@ -52,7 +56,8 @@ class ArmService:
         if self._n_camera:
             from .camera import CameraPublisher  # needs an offscreen GL (MUJOCO_GL=egl|osmesa)
 
-            self._camera = CameraPublisher(self.core.mj_model, self.session, settings.camera_width, settings.camera_height, settings.camera_quality)
+            self._camera = CameraPublisher(self.core.mj_model, self.session, settings.camera_width, settings.camera_height, settings.camera_quality,
+                                           signer=Signer(key))
         self.stats = LoopStats()
         self.counts = {"targets": 0, "targets_rejected": 0, "state": 0, "frames": 0, "state_down": 0, "camera": 0}
         self._seq = {"state": 0, "frames": 0, "state_down": 0}
@@ -106,7 +111,8 @@ class ArmService:
             self.counts["frames"] += 1
         if self._n_down and k % self._n_down == 0:
             self._seq["state_down"] += 1
-            self._pub_down.put(codec.encode(state_to_wire(out, self._seq["state_down"], stamp)))
+            payload = codec.encode(state_to_wire(out, self._seq["state_down"], stamp))
+            self._pub_down.put(payload, attachment=self._signer.sign(keys.ARM_STATE_DOWN, payload, stamp))
             self.counts["state_down"] += 1
         if self._camera is not None and k % self._n_camera == 0:
             self._camera.submit(self.core.mj_data.qpos, stamp)
