@@ -7,7 +7,7 @@ import json
 import sys
 
 NAME = "bench"
-HELP = "run a benchmark and print its figures: core, link, arm, engine, registry"
+HELP = "run a benchmark and print its figures: core, link, arm, engine, registry, telemetry"
 
 # area -> (module, function)
 AREAS = {
@@ -16,6 +16,7 @@ AREAS = {
     "arm": ("fathom.services.arm.bench", "bench_arm"),
     "engine": ("fathom.services.engine.bench", "bench_engine"),
     "registry": ("fathom.services.registry.bench", "bench_registry"),
+    "telemetry": ("fathom.telemetry.bench", "bench_telemetry"),
 }
 
 

@@ -24,4 +24,6 @@ def run(args) -> int:
     print(f"[up] {scenario.name}: {verdict} ({result.reason}); time to complete {t}; modes: "
           + " -> ".join(m for _, m, _ in result.modes))
     print(f"[up] run folder: {run_dir}")
+    if (run_dir / "recording.rrd").exists():
+        print(f"[up] recording: fathom view {run_dir}")
     return 0 if result.success else 1

@@ -9,6 +9,7 @@ are simulated (scripted humans and a move-and-wait person), not people.
 from __future__ import annotations
 
 import json
+import multiprocessing
 import os
 import time
 from concurrent.futures import ProcessPoolExecutor
@@ -127,7 +128,10 @@ def _run_case(args) -> dict:
 def _run_cases(scenarios: list[tuple[Scenario, int]], workers: int, progress) -> list[dict]:
     jobs = [(sc.model_dump_json(), seed) for sc, seed in scenarios]
     results = []
-    with ProcessPoolExecutor(max_workers=workers) as pool:
+    # fresh interpreters, not forks: a fork of a process that holds GL or Zenoh threads can
+    # crash (EGL) or deadlock in the child
+    os.environ.setdefault("MUJOCO_GL", "egl")
+    with ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn")) as pool:
         for i, r in enumerate(pool.map(_run_case, jobs), 1):
             results.append(r)
             if progress and (i % max(1, len(jobs) // 5) == 0 or i == len(jobs)):
