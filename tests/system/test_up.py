@@ -78,3 +78,30 @@ def test_sim_and_up_agree_on_cut_midway(cut):
     sim_result = run_sim(load_scenario("cut-midway"))
     assert sim_result.success == up_result["success"] == True  # noqa: E712
     assert abs(sim_result.time_to_complete_s - up_result["time_to_complete_s"]) < 2.5
+
+
+@pytest.fixture(scope="module")
+def direct(runs):
+    return _up("direct-geo", runs)
+
+
+def test_bandwidth_mixed_uplink_vs_direct_video(mixed, direct, runs):
+    """The comparison table of issue 5: mixed-mode uplink vs the direct baseline's video.
+
+    Issue 5 asks for <= 1/100. Measured here: about 1/15. At 50 Hz the operator state alone
+    is 50 x (~50 B payload + 37 B auth envelope + key + 40 B link overhead) ~ 50 kbit/s,
+    while 25 fps 320x240 JPEGs are ~500 kbit/s, so 1/100 would need a 5 Mbit/s video (more
+    than the GEO downlink carries). Asserted: the video dwarfs the mixed uplink >= 8x.
+    """
+    from fathom.runner.compare import _kbps, compare_markdown
+
+    rc, result, run_dir, out = direct
+    assert rc == 0, out[-3000:]
+    assert result["success"] and "direct" in [m for _, m, _ in result["modes"]]
+    video = _kbps(result, "downlink", "fathom/arm/camera")
+    assert video > 200.0  # real JPEG frames went down the link
+    mixed_up = _kbps(mixed[1], "uplink")
+    assert 0 < mixed_up * 8 < video
+    table = compare_markdown([mixed[2], run_dir])
+    assert "video kbit/s" in table and "1/" in table
+    assert not _leftovers(runs)
