@@ -1,0 +1,95 @@
+"""compose runs each service as `fathom up` does: the same scenario-derived flags and settings.
+
+`fathom up`'s launch list is captured from fathom.runner.up.run_up itself, with its process
+launcher and supervisor replaced by recorders (nothing starts), and compared with what
+compose.yaml plus docker/scenario_exec.py give each container.
+"""
+
+import pytest
+
+from composetestlib import ROOT, load_script
+
+import fathom.runner.up as up
+from fathom.cli import build_parser
+from fathom.scenario import SCENARIO_DIR, load_scenario
+
+SCENARIOS = sorted(p.stem for p in SCENARIO_DIR.glob("*.yaml"))
+# Flags whose values differ by deployment on purpose: endpoints, paths in the run folder or
+# volumes, and how the operator is handed its scenario (a dumped file vs the name).
+PLACE = {"router", "onshore", "offshore", "listen", "run_dir", "stats_file", "store_dir", "cache_dir", "scenario"}
+
+
+class _Recorder:
+    def __init__(self, run_dir, env=None):
+        self.env, self.specs, self.running = dict(env or {}), [], []
+        _Recorder.last = self
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        return False
+
+    def start(self, spec, timeout=60.0):
+        self.specs.append(spec)
+
+
+class _NoSupervisor:
+    def __init__(self, *a, **k):
+        pass
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        return False
+
+    def attach(self, *a, **k):
+        return self
+
+    def run(self, *a, **k):
+        return "recorded"
+
+    def finish(self, *a, **k):
+        return None
+
+
+def up_launch(scenario, tmp_path, monkeypatch):
+    monkeypatch.setattr(up, "Deployment", _Recorder)
+    monkeypatch.setattr(up, "Supervisor", _NoSupervisor)
+    up.run_up(load_scenario(scenario), runs_dir=tmp_path / "runs", registry_dir=tmp_path / "registry",
+              progress=lambda *_: None)
+    rec = _Recorder.last
+    return rec.env, {s.name: s for s in rec.specs}
+
+
+def _opts(parser, argv):
+    args = vars(parser.parse_args(argv))
+    return {k: v for k, v in args.items() if not k.startswith("_") and v is not None}
+
+
+@pytest.mark.parametrize("scenario", SCENARIOS)
+def test_compose_gives_every_service_what_up_gives(scenario, compose_doc, tmp_path, monkeypatch):
+    exec_mod = load_script("scenario_exec")
+    parser = build_parser()
+    env, specs = up_launch(scenario, tmp_path, monkeypatch)
+    services = compose_doc["services"]
+    assert set(specs) == set(services) - {"watch", "keygen"}  # watch is up's own supervisor
+    for name, spec in specs.items():
+        svc = services[name]
+        command = [a.replace("${FATHOM_SCENARIO:-mixed-geo}", scenario) for a in svc["command"]]
+        extra_env = {}
+        if "entrypoint" in svc:
+            argv, extra_env = exec_mod.command(command, {"FATHOM_SCENARIO": scenario})
+            command = argv[1:]
+        ours, theirs = _opts(parser, command), _opts(parser, spec.args)
+        missing = set(theirs) - set(ours)
+        assert not missing, f"{name}: fathom up passes {sorted(missing)} that compose does not"
+        for dest, value in theirs.items():
+            if dest not in PLACE:
+                assert ours[dest] == value, f"{name} --{dest}: compose {ours[dest]!r}, fathom up {value!r}"
+        assert spec.env == {k: extra_env.get(k) for k in spec.env}, name
+    # the settings every process gets: same names (values are per run / per container)
+    common = set(services["arm"]["environment"]) | {"MUJOCO_GL"}
+    assert set(env) <= common, f"fathom up sets {sorted(set(env) - common)} that compose does not"
+    assert "MUJOCO_GL=egl" in (ROOT / "Dockerfile").read_text()
