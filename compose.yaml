@@ -1,9 +1,8 @@
 # fathom as containers: two Zenoh islands on two networks, the link (and the judge) on both.
 #
-#   docker build -t fathom:latest .              # or: docker compose build
-#   docker compose run --rm keygen               # once: the link's pre-shared key, into a volume
+#   docker compose build                         # or: DOCKER_BUILDKIT=1 docker build -t fathom:latest .
 #   docker compose up --exit-code-from watch     # runs $FATHOM_SCENARIO (default mixed-geo)
-#   docker compose down -v
+#   docker compose down -v                       # -v: also the volumes (key, registry, cache, run)
 #
 # Same services, flags and settings (FATHOM_* env) as `fathom up`; docs/compose.md has the
 # chaos commands (cut the link through its control API, or unplug the link container).
@@ -36,18 +35,26 @@ x-health: &health
 x-scenario: &scenario_exec ["python", "/opt/fathom/docker/scenario_exec.py"]
 
 services:
-  keygen:  # one-shot, run before `up`: keeps an existing key, else writes a new random one
+  # The link's pre-shared key: kept if the volume has one, else a new random one; then it idles
+  # (healthy once the key exists), so no container exits before the judge does: compose's
+  # --exit-code-from stops everything at the first exit, an init container's included.
+  keygen:
     <<: *fathom
-    profiles: ["setup"]
+    network_mode: none
     volumes:
       - keys:/data/keys
-    entrypoint: ["python", "-c"]
+    entrypoint: ["sh", "-c"]
     command:
       - |
+        python -c '
         from pathlib import Path
         from fathom.wire.auth import write_key_file
         p = Path("/data/keys/link.key")
         print("fathom keygen:", "kept the existing key" if p.exists() and p.stat().st_size else f"new key in {write_key_file(p)}")
+        ' && exec sleep infinity
+    healthcheck:
+      <<: *health
+      test: ["CMD", "test", "-s", "/data/keys/link.key"]
 
   router-onshore:
     <<: *fathom
@@ -75,6 +82,7 @@ services:
       - runs:/data/run
       - registry:/data/registry
     depends_on:
+      keygen: {condition: service_healthy}
       router-onshore: {condition: service_healthy}
     healthcheck:
       <<: *health
@@ -87,6 +95,7 @@ services:
               "--run-dir", "/data/run", "--stats-file", "/data/run/link_stats.json"]
     networks: [onshore, offshore]
     depends_on:
+      keygen: {condition: service_healthy}
       router-onshore: {condition: service_healthy}
       router-offshore: {condition: service_healthy}
     healthcheck:
@@ -99,6 +108,7 @@ services:
     command: ["arm", "--router", "tcp/router-offshore:7447", "--stats-file", "/data/run/arm_stats.json"]
     networks: [offshore]
     depends_on:
+      keygen: {condition: service_healthy}
       router-offshore: {condition: service_healthy}
     healthcheck:
       <<: *health

@@ -3,7 +3,7 @@
 #   1. Debian's docker.io + docker-compose (apt) if missing; dockerd started by hand if not up
 #   2. the base image from a debootstrap rootfs (docker/build-base.sh; no registry needed)
 #   3. the fathom image, with this machine's CA bundle as a BuildKit secret when there is one
-#   4. a fresh pre-shared key, `compose up --exit-code-from watch` for the scenario, verdict
+#   4. `compose up --exit-code-from watch` for the scenario (fresh volumes: a new key), verdict
 #   5. `compose down -v`, always; logs printed on any failure; exit non-zero on any failure
 # Idempotent: leftovers of an earlier run (same project name) are removed first.
 #
@@ -90,8 +90,7 @@ DOCKER_BUILDKIT=1 "$docker" build --progress=plain "${secret[@]}" -t fathom:late
 say "fathom image: $((SECONDS - t)) s ($("$docker" image inspect -f '{{.Size}}' fathom:latest | awk '{printf "%.2f GB", $1/1e9}'))"
 
 # ---- 4. run the scenario
-"${compose[@]}" down -v --remove-orphans >/dev/null 2>&1 || true
-"${compose[@]}" run --rm keygen
+"${compose[@]}" down -v --remove-orphans >/dev/null 2>&1 || true  # a fresh key and empty volumes
 t=$SECONDS
 say "compose up: scenario $scenario (limit $limit s)"
 set +e

@@ -16,7 +16,8 @@ SCENARIOS = sorted(p.stem for p in SCENARIO_DIR.glob("*.yaml"))
 
 
 def _running(doc):
-    return {name: svc for name, svc in doc["services"].items() if "setup" not in svc.get("profiles", [])}
+    """The fathom processes (keygen only holds the key volume)."""
+    return {name: svc for name, svc in doc["services"].items() if name != "keygen"}
 
 
 def test_services_and_islands(compose_doc):
@@ -31,14 +32,25 @@ def test_services_and_islands(compose_doc):
             assert nets == {ISLAND[name]}, name
 
 
+def test_keygen_holds_the_key_offline(compose_doc):
+    keygen = compose_doc["services"]["keygen"]
+    assert keygen["network_mode"] == "none" and "networks" not in keygen
+    assert keygen["volumes"] == ["keys:/data/keys"]  # the only writer of the key volume
+    assert keygen["healthcheck"]["test"] == ["CMD", "test", "-s", "/data/keys/link.key"]
+    assert "sleep infinity" in keygen["command"][0]  # no exit: --exit-code-from would stop the run
+    for name in ("registry", "link", "arm"):
+        assert compose_doc["services"][name]["depends_on"]["keygen"] == {"condition": "service_healthy"}
+
+
 def test_health_init_and_ordering(compose_doc):
     services = _running(compose_doc)
+    all_services = compose_doc["services"]
     for name, svc in services.items():
         assert svc["init"] is True, name
         test = svc["healthcheck"]["test"]
         assert test[0] == "CMD" and test[2].endswith("docker/healthcheck.py"), name
         for dep, cond in svc.get("depends_on", {}).items():
-            assert dep in services and cond == {"condition": "service_healthy"}, (name, dep)
+            assert dep in all_services and cond == {"condition": "service_healthy"}, (name, dep)
     # the start order of fathom up: routers, registry and link, arm, engine, judge, operator
     assert "router-onshore" in services["registry"]["depends_on"]
     assert {"router-onshore", "router-offshore"} <= set(services["link"]["depends_on"])
