@@ -26,13 +26,16 @@ link_container() {
     echo "$id"
 }
 
-# The compose network called SIDE (its full name carries the project prefix).
+# The compose network called SIDE of the link's project (found by compose's labels, so the
+# project name's spelling does not matter).
 network() {
-    local side="$1" name
+    local side="$1" project name
     case "$side" in onshore|offshore) ;; *) echo "chaos: SIDE is onshore or offshore, not '$side'" >&2; exit 2 ;; esac
-    name="$("$docker" network ls --format '{{.Name}}' | grep -E "^${COMPOSE_PROJECT_NAME:-$(basename "$PWD" | tr -cd 'a-zA-Z0-9_-' | tr 'A-Z' 'a-z')}_${side}\$" || true)"
-    [ -n "$name" ] || { echo "chaos: no compose network for '$side' (project ${COMPOSE_PROJECT_NAME:-$(basename "$PWD")})" >&2; exit 1; }
-    echo "$name"
+    project="$("$docker" inspect -f '{{index .Config.Labels "com.docker.compose.project"}}' "$(link_container)")"
+    name="$("$docker" network ls -q --filter "label=com.docker.compose.project=$project" \
+            --filter "label=com.docker.compose.network=$side" | head -n1)"
+    [ -n "$name" ] || { echo "chaos: no '$side' network in compose project '$project'" >&2; exit 1; }
+    "$docker" network inspect -f '{{.Name}}' "$name"
 }
 
 control() {  # fathom link --control OP inside the link container: it has the key and both islands
