@@ -6,15 +6,21 @@
 #
 #   bash docker/build-base.sh            # tag taken from the Dockerfile's FROM line
 #   FATHOM_BASE_IMAGE=debian:bookworm-slim bash docker/build-base.sh
+#   bash docker/build-base.sh --print-source   # only print "MIRROR SUITE TAG" (no Docker needed)
+# FATHOM_BASE_MIRROR overrides the mirror; FATHOM_APT_ETC the apt folder read (default /etc/apt).
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 repo="$(dirname "$here")"
 docker="${DOCKER:-docker}"
 
+apt_etc="${FATHOM_APT_ETC:-/etc/apt}"
+print_only=""
+[ "${1:-}" = "--print-source" ] && print_only=1
+
 # The base tag: the first FROM of the Dockerfile unless given.
 tag="${FATHOM_BASE_IMAGE:-$(awk 'toupper($1)=="FROM"{print $2; exit}' "$repo/Dockerfile")}"
 if [ -z "$tag" ]; then echo "build-base: no FROM line in $repo/Dockerfile" >&2; exit 2; fi
-if "$docker" image inspect "$tag" >/dev/null 2>&1; then
+if [ -z "$print_only" ] && "$docker" image inspect "$tag" >/dev/null 2>&1; then
     echo "build-base: $tag already present"
     exit 0
 fi
@@ -31,30 +37,32 @@ esac
 # and one-line .list files), i.e. an entry of type deb whose suites include a plain codename.
 find_mirror() {
     local f
-    for f in /etc/apt/sources.list.d/*.sources; do
+    for f in "$apt_etc"/sources.list.d/*.sources; do
         [ -f "$f" ] || continue
         awk '
-            function flush() { if (types ~ /(^| )deb( |$)/ && suites ~ /(^| )[a-z]+( |$)/ && uris != "" && comps ~ /main/) { split(uris, u, " "); print u[1]; found=1; exit } types=uris=suites=comps="" }
+            function flush() { if (enabled !~ /no/ && types ~ /(^| )deb( |$)/ && suites ~ /(^| )[a-z]+( |$)/ && uris ~ /^(https?|file):/ && comps ~ /(^| )main( |$)/) { split(uris, u, " "); print u[1]; found=1; exit } types=uris=suites=comps=enabled="" }
             /^[ \t]*#/ { next }
             /^[ \t]*$/ { flush(); next }
             tolower($1)=="types:"      { $1=""; types=$0 }
             tolower($1)=="uris:"       { $1=""; uris=$0; sub(/^ +/, "", uris) }
             tolower($1)=="suites:"     { $1=""; suites=$0 }
             tolower($1)=="components:" { $1=""; comps=$0 }
+            tolower($1)=="enabled:"    { $1=""; enabled=tolower($0) }
             END { if (!found) flush() }
         ' "$f"
     done
-    for f in /etc/apt/sources.list /etc/apt/sources.list.d/*.list; do
+    for f in "$apt_etc"/sources.list "$apt_etc"/sources.list.d/*.list; do
         [ -f "$f" ] || continue
         # deb [options] URI suite components...
-        awk '$1=="deb" { i=2; if ($i ~ /^\[/) { while ($i !~ /\]$/) i++; i++ } if ($(i+1) ~ /^[a-z]+$/ && $0 ~ / main/) { print $i; exit } }' "$f"
+        awk '$1=="deb" { i=2; if ($i ~ /^\[/) { while ($i !~ /\]$/) i++; i++ } if ($i ~ /^(https?|file):/ && $(i+1) ~ /^[a-z]+$/ && $0 ~ / main( |$)/) { print $i; exit } }' "$f"
     done
 }
 mirror="${FATHOM_BASE_MIRROR:-$(find_mirror | head -n1)}"
 if [ -z "$mirror" ]; then
-    echo "build-base: no Debian mirror found in /etc/apt/sources.list{,.d/*}; set FATHOM_BASE_MIRROR" >&2
+    echo "build-base: no Debian mirror found in $apt_etc/sources.list{,.d/*}; set FATHOM_BASE_MIRROR" >&2
     exit 2
 fi
+if [ -n "$print_only" ]; then echo "$mirror $suite $tag"; exit 0; fi
 
 if ! command -v debootstrap >/dev/null 2>&1; then
     echo "build-base: installing debootstrap"
