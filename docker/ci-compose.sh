@@ -47,6 +47,10 @@ export DOCKER="$docker"
 started_dockerd=""
 if ! "$docker" info >/dev/null 2>&1; then
     [ "$(id -u)" = 0 ] || die "no Docker daemon is reachable and this is not root (cannot start dockerd)"
+    # a daemon killed earlier leaves its pid file behind, and dockerd refuses to start over it
+    if [ -f /var/run/docker.pid ] && ! kill -0 "$(cat /var/run/docker.pid)" 2>/dev/null; then
+        rm -f /var/run/docker.pid
+    fi
     say "starting dockerd (log: /var/log/fathom-dockerd.log)"
     setsid dockerd >/var/log/fathom-dockerd.log 2>&1 < /dev/null &
     started_dockerd=$!
