@@ -35,26 +35,21 @@ x-health: &health
 x-scenario: &scenario_exec ["python", "/opt/fathom/docker/scenario_exec.py"]
 
 services:
-  # The link's pre-shared key: kept if the volume has one, else a new random one; then it idles
-  # (healthy once the key exists), so no container exits before the judge does: compose's
+  # First, before any service: the link's pre-shared key (kept if the volume has one, else a new
+  # random one) and a fresh run folder (an earlier run's files move to previous-<stamp>/); see
+  # docker/prepare.py. Then it idles, healthy, with no network: it must not exit, because
   # --exit-code-from stops everything at the first exit, an init container's included.
-  keygen:
+  prepare:
     <<: *fathom
     network_mode: none
     volumes:
       - keys:/data/keys
+      - runs:/data/run
     entrypoint: ["sh", "-c"]
-    command:
-      - |
-        python -c '
-        from pathlib import Path
-        from fathom.wire.auth import write_key_file
-        p = Path("/data/keys/link.key")
-        print("fathom keygen:", "kept the existing key" if p.exists() and p.stat().st_size else f"new key in {write_key_file(p)}")
-        ' && exec sleep infinity
+    command: ["python /opt/fathom/docker/prepare.py && touch /tmp/prepared && exec sleep infinity"]
     healthcheck:
       <<: *health
-      test: ["CMD", "test", "-s", "/data/keys/link.key"]
+      test: ["CMD", "test", "-f", "/tmp/prepared"]
 
   router-onshore:
     <<: *fathom
@@ -82,7 +77,7 @@ services:
       - runs:/data/run
       - registry:/data/registry
     depends_on:
-      keygen: {condition: service_healthy}
+      prepare: {condition: service_healthy}
       router-onshore: {condition: service_healthy}
     healthcheck:
       <<: *health
@@ -95,7 +90,7 @@ services:
               "--run-dir", "/data/run", "--stats-file", "/data/run/link_stats.json"]
     networks: [onshore, offshore]
     depends_on:
-      keygen: {condition: service_healthy}
+      prepare: {condition: service_healthy}
       router-onshore: {condition: service_healthy}
       router-offshore: {condition: service_healthy}
     healthcheck:
@@ -108,7 +103,7 @@ services:
     command: ["arm", "--router", "tcp/router-offshore:7447", "--stats-file", "/data/run/arm_stats.json"]
     networks: [offshore]
     depends_on:
-      keygen: {condition: service_healthy}
+      prepare: {condition: service_healthy}
       router-offshore: {condition: service_healthy}
     healthcheck:
       <<: *health

@@ -16,8 +16,8 @@ SCENARIOS = sorted(p.stem for p in SCENARIO_DIR.glob("*.yaml"))
 
 
 def _running(doc):
-    """The fathom processes (keygen only holds the key volume)."""
-    return {name: svc for name, svc in doc["services"].items() if name != "keygen"}
+    """The fathom processes (prepare only sets up the key and the run folder)."""
+    return {name: svc for name, svc in doc["services"].items() if name != "prepare"}
 
 
 def test_services_and_islands(compose_doc):
@@ -32,14 +32,14 @@ def test_services_and_islands(compose_doc):
             assert nets == {ISLAND[name]}, name
 
 
-def test_keygen_holds_the_key_offline(compose_doc):
-    keygen = compose_doc["services"]["keygen"]
-    assert keygen["network_mode"] == "none" and "networks" not in keygen
-    assert keygen["volumes"] == ["keys:/data/keys"]  # the only writer of the key volume
-    assert keygen["healthcheck"]["test"] == ["CMD", "test", "-s", "/data/keys/link.key"]
-    assert "sleep infinity" in keygen["command"][0]  # no exit: --exit-code-from would stop the run
-    for name in ("registry", "link", "arm"):
-        assert compose_doc["services"][name]["depends_on"]["keygen"] == {"condition": "service_healthy"}
+def test_prepare_comes_first_offline_and_stays(compose_doc):
+    prepare = compose_doc["services"]["prepare"]
+    assert prepare["network_mode"] == "none" and "networks" not in prepare
+    assert prepare["volumes"] == ["keys:/data/keys", "runs:/data/run"]  # the only writer of the key
+    assert prepare["healthcheck"]["test"] == ["CMD", "test", "-f", "/tmp/prepared"]
+    assert prepare["command"][0].endswith("&& exec sleep infinity")  # no exit: --exit-code-from would stop the run
+    for name in ("registry", "link", "arm"):  # every key reader waits for it (the rest via these)
+        assert compose_doc["services"][name]["depends_on"]["prepare"] == {"condition": "service_healthy"}
 
 
 def test_health_init_and_ordering(compose_doc):

@@ -74,7 +74,7 @@ def test_compose_gives_every_service_what_up_gives(scenario, compose_doc, tmp_pa
     parser = build_parser()
     env, specs = up_launch(scenario, tmp_path, monkeypatch)
     services = compose_doc["services"]
-    assert set(specs) == set(services) - {"watch", "keygen"}  # watch is up's own supervisor
+    assert set(specs) == set(services) - {"watch", "prepare"}  # watch is up's own supervisor
     for name, spec in specs.items():
         svc = services[name]
         command = [a.replace("${FATHOM_SCENARIO:-mixed-geo}", scenario) for a in svc["command"]]
