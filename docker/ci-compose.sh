@@ -34,8 +34,9 @@ if ! command -v dockerd >/dev/null 2>&1 || ! { command -v docker-compose >/dev/n
     [ "$(id -u)" = 0 ] || die "docker is not installed and this is not root: install docker.io and docker-compose"
     say "installing docker.io docker-compose (apt)"
     export DEBIAN_FRONTEND=noninteractive
-    apt-get update -q >/dev/null
-    apt-get install -y -q --no-install-recommends docker.io docker-compose iptables ca-certificates >/dev/null
+    apt_log="$(mktemp /tmp/fathom-apt.XXXXXX.log)"
+    { apt-get update -q && apt-get install -y -q --no-install-recommends docker.io docker-compose iptables ca-certificates; } \
+        >"$apt_log" 2>&1 || { tail -n 30 "$apt_log" >&2; die "apt-get install docker.io docker-compose (log: $apt_log)"; }
 fi
 
 # The client that builds with BuildKit: a client with the buildx plugin, else Debian's own client,
