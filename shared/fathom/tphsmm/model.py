@@ -307,7 +307,7 @@ class TPHSMM:
             X, _ = _align_local_quaternions(X, self.quat_refs_)
         from fathom.tphsmm.tpgmm import _log_component_densities
 
-        logp = np.log(self.priors_)[None] + _log_component_densities(X, self.means_, self.covariances_)
+        logp = np.log(self.priors_)[None] + _log_component_densities(X, self.means_, self.covariances_)[0]
         labels = np.argmax(logp, axis=1)
         new = TPHSMM.__new__(TPHSMM)
         new.__dict__.update({k: v for k, v in self.__dict__.items() if k not in ("duration_pmf_", "model_bytes", "_gain_cache")})

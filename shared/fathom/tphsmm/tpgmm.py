@@ -10,7 +10,6 @@ log-likelihood it reports.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import lru_cache
 
 import numpy as np
 from scipy.cluster.vq import kmeans2
@@ -60,25 +59,25 @@ def floor_per_axis(X: np.ndarray, variance_floor: float, blocks: tuple[int, ...]
     return out
 
 
-def _log_component_densities(X: np.ndarray, means: np.ndarray, covs: np.ndarray) -> np.ndarray:
-    """sum_j log N(X^(j) | mu_i^(j), Sigma_i^(j)) -> (N, K) (the product over frames in Eq. 16)."""
+def _log_component_densities(X: np.ndarray, means: np.ndarray, covs: np.ndarray, outer: np.ndarray | None = None):
+    """(sum_j log N(X^(j) | mu_i^(j), Sigma_i^(j)) (N, K) - the product over frames in Eq. 16 -,
+    the precisions (K, P, D, D)).
+
+    With the samples' outer products (computed once per fit) the Mahalanobis terms come from the
+    quadratic form x'Lx - 2 mu'Lx + mu'L mu: three small products, no (N, K, D) temporaries.
+    """
     K, P, D = means.shape
-    N = X.shape[0]
     L_inv, lognorm = whitening(covs)  # (K, P, D, D), (K, P)
-    # per frame, all K whitening maps side by side: z = x W_p - c_p, (P, N, K*D); one matmul
-    W = L_inv.transpose(1, 3, 0, 2).reshape(P, D, K * D)
-    c = np.einsum("kpij,kpj->pki", L_inv, means).reshape(P, 1, K * D)
-    z = np.ascontiguousarray(X.transpose(1, 0, 2)) @ W
-    z -= c
-    z *= z
-    # sum over each state's D axes by a matmul with a block indicator, then over frames
-    maha = (z @ _block_ones(K, D)).sum(axis=0)  # (N, K)
-    return lognorm.sum(axis=1)[None, :] - 0.5 * maha
-
-
-@lru_cache(maxsize=16)
-def _block_ones(K: int, D: int) -> np.ndarray:
-    return np.kron(np.eye(K), np.ones((D, 1)))  # (K*D, K)
+    lam = np.swapaxes(L_inv, -1, -2) @ L_inv  # precisions Sigma^{-1}
+    Xt = X.transpose(1, 0, 2)  # (P, N, D)
+    if outer is None:
+        outer = outer_products(X)
+    quad = outer @ lam.reshape(K, P, D * D).transpose(1, 2, 0)  # (P, N, K): x' L x
+    lam_mu = np.einsum("kpij,kpj->pik", lam, means)  # (P, D, K)
+    cross = Xt @ lam_mu  # (P, N, K): mu' L x
+    const = np.einsum("kpi,pik->pk", means, lam_mu)  # (P, K): mu' L mu
+    maha = (quad - 2.0 * cross + const[:, None, :]).sum(axis=0)  # (N, K)
+    return lognorm.sum(axis=1)[None, :] - 0.5 * maha, lam
 
 
 def outer_products(X: np.ndarray) -> np.ndarray:
@@ -110,10 +109,9 @@ def _m_step(X, resp, floor_lambda, mask, outer=None):
     return priors, means, covs
 
 
-def _trace_weighted_inverse(covs, floor_lambda):
-    """sum over axes of lambda_d * (Sigma^{-1})_dd for each (k, p)."""
-    inv = np.linalg.inv(covs)
-    diag = np.diagonal(inv, axis1=-2, axis2=-1)  # (K, P, D)
+def _trace_weighted_inverse(lam, floor_lambda):
+    """sum over axes of lambda_d * (Sigma^{-1})_dd for each (k, p), from the precisions."""
+    diag = np.diagonal(lam, axis1=-2, axis2=-1)  # (K, P, D)
     return np.sum(diag * floor_lambda[None], axis=-1)
 
 
@@ -168,13 +166,14 @@ def fit_em(
     it = 0
     for it in range(1, max_iter + 1):
         # E-step, Eq. 16, in the log domain
-        log_rho = np.log(priors)[None, :] + _log_component_densities(X, means, covs)
+        log_dens, lam = _log_component_densities(X, means, covs, outer)
+        log_rho = np.log(priors)[None, :] + log_dens
         peak = log_rho.max(axis=1, keepdims=True)
         resp = np.exp(log_rho - peak)
         total = resp.sum(axis=1, keepdims=True)
         resp /= total
         log_norm = np.log(total[:, 0]) + peak[:, 0]  # log-sum-exp over states
-        objective = float(log_norm.sum()) - 0.5 * float(np.sum(_trace_weighted_inverse(covs, floor_lambda)))
+        objective = float(log_norm.sum()) - 0.5 * float(np.sum(_trace_weighted_inverse(lam, floor_lambda)))
         history.append(objective)
         if it > 1 and abs(history[-1] - history[-2]) <= tol * N:  # nats per sample
             converged = True
