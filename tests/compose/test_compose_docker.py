@@ -34,6 +34,7 @@ def test_compose_config_is_valid():
 
 
 @pytest.mark.slow
+@pytest.mark.timeout(1500)  # a fresh machine: apt, debootstrap, a 2 GB image build, then the run
 @pytest.mark.skipif(os.environ.get("FATHOM_TEST_COMPOSE") != "1", reason="full compose run: set FATHOM_TEST_COMPOSE=1")
 def test_mixed_geo_under_compose():
     if shutil.which("docker") is None and os.geteuid() != 0:

@@ -42,7 +42,7 @@ def run(args) -> int:
     with Supervisor(scenario, args.onshore, args.offshore, key, progress=lambda m: print(m, flush=True)) as sup:
         sup.attach(timeout_s=120.0)
         reason = sup.run(stop)
-        result = sup.finish(reason, args.out, time.perf_counter() - t0)
+        result = sup.finish(reason, args.out, time.perf_counter() - t0, runner="watch")
     verdict = "SUCCESS" if result.success else "FAILED"
     print(f"[watch] {scenario.name}: {verdict} ({result.reason}); result in {args.out / 'result.json'}", flush=True)
     return 0 if result.success else 1

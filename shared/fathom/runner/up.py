@@ -175,7 +175,7 @@ class Supervisor:
             self.link_stats = {}
         return reason
 
-    def finish(self, reason: str, out_dir: Path, wall: float, stats_file: Path | None = None) -> ScenarioResult:
+    def finish(self, reason: str, out_dir: Path, wall: float, stats_file: Path | None = None, runner: str = "up") -> ScenarioResult:
         stats = self.link_stats
         if stats_file is not None and stats_file.exists():
             try:
@@ -187,6 +187,7 @@ class Supervisor:
             stats_file = Path(out_dir) / "link_stats.json"
             stats_file.write_text(json.dumps(stats, indent=1))
         result = _result(self.sc, self.watch, reason, stats, wall)
+        result.runner = runner
         result.write(Path(out_dir) / "result.json")
         if stats_file is not None and stats_file.exists():
             from fathom.services.link.report import bandwidth_report

@@ -85,11 +85,50 @@ class FrameMapper:
                 sel[p, p * D + self._q.start : p * D + self._q.stop] = 1.0
             self._s_qsel = sel
             self._s_ref = sel * np.concatenate([np.pad(r, (self._q.start, D - self._q.stop)) for r in self._refs])
+        # Everything before the nonlinearity is affine in x: one product gives the whitened
+        # residuals, the per-frame robot states and the hemisphere tests at once. Valid while the
+        # local quaternions sit on their learned hemispheres (always, but near a half turn).
+        blocks = [self._s_W @ self._s_Ainv]
+        offsets = [self._s_W @ self._s_Ainv_b + self._s_c]
+        if self._A_r is not None:
+            blocks.append(self._s_Ar @ self._s_Ainv)
+            offsets.append(self._s_Ar @ self._s_Ainv_b - self._s_br)
+        if self._s_quat:
+            blocks.append(self._s_ref @ self._s_Ainv)
+            offsets.append(self._s_ref @ self._s_Ainv_b)
+        self._f_M = np.ascontiguousarray(np.vstack(blocks))
+        self._f_c = np.concatenate(offsets)
+        self._f_nz = P * K * D
+        self._f_nr = P * D if self._A_r is not None else 0
+        self._f_S = -0.5 * self._s_sum
 
     def step(self, x: np.ndarray, h: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray | None]:
         """(h, mapped state) for one state x (D,): the hot path of mixed teleoperation.
 
         With ``h`` given (the operator's, from the wire) only Eqs. 13-15 are computed."""
+        u = self._f_M @ x - self._f_c  # Eqs. 13-14 and the whitening, for every frame at once
+        nz, nr = self._f_nz, self._f_nr
+        if not self._s_quat or min(u[nz + nr :].tolist()) >= 0.0:
+            if h is None:
+                z = u[:nz]
+                logp = self._f_S @ (z * z) + self._s_logw  # log pi_i N(.) per (frame, state)
+                w = self._s_frame @ np.exp(logp - logp.max())  # Eq. 11, up to a common factor
+                h = w / w.sum()  # Eq. 12
+            if not nr:
+                return h, None
+            per = u[nz : nz + nr].reshape(self.P, self.D)
+            out = h @ per  # Eq. 15
+            if self._s_quat:
+                q = per[:, self._q]
+                if min((q @ out[self._q]).tolist()) < 0.0:  # robot-side quaternions disagree in sign
+                    return self._step_general(x, h)
+                qo = out[self._q]
+                out[self._q] = qo / np.sqrt(qo @ qo)
+            return h, out
+        return self._step_general(x, h)
+
+    def _step_general(self, x: np.ndarray, h: np.ndarray | None) -> tuple[np.ndarray, np.ndarray | None]:
+        """The same with explicit hemisphere flips (a local quaternion off its learned side)."""
         y = self._s_Ainv @ x - self._s_Ainv_b  # Eq. 13, every frame
         if self._s_quat:
             dots = self._s_ref @ y  # local quaternion . the frame's learned hemisphere
