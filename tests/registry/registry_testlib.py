@@ -121,16 +121,23 @@ def real_model(task: str = "valve", seed: int = 0, n_demos: int = 3, steps: int 
     """A small real TP-HSMM (K=3, two planar frames, 2-D reach) fitted from seeded demos."""
     from fathom.tphsmm import TPHSMM, Frame
 
-    rng = np.random.default_rng(seed)
-    demos, frames = [], []
-    s = np.linspace(0.0, 1.0, steps)[:, None]
-    for _ in range(n_demos):
-        start = rng.normal(size=2) * 0.2
-        goal = np.array([1.0, 0.5]) + rng.normal(size=2) * 0.2
-        x = start + (goal - start) * (3 * s**2 - 2 * s**3) + rng.normal(size=(steps, 2)) * 0.005
-        demos.append(x)
-        frames.append([Frame.planar(start, 0.0), Frame.planar(goal, rng.uniform(-0.5, 0.5))])
-    return TPHSMM(3, seed=seed, task=task, n_init=1, max_iter=20).fit(demos, frames)
+    # A few random 3-demo sets are degenerate for K=3 (EM's collapse guard refuses them): draw
+    # the next set then, deterministically, so every seed still gives one valid model.
+    for attempt in range(20):
+        rng = np.random.default_rng((seed, attempt))
+        demos, frames = [], []
+        s = np.linspace(0.0, 1.0, steps)[:, None]
+        for _ in range(n_demos):
+            start = rng.normal(size=2) * 0.2
+            goal = np.array([1.0, 0.5]) + rng.normal(size=2) * 0.2
+            x = start + (goal - start) * (3 * s**2 - 2 * s**3) + rng.normal(size=(steps, 2)) * 0.005
+            demos.append(x)
+            frames.append([Frame.planar(start, 0.0), Frame.planar(goal, rng.uniform(-0.5, 0.5))])
+        try:
+            return TPHSMM(3, seed=seed, task=task, n_init=1, max_iter=20).fit(demos, frames)
+        except ValueError:
+            continue
+    raise RuntimeError(f"no valid test model for seed {seed}")
 
 
 def tamper(model_bytes: bytes, edit) -> bytes:
