@@ -103,6 +103,7 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
     n_down = int(round(1.0 / (STATE_DOWN_HZ * ARM_DT)))
     n_frames = int(round(1.0 / (FRAMES_HZ * ARM_DT)))
     n_cam = int(round(1.0 / (CAMERA_HZ * ARM_DT)))
+    n_op = max(1, int(round(1.0 / (sc.operator.rate_hz * ARM_DT))))
     grasp = None  # (t, pos err, rot err)
     done_at = None
     seq = 0
@@ -123,11 +124,12 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
         # scheduled cuts through the control path
         while cuts and now >= cuts[0][0]:
             link.cut(now, cuts.pop(0)[1])
-        # the onshore operator
-        o_out = operator.step(now)
-        for key, msg in ((keys.OPERATOR_FRAMES, o_out.frames), (keys.OPERATOR_STATE, o_out.state), (keys.OPERATOR_COMMAND, o_out.command)):
-            if msg is not None:
-                send(now, "uplink", key, msg)
+        # the onshore operator, at its own rate
+        if i % n_op == 0:
+            o_out = operator.step(now)
+            for key, msg in ((keys.OPERATOR_FRAMES, o_out.frames), (keys.OPERATOR_STATE, o_out.state), (keys.OPERATOR_COMMAND, o_out.command)):
+                if msg is not None:
+                    send(now, "uplink", key, msg)
         if now - last_hb_up >= hb_period:
             last_hb_up = now
             hb_seq += 1
