@@ -141,7 +141,6 @@ class EngineService:
                 next_t = self.clock()
                 if on_ready:
                     on_ready()
-                last_mode = None
                 while not self._stop.is_set():
                     self._feed(inbox)
                     now = self.clock()
@@ -149,8 +148,6 @@ class EngineService:
                     out = self.core.step(now)
                     for event in out.events:
                         log.info("%s", event)
-                    if self.core.mode != last_mode:
-                        last_mode = self.core.mode
                     if out.target is not None:
                         session.put(keys.ARM_TARGET, encode(out.target))
                         te.arm_target(tel, out.target)

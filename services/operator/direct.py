@@ -110,9 +110,7 @@ class MoveAndWait:
                 return self.command
             if grasped:
                 # turn in steps about the valve axis, watching the valve each time
-                self.phase = "turn"
                 step = min(self.turn_step, self.turn_total - angle)
-                target = np.concatenate([pose[:3], quat.mul(quat.from_axis_angle(self.axis, step), pose[3:])])
                 self._from = self.command.copy()
                 self._to = np.concatenate([self.command[:3], quat.mul(quat.from_axis_angle(self.axis, step), self.command[3:])])
                 self._t0, self._t_end = now, now + self.move_s * 1.5

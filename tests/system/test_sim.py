@@ -19,7 +19,8 @@ def test_sim_is_deterministic_for_a_seed():
     assert a.modes == b.modes
     assert a.bandwidth == b.bandwidth
     c = run_sim(sc, seed=4)
-    assert c.time_to_complete_s != a.time_to_complete_s  # the seed matters
+    # the seed matters (the operator's performance, perception noise): the runs differ
+    assert (c.grasp_pos_error_m, c.modes) != (a.grasp_pos_error_m, a.modes)
 
 
 @pytest.mark.parametrize("name", ["mixed-geo", "cut-midway", "flapping-leo"])

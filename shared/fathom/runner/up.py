@@ -264,7 +264,7 @@ def _scenario_file(sc: Scenario, run: Path) -> Path:
 
 
 def _cut_plan(sc: Scenario, t0: float) -> list[tuple[float, float | None]]:
-    start = t0 + sc.operator.start_delay_s * 0.0  # t0 is the operator's first state
+    start = t0  # the operator's first state: where the scenario's clock starts
     plan = [(start + o.start_s, o.duration_s) for o in sc.link.outages]
     if sc.link.cut_at_fraction is not None:
         from fathom.services.operator.script import TaskScript
