@@ -105,3 +105,28 @@ def test_bandwidth_mixed_uplink_vs_direct_video(mixed, direct, runs):
     table = compare_markdown([mixed[2], run_dir])
     assert "video kbit/s" in table and "1/" in table
     assert not _leftovers(runs)
+
+
+def test_ctrl_c_stops_everything(tmp_path):
+    """SIGINT (Ctrl-C) mid-run: the supervisor stops every service and still writes its result."""
+    import signal
+    import time
+
+    runs = tmp_path / "runs"
+    runs.mkdir()
+    proc = subprocess.Popen([sys.executable, "-m", "fathom", "up", "mixed-geo", "--runs", str(runs)], cwd=ROOT,
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    lines = []
+    deadline = time.monotonic() + 120
+    while time.monotonic() < deadline:
+        line = proc.stdout.readline()
+        lines.append(line)
+        if line.startswith("[up] t="):  # every service is up and the operator has started
+            break
+    proc.send_signal(signal.SIGINT)
+    out, _ = proc.communicate(timeout=60)
+    assert proc.returncode == 1, "".join(lines) + out
+    assert "interrupted" in out
+    run_dir = sorted(p for p in runs.iterdir() if p.is_dir())[-1]
+    assert json.loads((run_dir / "result.json").read_text())["reason"] == "interrupted"
+    assert not _leftovers(runs)
