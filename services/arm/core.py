@@ -142,10 +142,15 @@ class ArmCore:
         self._grasp_rot_tol = math.radians(c.grasp_rot_tol_deg)
         self._grasp_pos_tol = float(c.grasp_pos_tol)
         # grasp pose = valve (p, q) * Rz(angle) * GRASP_IN_VALVE, whose position part is zero
-        self._valve_q = self.valve_pose[3:].copy()
-        self._grasp_q = scene.GRASP_IN_VALVE[3:].copy()
-        self._handle_angle = math.nan
-        self._handle_lists: tuple[list[float], list[float]] = ([], [])
+        # Rz(a) = cos(a/2) [1,0,0,0] + sin(a/2) [0,0,0,1], so the handle quaternion is
+        # cos(a/2) A + sin(a/2) B with A, B fixed: 8 float multiply-adds per step
+        valve_q, grasp_q = self.valve_pose[3:].copy(), scene.GRASP_IN_VALVE[3:].copy()
+        A, B, vz = np.empty(4), np.empty(4), np.empty(4)
+        mujoco.mju_mulQuat(A, valve_q, grasp_q)
+        mujoco.mju_mulQuat(vz, valve_q, np.array([0.0, 0.0, 0.0, 1.0]))
+        mujoco.mju_mulQuat(B, vz, grasp_q)
+        self._handle_AB = tuple(zip(A.tolist(), B.tolist()))
+        self._handle_p = self.valve_pose[:3].tolist()
         self._perception = FramePerception(c.frame_noise_pos_std, c.frame_noise_rot_std, c.frame_bias_pos, c.frame_bias_rot, c.seed)
         self.reset(c.q0)
 
@@ -188,14 +193,8 @@ class ArmCore:
         return np.array(hp + hq)
 
     def _handle_lists_at(self, angle: float) -> tuple[list[float], list[float]]:
-        if angle != self._handle_angle:  # recompute only when the valve has moved
-            turn = np.array([math.cos(angle / 2.0), 0.0, 0.0, math.sin(angle / 2.0)])
-            q = np.empty(4)
-            mujoco.mju_mulQuat(q, self._valve_q, turn)
-            mujoco.mju_mulQuat(q, q.copy(), self._grasp_q)
-            self._handle_lists = (self.valve_pose[:3].tolist(), q.tolist())
-            self._handle_angle = angle
-        return self._handle_lists
+        c, s = math.cos(0.5 * angle), math.sin(0.5 * angle)
+        return self._handle_p, [c * a + s * b for a, b in self._handle_AB]
 
     def kinematics(self, q: np.ndarray):
         """Tool pose (7 floats, qw >= 0), world-aligned Jacobian (6, 6) [v; w] and gravity
