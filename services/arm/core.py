@@ -30,6 +30,15 @@ from .quat import quat_conj, quat_from_matrix, quat_mul, quat_normalize
 
 MODES = ("mixed", "autonomous", "hold", "direct")
 
+# bound once: the step below calls each of these every millisecond
+_gravity = pin.computeGeneralizedGravity
+_frame_jacobian = pin.computeFrameJacobian
+_se3_to_xyzquat = pin.SE3ToXYZQUAT
+_LOCAL_WORLD_ALIGNED = pin.LOCAL_WORLD_ALIGNED
+_mj_step = mujoco.mj_step
+_dot = np.dot
+_array = np.array
+
 
 @dataclass(frozen=True)
 class Target:
@@ -116,6 +125,7 @@ class ArmCore:
         self.pin_model = models.pin_model
         self.pin_data = self.pin_model.createData()
         self._fid = self.pin_model.getFrameId(scene.TOOL_SITE)
+        self._tool_placement = self.pin_data.oMf[self._fid]  # a live reference: updated in place by Pinocchio
         self._valve_qadr = int(self.mj_model.jnt_qposadr[self.mj_model.joint(scene.VALVE_JOINT).id])  # a Python int indexes fastest
         self._weld = self.mj_model.equality(scene.GRASP_WELD).id
         self._b_grip = self.mj_model.body(scene.GRIPPER_BODY).id
@@ -168,8 +178,10 @@ class ArmCore:
         self._weld_on = False
         mujoco.mj_forward(m, d)
         # views stay valid: MjData never reallocates its arrays
+        self._qpos_all = d.qpos
         self._qpos_arm = d.qpos[:6]
         self._qvel_arm = d.qvel[:6]
+        self._ctrl = d.ctrl
         self._target: Target | None = None
         self._target_time = -math.inf
         self._hold_pose: tuple[list[float], list[float]] | None = None  # latched (position, quaternion)
@@ -247,23 +259,25 @@ class ArmCore:
     def step(self, now: float, target: Target | None = None, grasp: bool | None = None) -> ArmOutputs:
         """Advance one dt. ``target``: a target that arrived since the last step (or None).
         ``grasp``: True requests the weld (needed in "manual" mode), False releases it."""
+        # This runs at 1 kHz inside the faster-than-real-time simulator: it works on locals,
+        # Python floats for the 3- and 4-vector algebra and one numpy call per 6x6 product.
         if target is not None:
             self._accept(now, target)
         if grasp is False:
             self.release()
 
-        m, d = self.mj_model, self.mj_data
         q = self._qpos_arm.copy()
         dq = self._qvel_arm.copy()
         # kinematics(q), inlined: this is the hot path
-        pm, pd, fid = self.pin_model, self.pin_data, self._fid
-        tau_g = pin.computeGeneralizedGravity(pm, pd, q)
-        J = pin.computeFrameJacobian(pm, pd, q, fid, pin.LOCAL_WORLD_ALIGNED)
-        x, y, z, qx, qy, qz, qw = pin.SE3ToXYZQUAT(pd.oMf[fid]).tolist()
+        pm, pd = self.pin_model, self.pin_data
+        tau_g = _gravity(pm, pd, q)
+        J = _frame_jacobian(pm, pd, q, self._fid, _LOCAL_WORLD_ALIGNED)  # also places the tool frame
+        x, y, z, qx, qy, qz, qw = _se3_to_xyzquat(self._tool_placement).tolist()
         if qw < 0.0:
             qw, qx, qy, qz = -qw, -qx, -qy, -qz
-        pose = [x, y, z, qw, qx, qy, qz]
-        twist = np.dot(J, dq)
+        pl, ql = [x, y, z], [qw, qx, qy, qz]
+        twist = _dot(J, dq)
+        tw = twist.tolist()
         age = float(now) - self._target_time
 
         tgt = self._target
@@ -275,7 +289,6 @@ class ArmCore:
             reason = "stale"
         else:
             reason = ""
-        pl, ql = pose[:3], pose[3:]
         if reason:
             if self._hold_pose is None:  # latch where the tool is: holding never moves the arm
                 self._hold_pose = (pl, ql)  # lists: fresh per step, safe to keep
@@ -285,39 +298,44 @@ class ArmCore:
             self._hold_pose = None
             ref_p, ref_q, ref_tw, KD = self._ref
 
-        f = impedance_wrench(pl, ql, twist.tolist(), ref_p, ref_q, ref_tw, KD, self._limits)
-        tau = f @ J  # J^T f
+        f = impedance_wrench(pl, ql, tw, ref_p, ref_q, ref_tw, KD, self._limits)
+        tau = _dot(f, J)  # J^T f
         tau += tau_g  # Eq. 8
         # cheap screens on the smallest limit first; the exact per-joint work only when needed
-        dql = dq.tolist()
-        if max(dql) > self._qd_screen or min(dql) < -self._qd_screen:
-            # brake only beyond the joint speed limit
-            tau -= self._vlim_gain * (dq - np.minimum(np.maximum(dq, self._qd_min), self._qd_max))
-        tl = tau.tolist()
-        if max(tl) > self._tau_screen or min(tl) < -self._tau_screen:
-            np.minimum(np.maximum(tau, self._tau_min, out=tau), self._tau_max, out=tau)
+        screen = self._qd_screen
+        for v in dq.tolist():
+            if v > screen or v < -screen:
+                # brake only beyond the joint speed limit
+                tau -= self._vlim_gain * (dq - np.minimum(np.maximum(dq, self._qd_min), self._qd_max))
+                break
+        screen = self._tau_screen
+        for v in tau.tolist():
+            if v > screen or v < -screen:
+                np.minimum(np.maximum(tau, self._tau_min, out=tau), self._tau_max, out=tau)
+                break
 
         # grasp check on the measured state, before the physics moves on
-        valve_angle = d.qpos.item(self._valve_qadr)
+        valve_angle = self._qpos_all.item(self._valve_qadr)
         hp, hq = self._handle_lists_at(valve_angle)
-        dx, dy, dz = hp[0] - pl[0], hp[1] - pl[1], hp[2] - pl[2]
+        dx, dy, dz = hp[0] - x, hp[1] - y, hp[2] - z
         pos_err = math.sqrt(dx * dx + dy * dy + dz * dz)
-        cos_half = abs(hq[0] * ql[0] + hq[1] * ql[1] + hq[2] * ql[2] + hq[3] * ql[3])
+        cos_half = abs(hq[0] * qw + hq[1] * qx + hq[2] * qy + hq[3] * qz)
         rot_err = 2.0 * math.acos(cos_half if cos_half < 1.0 else 1.0)
         if not self._weld_on:
             if pos_err <= self._grasp_pos_tol:
-                self._update_grasp(pos_err, rot_err, twist, grasp)
+                self._update_grasp(pos_err, rot_err, tw, grasp)
             else:
                 self._dwell = 0.0
 
-        d.ctrl[:] = tau  # the six arm motors are the model's only actuators
-        mujoco.mj_step(m, d)
+        self._ctrl[:] = tau  # the six arm motors are the model's only actuators
+        d = self.mj_data
+        _mj_step(self.mj_model, d)
         return ArmOutputs(
-            float(now), d.time, q, dq, np.array(pose), twist, tau, self._weld_on, valve_angle,
+            float(now), d.time, q, dq, _array(pl + ql), twist, tau, self._weld_on, valve_angle,
             bool(reason), reason, age, pos_err, rot_err,
         )
 
-    def _update_grasp(self, pos_err: float, rot_err: float, twist: np.ndarray, request: bool | None) -> None:
+    def _update_grasp(self, pos_err: float, rot_err: float, twist: list[float], request: bool | None) -> None:
         c = self.config
         if c.grasp == "off" or request is False:
             return
