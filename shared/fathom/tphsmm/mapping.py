@@ -108,6 +108,12 @@ class FrameMapper:
         With ``h`` given (the operator's, from the wire) only Eqs. 13-15 are computed."""
         u = self._f_M @ x - self._f_c  # Eqs. 13-14 and the whitening, for every frame at once
         nz, nr = self._f_nz, self._f_nr
+        if self._s_quat and max(u[nz + nr :].tolist()) < 0.0:
+            # every local quaternion on the far side: x's quaternion is the other sign of the
+            # same rotation (e.g. w ~ 0); -q flips them all back, and the result is the same
+            x = x.copy()
+            x[self._q] = -x[self._q]
+            u = self._f_M @ x - self._f_c
         if not self._s_quat or min(u[nz + nr :].tolist()) >= 0.0:
             if h is None:
                 z = u[:nz]

@@ -289,6 +289,7 @@ class TPHSMM:
             self.d_max_ = int(self.d_max)
         self.__dict__.pop("duration_pmf_", None)
         self.__dict__.pop("model_bytes", None)
+        self.__dict__.pop("model_id", None)
 
     def add_demo(self, demo: np.ndarray, frames: list[Frame]) -> "TPHSMM":
         """A new model whose duration and transition statistics include one more demo.
@@ -310,7 +311,7 @@ class TPHSMM:
         logp = np.log(self.priors_)[None] + _log_component_densities(X, self.means_, self.covariances_)[0]
         labels = np.argmax(logp, axis=1)
         new = TPHSMM.__new__(TPHSMM)
-        new.__dict__.update({k: v for k, v in self.__dict__.items() if k not in ("duration_pmf_", "model_bytes", "_gain_cache")})
+        new.__dict__.update({k: v for k, v in self.__dict__.items() if k not in ("duration_pmf_", "model_bytes", "model_id", "_gain_cache")})
         new.temporal_stats_ = self.temporal_stats_.add_demo(labels, self.min_segment)
         new.n_demos_ = self.n_demos_ + 1
         h = hashlib.sha256(self.dataset_hash_.encode())
@@ -449,9 +450,9 @@ class TPHSMM:
         self._require_fitted()
         return encode(self)
 
-    @property
+    @cached_property
     def model_id(self) -> str:
-        """sha256 (hex) of the canonical model file bytes."""
+        """sha256 (hex) of the canonical model file bytes (cached with them)."""
         return hashlib.sha256(self.model_bytes).hexdigest()
 
     @property

@@ -5,6 +5,8 @@ All functions accept a single quaternion (4,) or a batch (..., 4).
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 _EPS = 1e-12
@@ -12,6 +14,12 @@ _EPS = 1e-12
 
 def normalize(q: np.ndarray) -> np.ndarray:
     q = np.asarray(q, dtype=float)
+    if q.shape == (4,):  # one quaternion: plain floats avoid ~10 us of numpy calls
+        w, x, y, z = q.tolist()
+        n = math.sqrt(w * w + x * x + y * y + z * z)
+        if n < _EPS:
+            raise ValueError("quaternion of (near) zero norm cannot be normalized")
+        return np.array([w / n, x / n, y / n, z / n])
     n = np.linalg.norm(q, axis=-1, keepdims=True)
     if np.any(n < _EPS):
         raise ValueError("quaternion of (near) zero norm cannot be normalized")
@@ -66,6 +74,13 @@ def matrix(q: np.ndarray) -> np.ndarray:
 def log(q: np.ndarray) -> np.ndarray:
     """Log map of a unit quaternion to a 3-vector u*theta/2 (shortest arc: w >= 0 first)."""
     q = np.asarray(q, dtype=float)
+    if q.shape == (4,):
+        w, x, y, z = q.tolist()
+        if w < 0.0:  # q and -q are the same rotation
+            w, x, y, z = -w, -x, -y, -z
+        s = math.sqrt(x * x + y * y + z * z)
+        factor = math.atan2(s, min(w, 1.0)) / s if s > 1e-9 else 1.0
+        return np.array([x * factor, y * factor, z * factor])
     q = np.where(q[..., :1] < 0.0, -q, q)  # q and -q are the same rotation
     w = np.clip(q[..., 0], -1.0, 1.0)
     u = q[..., 1:]
@@ -79,6 +94,11 @@ def log(q: np.ndarray) -> np.ndarray:
 def exp(r: np.ndarray) -> np.ndarray:
     """Exp map of a 3-vector (u*theta/2) to a unit quaternion."""
     r = np.asarray(r, dtype=float)
+    if r.shape == (3,):
+        x, y, z = r.tolist()
+        n = math.sqrt(x * x + y * y + z * z)
+        factor = math.sin(n) / n if n > 1e-9 else 1.0
+        return np.array([math.cos(n), x * factor, y * factor, z * factor])
     n = np.linalg.norm(r, axis=-1)
     factor = np.where(n > 1e-9, np.sin(n) / np.maximum(n, 1e-300), 1.0)
     return np.concatenate([np.cos(n)[..., None], r * factor[..., None]], axis=-1)
