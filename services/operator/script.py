@@ -7,6 +7,8 @@ a short dwell (the grasp), and a 90-degree turn about the valve axis.
 
 from __future__ import annotations
 
+import bisect
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -77,6 +79,9 @@ class TaskScript:
         segs.append(Segment(t, t + turn_s, grasp[:3], grasp[:3], segs[-1].q1, segs[-1].q1, np.zeros(3), axis, np.radians(turn_deg)))
         t += turn_s
         self.segments = segs
+        # the rotation of each segment, as a rotation vector, computed once (pose() is hot)
+        self._rot_log = [None if sg.turn_axis is not None else quat.log(quat.mul(sg.q1, quat.conj(sg.q0))) for sg in segs]
+        self._t1 = [sg.t1 for sg in segs]
         self.duration_s = t
         self.grasp_pose = grasp
         self.tremor_m = tremor_m
@@ -84,18 +89,17 @@ class TaskScript:
         self._tremor_ph = rng.uniform(0, 2 * np.pi, 3)
 
     def pose(self, t: float) -> np.ndarray:
-        seg = self.segments[-1]
-        for s in self.segments:
-            if t < s.t1:
-                seg = s
-                break
-        u = minimum_jerk((t - seg.t0) / max(seg.t1 - seg.t0, 1e-9))
-        p = seg.p0 + (seg.p1 - seg.p0) * u + seg.bulge * np.sin(np.pi * u)
+        i = bisect.bisect_right(self._t1, t)
+        if i == len(self.segments):
+            i -= 1
+        seg = self.segments[i]
+        s = min(max((t - seg.t0) / max(seg.t1 - seg.t0, 1e-9), 0.0), 1.0)
+        u = s * s * s * (10.0 + s * (6.0 * s - 15.0))  # minimum jerk
+        p = seg.p0 + (seg.p1 - seg.p0) * u + seg.bulge * math.sin(math.pi * u)
         if seg.turn_axis is not None:
             q = quat.mul(quat.from_axis_angle(seg.turn_axis, seg.turn_angle * u), seg.q0)
         else:
-            r = quat.log(quat.mul(seg.q1, quat.conj(seg.q0)))
-            q = quat.mul(quat.exp(u * r), seg.q0)
+            q = quat.mul(quat.exp(u * self._rot_log[i]), seg.q0)
         # tremor fades out at the handle (the hand rests on it)
         fade = 1.0 if t < self.reach_end_s - 1.0 else max(0.0, self.reach_end_s - t)
         p = p + fade * self.tremor_m * np.sin(2 * np.pi * self._tremor_f * t + self._tremor_ph)
