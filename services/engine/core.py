@@ -195,9 +195,11 @@ class EngineCore:
     def _target(self, now: float, pose, K, D, mode: str, twist=None) -> ArmTarget:
         self._seq += 1
         self._last_target_pose = np.asarray(pose, dtype=float)
+        # lists of Python floats validate ~2x faster than tuples of numpy scalars
         return ArmTarget(
-            seq=self._seq, stamp=now, pose=tuple(pose), twist=tuple(np.zeros(6) if twist is None else twist),
-            stiffness=tuple(np.asarray(K).ravel()), damping=tuple(np.asarray(D).ravel()), mode=mode,
+            seq=self._seq, stamp=now, pose=self._last_target_pose.tolist(),
+            twist=[0.0] * 6 if twist is None else np.asarray(twist, dtype=float).tolist(),
+            stiffness=np.asarray(K, dtype=float).ravel().tolist(), damping=np.asarray(D, dtype=float).ravel().tolist(), mode=mode,
         )
 
     # ------------------------------------------------------------------ autonomy
@@ -366,7 +368,7 @@ class EngineCore:
                         # reach says about motion it never saw (the turn).
                         h = np.zeros(mapper.P)
                         h[self.model.metadata["frame_names"].index(c.grasped_frame)] = 1.0
-                    if len(h) == mapper.P and np.isclose(h.sum(), 1.0, atol=1e-3):
+                    if len(h) == mapper.P and abs(float(h.sum()) - 1.0) <= 1e-3:
                         _, pose = mapper.map(x, h)  # h as computed onshore (Eqs. 11-12)
                     else:
                         _, pose = mapper.map(x)
