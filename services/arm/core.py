@@ -36,7 +36,6 @@ _frame_jacobian = pin.computeFrameJacobian
 _se3_to_xyzquat = pin.SE3ToXYZQUAT
 _LOCAL_WORLD_ALIGNED = pin.LOCAL_WORLD_ALIGNED
 _mj_step = mujoco.mj_step
-_dot = np.dot
 _array = np.array
 
 
@@ -136,6 +135,7 @@ class ArmCore:
 
         self._limits = WrenchLimits(c.max_pos_error, c.max_rot_error, c.max_force, c.max_moment)
         self._K_default, self._D_default = np.diag(c.default_stiffness), np.diag(c.default_damping)
+        self._KD_default = np.hstack([self._K_default, self._D_default])  # shared, never written
         self._KD_hold = np.hstack([np.diag(c.hold_stiffness), np.diag(c.hold_damping)])
         self._tau_max = np.minimum(np.asarray(c.torque_limit), self.mj_model.actuator_ctrlrange[:6, 1])
         self._tau_min = -self._tau_max
@@ -146,8 +146,8 @@ class ArmCore:
         self._tau_screen = float(self._tau_max.min())
         self._zero6 = [0.0] * 6
         self._timeout = float(c.target_timeout_s)
-        self._ws_lo, self._ws_hi = np.asarray(c.workspace_min), np.asarray(c.workspace_max)
-        self._ws_c = np.asarray(c.workspace_center)
+        self._ws_lo, self._ws_hi = [float(v) for v in c.workspace_min], [float(v) for v in c.workspace_max]
+        self._ws_c = [float(v) for v in c.workspace_center]
         self._ws_r = tuple(c.workspace_radius)
         self._grasp_rot_tol = math.radians(c.grasp_rot_tol_deg)
         self._grasp_pos_tol = float(c.grasp_pos_tol)
@@ -231,16 +231,20 @@ class ArmCore:
         self._weld_on = False
         self._dwell = 0.0
 
-    def _clamp_workspace(self, p: np.ndarray) -> np.ndarray:
-        p = np.minimum(np.maximum(p, self._ws_lo), self._ws_hi)
-        r = p - self._ws_c
-        n = math.sqrt(float(r @ r))
+    def _clamp_workspace(self, p) -> list[float]:
+        """Position (3 floats) into the workspace box, then into the shell lo <= |p - c| <= hi."""
+        x, y, z = [min(max(v, lo), hi) for v, lo, hi in zip(p, self._ws_lo, self._ws_hi)]
+        cx, cy, cz = self._ws_c
+        rx, ry, rz = x - cx, y - cy, z - cz
+        n = math.sqrt(rx * rx + ry * ry + rz * rz)
         lo, hi = self._ws_r
         if n > hi:
-            p = self._ws_c + r * (hi / n)
+            k = hi / n
         elif lo > n > 1e-9:
-            p = self._ws_c + r * (lo / n)
-        return p
+            k = lo / n
+        else:
+            return [x, y, z]
+        return [cx + rx * k, cy + ry * k, cz + rz * k]
 
     def _accept(self, now: float, target: Target) -> None:
         """Take a new target: workspace-clamped reference and its gains, computed once."""
@@ -249,12 +253,14 @@ class ArmCore:
             return
         if not isinstance(target, Target):
             raise ValueError(f"target must be an arm Target, got {type(target).__name__}")
-        ref = target.pose.copy()
-        ref[:3] = self._clamp_workspace(ref[:3])
-        K = self._K_default if target.stiffness is None else target.stiffness
-        D = self._D_default if target.damping is None else target.damping
+        pose = target.pose.tolist()
+        K, D = target.stiffness, target.damping
+        if K is None and D is None:
+            KD = self._KD_default
+        else:
+            KD = np.hstack([self._K_default if K is None else K, self._D_default if D is None else D])
         self._target, self._target_time = target, float(now)
-        self._ref = (ref[:3].tolist(), ref[3:].tolist(), target.twist.tolist(), np.hstack([K, D]))
+        self._ref = (self._clamp_workspace(pose[:3]), pose[3:], target.twist.tolist(), KD)
 
     def step(self, now: float, target: Target | None = None, grasp: bool | None = None) -> ArmOutputs:
         """Advance one dt. ``target``: a target that arrived since the last step (or None).
@@ -276,7 +282,7 @@ class ArmCore:
         if qw < 0.0:
             qw, qx, qy, qz = -qw, -qx, -qy, -qz
         pl, ql = [x, y, z], [qw, qx, qy, qz]
-        twist = _dot(J, dq)
+        twist = J.dot(dq)  # the method skips np.dot's dispatch
         tw = twist.tolist()
         age = float(now) - self._target_time
 
@@ -299,7 +305,7 @@ class ArmCore:
             ref_p, ref_q, ref_tw, KD = self._ref
 
         f = impedance_wrench(pl, ql, tw, ref_p, ref_q, ref_tw, KD, self._limits)
-        tau = _dot(f, J)  # J^T f
+        tau = f.dot(J)  # J^T f
         tau += tau_g  # Eq. 8
         # cheap screens on the smallest limit first; the exact per-joint work only when needed
         screen = self._qd_screen
@@ -316,10 +322,12 @@ class ArmCore:
 
         # grasp check on the measured state, before the physics moves on
         valve_angle = self._qpos_all.item(self._valve_qadr)
-        hp, hq = self._handle_lists_at(valve_angle)
-        dx, dy, dz = hp[0] - x, hp[1] - y, hp[2] - z
+        hx, hy, hz = self._handle_p
+        dx, dy, dz = hx - x, hy - y, hz - z
         pos_err = math.sqrt(dx * dx + dy * dy + dz * dz)
-        cos_half = abs(hq[0] * qw + hq[1] * qx + hq[2] * qy + hq[3] * qz)
+        c, s = math.cos(0.5 * valve_angle), math.sin(0.5 * valve_angle)  # _handle_lists_at, inlined
+        (aw, bw), (ax, bx), (ay, by), (az, bz) = self._handle_AB
+        cos_half = abs((c * aw + s * bw) * qw + (c * ax + s * bx) * qx + (c * ay + s * by) * qy + (c * az + s * bz) * qz)
         rot_err = 2.0 * math.acos(cos_half if cos_half < 1.0 else 1.0)
         if not self._weld_on:
             if pos_err <= self._grasp_pos_tol:

@@ -28,18 +28,15 @@ class WrenchLimits:
     max_moment: float  # N m
 
 
-def _scale_to(x: float, y: float, z: float, limit: float) -> float:
-    """Factor that brings the norm of (x, y, z) down to ``limit`` (1.0 if already inside)."""
-    n = math.sqrt(x * x + y * y + z * z)
-    return limit / n if n > limit else 1.0
-
-
 def pose_error(pos, quat, pos_ref, quat_ref, limits: WrenchLimits) -> list[float]:
     """e = [x_hat - x; 2 log(q_hat * conj(q))] (clamped), as 6 floats."""
     px, py, pz = pos
     rx, ry, rz = pos_ref
     ex, ey, ez = rx - px, ry - py, rz - pz
-    k = _scale_to(ex, ey, ez, limits.max_pos_error)
+    n = math.sqrt(ex * ex + ey * ey + ez * ez)
+    if n > limits.max_pos_error:
+        k = limits.max_pos_error / n
+        ex, ey, ez = ex * k, ey * k, ez * k
     aw, ax, ay, az = quat_ref
     bw, bx, by, bz = quat
     # q_hat * conj(q)
@@ -52,17 +49,23 @@ def pose_error(pos, quat, pos_ref, quat_ref, limits: WrenchLimits) -> list[float
     s = math.sqrt(x * x + y * y + z * z)
     r = 2.0 if s < 1e-12 else 2.0 * math.atan2(s, w) / s  # 2 log(.) = axis * angle
     ox, oy, oz = x * r, y * r, z * r
-    ko = _scale_to(ox, oy, oz, limits.max_rot_error)
-    return [ex * k, ey * k, ez * k, ox * ko, oy * ko, oz * ko]
+    n = math.sqrt(ox * ox + oy * oy + oz * oz)
+    if n > limits.max_rot_error:
+        k = limits.max_rot_error / n
+        ox, oy, oz = ox * k, oy * k, oz * k
+    return [ex, ey, ez, ox, oy, oz]
 
 
 def impedance_wrench(pos, quat, twist, pos_ref, quat_ref, twist_ref, KD: np.ndarray, limits: WrenchLimits) -> np.ndarray:
     """Wrench [f_p; f_o] of Eqs. 9-10 at the tool point, world-aligned.
 
-    ``KD`` is [K D] (6x12); all poses and twists are sequences of floats (lists are fastest)."""
+    ``KD`` is [K D] (6x12 array); all poses and twists are sequences of floats (lists are
+    fastest)."""
     e = pose_error(pos, quat, pos_ref, quat_ref, limits)
-    e.extend([a - b for a, b in zip(twist_ref, twist)])
-    f = np.dot(KD, e)  # K e + D (twist_hat - twist)
+    a0, a1, a2, a3, a4, a5 = twist_ref
+    b0, b1, b2, b3, b4, b5 = twist
+    e += (a0 - b0, a1 - b1, a2 - b2, a3 - b3, a4 - b4, a5 - b5)
+    f = KD.dot(e)  # K e + D (twist_hat - twist); the method skips np.dot's dispatch
     fx, fy, fz, mx, my, mz = f.tolist()
     nf = math.sqrt(fx * fx + fy * fy + fz * fz)
     nm = math.sqrt(mx * mx + my * my + mz * mz)
