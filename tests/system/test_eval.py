@@ -25,7 +25,7 @@ def test_eval_quick_meets_the_targets_it_covers(tmp_path):
     assert saved["rmse"]["test_pos_m"] <= 0.053
     # Sect. 4: the planar autonomous reproductions
     assert all(v["autonomous_success"] == 1.0 for v in saved["planar"].values())
-    # Sects. 5.4-5.5: mixed faster than direct (the simulated person: ~4x; target 5x, see report)
+    # Sects. 5.4-5.5: mixed faster than direct (the simulated person: ~5x; target 5x, see report)
     assert saved["teleop"]["mixed"]["success_rate"] == 1.0
-    assert saved["teleop"]["speedup"] >= 3.0
+    assert saved["teleop"]["speedup"] >= 3.0  # reach to the handle, the paper's measure
     assert results["wall_s"] < 600

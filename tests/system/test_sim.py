@@ -35,3 +35,24 @@ def test_scenarios_succeed_in_sim(name):
     assert r.bandwidth["uplink"]["keys"]["fathom/operator/state"]["messages"] > 100
     assert r.bandwidth["uplink"]["kbit_s_mean"] < 100.0
     assert r.sim_s / r.wall_s > 1.0  # faster than real time even on a loaded 2-core machine
+
+
+def test_direction_changes_of_known_paths():
+    from fathom.runner.sim import direction_changes
+
+    line = [np.array([0.001 * i, 0.0, 0.0]) for i in range(200)]
+    assert direction_changes(line) == pytest.approx(0.0, abs=1e-9)
+    # an L: 10 cm along x then 10 cm along y in 2 cm steps -> 10 chords, one right-angle
+    # corner among 9 changes of direction
+    ell = [np.array([0.02 * i, 0.0, 0.0]) for i in range(6)] + [np.array([0.1, 0.02 * i, 0.0]) for i in range(1, 6)]
+    assert direction_changes(ell) == pytest.approx(np.pi / 2 / 9, rel=1e-9)
+    # sub-centimetre wobble around a point does not count as motion
+    rng = np.random.default_rng(0)
+    assert direction_changes([rng.normal(0.0, 0.001, 3) for _ in range(500)]) == 0.0
+
+
+def test_sim_reports_tool_and_hand_smoothness():
+    r = run_sim(load_scenario("mixed-geo"))
+    # both paths move (tens of cm) and change direction smoothly: well below a right angle per cm
+    assert 0.0 < r.direction_change_rad < 0.6
+    assert 0.0 < r.tool_direction_change_rad < 0.6

@@ -185,15 +185,31 @@ def teleop_comparison(trials: int, workers: int, progress, seed: int = 0) -> dic
         progress(f" {mode}: {trials} trials")
         res = _run_cases(scs, workers, progress)
         times = [r["time_to_complete_s"] for r in res if r["success"]]
+        reach = [r["grasp_time_s"] for r in res if r["success"] and r["grasp_time_s"] is not None]
         dirs = [r["direction_change_rad"] for r in res if r["direction_change_rad"] is not None]
+        tool_dirs = [r["tool_direction_change_rad"] for r in res if r.get("tool_direction_change_rad") is not None]
         out[mode] = {"trials": trials, "success_rate": float(np.mean([r["success"] for r in res])),
-                     "time_s_mean": float(np.mean(times)) if times else None, "time_s_std": float(np.std(times)) if times else None,
-                     "direction_change_rad_mean": float(np.mean(dirs)) if dirs else None,
+                     "reach_s_mean": _mean(reach), "reach_s_std": _std(reach),
+                     "time_s_mean": _mean(times), "time_s_std": _std(times),
+                     "direction_change_rad_mean": _mean(dirs), "tool_direction_change_rad_mean": _mean(tool_dirs),
                      "bandwidth": _mean_bandwidth(res), "runs": res}
+    # The paper's trials end "once the handle is placed within the distance between the robot
+    # fingers" (Sect. 5.4.2): the reach to the grasp, which is what its 58.9 s / 5.69 s time.
+    # The target compares those; the whole task (turn included) is reported beside it.
+    if out["direct"]["reach_s_mean"] and out["mixed"]["reach_s_mean"]:
+        out["speedup"] = out["direct"]["reach_s_mean"] / out["mixed"]["reach_s_mean"]
     if out["direct"]["time_s_mean"] and out["mixed"]["time_s_mean"]:
-        out["speedup"] = out["direct"]["time_s_mean"] / out["mixed"]["time_s_mean"]
+        out["speedup_whole_task"] = out["direct"]["time_s_mean"] / out["mixed"]["time_s_mean"]
     out["paper"] = {"direct_s": [58.9, 24.4], "mixed_s": [5.69, 1.9]}
     return out
+
+
+def _mean(values: list[float]) -> float | None:
+    return float(np.mean(values)) if values else None
+
+
+def _std(values: list[float]) -> float | None:
+    return float(np.std(values)) if values else None
 
 
 def _mean_bandwidth(results: list[dict]) -> dict:
@@ -305,10 +321,10 @@ def figures(r: dict, out: Path) -> None:
     tele = r["teleop"]
     fig, axes = plt.subplots(1, 2, figsize=(9, 3.6))
     modes = ["direct", "mixed"]
-    means = [tele[m]["time_s_mean"] or 0 for m in modes]
-    stds = [tele[m]["time_s_std"] or 0 for m in modes]
+    means = [tele[m].get("reach_s_mean") or 0 for m in modes]
+    stds = [tele[m].get("reach_s_std") or 0 for m in modes]
     axes[1].bar(modes, means, yerr=stds, color=["tab:grey", "tab:blue"], ecolor="red")
-    axes[1].set_ylabel("time to complete (s)")
+    axes[1].set_ylabel("time to reach the handle (s)")
     axes[0].bar(modes, [tele[m]["direction_change_rad_mean"] or 0 for m in modes], color=["tab:grey", "tab:blue"])
     axes[0].set_ylabel("mean change of direction per motion (rad)")
     fig.suptitle("simulated operators over GEO")
@@ -380,17 +396,26 @@ def report_md(r: dict) -> str:
         "",
         "## 5. Direct vs mixed teleoperation over GEO (Sects. 5.4-5.5)",
         "",
-        "| mode | trials | success | time to complete (s) | change of direction (rad) | up kbit/s | down kbit/s |",
-        "|---|---:|---:|---:|---:|---:|---:|",
+        "| mode | trials | success | reach to grasp (s) | whole task (s) | change of direction, hand / tool (rad) | up kbit/s | down kbit/s |",
+        "|---|---:|---:|---:|---:|---:|---:|---:|",
     ]
     for m in ("direct", "mixed"):
         t = tele[m]
-        lines.append(f"| {m} | {t['trials']} | {t['success_rate']:.0%} | {_fmt(t['time_s_mean'], '.1f')} +- {_fmt(t['time_s_std'], '.1f')} | "
-                     f"{_fmt(t['direction_change_rad_mean'])} | {t['bandwidth']['uplink']['kbit_s_mean']:.1f} | {t['bandwidth']['downlink']['kbit_s_mean']:.1f} |")
+        lines.append(f"| {m} | {t['trials']} | {t['success_rate']:.0%} | {_fmt(t.get('reach_s_mean'), '.1f')} +- {_fmt(t.get('reach_s_std'), '.1f')} | "
+                     f"{_fmt(t['time_s_mean'], '.1f')} +- {_fmt(t['time_s_std'], '.1f')} | "
+                     f"{_fmt(t['direction_change_rad_mean'], '.2f')} / {_fmt(t.get('tool_direction_change_rad_mean'), '.2f')} | "
+                     f"{t['bandwidth']['uplink']['kbit_s_mean']:.1f} | {t['bandwidth']['downlink']['kbit_s_mean']:.1f} |")
     lines += [
         "",
-        f"Mixed is {_fmt(tele.get('speedup'), '.1f')}x faster (target >= 5x: {mark(c['speedup'])}). The paper's volunteers: "
-        "58.9 +- 24.4 s direct, 5.69 +- 1.9 s mixed.",
+        f"Reaching the handle, mixed is **{_fmt(tele.get('speedup'), '.1f')}x** faster (target >= 5x: {mark(c['speedup'])}); "
+        f"over the whole task (the 90 degree turn included) {_fmt(tele.get('speedup_whole_task'), '.1f')}x. "
+        "The paper's volunteers, timed to the handle between the fingers as here: 58.9 +- 24.4 s direct, 5.69 +- 1.9 s mixed (10.4x).",
+        "",
+        "These are simulated people. The move-and-wait person aims every move at where the handle looks to be",
+        "and waits for the delayed picture to settle; it is faster than the paper's volunteers (a conservative",
+        "baseline) and its path is straighter: the change of direction (mean angle between successive 1 cm",
+        "chords, of the operator's hand and of the robot's tool) does not reproduce the paper's coarse direct",
+        "motions, since the volunteers' exploratory corrections are not modelled.",
         "",
         "![teleop](teleop.png)",
         "",

@@ -21,7 +21,8 @@ class ScenarioResult:
     modes: list[tuple[float, str, str]] = field(default_factory=list)  # (t from operator start, mode, reason)
     autonomous: bool = False
     operator_moves: int | None = None  # direct mode: moves made
-    direction_change_rad: float | None = None  # mean change of direction per move (Fig. 11)
+    direction_change_rad: float | None = None  # operator's hand: mean change of direction per 1 cm (Fig. 11)
+    tool_direction_change_rad: float | None = None  # the same for the robot's tool
     bandwidth: dict = field(default_factory=dict)  # per direction: bytes, messages, kbit/s mean
     wall_s: float = 0.0
     sim_s: float = 0.0

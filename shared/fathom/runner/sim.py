@@ -112,6 +112,7 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
     next_progress = 5.0
 
     next_link = None
+    tool_path: list[np.ndarray] = []  # the robot's tool position at the engine's ticks
 
     def send(now, direction, key, msg, item=None):
         nonlocal next_link
@@ -119,8 +120,10 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
         link.offer(now, direction, key, len(payload), ENVELOPE_BYTES, item=(key, msg if item is None else item))
         next_link = None  # a new message may be due earlier than what was pending
 
-    for i in range(steps):
-        now = i * ARM_DT
+    def tick(i, now, out, target):
+        """Everything but the arm at one step: cuts, the operator, heartbeats, what the link
+        delivers, the engine and the downlink; returns the arm's target."""
+        nonlocal last_hb_up, hb_seq, next_link, seq
         # scheduled cuts through the control path
         while cuts and now >= cuts[0][0]:
             link.cut(now, cuts.pop(0)[1])
@@ -164,6 +167,7 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
         # the offshore engine
         if i % n_engine == 0:
             seq += 1
+            tool_path.append(out.tool_pose[:3])
             state_msg = state_to_wire(out, seq, now)
             engine.on_arm_state(now, state_msg)
             if i % n_frames == 0:
@@ -184,14 +188,25 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
             jpeg = camera.frame()
             frame = CameraFrame(seq=i, stamp=now, width=camera.size[0], height=camera.size[1], jpeg=jpeg)
             send(now, "downlink", keys.ARM_CAMERA, frame)
-        # the arm, 1 kHz
+        return target
+
+    turn_rad = np.radians(sc.success.turn_deg)
+    next_due = 0.0  # the earliest moment the link, a cut or a heartbeat needs attention
+    for i in range(steps):
+        now = i * ARM_DT
+        # Most steps only advance the arm; the rest of the system is visited on its ticks
+        # (engine, operator) and when the link, a cut or a heartbeat is due.
+        if i % n_engine == 0 or i % n_op == 0 or now >= next_due:
+            target = tick(i, now, out, target)
+            next_due = min(cuts[0][0] if cuts else np.inf, last_hb_up + hb_period, np.inf if next_link is None else next_link)
+        # the arm, every step
         out = arm.step(now, target)
         if out.grasped and grasp is None:
             handle = scene.grasp_pose(robot_valve)
             grasp = (now, float(np.linalg.norm(out.tool_pose[:3] - handle[:3])), float(np.degrees(quat.angle_between(out.tool_pose[3:], handle[3:]))))
-        if np.degrees(out.valve_angle) >= sc.success.turn_deg and done_at is None:
+        if done_at is None and out.valve_angle >= turn_rad:
             done_at = now
-        if done_at is not None and now >= done_at + 0.5 and (not direct or operator.finished(now) or True):
+        if done_at is not None and now >= done_at + 0.5:
             break
         if progress and now >= next_progress:
             next_progress += 5.0
@@ -216,7 +231,8 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
         valve_angle_deg=float(np.degrees(out.valve_angle)),
         modes=modes, autonomous=autonomous,
         operator_moves=operator.direct.moves if operator.direct is not None else None,
-        direction_change_rad=_direction_changes(operator.pose_log),
+        direction_change_rad=direction_changes([p[:3] for _, p, _ in operator.pose_log]),
+        tool_direction_change_rad=direction_changes(tool_path),
         bandwidth=summarize_bandwidth(link.stats(now)), wall_s=time.perf_counter() - t_wall, sim_s=sim_s, seed=seed,
     )
 
@@ -227,9 +243,11 @@ def _core_target(msg) -> Target:
                   np.asarray(msg.damping).reshape(6, 6), msg.mode)
 
 
-def _direction_changes(pose_log, min_step: float = 0.01) -> float:
-    """Mean change of direction between successive ``min_step`` moves of the operator (rad)."""
-    pts = [p[:3] for _, p, _ in pose_log]
+def direction_changes(path, min_step: float = 0.01) -> float:
+    """Mean change of direction (rad) between successive ``min_step`` chords of a path of
+    positions: a smoothness measure in the spirit of the paper's Fig. 11 (which does not say
+    how it sampled); chords of a fixed length keep pauses and sub-centimetre tremor out of it."""
+    pts = [np.asarray(p, dtype=float) for p in path]
     if len(pts) < 3:
         return 0.0
     kept = [pts[0]]
