@@ -108,7 +108,12 @@ def passes_between_lines(path: np.ndarray, mid_pose: np.ndarray, gap: float = GA
     crossings = np.flatnonzero(np.sign(local[:-1, 0]) != np.sign(local[1:, 0]))
     if len(crossings) == 0:
         return False
-    return bool(np.all(np.abs(local[crossings, 1]) < gap / 2))
+    # where each step meets the line (not the sample before it: a shallow crossing moves far
+    # sideways in one step)
+    x0, x1 = local[crossings, 0], local[crossings + 1, 0]
+    s = np.divide(x0, x0 - x1, out=np.zeros_like(x0), where=x0 != x1)
+    y = local[crossings, 1] + s * (local[crossings + 1, 1] - local[crossings, 1])
+    return bool(np.all(np.abs(y) < gap / 2))
 
 
 def reached(path: np.ndarray, goal_pose: np.ndarray, tol: float = 0.02) -> bool:
