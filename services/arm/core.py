@@ -143,7 +143,7 @@ class ArmCore:
         self._qd_min = -self._qd_max
         self._vlim_gain = float(c.velocity_limit_gain)
         self._qd_screen = float(self._qd_max.min())
-        self._tau_screen = float(self._tau_max.min())
+        self._tau_max_list = self._tau_max.tolist()
         self._zero6 = [0.0] * 6
         self._timeout = float(c.target_timeout_s)
         self._ws_lo, self._ws_hi = [float(v) for v in c.workspace_min], [float(v) for v in c.workspace_max]
@@ -314,9 +314,8 @@ class ArmCore:
                 # brake only beyond the joint speed limit
                 tau -= self._vlim_gain * (dq - np.minimum(np.maximum(dq, self._qd_min), self._qd_max))
                 break
-        screen = self._tau_screen
-        for v in tau.tolist():
-            if v > screen or v < -screen:
+        for v, hi in zip(tau.tolist(), self._tau_max_list):  # per joint: the big joints' torques exceed the small joints' limit
+            if v > hi or v < -hi:
                 np.minimum(np.maximum(tau, self._tau_min, out=tau), self._tau_max, out=tau)
                 break
 
@@ -335,7 +334,7 @@ class ArmCore:
             else:
                 self._dwell = 0.0
 
-        self._ctrl[:] = tau  # the six arm motors are the model's only actuators
+        self._ctrl[...] = tau  # the six arm motors are the model's only actuators
         d = self.mj_data
         _mj_step(self.mj_model, d)
         return ArmOutputs(
