@@ -137,13 +137,10 @@ class ArmCore:
         self._K_default, self._D_default = np.diag(c.default_stiffness), np.diag(c.default_damping)
         self._KD_default = np.hstack([self._K_default, self._D_default])  # shared, never written
         self._KD_hold = np.hstack([np.diag(c.hold_stiffness), np.diag(c.hold_damping)])
-        self._tau_max = np.minimum(np.asarray(c.torque_limit), self.mj_model.actuator_ctrlrange[:6, 1])
-        self._tau_min = -self._tau_max
-        self._qd_max = np.asarray(c.joint_velocity_limit)
-        self._qd_min = -self._qd_max
+        tau_max = np.minimum(np.asarray(c.torque_limit, dtype=float), self.mj_model.actuator_ctrlrange[:6, 1])
+        qd_max = np.asarray(c.joint_velocity_limit, dtype=float)
+        self._joint_limits = tuple(zip(qd_max.tolist(), tau_max.tolist()))  # (speed, torque) per joint
         self._vlim_gain = float(c.velocity_limit_gain)
-        self._qd_screen = float(self._qd_max.min())
-        self._tau_max_list = self._tau_max.tolist()
         self._zero6 = [0.0] * 6
         self._timeout = float(c.target_timeout_s)
         self._ws_lo, self._ws_hi = [float(v) for v in c.workspace_min], [float(v) for v in c.workspace_max]
@@ -305,19 +302,17 @@ class ArmCore:
             ref_p, ref_q, ref_tw, KD = self._ref
 
         f = impedance_wrench(pl, ql, tw, ref_p, ref_q, ref_tw, KD, self._limits)
-        tau = f.dot(J)  # J^T f
-        tau += tau_g  # Eq. 8
-        # cheap screens on the smallest limit first; the exact per-joint work only when needed
-        screen = self._qd_screen
-        for v in dq.tolist():
-            if v > screen or v < -screen:
-                # brake only beyond the joint speed limit
-                tau -= self._vlim_gain * (dq - np.minimum(np.maximum(dq, self._qd_min), self._qd_max))
-                break
-        for v, hi in zip(tau.tolist(), self._tau_max_list):  # per joint: the big joints' torques exceed the small joints' limit
-            if v > hi or v < -hi:
-                np.minimum(np.maximum(tau, self._tau_min, out=tau), self._tau_max, out=tau)
-                break
+        # tau = J^T f + tau_G (Eq. 8), braked beyond each joint's speed limit and clamped to its
+        # torque limit: per joint on floats (six of them: numpy's per-call cost would dominate)
+        gain = self._vlim_gain
+        tau = []
+        for t, g, v, (v_max, t_max) in zip(f.dot(J).tolist(), tau_g.tolist(), dq.tolist(), self._joint_limits):
+            t += g
+            if v > v_max:
+                t -= gain * (v - v_max)
+            elif v < -v_max:
+                t -= gain * (v + v_max)
+            tau.append(t_max if t > t_max else -t_max if t < -t_max else t)
 
         # grasp check on the measured state, before the physics moves on
         valve_angle = self._qpos_all.item(self._valve_qadr)
@@ -334,11 +329,12 @@ class ArmCore:
             else:
                 self._dwell = 0.0
 
-        self._ctrl[...] = tau  # the six arm motors are the model's only actuators
+        ctrl = self._ctrl
+        ctrl[...] = tau  # the six arm motors are the model's only actuators
         d = self.mj_data
         _mj_step(self.mj_model, d)
         return ArmOutputs(
-            float(now), d.time, q, dq, _array(pl + ql), twist, tau, self._weld_on, valve_angle,
+            float(now), d.time, q, dq, _array(pl + ql), twist, ctrl.copy(), self._weld_on, valve_angle,
             bool(reason), reason, age, pos_err, rot_err,
         )
 
