@@ -180,24 +180,37 @@ def forward(
     else:
         obs = None
     a_t = np.ascontiguousarray(transitions.T)
-    if initial is not None:
-        joint = initial[:, None] * pmf
-    else:
-        joint = joint0
-        joint = _advance(joint, a_t, pmf)
+    first = initial[:, None] * pmf if initial is not None else _advance(joint0, a_t, pmf)
+    # The joint at step t, as (remaining duration, state) rows, is rows t .. t + d_max of one
+    # zero-padded buffer: shifting the remaining durations is free (the window slides) and the
+    # window is contiguous, so the few numpy calls per step work in place.
+    buf = np.zeros((n_steps + d_max, K))
+    buf[:d_max] = first.T
+    pmf_t = np.ascontiguousarray(pmf.T)
+    enter_pmf = np.empty((d_max, K))
+    scale = np.ones(n_steps)
     for t in range(n_steps):
-        if t > 0:
-            joint = _advance(joint, a_t, pmf)
+        joint = buf[t : t + d_max]
+        if t:
+            # segments that ended at t-1 re-enter: (sum_j joint(j, 1) a_ji) p_i(r)
+            np.multiply(buf[t - 1] @ transitions, pmf_t, out=enter_pmf)
+            joint += enter_pmf
         if obs is not None:
-            joint = joint * obs[t][:, None]
-            c = joint.sum()
-            if c <= 0.0:
+            joint *= obs[t]
+            occupancy = joint.sum(axis=0)
+            c = occupancy.sum()
+            if not c > 0.0:
                 raise ValueError(f"observations at step {t} are impossible under every state")
-            joint = joint / c
-            loglik += np.log(c)
-        alpha[t] = joint.sum(axis=1)
-        seg_end[t] = joint[:, 0]
-    if obs is None:
+            joint *= 1.0 / c
+            alpha[t] = occupancy / c
+            scale[t] = c
+        else:
+            alpha[t] = joint.sum(axis=0)
+        seg_end[t] = joint[0]
+    joint = buf[n_steps - 1 : n_steps - 1 + d_max].T.copy()
+    if obs is not None:
+        loglik += float(np.log(scale).sum())
+    else:
         # generative: mass is conserved; renormalise once against rounding
         s = alpha.sum(axis=1, keepdims=True)
         alpha /= s
