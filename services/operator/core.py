@@ -121,6 +121,6 @@ class OperatorCore:
             pose = self.script.pose(now - self.t_start)
             h = self.mapper.importance(pose)  # Eqs. 11-12 on the operator's side
         self.pose_log.append((now, pose, h))
-        out.state = OperatorState(seq=self._seq, stamp=now, model_id=self.model.short_id, pose=tuple(pose),
-                                  h=tuple(float(v) for v in h), direct=self.direct is not None)
+        out.state = OperatorState(seq=self._seq, stamp=now, model_id=self.model.short_id, pose=pose.tolist(),
+                                  h=np.asarray(h, dtype=float).tolist(), direct=self.direct is not None)
         return out
