@@ -230,7 +230,10 @@ class ArmCore:
 
     def _clamp_workspace(self, p) -> list[float]:
         """Position (3 floats) into the workspace box, then into the shell lo <= |p - c| <= hi."""
-        x, y, z = [min(max(v, lo), hi) for v, lo, hi in zip(p, self._ws_lo, self._ws_hi)]
+        x, y, z = p
+        (x0, y0, z0), (x1, y1, z1) = self._ws_lo, self._ws_hi
+        x, y, z = (x0 if x < x0 else x), (y0 if y < y0 else y), (z0 if z < z0 else z)  # max(p, lo)
+        x, y, z = (x1 if x > x1 else x), (y1 if y > y1 else y), (z1 if z > z1 else z)  # then min(., hi)
         cx, cy, cz = self._ws_c
         rx, ry, rz = x - cx, y - cy, z - cz
         n = math.sqrt(rx * rx + ry * ry + rz * rz)
