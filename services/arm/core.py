@@ -118,6 +118,9 @@ class ArmCore:
         self.mj_model.opt.timestep = c.dt
         # no geom in the scene collides (all contype = conaffinity = 0): skip collision detection
         self.mj_model.opt.disableflags |= mujoco.mjtDisableBit.mjDSBL_CONTACT
+        # a handful of constraints (valve friction, weld, joint limits): island discovery costs more
+        # than it saves (~2.5 us of the step); the one-piece solve agrees to within its tolerance
+        self.mj_model.opt.disableflags |= mujoco.mjtDisableBit.mjDSBL_ISLAND
         self.mj_data = mujoco.MjData(self.mj_model)
         if self.mj_model.nu != len(scene.ARM_JOINTS):
             raise ValueError(f"scene has {self.mj_model.nu} actuators; the arm core drives exactly the {len(scene.ARM_JOINTS)} arm motors")
