@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .quat import pose_compose, quat_exp
+from .quat import quat_exp, quat_mul, quat_normalize
 
 
 class FramePerception:
@@ -22,12 +22,14 @@ class FramePerception:
         self._rng = np.random.default_rng(seed)
 
     def perceive(self, true_pose: np.ndarray) -> np.ndarray:
+        true_pose = np.asarray(true_pose, dtype=float)
         p = true_pose[:3] + self._bias_pos + self._rng.normal(0.0, self._pos_std, 3) if self._pos_std else true_pose[:3] + self._bias_pos
-        dq = quat_exp(0.5 * self._rng.normal(0.0, self._rot_std, 3)) if self._rot_std else np.array([1.0, 0, 0, 0])
+        dq = quat_exp(0.5 * self._rng.normal(0.0, self._rot_std, 3)) if self._rot_std else _IDENTITY
         # orientation error about the frame's own origin: q = dq * bias * q_true
-        q = pose_compose(np.concatenate([np.zeros(3), dq]), np.concatenate([np.zeros(3), self._bias_q]))[3:]
-        pose = pose_compose(np.concatenate([np.zeros(3), q]), np.concatenate([np.zeros(3), true_pose[3:]]))
-        pose[:3] = p
-        if pose[3] < 0.0:
-            pose[3:] = -pose[3:]
-        return pose
+        q = quat_normalize(quat_mul(quat_normalize(quat_mul(dq, self._bias_q)), true_pose[3:]))
+        if q[0] < 0.0:
+            q = -q
+        return np.concatenate([p, q])
+
+
+_IDENTITY = np.array([1.0, 0.0, 0.0, 0.0])

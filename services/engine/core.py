@@ -14,6 +14,8 @@ mode machine and returns what to send. Modes:
 
 from __future__ import annotations
 
+import math
+
 from collections import deque
 from dataclasses import dataclass, field
 
@@ -122,12 +124,7 @@ class EngineCore:
 
     def on_perceived_frames(self, now: float, msg: PerceivedFrames) -> None:
         poses = {self.config.frame_map.get(n, n): np.asarray(p, dtype=float) for n, p in zip(msg.names, msg.poses)}
-        if self._robot_poses and all(
-            n in self._robot_poses
-            and np.linalg.norm(poses[n][:3] - self._robot_poses[n][:3]) < 1e-3
-            and quat.angle_between(poses[n][3:], self._robot_poses[n][3:]) < np.radians(0.2)
-            for n in poses
-        ):
+        if self._robot_poses and all(n in self._robot_poses and _same_frame(poses[n], self._robot_poses[n]) for n in poses):
             return  # perception jitter below a millimetre: keep the prepared mapper and planner
         self._robot_poses = poses
         frames = self._frames_from(list(poses), list(poses.values()))
@@ -405,3 +402,20 @@ class EngineCore:
             h=h, link_up=not self._link_lost(now), link_health=self._link_health,
             phase=min(max(phase, 0.0), 1.0), distance_to_goal=dist,
         )
+
+
+_JITTER_M = 1e-3
+_JITTER_COS_HALF = math.cos(math.radians(0.2) / 2.0)
+
+
+def _same_frame(a: np.ndarray, b: np.ndarray) -> bool:
+    """Two perceived poses of one frame within a millimetre and 0.2 degrees (unit quaternions;
+    plain floats: this runs on every perception message)."""
+    ax, ay, az, aw, aqx, aqy, aqz = a.tolist()
+    bx, by, bz, bw, bqx, bqy, bqz = b.tolist()
+    dx, dy, dz = ax - bx, ay - by, az - bz
+    if dx * dx + dy * dy + dz * dz >= _JITTER_M * _JITTER_M:
+        return False
+    na = math.sqrt(aw * aw + aqx * aqx + aqy * aqy + aqz * aqz)
+    nb = math.sqrt(bw * bw + bqx * bqx + bqy * bqy + bqz * bqz)
+    return abs(aw * bw + aqx * bqx + aqy * bqy + aqz * bqz) > _JITTER_COS_HALF * na * nb

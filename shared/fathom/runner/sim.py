@@ -31,10 +31,11 @@ from fathom.wire.auth import ENVELOPE_BYTES
 from fathom.wire.codec import encode
 from fathom.wire.messages import CameraFrame, Heartbeat
 
-# Rates of the in-process run, chosen for speed: the arm's control and physics at 500 Hz (the
-# service runs 1 kHz) and the engine's targets at 50 Hz (the service: 200 Hz). A test checks
-# that verdicts agree with ``fathom up``.
-ARM_DT = 0.002
+# Rates of the in-process run, chosen for speed: the arm's physics at 500 Hz under a 250 Hz
+# torque loop (the service runs both at 1 kHz) and the engine's targets at 50 Hz (the service:
+# 200 Hz). Tests check that verdicts agree with ``fathom up`` and with a 500 Hz loop.
+ARM_DT = 0.004
+PHYSICS_SUBSTEPS = 2
 ENGINE_RATE_HZ = 50.0
 STATE_DOWN_HZ = 5.0
 FRAMES_HZ = 10.0
@@ -68,13 +69,17 @@ class _Camera:
 
 
 def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None = None,
-            progress: Callable[[str], None] | None = None, video: bool | None = None) -> ScenarioResult:
+            progress: Callable[[str], None] | None = None, video: bool | None = None,
+            arm_dt: float = ARM_DT, physics_substeps: int = PHYSICS_SUBSTEPS) -> ScenarioResult:
+    """One scenario on the virtual clock. ``arm_dt``: the arm's torque-loop period (s), with
+    ``physics_substeps`` MuJoCo steps in each; the engine, operator and downlink rates must be
+    whole multiples of it."""
     t_wall = time.perf_counter()
     seed = scenario.operator.seed if seed is None else seed
     model = model or TPHSMM.load(scenario.path(scenario.model))
     sc = scenario
     robot_valve = np.asarray(sc.scene.robot_valve, dtype=float)
-    arm = ArmCore(valve_pose=robot_valve.tolist(), dt=ARM_DT, frame_noise_pos_std=sc.scene.perception_noise_m,
+    arm = ArmCore(valve_pose=robot_valve.tolist(), dt=arm_dt, physics_substeps=physics_substeps, frame_noise_pos_std=sc.scene.perception_noise_m,
                   frame_bias_pos=sc.scene.perception_bias_m, seed=seed)
     engine = EngineCore(EngineConfig(restore_policy=sc.engine.restore_policy, operator_timeout_s=sc.engine.operator_timeout_s), model)
     op_plan = sc.operator.model_copy(update={"seed": seed})
@@ -99,16 +104,16 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
     hb_seq = 0
     target = None
     out = arm.step(0.0, None)
-    n_engine = int(round(1.0 / (ENGINE_RATE_HZ * ARM_DT)))
-    n_down = int(round(1.0 / (STATE_DOWN_HZ * ARM_DT)))
-    n_frames = int(round(1.0 / (FRAMES_HZ * ARM_DT)))
-    n_cam = int(round(1.0 / (CAMERA_HZ * ARM_DT)))
-    n_op = max(1, int(round(1.0 / (sc.operator.rate_hz * ARM_DT))))
+    n_engine = int(round(1.0 / (ENGINE_RATE_HZ * arm_dt)))
+    n_down = int(round(1.0 / (STATE_DOWN_HZ * arm_dt)))
+    n_frames = int(round(1.0 / (FRAMES_HZ * arm_dt)))
+    n_cam = int(round(1.0 / (CAMERA_HZ * arm_dt)))
+    n_op = max(1, int(round(1.0 / (sc.operator.rate_hz * arm_dt))))
     grasp = None  # (t, pos err, rot err)
     done_at = None
     seq = 0
     limit = t0_op + sc.time_limit_s
-    steps = int(np.ceil(limit / ARM_DT))
+    steps = int(np.ceil(limit / arm_dt))
     next_progress = 5.0
 
     next_link = None
@@ -193,7 +198,7 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
     turn_rad = np.radians(sc.success.turn_deg)
     next_due = 0.0  # the earliest moment the link, a cut or a heartbeat needs attention
     for i in range(steps):
-        now = i * ARM_DT
+        now = i * arm_dt
         # Most steps only advance the arm; the rest of the system is visited on its ticks
         # (engine, operator) and when the link, a cut or a heartbeat is due.
         if i % n_engine == 0 or i % n_op == 0 or now >= next_due:

@@ -35,7 +35,17 @@ class WireError(ValueError):
     """Anything wrong with bytes on the wire: truncated, wrong version/type, invalid content."""
 
 
+_F32_MAX = float(np.finfo(np.float32).max)
+
+
 def _f32_block(values: Any) -> bytes:
+    if type(values) in (list, tuple) and all(type(v) is float for v in values):
+        # the common case, a flat vector of Python floats: struct is ~5x faster than numpy here.
+        # Range check as numpy's: a finite value beyond float32 after rounding is refused.
+        for v in values:
+            if not -_F32_MAX <= v <= _F32_MAX:  # also refuses nan
+                return _f32_block(np.asarray(values, dtype=float))
+        return struct.pack(f"<{len(values)}f", *values)
     with np.errstate(over="ignore"):
         block = np.asarray(values, dtype="<f4")
     if not np.all(np.isfinite(block)):
