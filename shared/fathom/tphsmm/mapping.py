@@ -11,6 +11,8 @@ sets, so one step (h_t + mapped state) is a handful of small array operations.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from fathom.tphsmm.frames import Frame
@@ -105,33 +107,46 @@ class FrameMapper:
     def step(self, x: np.ndarray, h: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray | None]:
         """(h, mapped state) for one state x (D,): the hot path of mixed teleoperation.
 
-        With ``h`` given (the operator's, from the wire) only Eqs. 13-15 are computed."""
-        u = self._f_M @ x - self._f_c  # Eqs. 13-14 and the whitening, for every frame at once
+        With ``h`` given (the operator's, from the wire) only Eqs. 13-15 are computed. After the
+        one fused product, the few numbers left (P*K log-weights, P frames' states) are handled
+        as Python floats: on arrays this small each numpy call costs more than its arithmetic."""
+        u = self._f_M @ x
+        u -= self._f_c  # Eqs. 13-14 and the whitening, for every frame at once
         nz, nr = self._f_nz, self._f_nr
-        if self._s_quat and max(u[nz + nr :].tolist()) < 0.0:
-            # every local quaternion on the far side: x's quaternion is the other sign of the
-            # same rotation (e.g. w ~ 0); -q flips them all back, and the result is the same
-            x = x.copy()
-            x[self._q] = -x[self._q]
-            u = self._f_M @ x - self._f_c
-        if not self._s_quat or min(u[nz + nr :].tolist()) >= 0.0:
-            if h is None:
-                z = u[:nz]
-                logp = self._f_S @ (z * z) + self._s_logw  # log pi_i N(.) per (frame, state)
-                w = self._s_frame @ np.exp(logp - logp.max())  # Eq. 11, up to a common factor
-                h = w / w.sum()  # Eq. 12
-            if not nr:
-                return h, None
-            per = u[nz : nz + nr].reshape(self.P, self.D)
-            out = h @ per  # Eq. 15
-            if self._s_quat:
-                q = per[:, self._q]
-                if min((q @ out[self._q]).tolist()) < 0.0:  # robot-side quaternions disagree in sign
-                    return self._step_general(x, h)
-                qo = out[self._q]
-                out[self._q] = qo / np.sqrt(qo @ qo)
-            return h, out
-        return self._step_general(x, h)
+        if self._s_quat:
+            hemi = u[nz + nr :].tolist()
+            if max(hemi) < 0.0:
+                # every local quaternion on the far side: x's quaternion is the other sign of
+                # the same rotation (e.g. w ~ 0); -q flips them all back, the result is the same
+                x = x.copy()
+                x[self._q] = -x[self._q]
+                u = self._f_M @ x
+                u -= self._f_c
+                hemi = u[nz + nr :].tolist()
+            if min(hemi) < 0.0:
+                return self._step_general(x, h)
+        P, K = self.P, self.K
+        if h is None:
+            z = u[:nz]
+            logp = (self._f_S @ (z * z) + self._s_logw).tolist()  # log pi_i N(.) per (frame, state)
+            top = max(logp)
+            e = [math.exp(v - top) for v in logp]
+            w = [sum(e[j * K : (j + 1) * K]) for j in range(P)]  # Eq. 11, up to a common factor
+            total = sum(w)
+            h = np.array([v / total for v in w])  # Eq. 12
+        if not nr:
+            return h, None
+        per = u[nz : nz + nr].reshape(P, self.D)
+        out = h @ per  # Eq. 15
+        if self._s_quat:
+            qs = self._q
+            q = per[:, qs]
+            qo = out[qs]
+            if min((q @ qo).tolist()) < 0.0:  # robot-side quaternions disagree in sign
+                return self._step_general(x, h)
+            w0, w1, w2, w3 = qo.tolist()
+            out[qs] = qo * (1.0 / math.sqrt(w0 * w0 + w1 * w1 + w2 * w2 + w3 * w3))
+        return h, out
 
     def _step_general(self, x: np.ndarray, h: np.ndarray | None) -> tuple[np.ndarray, np.ndarray | None]:
         """The same with explicit hemisphere flips (a local quaternion off its learned side)."""
