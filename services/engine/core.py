@@ -84,6 +84,10 @@ class EngineCore:
         self._arm: ArmState | None = None
         self._link_health = "unknown"
         self._history: deque = deque()
+        # the forward variable over the robot's recent motion, advanced per sample (per-run
+        # state beside the planner); restarted on the last history_s when it spans 2 history_s
+        self._locator = None
+        self._locator_t0 = 0.0
         self._auto: _Autonomy | None = None
         self._awaiting_confirm = False
         self._aborted = False
@@ -140,7 +144,13 @@ class EngineCore:
         self._arm = msg
         dt = self.model.dt if self.model is not None else 0.02
         if not self._history or msg.stamp - self._history[-1][0] >= dt - 1e-9:
-            self._history.append((msg.stamp, np.asarray(msg.tool_pose, dtype=float)))
+            pose = np.asarray(msg.tool_pose, dtype=float)
+            self._history.append((msg.stamp, pose))
+            if self._locator is not None:
+                if msg.stamp - self._locator_t0 > 2.0 * self.config.history_s or self._locator.planner is not self._planner:
+                    self._locator = None  # rebuilt from the history when next needed
+                else:
+                    self._locator.update(pose)
         while self._history and msg.stamp - self._history[0][0] > self.config.history_s:
             self._history.popleft()
 
@@ -205,6 +215,17 @@ class EngineCore:
             return None
         return np.array([p for _, p in self._history])
 
+    def _located(self, planner):
+        """Where in the task the robot is: the forward variable over at least the last
+        history_s of its motion (at most twice that), kept up to date sample by sample."""
+        if self._locator is None or self._locator.planner is not planner:
+            observed = self._observed()
+            if observed is None:
+                return None
+            self._locator = planner.locator(observed)
+            self._locator_t0 = self._history[0][0]
+        return self._locator.located
+
     def _replan(self, now: float) -> None:
         planner = self._get_planner()
         arm = self._arm
@@ -213,8 +234,7 @@ class EngineCore:
         x0[3:] = quat.align_hemisphere(x0[3:], planner.mu[0, 3:])
         tw = np.asarray(arm.tool_twist, dtype=float)
         dx0 = np.concatenate([tw[:3], quaternion_rate(x0[3:], tw[3:])])
-        observed = self._observed()
-        located = planner.locate(observed) if observed is not None else None  # where in the task
+        located = self._located(planner)  # where in the task
         k = 0 if located is None else int(located.states[-1])
         remaining = float(np.sum(m.duration_mean_[k:]))
         n = int(max(50, np.ceil(self.config.plan_margin * remaining)))
@@ -286,7 +306,7 @@ class EngineCore:
         else:
             x0 = np.asarray(self._arm.tool_pose, dtype=float)
             x0[3:] = quat.align_hemisphere(x0[3:], planner.mu[0, 3:])
-            poses = planner.plan(x0, int(np.sum(self.model.duration_mean_)), observed=self._observed()).x
+            poses = planner.plan(x0, int(np.sum(self.model.duration_mean_)), located=self._located(planner)).x
         step = max(1, int(np.ceil(len(poses) / 200)))
         poses = poses[::step]
         self._pred_seq += 1

@@ -148,3 +148,33 @@ def test_autonomous_reach_and_turn_in_process(valve_model, valve_data):
     assert best[0] < 0.01 and best[1] < 5.0  # the grasp criterion: 1 cm, 5 degrees
     assert eng.reason == "task done"
     assert np.degrees(out.valve_angle) >= 89.0
+
+
+def test_running_forward_variable_matches_a_batch_pass_over_what_it_saw(valve_model, valve_data):
+    """The engine advances its forward variable per arm sample; at any time it equals one batch
+    pass over the samples since it (re)started, which spans history_s .. 2 history_s."""
+    demos, frames, poses, dt = valve_data
+    cfg = EngineConfig(history_s=1.0)
+    eng = _setup(valve_model, poses, cfg)
+    path = np.concatenate([demos[7], demos[7][::-1]])  # 8 s of motion at the model's 50 Hz
+    planner = eng._get_planner()
+    seen = []
+    for k, x in enumerate(path):
+        t = k * dt
+        eng.on_arm_state(t, _arm_state(x, t))
+        seen.append((t, x))
+        if k in (10, 60, 149, 260, 399):
+            located = eng._located(planner)
+            t0 = eng._locator_t0
+            span = t - t0
+            assert min(cfg.history_s - dt, t) - 1e-9 <= span <= 2 * cfg.history_s + 1e-9
+            batch = planner.locate(np.array([p for s, p in seen if s >= t0 - 1e-9]))
+            np.testing.assert_allclose(located.joint, batch.joint, atol=1e-12)
+            np.testing.assert_allclose(located.alpha[-1], batch.alpha[-1], atol=1e-12)
+    # new robot frames: a new planner, and the forward variable restarts on the history
+    moved = [tuple(p) for p in poses[5]]
+    eng.on_perceived_frames(9.0, PerceivedFrames(seq=2, stamp=9.0, names=["base", "valve"], poses=moved))
+    new_planner = eng._get_planner()
+    assert new_planner is not planner
+    eng._located(new_planner)
+    assert eng._locator.planner is new_planner

@@ -1,6 +1,7 @@
 import itertools
 
 import numpy as np
+import pytest
 
 from fathom.tphsmm import hsmm
 
@@ -103,3 +104,36 @@ def test_segments_merge_flicker_and_stats_are_incremental():
     np.testing.assert_allclose(stats.initial_counts, [2, 0, 0])
     np.testing.assert_allclose(stats.durations.mean, [14.0, 20.0, 22.5])
     np.testing.assert_allclose(stats.durations.variance(1e-9), [8.0, 1e-9, 112.5])
+
+
+def test_forward_filter_online_equals_the_batch_pass_across_buffer_reuse():
+    a, pmf, init = _small_model(K=3, d_max=6, seed=4)
+    rng = np.random.default_rng(9)
+    T = 700  # beyond the filter's spare buffer, so the window is moved back several times
+    log_obs = np.log(rng.uniform(1e-3, 1.0, (T, 3)))
+    batch = hsmm.forward(a, pmf, T, initial=init, log_obs=log_obs)
+    f = hsmm.ForwardFilter(a, pmf, init)
+    for t in range(T):
+        alpha = f.update(log_obs[t])
+        if t in (0, 1, 5, 300, T - 1):
+            np.testing.assert_allclose(alpha, batch.alpha[t], atol=1e-13)
+            np.testing.assert_allclose(f.segment_end, batch.segment_end[t], atol=1e-13)
+    res = f.result()
+    np.testing.assert_allclose(res.joint, batch.joint, atol=1e-13)
+    assert res.log_likelihood == pytest.approx(batch.log_likelihood, rel=1e-12)
+    assert f.n == T
+    # continuing a batch pass over the first 250 steps gives the same end state
+    g = hsmm.ForwardFilter(a, pmf, init, start=hsmm.forward(a, pmf, 250, initial=init, log_obs=log_obs[:250]))
+    for t in range(250, T):
+        g.update(log_obs[t])
+    np.testing.assert_allclose(g.result().joint, batch.joint, atol=1e-13)
+    assert g.result().log_likelihood == pytest.approx(batch.log_likelihood, rel=1e-12)
+
+
+def test_forward_filter_refuses_what_it_cannot_use():
+    a, pmf, init = _small_model()
+    f = hsmm.ForwardFilter(a, pmf, init)
+    with pytest.raises(ValueError, match="no observation"):
+        f.result()
+    with pytest.raises(ValueError, match="impossible"):
+        f.update(np.array([np.nan, np.nan]))

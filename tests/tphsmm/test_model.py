@@ -202,3 +202,25 @@ def test_bad_query_input_raises_clear_errors(pose_model, pose_data):
         pose_model.reproduce(frames[0], demos[0][0][:3])
     with pytest.raises(ValueError, match="NaN"):
         pose_model.frame_importance(np.full(7, np.nan), frames[0])
+
+
+def test_locator_online_equals_locate_and_plans_the_same(pose_model, pose_data):
+    demos, frames = pose_data[0], pose_data[1]
+    planner = pose_model.planner(frames[0])
+    x = np.array(demos[0], dtype=float)
+    x[20:30, 3:] *= -1.0  # the same rotations on the other hemisphere
+    batch = planner.locate(x)
+    loc = planner.locator(x[:40])
+    for s in x[40:]:
+        loc.update(s)
+    assert loc.n_observed == len(x)
+    np.testing.assert_allclose(loc.located.joint, batch.joint, atol=1e-12)
+    assert loc.located.log_likelihood == pytest.approx(batch.log_likelihood, rel=1e-10)
+    p1 = planner.plan(x[-1], 50, located=batch).x
+    p2 = planner.plan(x[-1], 50, located=loc.located).x
+    np.testing.assert_allclose(p1, p2, atol=1e-12)
+    for bad, what in (([1.0, 2.0], "7 finite"), ([np.nan] * 7, "7 finite"), ([1, 0, 0, 0, 0, 0, 0], "zero quaternion")):
+        with pytest.raises(ValueError, match=what):
+            loc.update(bad)
+    assert loc.n_observed == len(x)  # refused samples leave the state as it was
+    assert planner.locator().located is None
