@@ -1,8 +1,8 @@
 """``fathom bench engine``: the engine core's step costs (medians), in mixed and autonomous mode.
 
-replan_ms continues the running forward variable; arm_sample_us is what each arm sample costs
-to advance it (at the model's 50 Hz), locate_restart_ms the refilter of the history it does
-every history_s."""
+replan_ms continues the running forward variable; locate_catch_up_ms_per_s is what bringing it
+up to date on one second of arm samples (the model's 50 Hz) costs, locate_restart_ms the
+refilter of the whole history it does every history_s."""
 
 from __future__ import annotations
 
@@ -63,26 +63,27 @@ def bench_engine(repeats: int = 400, progress=None) -> dict:
         t0 = time.perf_counter()
         eng2._replan(4.0 + i)
         replans.append(time.perf_counter() - t0)
-    say("arm samples into the running forward variable, and its restart on the history")
-    updates, restarts = [], []
+    say("catching the running forward variable up on 1 s of arm samples, and its restart on the history")
+    catchups, restarts = [], []
     t = 4.0
-    for i in range(max(50, repeats // 4)):
-        t += 0.02
-        msg = arm(t)
+    planner = eng2._get_planner()
+    for i in range(max(10, repeats // 40)):
+        for _ in range(50):
+            t += 0.02
+            eng2.on_arm_state(t, arm(t))
         t0 = time.perf_counter()
-        eng2.on_arm_state(t, msg)  # appends to the history and advances the forward variable
-        updates.append(time.perf_counter() - t0)
-        if i % 10 == 0:
-            eng2._locator = None
-            t0 = time.perf_counter()
-            eng2._located(eng2._get_planner())
-            restarts.append(time.perf_counter() - t0)
+        eng2._located(planner)  # one batch pass over the 50 samples since the last replan
+        catchups.append(time.perf_counter() - t0)
+        eng2._locator = None
+        t0 = time.perf_counter()
+        eng2._located(planner)
+        restarts.append(time.perf_counter() - t0)
     return {
         "map_us": round(float(np.median(maps)) * 1e6, 2),
         "mixed_step_us": round(float(np.median(steps)) * 1e6, 2),
         "replan_ms": round(float(np.median(replans)) * 1e3, 3),
         "replan_ms_p90": round(float(np.percentile(replans, 90)) * 1e3, 3),
         "observed_history_steps": len(eng2._history),
-        "arm_sample_us": round(float(np.median(updates)) * 1e6, 2),
+        "locate_catch_up_ms_per_s": round(float(np.median(catchups)) * 1e3, 3),
         "locate_restart_ms": round(float(np.median(restarts)) * 1e3, 3),
     }

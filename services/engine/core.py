@@ -84,10 +84,12 @@ class EngineCore:
         self._arm: ArmState | None = None
         self._link_health = "unknown"
         self._history: deque = deque()
-        # the forward variable over the robot's recent motion, advanced per sample (per-run
-        # state beside the planner); restarted on the last history_s when it spans 2 history_s
+        # the forward variable over the robot's recent motion (per-run state beside the
+        # planner), brought up to date with the samples since it was last asked; restarted on
+        # the last history_s when it spans 2 history_s
         self._locator = None
         self._locator_t0 = 0.0
+        self._unlocated: list[np.ndarray] = []
         self._auto: _Autonomy | None = None
         self._awaiting_confirm = False
         self._aborted = False
@@ -147,10 +149,7 @@ class EngineCore:
             pose = np.asarray(msg.tool_pose, dtype=float)
             self._history.append((msg.stamp, pose))
             if self._locator is not None:
-                if msg.stamp - self._locator_t0 > 2.0 * self.config.history_s or self._locator.planner is not self._planner:
-                    self._locator = None  # rebuilt from the history when next needed
-                else:
-                    self._locator.update(pose)
+                self._unlocated.append(pose)
         while self._history and msg.stamp - self._history[0][0] > self.config.history_s:
             self._history.popleft()
 
@@ -218,12 +217,18 @@ class EngineCore:
     def _located(self, planner):
         """Where in the task the robot is: the forward variable over at least the last
         history_s of its motion (at most twice that), kept up to date sample by sample."""
-        if self._locator is None or self._locator.planner is not planner:
+        loc = self._locator
+        if loc is None or loc.planner is not planner or self._history[-1][0] - self._locator_t0 > 2.0 * self.config.history_s:
             observed = self._observed()
+            self._unlocated.clear()
             if observed is None:
+                self._locator = None
                 return None
             self._locator = planner.locator(observed)
             self._locator_t0 = self._history[0][0]
+        elif self._unlocated:
+            loc.extend(np.array(self._unlocated))  # one batch pass over what arrived since
+            self._unlocated.clear()
         return self._locator.located
 
     def _replan(self, now: float) -> None:

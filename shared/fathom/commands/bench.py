@@ -7,7 +7,7 @@ import json
 import sys
 
 NAME = "bench"
-HELP = "run a benchmark and print its figures: core, link, arm, engine, registry, telemetry"
+HELP = "run a benchmark and print its figures: core, link, arm, engine, registry, telemetry, sim"
 
 # area -> (module, function)
 AREAS = {
@@ -17,6 +17,7 @@ AREAS = {
     "engine": ("fathom.services.engine.bench", "bench_engine"),
     "registry": ("fathom.services.registry.bench", "bench_registry"),
     "telemetry": ("fathom.telemetry.bench", "bench_telemetry"),
+    "sim": ("fathom.runner.bench", "bench_sim"),
 }
 
 

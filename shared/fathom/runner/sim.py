@@ -57,12 +57,27 @@ class _Camera:
         self._arm = arm
         self.quality = quality
         self.size = (width, height)
+        self._last: bytes | None = None
+        self._last_qpos = None
+        self.rendered = self.reused = 0
+
+    # Below this joint motion (rad) since the last picture the image has not changed: the arm's
+    # tip moves < 0.1 mm, a thirtieth of a pixel of the 55-degree, 240-line camera 0.8 m away.
+    # The last picture is sent again (same bytes on the link) instead of rendered.
+    STILL_RAD = 1e-4
 
     def frame(self) -> bytes:
-        self._data.qpos[:] = self._arm.mj_data.qpos
+        qpos = self._arm.mj_data.qpos
+        if self._last is not None and float(np.max(np.abs(qpos - self._last_qpos))) < self.STILL_RAD:
+            self.reused += 1
+            return self._last  # software rendering is ~3 ms a frame: skip it for a still arm
+        self._data.qpos[:] = qpos
         self._mj.mj_forward(self._arm.mj_model, self._data)
         self._renderer.update_scene(self._data, camera="arm_cam")
-        return self._encode(self._renderer.render(), self.quality)
+        self._last = self._encode(self._renderer.render(), self.quality)
+        self._last_qpos = qpos.copy()
+        self.rendered += 1
+        return self._last
 
     def close(self) -> None:
         self._renderer.close()

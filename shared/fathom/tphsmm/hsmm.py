@@ -290,6 +290,24 @@ class ForwardFilter:
         self.n += 1
         return self.alpha
 
+    def extend(self, log_obs: np.ndarray) -> None:
+        """Several observations (T, K) at once: one batch :func:`forward` continuing from the
+        current state (its per-step loop is leaner than T calls of :meth:`update`)."""
+        log_obs = np.atleast_2d(np.asarray(log_obs, dtype=float))
+        if not len(log_obs):
+            return
+        if self.n == 0:
+            res = forward(self._A, self._pmf_t.T, len(log_obs), initial=self._initial, log_obs=log_obs)
+        else:
+            res = forward(self._A, self._pmf_t.T, len(log_obs), joint0=self.joint, log_obs=log_obs)
+        self._buf[:] = 0.0
+        self._buf[: self._d] = res.joint.T
+        self._t = 0
+        self.alpha = res.alpha[-1].copy()
+        self.segment_end = res.segment_end[-1].copy()
+        self.log_likelihood += res.log_likelihood
+        self.n += len(log_obs)
+
     def result(self) -> ForwardResult:
         """The filtered state at the last observation, as a one-step :class:`ForwardResult`
         (``alpha[-1]``, ``joint`` to continue from, the log-likelihood of everything seen)."""

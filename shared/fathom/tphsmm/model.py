@@ -626,6 +626,12 @@ class Locator:
         z = z.reshape(self._K, self._D)
         return self._filter.update(self.planner._lognorm - 0.5 * np.einsum("ki,ki->k", z, z))
 
+    def extend(self, observed) -> None:
+        """Several more observed states (T, D) at once (cheaper per sample than :meth:`update`)."""
+        pl = self.planner
+        x = np.atleast_2d(pl._align(pl.model._check_state(observed, "observed")))
+        self._filter.extend(pl.log_observation(x))
+
     @property
     def located(self) -> hsmm.ForwardResult | None:
         """What :meth:`Planner.plan` continues from (None before any observation)."""
