@@ -82,11 +82,13 @@ class TaskScript:
         # the rotation of each segment, as a rotation vector, computed once (pose() is hot)
         self._rot_log = [None if sg.turn_axis is not None else quat.log(quat.mul(sg.q1, quat.conj(sg.q0))) for sg in segs]
         self._t1 = [sg.t1 for sg in segs]
+        self._pos_lists = [(sg.p0.tolist(), sg.p1.tolist(), sg.bulge.tolist()) for sg in segs]
         self.duration_s = t
         self.grasp_pose = grasp
         self.tremor_m = tremor_m
         self._tremor_f = rng.uniform(1.0, 2.2, 3)
         self._tremor_ph = rng.uniform(0, 2 * np.pi, 3)
+        self._tremor = list(zip(self._tremor_f.tolist(), self._tremor_ph.tolist()))
 
     def pose(self, t: float) -> np.ndarray:
         i = bisect.bisect_right(self._t1, t)
@@ -95,12 +97,17 @@ class TaskScript:
         seg = self.segments[i]
         s = min(max((t - seg.t0) / max(seg.t1 - seg.t0, 1e-9), 0.0), 1.0)
         u = s * s * s * (10.0 + s * (6.0 * s - 15.0))  # minimum jerk
-        p = seg.p0 + (seg.p1 - seg.p0) * u + seg.bulge * math.sin(math.pi * u)
         if seg.turn_axis is not None:
             q = quat.mul(quat.from_axis_angle(seg.turn_axis, seg.turn_angle * u), seg.q0)
         else:
             q = quat.mul(quat.exp(u * self._rot_log[i]), seg.q0)
-        # tremor fades out at the handle (the hand rests on it)
+        # tremor fades out at the handle (the hand rests on it); positions on floats (this runs
+        # at the operator's rate and numpy's per-call cost dominates 3-vectors)
         fade = 1.0 if t < self.reach_end_s - 1.0 else max(0.0, self.reach_end_s - t)
-        p = p + fade * self.tremor_m * np.sin(2 * np.pi * self._tremor_f * t + self._tremor_ph)
-        return np.concatenate([p, quat.normalize(q)])
+        bend = math.sin(math.pi * u)
+        amp = fade * self.tremor_m
+        p = [a + (b - a) * u + c * bend + amp * math.sin(2.0 * math.pi * f * t + ph)
+             for a, b, c, (f, ph) in zip(*self._pos_lists[i], self._tremor)]
+        qw, qx, qy, qz = q.tolist()
+        n = math.sqrt(qw * qw + qx * qx + qy * qy + qz * qz)
+        return np.array(p + [qw / n, qx / n, qy / n, qz / n])
