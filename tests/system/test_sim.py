@@ -56,17 +56,3 @@ def test_sim_reports_tool_and_hand_smoothness():
     # both paths move (tens of cm) and change direction smoothly: well below a right angle per cm
     assert 0.0 < r.direction_change_rad < 0.6
     assert 0.0 < r.tool_direction_change_rad < 0.6
-
-
-@pytest.mark.parametrize("name", ["mixed-geo", "cut-midway"])
-def test_the_250_hz_torque_loop_agrees_with_500_hz(name):
-    """The simulator holds the arm's torque over two 2 ms physics steps for speed; the verdict,
-    the times and the grasp must not depend on it (measured: within 4 ms and 0.1 mm)."""
-    sc = load_scenario(name)
-    fast = run_sim(sc, arm_dt=0.004, physics_substeps=2)
-    fine = run_sim(sc, arm_dt=0.002, physics_substeps=1)
-    assert fast.success and fine.success
-    assert abs(fast.time_to_complete_s - fine.time_to_complete_s) <= 0.02
-    assert abs(fast.grasp_time_s - fine.grasp_time_s) <= 0.02
-    assert abs(fast.grasp_pos_error_m - fine.grasp_pos_error_m) <= 5e-4
-    assert [m for _, m, _ in fast.modes] == [m for _, m, _ in fine.modes]

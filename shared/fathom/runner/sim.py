@@ -31,11 +31,12 @@ from fathom.wire.auth import ENVELOPE_BYTES
 from fathom.wire.codec import encode
 from fathom.wire.messages import CameraFrame, Heartbeat
 
-# Rates of the in-process run, chosen for speed: the arm's physics at 500 Hz under a 250 Hz
-# torque loop (the service runs both at 1 kHz) and the engine's targets at 50 Hz (the service:
-# 200 Hz). Tests check that verdicts agree with ``fathom up`` and with a 500 Hz loop.
-ARM_DT = 0.004
-PHYSICS_SUBSTEPS = 2
+# Rates of the in-process run, chosen for speed: the arm's torque loop and physics at 500 Hz
+# (the service runs 1 kHz) and the engine's targets at 50 Hz (the service: 200 Hz). A test
+# checks that verdicts agree with ``fathom up``. (A 250 Hz torque loop is not enough: its
+# explicit damping and speed braking chatter on the wrist joints in some poses.)
+ARM_DT = 0.002
+PHYSICS_SUBSTEPS = 1
 ENGINE_RATE_HZ = 50.0
 STATE_DOWN_HZ = 5.0
 FRAMES_HZ = 10.0
