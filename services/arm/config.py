@@ -25,8 +25,7 @@ def _floats(v, n: int, name: str, positive: bool = False) -> list[float]:
 class ArmConfig(BaseModel):
     model_config = ConfigDict(extra="ignore", validate_default=True)
 
-    dt: float = Field(default=0.001, gt=0.0, le=0.01, description="control step (s): what one step() advances")
-    physics_substeps: int = Field(default=1, ge=1, le=10, description="MuJoCo steps of dt/physics_substeps per control step, the torque held between them")
+    dt: float = Field(default=0.001, gt=0.0, le=0.01, description="physics and control step (s)")
     valve_pose: list[float] = Field(default_factory=lambda: DEFAULT_VALVE_POSE.tolist(), description="true valve pose [x y z qw qx qy qz] in the ROV frame")
     buoyancy: float | dict[str, float] = Field(default=0.0, description="per-link buoyancy fraction as gravcomp (one number for all links, or per link)")
     q0: list[float] = Field(default_factory=lambda: HOME_Q.tolist(), description="start joint configuration (rad)")

@@ -115,10 +115,7 @@ class ArmCore:
         self.valve_pose = np.asarray(c.valve_pose, dtype=float)
         models = scene.build_scene(self.valve_pose, c.buoyancy)
         self.mj_model = models.mj_model
-        # the physics may run finer than the torque loop (a zero-order hold of the torque over
-        # physics_substeps MuJoCo steps): the in-process simulator's 250 Hz loop on 2 ms physics
-        self._substeps = int(c.physics_substeps)
-        self.mj_model.opt.timestep = c.dt / self._substeps
+        self.mj_model.opt.timestep = c.dt
         # no geom in the scene collides (all contype = conaffinity = 0): skip collision detection
         self.mj_model.opt.disableflags |= mujoco.mjtDisableBit.mjDSBL_CONTACT
         # a handful of constraints (valve friction, weld, joint limits): island discovery costs more
@@ -341,7 +338,7 @@ class ArmCore:
         ctrl = self._ctrl
         ctrl[...] = tau  # the six arm motors are the model's only actuators
         d = self.mj_data
-        _mj_step(self.mj_model, d, self._substeps)
+        _mj_step(self.mj_model, d)
         return ArmOutputs(
             float(now), d.time, q, dq, _array(pl + ql), twist, ctrl.copy(), self._weld_on, valve_angle,
             bool(reason), reason, age, pos_err, rot_err,

@@ -36,7 +36,6 @@ from fathom.wire.messages import CameraFrame, Heartbeat
 # checks that verdicts agree with ``fathom up``. (A 250 Hz torque loop is not enough: its
 # explicit damping and speed braking chatter on the wrist joints in some poses.)
 ARM_DT = 0.002
-PHYSICS_SUBSTEPS = 1
 ENGINE_RATE_HZ = 50.0
 STATE_DOWN_HZ = 5.0
 FRAMES_HZ = 10.0
@@ -86,16 +85,15 @@ class _Camera:
 
 def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None = None,
             progress: Callable[[str], None] | None = None, video: bool | None = None,
-            arm_dt: float = ARM_DT, physics_substeps: int = PHYSICS_SUBSTEPS) -> ScenarioResult:
-    """One scenario on the virtual clock. ``arm_dt``: the arm's torque-loop period (s), with
-    ``physics_substeps`` MuJoCo steps in each; the engine, operator and downlink rates must be
-    whole multiples of it."""
+            arm_dt: float = ARM_DT) -> ScenarioResult:
+    """One scenario on the virtual clock. ``arm_dt``: the arm's torque-loop and physics step
+    (s); the engine's, operator's and downlink's periods must be whole multiples of it."""
     t_wall = time.perf_counter()
     seed = scenario.operator.seed if seed is None else seed
     model = model or TPHSMM.load(scenario.path(scenario.model))
     sc = scenario
     robot_valve = np.asarray(sc.scene.robot_valve, dtype=float)
-    arm = ArmCore(valve_pose=robot_valve.tolist(), dt=arm_dt, physics_substeps=physics_substeps, frame_noise_pos_std=sc.scene.perception_noise_m,
+    arm = ArmCore(valve_pose=robot_valve.tolist(), dt=arm_dt, frame_noise_pos_std=sc.scene.perception_noise_m,
                   frame_bias_pos=sc.scene.perception_bias_m, seed=seed)
     engine = EngineCore(EngineConfig(restore_policy=sc.engine.restore_policy, operator_timeout_s=sc.engine.operator_timeout_s), model)
     op_plan = sc.operator.model_copy(update={"seed": seed})
