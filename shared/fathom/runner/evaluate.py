@@ -24,9 +24,9 @@ from fathom.scenario import ROOT, Scenario, load_scenario
 # (full, quick) sizes
 SIZES = {
     "planar_cases": (50, 10),
-    "discrepancy_cases": (50, 6),
-    "cut_cases": (100, 8),
-    "teleop_trials": (15, 3),
+    "discrepancy_cases": (50, 12),
+    "cut_cases": (100, 20),
+    "teleop_trials": (15, 4),
 }
 TARGETS = {
     "test_rmse_pos_m": 0.02,
