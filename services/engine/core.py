@@ -316,7 +316,7 @@ class EngineCore:
         poses = poses[::step]
         self._pred_seq += 1
         self._last_prediction = now
-        out.prediction = EnginePrediction(seq=self._pred_seq, stamp=now, dt=self.model.dt * step, poses=[tuple(p) for p in poses])
+        out.prediction = EnginePrediction(seq=self._pred_seq, stamp=now, dt=self.model.dt * step, poses=np.ascontiguousarray(poses))
 
     # ------------------------------------------------------------------ the step
     def step(self, now: float) -> EngineOutputs:

@@ -139,9 +139,11 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
         link.offer(now, direction, key, len(payload), ENVELOPE_BYTES, item=(key, msg if item is None else item))
         next_link = None  # a new message may be due earlier than what was pending
 
-    def tick(i, now, out, target):
+    def tick(i, now, out):
         """Everything but the arm at one step: cuts, the operator, heartbeats, what the link
-        delivers, the engine and the downlink; returns the arm's target."""
+        delivers, the engine and the downlink; returns the engine's new target, if any (the
+        arm ages its target itself, as the service's does between arrivals)."""
+        target = None
         nonlocal last_hb_up, hb_seq, next_link, seq
         # scheduled cuts through the control path
         while cuts and now >= cuts[0][0]:
@@ -216,10 +218,11 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
         # Most steps only advance the arm; the rest of the system is visited on its ticks
         # (engine, operator) and when the link, a cut or a heartbeat is due.
         if i % n_engine == 0 or i % n_op == 0 or now >= next_due:
-            target = tick(i, now, out, target)
+            target = tick(i, now, out)
             next_due = min(cuts[0][0] if cuts else np.inf, last_hb_up + hb_period, np.inf if next_link is None else next_link)
         # the arm, every step
         out = arm.step(now, target)
+        target = None
         if out.grasped and grasp is None:
             handle = scene.grasp_pose(robot_valve)
             grasp = (now, float(np.linalg.norm(out.tool_pose[:3] - handle[:3])), float(np.degrees(quat.angle_between(out.tool_pose[3:], handle[3:]))))
