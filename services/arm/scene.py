@@ -42,11 +42,14 @@ HOME_Q = np.array([0.0, -1.2, 2.4, 0.0, -1.2, 0.0])
 
 
 def models_dir() -> Path:
-    """Folder with the MJCF files: $FATHOM_MODELS_DIR, else the checkout's models/."""
+    """Folder with the MJCF files: $FATHOM_MODELS_DIR, else models/ of the project root
+    ($FATHOM_HOME or the checkout, see :func:`fathom.scenario.project_root`)."""
     env = os.environ.get("FATHOM_MODELS_DIR")
     if env:
         return Path(env)
-    return Path(__file__).resolve().parents[2] / "models"
+    from fathom.scenario import project_root
+
+    return project_root() / "models"
 
 
 def as_pose(value, what: str = "pose") -> np.ndarray:

@@ -6,6 +6,7 @@ process, virtual clock), so a scenario's verdict can be compared between them.
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 from typing import Literal
 
@@ -13,7 +14,19 @@ import numpy as np
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
-ROOT = Path(__file__).resolve().parents[2]
+def project_root() -> Path:
+    """Where ``scenarios/``, ``models/`` and ``netem/`` live: $FATHOM_HOME, else the checkout
+    this package runs from (an editable install), else the current directory."""
+    env = os.environ.get("FATHOM_HOME")
+    if env:
+        return Path(env).expanduser().resolve()
+    checkout = Path(__file__).resolve().parents[2]
+    if (checkout / "scenarios").is_dir():
+        return checkout
+    return Path.cwd()
+
+
+ROOT = project_root()
 SCENARIO_DIR = ROOT / "scenarios"
 DEFAULT_VALVE = [1.5, 0.0, -0.2, 0.7071067811865476, 0.0, -0.7071067811865476, 0.0]
 
@@ -109,6 +122,10 @@ def load_scenario(name_or_path: str | Path) -> Scenario:
     try:
         doc = yaml.safe_load(p.read_text())
     except FileNotFoundError:
+        if not SCENARIO_DIR.is_dir():
+            raise FileNotFoundError(
+                f"scenario not found: {name_or_path} (no scenarios folder at {SCENARIO_DIR}: run from a fathom "
+                "checkout, or set FATHOM_HOME to one)") from None
         known = ", ".join(sorted(f.stem for f in SCENARIO_DIR.glob("*.yaml")))
         raise FileNotFoundError(f"scenario not found: {name_or_path} (known: {known})") from None
     except yaml.YAMLError as exc:
