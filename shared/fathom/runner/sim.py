@@ -9,6 +9,7 @@ counted), and model synchronisation through the registry (the engine starts with
 
 from __future__ import annotations
 
+import math
 import time
 from collections.abc import Callable
 
@@ -261,20 +262,20 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
 
 def _core_target(msg) -> Target:
     """The engine's ArmTarget as the arm core's Target, in process (already validated)."""
-    return Target(np.asarray(msg.pose), np.asarray(msg.twist), np.asarray(msg.stiffness).reshape(6, 6),
-                  np.asarray(msg.damping).reshape(6, 6), msg.mode)
+    return Target(np.array(msg.pose), np.array(msg.twist), np.array(msg.stiffness).reshape(6, 6),
+                  np.array(msg.damping).reshape(6, 6), msg.mode)
 
 
 def direction_changes(path, min_step: float = 0.01) -> float:
     """Mean change of direction (rad) between successive ``min_step`` chords of a path of
     positions: a smoothness measure in the spirit of the paper's Fig. 11 (which does not say
     how it sampled); chords of a fixed length keep pauses and sub-centimetre tremor out of it."""
-    pts = [np.asarray(p, dtype=float) for p in path]
+    pts = [tuple(np.asarray(p, dtype=float).tolist()) for p in path]
     if len(pts) < 3:
         return 0.0
     kept = [pts[0]]
     for p in pts[1:]:
-        if np.linalg.norm(p - kept[-1]) >= min_step:
+        if math.dist(p, kept[-1]) >= min_step:
             kept.append(p)
     d = np.diff(np.array(kept), axis=0)
     if len(d) < 2:
