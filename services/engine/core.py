@@ -15,7 +15,6 @@ mode machine and returns what to send. Modes:
 from __future__ import annotations
 
 import math
-
 from collections import deque
 from dataclasses import dataclass, field
 
@@ -216,7 +215,10 @@ class EngineCore:
 
     def _located(self, planner):
         """Where in the task the robot is: the forward variable over at least the last
-        history_s of its motion (at most twice that), kept up to date sample by sample."""
+        history_s of its motion (at most twice that), brought up to date on the samples that
+        arrived since it was last asked."""
+        if not self._history:
+            return None
         loc = self._locator
         if loc is None or loc.planner is not planner or self._history[-1][0] - self._locator_t0 > 2.0 * self.config.history_s:
             observed = self._observed()
