@@ -211,7 +211,8 @@ def test_locator_online_equals_locate_and_plans_the_same(pose_model, pose_data):
     x[20:30, 3:] *= -1.0  # the same rotations on the other hemisphere
     batch = planner.locate(x)
     loc = planner.locator(x[:40])
-    for s in x[40:]:
+    loc.extend(x[40:70])  # a batch, then one by one
+    for s in x[70:]:
         loc.update(s)
     assert loc.n_observed == len(x)
     np.testing.assert_allclose(loc.located.joint, batch.joint, atol=1e-12)
