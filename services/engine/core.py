@@ -34,7 +34,7 @@ from fathom.wire.messages import (
 )
 
 from .config import EngineConfig
-from .gains import angular_velocity, quaternion_rate, to_impedance
+from .gains import angular_velocity, position_impedance, quaternion_rate, to_impedance
 
 MIXED, AUTONOMOUS, HOLD = "mixed", "autonomous", "hold"
 
@@ -58,6 +58,8 @@ class _Autonomy:
     turn_t0: float = 0.0
     turn_q0: np.ndarray | None = None
     turn_p: np.ndarray | None = None
+    # the position blocks of the impedance per (state, "K" | "D"): constant for a plan's state
+    position_blocks: dict = field(default_factory=dict)
 
 
 class EngineCore:
@@ -121,7 +123,10 @@ class EngineCore:
         self._op_arrival = now
 
     def on_operator_frames(self, now: float, msg: OperatorFrames) -> None:
-        self._op_poses = {n: np.asarray(p, dtype=float) for n, p in zip(msg.names, msg.poses)}
+        poses = {n: np.asarray(p, dtype=float) for n, p in zip(msg.names, msg.poses)}
+        if self._op_poses and poses.keys() == self._op_poses.keys() and all(np.array_equal(p, self._op_poses[n]) for n, p in poses.items()):
+            return  # the operator re-sends its frames every few seconds: keep the prepared mapper
+        self._op_poses = poses
         frames = self._frames_from(msg.names, msg.poses)
         if frames is not None:
             self._op_frames = frames
@@ -247,6 +252,7 @@ class EngineCore:
         n = int(max(50, np.ceil(self.config.plan_margin * remaining)))
         plan = planner.plan(x0, n, dx0=dx0, located=located)
         self._auto.plan = plan
+        self._auto.position_blocks.clear()  # the planner (and so its gains) may be new
         self._auto.plan_t0 = now
         self._auto.last_replan = now
 
@@ -283,8 +289,13 @@ class EngineCore:
         plan = a.plan
         k = min(int(round((now - a.plan_t0) / self.model.dt)), len(plan.x) - 1)
         x, dx = plan.x[k], plan.dx[k]
-        K = to_impedance(plan.stiffness[k], x[3:], c.virtual_mass, c.virtual_inertia, c.min_stiffness, c.max_stiffness)
-        D = to_impedance(plan.damping[k], x[3:], c.virtual_mass, c.virtual_inertia, [1e-6, 1e-6], c.max_damping)
+        state = int(plan.states[k])
+        blocks = a.position_blocks
+        if (state, "K") not in blocks:
+            blocks[(state, "K")] = position_impedance(plan.stiffness[k], c.virtual_mass, c.min_stiffness, c.max_stiffness)
+            blocks[(state, "D")] = position_impedance(plan.damping[k], c.virtual_mass, [1e-6, 1e-6], c.max_damping)
+        K = to_impedance(plan.stiffness[k], x[3:], c.virtual_mass, c.virtual_inertia, c.min_stiffness, c.max_stiffness, blocks[(state, "K")])
+        D = to_impedance(plan.damping[k], x[3:], c.virtual_mass, c.virtual_inertia, [1e-6, 1e-6], c.max_damping, blocks[(state, "D")])
         twist = np.concatenate([dx[:3], angular_velocity(x[3:], dx[3:])]) if k < len(plan.x) - 1 else np.zeros(6)
         return self._target(now, x, K, D, "autonomous", twist)
 

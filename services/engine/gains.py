@@ -19,11 +19,17 @@ def _clip_spd(M: np.ndarray, lo: float, hi: float) -> np.ndarray:
     return (v * np.clip(w, lo, hi)) @ v.T
 
 
-def to_impedance(gain7: np.ndarray, q: np.ndarray, mass: float, inertia: float, lo, hi) -> np.ndarray:
-    """7x7 gain at orientation q -> 6x6 block-diagonal impedance, clipped per block."""
+def position_impedance(gain7: np.ndarray, mass: float, lo, hi) -> np.ndarray:
+    """The position block of :func:`to_impedance` (it does not depend on the orientation)."""
+    return _clip_spd(mass * gain7[:3, :3], lo[0], hi[0])
+
+
+def to_impedance(gain7: np.ndarray, q: np.ndarray, mass: float, inertia: float, lo, hi, position=None) -> np.ndarray:
+    """7x7 gain at orientation q -> 6x6 block-diagonal impedance, clipped per block.
+    ``position``: the block :func:`position_impedance` gives for this gain, if already known."""
     J = quat.tangent_jacobian(q)
     out = np.zeros((6, 6))
-    out[:3, :3] = _clip_spd(mass * gain7[:3, :3], lo[0], hi[0])
+    out[:3, :3] = position_impedance(gain7, mass, lo, hi) if position is None else position
     out[3:, 3:] = _clip_spd(inertia * (J.T @ gain7[3:, 3:] @ J), lo[1], hi[1])
     return out
 

@@ -60,6 +60,20 @@ class OperatorCore:
         self._status_at = -1e9
         self.prediction: EnginePrediction | None = None
         self.pose_log: list[tuple[float, np.ndarray, np.ndarray]] = []  # (t, pose, h)
+        self._ahead: dict[float, tuple[np.ndarray, np.ndarray]] = {}  # tick time -> (pose, h)
+
+    def prefetch(self, ticks) -> None:
+        """Evaluate the scripted performance and its h_t (Eqs. 11-12) for these future tick
+        times in one batch; step() at exactly such a time uses them. For callers that know
+        their clock ahead (the in-process simulator); the result is the same either way."""
+        if self.direct is not None:
+            return  # the move-and-wait person reacts to what it sees: nothing to compute ahead
+        ticks = np.asarray(ticks, dtype=float).reshape(-1)
+        if not len(ticks):
+            return
+        poses = self.script.poses(ticks - self.t_start)
+        hs = self.mapper.importance(poses)
+        self._ahead = {float(t): (x, h) for t, x, h in zip(ticks.tolist(), poses, hs)}
 
     @property
     def nominal_duration_s(self) -> float:
@@ -117,6 +131,8 @@ class OperatorCore:
         if self.direct is not None:
             pose = self.direct.step(now)
             h = np.zeros(0)
+        elif now in self._ahead:
+            pose, h = self._ahead.pop(now)
         else:
             pose = self.script.pose(now - self.t_start)
             h = self.mapper.importance(pose)  # Eqs. 11-12 on the operator's side

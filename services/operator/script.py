@@ -111,3 +111,25 @@ class TaskScript:
         qw, qx, qy, qz = q.tolist()
         n = math.sqrt(qw * qw + qx * qx + qy * qy + qz * qz)
         return np.array(p + [qw / n, qx / n, qy / n, qz / n])
+
+    def poses(self, ts) -> np.ndarray:
+        """pose(t) for many times at once (N, 7): the same performance, in one batch."""
+        ts = np.asarray(ts, dtype=float).reshape(-1)
+        segs = self.segments
+        idx = np.minimum(np.searchsorted(self._t1, ts, side="right"), len(segs) - 1)
+        t0 = np.array([sg.t0 for sg in segs])[idx]
+        t1 = np.array(self._t1)[idx]
+        s = np.clip((ts - t0) / np.maximum(t1 - t0, 1e-9), 0.0, 1.0)
+        u = s * s * s * (10.0 + s * (6.0 * s - 15.0))  # minimum jerk
+        p0 = np.array([sg.p0 for sg in segs])[idx]
+        p1 = np.array([sg.p1 for sg in segs])[idx]
+        bulge = np.array([sg.bulge for sg in segs])[idx]
+        fade = np.where(ts < self.reach_end_s - 1.0, 1.0, np.maximum(0.0, self.reach_end_s - ts))
+        p = (p0 + (p1 - p0) * u[:, None] + bulge * np.sin(np.pi * u)[:, None]
+             + (fade * self.tremor_m)[:, None] * np.sin(2.0 * np.pi * self._tremor_f[None] * ts[:, None] + self._tremor_ph[None]))
+        # each segment's rotation as exp(u r) (r: its log, or half the turn about the valve axis)
+        logs = np.array([0.5 * sg.turn_angle * sg.turn_axis / np.linalg.norm(sg.turn_axis) if sg.turn_axis is not None
+                         else self._rot_log[i] for i, sg in enumerate(segs)])[idx]
+        q0 = np.array([sg.q0 for sg in segs])[idx]
+        q = quat.normalize(quat.mul(quat.exp(u[:, None] * logs), q0))
+        return np.concatenate([p, q], axis=1)

@@ -115,7 +115,7 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
         cuts.append((t0_op + sc.link.cut_at_fraction * operator.nominal_duration_s, None))
     cuts.sort(key=lambda c: c[0])
     hb_period = 1.0 / profile.heartbeat_hz
-    last_hb_up = -1e9
+    last_hb_up = -hb_period  # the first heartbeat goes at t = 0
     hb_seq = 0
     target = None
     out = arm.step(0.0, None)
@@ -130,62 +130,64 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
     limit = t0_op + sc.time_limit_s
     steps = int(np.ceil(limit / arm_dt))
     next_progress = 5.0
+    ahead_until = -1  # the step up to which the operator's ticks are evaluated ahead
 
-    next_link = None
     tool_path: list[np.ndarray] = []  # the robot's tool position at the engine's ticks
 
     def send(now, direction, key, msg, item=None):
-        nonlocal next_link
         payload = encode(msg) if not isinstance(msg, bytes) else msg
         link.offer(now, direction, key, len(payload), ENVELOPE_BYTES, item=(key, msg if item is None else item))
-        next_link = None  # a new message may be due earlier than what was pending
 
     def tick(i, now, out):
-        """Everything but the arm at one step: cuts, the operator, heartbeats, what the link
-        delivers, the engine and the downlink; returns the engine's new target, if any (the
-        arm ages its target itself, as the service's does between arrivals)."""
+        """Everything but the arm, at a step where the operator or the engine steps: the cuts
+        and heartbeats since the last visit (each at its own time), the operator, what the link
+        delivered (each message stamped with its delivery time, as a subscriber would see it),
+        the engine and the downlink. Returns the engine's new target, if any (the arm ages its
+        target itself, as the service's does between arrivals)."""
         target = None
-        nonlocal last_hb_up, hb_seq, next_link, seq
-        # scheduled cuts through the control path
-        while cuts and now >= cuts[0][0]:
-            link.cut(now, cuts.pop(0)[1])
+        nonlocal last_hb_up, hb_seq, seq, ahead_until
+        # the link's own events since the last visit, in time order
+        while True:
+            t_hb = last_hb_up + hb_period
+            t_cut = cuts[0][0] if cuts else np.inf
+            if min(t_hb, t_cut) > now:
+                break
+            if t_cut <= t_hb:
+                link.cut(t_cut, cuts.pop(0)[1])  # scheduled cuts through the control path
+            else:
+                last_hb_up = t_hb
+                hb_seq += 1
+                for direction, key in (("uplink", keys.LINK_HEARTBEAT_UP), ("downlink", keys.LINK_HEARTBEAT_DOWN)):
+                    send(t_hb, direction, key, Heartbeat(seq=hb_seq, stamp=t_hb, direction=direction))
         # the onshore operator, at its own rate
         if i % n_op == 0:
+            if i > ahead_until:  # the scripted operator's next ticks in one batch (same values)
+                ahead_until = i + 63 * n_op
+                operator.prefetch([j * arm_dt for j in range(i, min(steps, ahead_until + 1), n_op)])
             o_out = operator.step(now)
             for key, msg in ((keys.OPERATOR_FRAMES, o_out.frames), (keys.OPERATOR_STATE, o_out.state), (keys.OPERATOR_COMMAND, o_out.command)):
                 if msg is not None:
                     send(now, "uplink", key, msg)
-        if now - last_hb_up >= hb_period:
-            last_hb_up = now
-            hb_seq += 1
-            for direction in ("uplink", "downlink"):
-                send(now, direction, keys.LINK_HEARTBEAT_UP if direction == "uplink" else keys.LINK_HEARTBEAT_DOWN,
-                     Heartbeat(seq=hb_seq, stamp=now, direction=direction))
-        # what the link delivers by now (only read when a receiver is about to step: the
-        # operator's and engine's ticks; deliveries keep their own timestamps)
-        if i % n_engine and (next_link is None or now < next_link):
-            deliveries = ()
-        else:
-            deliveries = link.advance(now)
-            next_link = link.next_event()
-        for d in deliveries:
+        # what the link delivered by now
+        for d in link.advance(now):
             key, msg = d.item
+            t = d.t_deliver
             if d.direction == "uplink":
                 if key == keys.OPERATOR_STATE:
-                    engine.on_operator_state(now, msg)
+                    engine.on_operator_state(t, msg)
                 elif key == keys.OPERATOR_FRAMES:
-                    engine.on_operator_frames(now, msg)
+                    engine.on_operator_frames(t, msg)
                 elif key == keys.OPERATOR_COMMAND:
-                    engine.on_command(now, msg)
+                    engine.on_command(t, msg)
                 elif key == keys.LINK_HEARTBEAT_UP:
-                    engine.last_heartbeat = now
+                    engine.last_heartbeat = t
             else:
                 if key == keys.ENGINE_STATUS:
-                    operator.on_engine_status(now, msg)
+                    operator.on_engine_status(t, msg)
                 elif key == keys.ENGINE_PREDICTION:
-                    operator.on_prediction(now, msg)
+                    operator.on_prediction(t, msg)
                 elif key == keys.ARM_STATE_DOWN:
-                    operator.on_arm_state(now, msg)
+                    operator.on_arm_state(t, msg)
         # the offshore engine
         if i % n_engine == 0:
             seq += 1
@@ -213,14 +215,12 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
         return target
 
     turn_rad = np.radians(sc.success.turn_deg)
-    next_due = 0.0  # the earliest moment the link, a cut or a heartbeat needs attention
     for i in range(steps):
         now = i * arm_dt
-        # Most steps only advance the arm; the rest of the system is visited on its ticks
-        # (engine, operator) and when the link, a cut or a heartbeat is due.
-        if i % n_engine == 0 or i % n_op == 0 or now >= next_due:
+        # Most steps only advance the arm; the rest of the system is visited when the engine
+        # or the operator steps (nothing else acts on what the link carries)
+        if i % n_engine == 0 or i % n_op == 0:
             target = tick(i, now, out)
-            next_due = min(cuts[0][0] if cuts else np.inf, last_hb_up + hb_period, np.inf if next_link is None else next_link)
         # the arm, every step
         out = arm.step(now, target)
         target = None
