@@ -1,0 +1,47 @@
+"""The operator stand-in's core: the scripted performance, batched or not, and h_t."""
+
+import numpy as np
+
+from fathom.scenario import load_scenario
+from fathom.services.operator.core import OperatorCore
+from fathom.services.operator.script import TaskScript
+from fathom.tphsmm import TPHSMM
+from fathom.tphsmm import quaternion as quat
+
+
+def _core():
+    sc = load_scenario("mixed-geo")
+    model = TPHSMM.load(sc.path(sc.model))
+    return OperatorCore(sc.operator, model, sc.scene.operator_valve, robot_valve=np.asarray(sc.scene.robot_valve))
+
+
+def test_script_batch_equals_one_at_a_time_and_reaches_the_handle():
+    valve = load_scenario("mixed-geo").scene.operator_valve
+    for seed in (0, 3, 11):
+        s = TaskScript(valve, seed=seed)
+        ts = np.linspace(-0.5, s.duration_s + 1.0, 701)
+        one = np.array([s.pose(t) for t in ts])
+        np.testing.assert_allclose(s.poses(ts), one, atol=1e-12)
+        np.testing.assert_allclose(np.linalg.norm(one[:, 3:], axis=1), 1.0, atol=1e-12)
+        # at the end of the reach the hand is on the handle (tremor faded out), then turns 95 deg
+        at_grasp = s.pose(s.reach_end_s)
+        np.testing.assert_allclose(at_grasp[:3], s.grasp_pose[:3], atol=1e-9)
+        turned = quat.angle_between(s.pose(s.duration_s)[3:], at_grasp[3:])
+        assert abs(np.degrees(turned) - 95.0) < 1e-6
+
+
+def test_prefetched_ticks_give_the_same_states():
+    a, b = _core(), _core()
+    ticks = [a.t_start + 0.02 * k for k in range(300)]
+    b.prefetch(ticks)
+    sent = 0
+    for t in ticks:
+        sa, sb = a.step(t).state, b.step(t).state
+        assert (sa is None) == (sb is None)  # a tick a hair early is skipped by both
+        if sa is not None:
+            sent += 1
+            np.testing.assert_allclose(sb.pose, sa.pose, atol=1e-12)
+            np.testing.assert_allclose(sb.h, sa.h, atol=1e-12)
+    assert sent > 250
+    # h_t ends on the valve frame: the hand is at the handle
+    assert b.pose_log[-1][2][1] > 0.99
