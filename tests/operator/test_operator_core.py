@@ -43,5 +43,7 @@ def test_prefetched_ticks_give_the_same_states():
             np.testing.assert_allclose(sb.pose, sa.pose, atol=1e-12)
             np.testing.assert_allclose(sb.h, sa.h, atol=1e-12)
     assert sent > 250
-    # h_t ends on the valve frame: the hand is at the handle
-    assert b.pose_log[-1][2][1] > 0.99
+    # on the way in to the handle h_t is the valve frame's (index 1); during the turn, motion a
+    # reach model never saw, it is not (the engine's grasped-frame rule covers that)
+    near_handle = min(b.pose_log, key=lambda e: abs(e[0] - (b.t_start + b.script.reach_end_s - 0.3)))
+    assert near_handle[2][1] > 0.99
