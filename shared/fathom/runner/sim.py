@@ -138,6 +138,20 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
         payload = encode(msg) if not isinstance(msg, bytes) else msg
         link.offer(now, direction, key, len(payload), ENVELOPE_BYTES, item=(key, msg if item is None else item))
 
+    def heartbeat_up(t, msg):
+        engine.last_heartbeat = t
+
+    # (direction, key) -> the receiving core's input, called with the delivery time
+    receivers = {
+        ("uplink", keys.OPERATOR_STATE): engine.on_operator_state,
+        ("uplink", keys.OPERATOR_FRAMES): engine.on_operator_frames,
+        ("uplink", keys.OPERATOR_COMMAND): engine.on_command,
+        ("uplink", keys.LINK_HEARTBEAT_UP): heartbeat_up,
+        ("downlink", keys.ENGINE_STATUS): operator.on_engine_status,
+        ("downlink", keys.ENGINE_PREDICTION): operator.on_prediction,
+        ("downlink", keys.ARM_STATE_DOWN): operator.on_arm_state,
+    }
+
     def tick(i, now, out):
         """Everything but the arm, at a step where the operator or the engine steps: the cuts
         and heartbeats since the last visit (each at its own time), the operator, what the link
@@ -168,27 +182,14 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
             for key, msg in ((keys.OPERATOR_FRAMES, o_out.frames), (keys.OPERATOR_STATE, o_out.state), (keys.OPERATOR_COMMAND, o_out.command)):
                 if msg is not None:
                     send(now, "uplink", key, msg)
-        # what the link delivered by now
+        # what the link delivered by now, to whoever receives it on the far side
         for d in link.advance(now):
             key, msg = d.item
-            t = d.t_deliver
-            if d.direction == "uplink":
-                if key == keys.OPERATOR_STATE:
-                    engine.on_operator_state(t, msg)
-                elif key == keys.OPERATOR_FRAMES:
-                    engine.on_operator_frames(t, msg)
-                elif key == keys.OPERATOR_COMMAND:
-                    engine.on_command(t, msg)
-                elif key == keys.LINK_HEARTBEAT_UP:
-                    engine.last_heartbeat = t
-            else:
-                if key == keys.ENGINE_STATUS:
-                    operator.on_engine_status(t, msg)
-                elif key == keys.ENGINE_PREDICTION:
-                    operator.on_prediction(t, msg)
-                elif key == keys.ARM_STATE_DOWN:
-                    operator.on_arm_state(t, msg)
+            receive = receivers.get((d.direction, key))
+            if receive is not None:
+                receive(d.t_deliver, msg)
         # the offshore engine
+        state_msg = None
         if i % n_engine == 0:
             seq += 1
             tool_path.append(out.tool_pose[:3])
@@ -207,7 +208,7 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
             if e_out.prediction is not None:
                 send(now, "downlink", keys.ENGINE_PREDICTION, e_out.prediction)
         if i % n_down == 0:
-            send(now, "downlink", keys.ARM_STATE_DOWN, state_to_wire(out, seq, now))
+            send(now, "downlink", keys.ARM_STATE_DOWN, state_msg or state_to_wire(out, seq, now))
         if camera is not None and i % n_cam == 0:
             jpeg = camera.frame()
             frame = CameraFrame(seq=i, stamp=now, width=camera.size[0], height=camera.size[1], jpeg=jpeg)
