@@ -10,7 +10,6 @@ nothing underflows however long the horizon.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -220,100 +219,55 @@ def forward(
 
 
 class ForwardFilter:
-    """The forward variable online: :func:`forward` advanced one observation at a time.
+    """The forward variable online: :func:`forward` continued as observations arrive.
 
-    Per-run state beside an immutable model (the model is the transitions and durations): each
-    :meth:`update` costs one step of the recursion, so a long observed history never has to be
-    filtered again. ``start`` continues from a batch :func:`forward` result over earlier
-    observations; the result is then the same as one batch pass over all of them.
+    Per-run state beside an immutable model (the model is the transitions and durations): new
+    observations are filtered from where the last ones left off, so a long observed history
+    never has to be filtered again. ``start`` continues from a batch :func:`forward` result
+    over earlier observations; the result is the same as one batch pass over all of them.
     """
-
-    _SPARE = 256  # steps of buffer beyond d_max before the window is copied back to the start
 
     def __init__(self, transitions: np.ndarray, pmf: np.ndarray, initial: np.ndarray,
                  start: ForwardResult | None = None, n_start: int = 0):
-        K, d_max = pmf.shape
-        self._A = np.ascontiguousarray(transitions, dtype=float)
-        self._pmf_t = np.ascontiguousarray(pmf.T)
-        self._initial = np.asarray(initial, dtype=float)
-        self._d = d_max
-        # the joint as (remaining duration, state) rows: the window buf[t : t + d_max] slides
-        # along one zero-padded buffer, as in forward()
-        self._buf = np.zeros((d_max + self._SPARE, K))
-        self._t = 0
-        self._tmp = np.empty((d_max, K))
-        self.alpha = self.segment_end = None
+        self._a = transitions
+        self._pmf = pmf
+        self._initial = initial
+        self.joint = self.alpha = self.segment_end = None
         self.log_likelihood = 0.0
         self.n = 0
         if start is not None:
-            self._buf[:d_max] = start.joint.T
-            self.alpha = start.alpha[-1].copy()
-            self.segment_end = start.segment_end[-1].copy()
-            self.log_likelihood = float(start.log_likelihood)
-            self.n = int(n_start or len(start.alpha))
+            self._take(start, int(n_start or len(start.alpha)), float(start.log_likelihood))
 
-    @property
-    def joint(self) -> np.ndarray | None:
-        """P(state i, remaining duration r | observations) as (K, d_max); None before any."""
-        if self.n == 0:
-            return None
-        return self._buf[self._t : self._t + self._d].T.copy()
-
-    def update(self, log_obs: np.ndarray) -> np.ndarray:
-        """One observation's log N(xi | mu_i, Sigma_i) (K,) in; P(state | all so far) (K,) out."""
-        log_obs = np.asarray(log_obs, dtype=float)
-        top = float(log_obs.max())
-        obs = np.exp(np.maximum(log_obs - top, -MIN_LOG_RATIO))  # as in forward()
-        d, buf = self._d, self._buf
-        if self.n == 0:
-            window = buf[:d]
-            np.multiply(self._initial, self._pmf_t, out=window)
-        else:
-            if self._t + d + 1 > len(buf):  # out of room: move the window back to the start
-                buf[:d] = buf[self._t : self._t + d]
-                buf[d:] = 0.0
-                self._t = 0
-            ended = buf[self._t]  # P(state j, r = 1): segments ending at the last step
-            self._t += 1
-            window = buf[self._t : self._t + d]
-            np.multiply(ended @ self._A, self._pmf_t, out=self._tmp)  # they re-enter: a_ji p_i(r)
-            window += self._tmp
-        window *= obs
-        occupancy = window.sum(axis=0)
-        c = float(occupancy.sum())
-        if not c > 0.0:
-            raise ValueError(f"observation {self.n} is impossible under every state")
-        window *= 1.0 / c
-        self.log_likelihood += top + math.log(c)
-        self.alpha = occupancy / c
-        self.segment_end = window[0].copy()
-        self.n += 1
-        return self.alpha
+    def _take(self, res: ForwardResult, n: int, log_likelihood: float) -> None:
+        self.joint = res.joint
+        self.alpha = res.alpha[-1].copy()
+        self.segment_end = res.segment_end[-1].copy()
+        self.log_likelihood = log_likelihood
+        self.n = n
 
     def extend(self, log_obs: np.ndarray) -> None:
-        """Several observations (T, K) at once: one batch :func:`forward` continuing from the
-        current state (its per-step loop is leaner than T calls of :meth:`update`)."""
+        """Observations' log N(xi | mu_i, Sigma_i), (T, K): one :func:`forward` pass that
+        continues from the current state."""
         log_obs = np.atleast_2d(np.asarray(log_obs, dtype=float))
         if not len(log_obs):
             return
         if self.n == 0:
-            res = forward(self._A, self._pmf_t.T, len(log_obs), initial=self._initial, log_obs=log_obs)
+            res = forward(self._a, self._pmf, len(log_obs), initial=self._initial, log_obs=log_obs)
         else:
-            res = forward(self._A, self._pmf_t.T, len(log_obs), joint0=self.joint, log_obs=log_obs)
-        self._buf[:] = 0.0
-        self._buf[: self._d] = res.joint.T
-        self._t = 0
-        self.alpha = res.alpha[-1].copy()
-        self.segment_end = res.segment_end[-1].copy()
-        self.log_likelihood += res.log_likelihood
-        self.n += len(log_obs)
+            res = forward(self._a, self._pmf, len(log_obs), joint0=self.joint, log_obs=log_obs)
+        self._take(res, self.n + len(log_obs), self.log_likelihood + res.log_likelihood)
+
+    def update(self, log_obs: np.ndarray) -> np.ndarray:
+        """One observation (K,) in; P(state | all so far) (K,) out."""
+        self.extend(np.asarray(log_obs, dtype=float)[None])
+        return self.alpha
 
     def result(self) -> ForwardResult:
         """The filtered state at the last observation, as a one-step :class:`ForwardResult`
         (``alpha[-1]``, ``joint`` to continue from, the log-likelihood of everything seen)."""
         if self.n == 0:
             raise ValueError("the filter has seen no observation yet")
-        return ForwardResult(self.alpha[None].copy(), self.segment_end[None].copy(), self.joint, self.log_likelihood)
+        return ForwardResult(self.alpha[None].copy(), self.segment_end[None].copy(), self.joint.copy(), self.log_likelihood)
 
 
 def topological_order(transitions: np.ndarray) -> list[int] | None:

@@ -9,7 +9,6 @@ Per-run state (a forward variable, a mapper for a frame pair) lives beside it.
 from __future__ import annotations
 
 import hashlib
-import math
 from dataclasses import dataclass
 from functools import cached_property
 from pathlib import Path
@@ -581,8 +580,8 @@ class Locator:
     """Where in the task a robot is, filtered online from its observed states.
 
     Per-run state beside a :class:`Planner` (whose frames fix the state Gaussians): the forward
-    variable (Eq. 20) over everything observed since it was started, advanced by one step per
-    new sample instead of refiltering a whole history at each replan.
+    variable (Eq. 20) over everything observed since it was started, continued with the new
+    samples instead of refiltering a whole history at each replan.
     """
 
     def __init__(self, planner: Planner, observed=None):
@@ -595,12 +594,6 @@ class Locator:
             if len(observed):
                 start, n = planner.locate(observed), len(observed)
         self._filter = hsmm.ForwardFilter(m.transitions_, m.duration_pmf_, m.initial_, start=start, n_start=n)
-        # one sample's whitened residuals for all states in one product: z = W x - c, (K*D,)
-        K, D = planner.mu.shape
-        self._W = np.ascontiguousarray(planner._L_inv.reshape(K * D, D))
-        self._c = np.einsum("kij,kj->ki", planner._L_inv, planner.mu).reshape(K * D)
-        self._K, self._D = K, D
-        self._quat_ref = planner.mu[0, ORIENTATION].tolist() if m.layout_ == "pose" else None
 
     @property
     def n_observed(self) -> int:
@@ -608,23 +601,14 @@ class Locator:
 
     def update(self, x) -> np.ndarray:
         """One more observed state (D,); returns P(state | everything observed) (K,)."""
-        # plain floats for the 7 numbers: numpy calls cost more than their arithmetic here
-        v = np.asarray(x, dtype=float).ravel().tolist()
-        if len(v) != self._D or not math.isfinite(math.fsum(v)):
-            raise ValueError(f"observed state must be {self._D} finite numbers, got {x!r}")
-        if self._quat_ref is not None:  # onto the hemisphere of the states' means
-            w, qx, qy, qz = v[3:7]
-            n = math.sqrt(w * w + qx * qx + qy * qy + qz * qz)
-            if n < 1e-12:
-                raise ValueError(f"observed state has a zero quaternion: {x!r}")
-            r = self._quat_ref
-            if w * r[0] + qx * r[1] + qy * r[2] + qz * r[3] < 0.0:
-                n = -n
-            v[3:7] = [w / n, qx / n, qy / n, qz / n]
-        z = self._W @ np.array(v)
-        z -= self._c
-        z = z.reshape(self._K, self._D)
-        return self._filter.update(self.planner._lognorm - 0.5 * np.einsum("ki,ki->k", z, z))
+        m = self.planner.model
+        v = np.asarray(x, dtype=float)
+        if v.shape != (m.dim_,) or not np.isfinite(v).all():
+            raise ValueError(f"observed state must be {m.dim_} finite numbers, got {x!r}")
+        if m.layout_ == "pose" and np.linalg.norm(v[ORIENTATION]) < 1e-12:
+            raise ValueError(f"observed state has a zero quaternion: {x!r}")
+        self.extend(v[None])
+        return self._filter.alpha
 
     def extend(self, observed) -> None:
         """Several more observed states (T, D) at once (cheaper per sample than :meth:`update`)."""
