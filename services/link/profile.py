@@ -10,8 +10,9 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Annotated, Literal, Union
 
-import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+
+from fathom.yamlio import read_mapping
 
 NonNeg = Annotated[float, Field(ge=0.0, allow_inf_nan=False)]
 Pos = Annotated[float, Field(gt=0.0, allow_inf_nan=False)]
@@ -172,13 +173,9 @@ def load_profile(path: str | Path) -> Profile:
     """Read and validate a profile file; :class:`ProfileError` names what is wrong."""
     path = Path(path)
     try:
-        data = yaml.safe_load(path.read_text())
+        data = read_mapping(path, "link profile", error=ProfileError)
     except FileNotFoundError:
         raise ProfileError(f"link profile not found: {path}") from None
-    except yaml.YAMLError as exc:
-        raise ProfileError(f"link profile {path} is not valid YAML: {exc}") from None
-    if not isinstance(data, dict):
-        raise ProfileError(f"link profile {path}: expected a mapping")
     try:
         return parse_profile(data, base_dir=path.parent)
     except ProfileError as exc:

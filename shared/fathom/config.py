@@ -14,9 +14,10 @@ import os
 from pathlib import Path
 from typing import Any, TypeVar
 
-import yaml
 from pydantic import Field, ValidationError
 from pydantic_settings import BaseSettings, PydanticBaseSettingsSource, SettingsConfigDict
+
+from fathom.yamlio import read_mapping
 
 S = TypeVar("S", bound="ServiceSettings")
 
@@ -30,13 +31,9 @@ class _YamlSection(PydanticBaseSettingsSource):
         if path is None:
             return
         try:
-            doc = yaml.safe_load(Path(path).read_text()) or {}
+            doc = read_mapping(path, "config file", expected="a mapping of sections", empty_ok=True)
         except FileNotFoundError:
             raise ValueError(f"config file not found: {path}") from None
-        except yaml.YAMLError as exc:
-            raise ValueError(f"config file {path} is not valid YAML: {exc}") from None
-        if not isinstance(doc, dict):
-            raise ValueError(f"config file {path}: expected a mapping of sections")
         for name in ("common", section):
             part = doc.get(name) or {}
             if not isinstance(part, dict):

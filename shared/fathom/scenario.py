@@ -11,8 +11,10 @@ from pathlib import Path
 from typing import Literal
 
 import numpy as np
-import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
+
+from fathom.yamlio import read_mapping
+
 
 def project_root() -> Path:
     """Where ``scenarios/``, ``models/`` and ``netem/`` live: $FATHOM_HOME, else the checkout
@@ -120,7 +122,7 @@ def load_scenario(name_or_path: str | Path) -> Scenario:
     if not p.suffix:
         p = SCENARIO_DIR / f"{p.name}.yaml"
     try:
-        doc = yaml.safe_load(p.read_text())
+        doc = read_mapping(p, "scenario")
     except FileNotFoundError:
         if not SCENARIO_DIR.is_dir():
             raise FileNotFoundError(
@@ -128,10 +130,6 @@ def load_scenario(name_or_path: str | Path) -> Scenario:
                 "checkout, or set FATHOM_HOME to one)") from None
         known = ", ".join(sorted(f.stem for f in SCENARIO_DIR.glob("*.yaml")))
         raise FileNotFoundError(f"scenario not found: {name_or_path} (known: {known})") from None
-    except yaml.YAMLError as exc:
-        raise ValueError(f"scenario {p} is not valid YAML: {exc}") from None
-    if not isinstance(doc, dict):
-        raise ValueError(f"scenario {p}: expected a mapping")
     doc.setdefault("name", p.stem)
     try:
         return Scenario(**doc)
