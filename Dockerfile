@@ -19,7 +19,8 @@ ENV VIRTUAL_ENV=/opt/venv \
     PYTHONUNBUFFERED=1 \
     PYTHONDONTWRITEBYTECODE=1 \
     MUJOCO_GL=egl \
-    MPLBACKEND=Agg
+    MPLBACKEND=Agg \
+    NUMBA_CACHE_DIR=/opt/numba-cache
 RUN python3 -m venv "$VIRTUAL_ENV"
 
 # Dependencies first, from pyproject.toml alone, so a code change does not reinstall them.
@@ -35,14 +36,16 @@ RUN --mount=type=secret,id=ca,required=false \
 # The project (no network needed from here on). Installed editable: scenarios, link profiles and models are looked up next to
 # the package (fathom.scenario.ROOT), so the source tree is the installation.
 COPY . .
+# One arm step compiles the arm's control law (Numba) into NUMBA_CACHE_DIR, so no container pays
+# for it at start-up; the service user owns that cache (Numba only uses a writable one).
 RUN pip install --no-deps --no-build-isolation -e . \
- && python -c "import fathom, zenoh, mujoco, pinocchio; print('fathom image ok')"
+ && python -c "import fathom, zenoh, mujoco, pinocchio; from fathom.services.arm.core import ArmCore; ArmCore().step(0.0); print('fathom image ok')"
 
 # Services run unprivileged; what they write goes to /data. The folders exist in the image,
 # owned by the service user, so fresh named volumes mounted there (compose.yaml) inherit that.
 RUN useradd --create-home --uid 10001 --user-group fathom \
  && mkdir -p /data/keys /data/registry /data/cache /data/run \
- && chown -R fathom:fathom /data && chmod 700 /data/keys
+ && chown -R fathom:fathom /data /opt/numba-cache && chmod 700 /data/keys
 USER fathom
 WORKDIR /data
 ENTRYPOINT ["fathom"]

@@ -24,7 +24,8 @@ from pydantic import ValidationError
 
 from . import scene
 from .config import ArmConfig
-from .impedance import WrenchLimits, impedance_wrench
+from . import impedance
+from .impedance import WrenchLimits, arm_torques
 from .perception import FramePerception
 from .quat import quat_conj, quat_from_matrix, quat_mul, quat_normalize
 
@@ -36,7 +37,6 @@ _frame_jacobian = pin.computeFrameJacobian
 _se3_to_xyzquat = pin.SE3ToXYZQUAT
 _LOCAL_WORLD_ALIGNED = pin.LOCAL_WORLD_ALIGNED
 _mj_step = mujoco.mj_step
-_array = np.array
 
 
 @dataclass(frozen=True)
@@ -142,9 +142,7 @@ class ArmCore:
         self._KD_hold = np.hstack([np.diag(c.hold_stiffness), np.diag(c.hold_damping)])
         tau_max = np.minimum(np.asarray(c.torque_limit, dtype=float), self.mj_model.actuator_ctrlrange[:6, 1])
         qd_max = np.asarray(c.joint_velocity_limit, dtype=float)
-        self._joint_limits = tuple(zip(qd_max.tolist(), tau_max.tolist()))  # (speed, torque) per joint
         self._vlim_gain = float(c.velocity_limit_gain)
-        self._zero6 = [0.0] * 6
         self._timeout = float(c.target_timeout_s)
         self._ws_lo, self._ws_hi = [float(v) for v in c.workspace_min], [float(v) for v in c.workspace_max]
         self._ws_c = [float(v) for v in c.workspace_center]
@@ -161,6 +159,10 @@ class ArmCore:
         mujoco.mju_mulQuat(B, vz, grasp_q)
         self._handle_AB = tuple(zip(A.tolist(), B.tolist()))
         self._handle_p = self.valve_pose[:3].tolist()
+        # the compiled step's constants and work arrays (impedance.arm_torques)
+        self._params = impedance.kernel_params(self._limits, qd_max, tau_max, self._vlim_gain, self._handle_p, A, B)
+        self._hold_ref = np.zeros(13)
+        self._out = np.empty(impedance.N_OUT)
         self._perception = FramePerception(c.frame_noise_pos_std, c.frame_noise_rot_std, c.frame_bias_pos, c.frame_bias_rot, c.seed)
         self.reset(c.q0)
 
@@ -184,7 +186,7 @@ class ArmCore:
         self._ctrl = d.ctrl
         self._target: Target | None = None
         self._target_time = -math.inf
-        self._hold_pose: tuple[list[float], list[float]] | None = None  # latched (position, quaternion)
+        self._hold_latched = False  # _hold_ref holds where the tool was when holding began
         self._dwell = 0.0
 
     @property
@@ -263,13 +265,13 @@ class ArmCore:
         else:
             KD = np.hstack([self._K_default if K is None else K, self._D_default if D is None else D])
         self._target, self._target_time = target, float(now)
-        self._ref = (self._clamp_workspace(pose[:3]), pose[3:], target.twist.tolist(), KD)
+        self._ref = (np.array(self._clamp_workspace(pose[:3]) + pose[3:] + target.twist.tolist()), np.ascontiguousarray(KD))
 
     def step(self, now: float, target: Target | None = None, grasp: bool | None = None) -> ArmOutputs:
         """Advance one dt. ``target``: a target that arrived since the last step (or None).
         ``grasp``: True requests the weld (needed in "manual" mode), False releases it."""
-        # This runs at 1 kHz inside the faster-than-real-time simulator: it works on locals,
-        # Python floats for the 3- and 4-vector algebra and one numpy call per 6x6 product.
+        # This runs every control step of the faster-than-real-time simulator: the library
+        # calls (Pinocchio, the compiled law, MuJoCo) and little Python between them.
         if target is not None:
             self._accept(now, target)
         if grasp is False:
@@ -281,12 +283,6 @@ class ArmCore:
         pm, pd = self.pin_model, self.pin_data
         tau_g = _gravity(pm, pd, q)
         J = _frame_jacobian(pm, pd, q, self._fid, _LOCAL_WORLD_ALIGNED)  # also places the tool frame
-        x, y, z, qx, qy, qz, qw = _se3_to_xyzquat(self._tool_placement).tolist()
-        if qw < 0.0:
-            qw, qx, qy, qz = -qw, -qx, -qy, -qz
-        pl, ql = [x, y, z], [qw, qx, qy, qz]
-        twist = J.dot(dq)  # the method skips np.dot's dispatch
-        tw = twist.tolist()
         age = float(now) - self._target_time
 
         tgt = self._target
@@ -298,49 +294,36 @@ class ArmCore:
             reason = "stale"
         else:
             reason = ""
+        latch = False
         if reason:
-            if self._hold_pose is None:  # latch where the tool is: holding never moves the arm
-                self._hold_pose = (pl, ql)  # lists: fresh per step, safe to keep
-            ref_p, ref_q = self._hold_pose
-            ref_tw, KD = self._zero6, self._KD_hold
+            latch = not self._hold_latched  # the kernel latches where the tool is now
+            self._hold_latched = True
+            ref, KD = self._hold_ref, self._KD_hold
         else:
-            self._hold_pose = None
-            ref_p, ref_q, ref_tw, KD = self._ref
+            self._hold_latched = False
+            ref, KD = self._ref
 
-        f = impedance_wrench(pl, ql, tw, ref_p, ref_q, ref_tw, KD, self._limits)
-        # tau = J^T f + tau_G (Eq. 8), braked beyond each joint's speed limit and clamped to its
-        # torque limit: per joint on floats (six of them: numpy's per-call cost would dominate)
-        gain = self._vlim_gain
-        tau = []
-        for t, g, v, (v_max, t_max) in zip(f.dot(J).tolist(), tau_g.tolist(), dq.tolist(), self._joint_limits):
-            t += g
-            if v > v_max:
-                t -= gain * (v - v_max)
-            elif v < -v_max:
-                t -= gain * (v + v_max)
-            tau.append(t_max if t > t_max else -t_max if t < -t_max else t)
+        # wrench (Eqs. 9-10), tau = J^T f + tau_G (Eq. 8) with speed braking and torque limits,
+        # and the tool's errors to the handle, in one compiled call
+        valve_angle = self._qpos_all.item(self._valve_qadr)
+        o = self._out
+        arm_torques(_se3_to_xyzquat(self._tool_placement), J, dq, tau_g, ref, KD, self._params, valve_angle, latch, o)
+        pos_err, rot_err = o.item(impedance.HANDLE_POS_ERR), o.item(impedance.HANDLE_ROT_ERR)
+        twist = o[impedance.TWIST:impedance.TAU].copy()
 
         # grasp check on the measured state, before the physics moves on
-        valve_angle = self._qpos_all.item(self._valve_qadr)
-        hx, hy, hz = self._handle_p
-        dx, dy, dz = hx - x, hy - y, hz - z
-        pos_err = math.sqrt(dx * dx + dy * dy + dz * dz)
-        c, s = math.cos(0.5 * valve_angle), math.sin(0.5 * valve_angle)  # _handle_lists_at, inlined
-        (aw, bw), (ax, bx), (ay, by), (az, bz) = self._handle_AB
-        cos_half = abs((c * aw + s * bw) * qw + (c * ax + s * bx) * qx + (c * ay + s * by) * qy + (c * az + s * bz) * qz)
-        rot_err = 2.0 * math.acos(cos_half if cos_half < 1.0 else 1.0)
         if not self._weld_on:
             if pos_err <= self._grasp_pos_tol:
-                self._update_grasp(pos_err, rot_err, tw, grasp)
+                self._update_grasp(pos_err, rot_err, twist, grasp)
             else:
                 self._dwell = 0.0
 
         ctrl = self._ctrl
-        ctrl[...] = tau  # the six arm motors are the model's only actuators
+        ctrl[:6] = o[impedance.TAU:impedance.HANDLE_POS_ERR]  # the six arm motors are the model's only actuators
         d = self.mj_data
         _mj_step(self.mj_model, d)
         return ArmOutputs(
-            float(now), d.time, q, dq, _array(pl + ql), twist, ctrl.copy(), self._weld_on, valve_angle,
+            float(now), d.time, q, dq, o[:impedance.TWIST].copy(), twist, ctrl.copy(), self._weld_on, valve_angle,
             bool(reason), reason, age, pos_err, rot_err,
         )
 

@@ -93,7 +93,7 @@ def test_step_applies_the_impedance_torque_with_its_limits():
         pose = np.concatenate([(1 - s) * np.asarray(start[:3]) + s * goal[:3], goal[3:]])
         tgt = Target.make(pose, twist=twist, stiffness=K * (1 + 20 * (k > 450)), damping=D, mode="autonomous")
         out = core.step(k * core.dt, tgt)
-        ref_p = np.array(core._ref[0])  # the workspace-clamped target position (clamp tested above)
+        ref_p = core._ref[0][:3].copy()  # the workspace-clamped target position (clamp tested above)
         expected, tw = _expected_tau(core, out, ref_p, pose[3:], twist, tgt.stiffness, D)
         np.testing.assert_allclose(out.tau, expected, rtol=1e-11, atol=1e-9)
         np.testing.assert_allclose(out.tool_twist, tw, atol=1e-12)
