@@ -225,3 +225,47 @@ def test_locator_online_equals_locate_and_plans_the_same(pose_model, pose_data):
             loc.update(bad)
     assert loc.n_observed == len(x)  # refused samples leave the state as it was
     assert planner.locator().located is None
+
+
+def test_one_sample_mapper_step_equals_the_batch_path(pose_model, pose_data):
+    """The compiled one-sample step (the mixed-mode hot path) against the batch einsum path,
+    on demonstrated poses, the same poses with -q (one rotation, the other sign) and with the
+    operator's h given; both the fast case and the explicit-hemisphere fallback are covered."""
+    demos, frames, valves = pose_data
+    moved = valves[6].copy()
+    moved[:3] += [0.08, 0.1, -0.05]
+    moved[3:] = quat.mul(quat.from_axis_angle([0, 1, 0], 0.6), moved[3:])
+    mapper = pose_model.mapper(frames[6], [frames[6][0], Frame.from_pose(moved)])
+    xs = np.concatenate([demos[6][::7], demos[2][::11]])
+    flipped = xs.copy()
+    flipped[:, 3:] *= -1.0
+    rng = np.random.default_rng(4)
+    turned = xs.copy()  # orientations no demo had: some local quaternions off their hemisphere
+    turned[:, 3:] = rng.normal(size=(len(xs), 4))
+    turned[:, 3:] /= np.linalg.norm(turned[:, 3:], axis=1, keepdims=True)
+    explicit = 0
+    general = mapper._step_general
+
+    def counted(*args):
+        nonlocal explicit
+        explicit += 1
+        return general(*args)
+
+    mapper._step_general = counted
+    for batch in (xs, flipped, turned):
+        h_b, out_b = mapper.map(batch)
+        h_given = rng.dirichlet([1.0, 1.0], size=len(batch))
+        _, out_g = mapper.map(batch, h_given)
+        for i, x in enumerate(batch):
+            h1, out1 = mapper.map(x)
+            np.testing.assert_allclose(h1, h_b[i], atol=1e-9)
+            # the same rotation: compare up to the quaternion's sign
+            s = np.sign(out1[3:] @ out_b[i, 3:])
+            np.testing.assert_allclose(out1[:3], out_b[i, :3], atol=1e-9)
+            np.testing.assert_allclose(s * out1[3:], out_b[i, 3:], atol=1e-9)
+            _, outg = mapper.map(x, h_given[i])
+            np.testing.assert_allclose(outg[:3], out_g[i, :3], atol=1e-9)
+            assert abs(abs(outg[3:] @ out_g[i, 3:]) - 1.0) < 1e-9
+            assert abs(np.linalg.norm(out1[3:]) - 1.0) < 1e-12
+    assert 0 < explicit < 3 * len(xs)  # both paths ran
+    np.testing.assert_allclose(mapper.importance(xs[5]), mapper.importance(xs[5:6])[0], atol=1e-9)

@@ -14,9 +14,81 @@ from __future__ import annotations
 import math
 
 import numpy as np
+from numba import njit
 
 from fathom.tphsmm.frames import Frame
 from fathom.tphsmm.gaussian import whitening
+
+
+@njit(cache=True)
+def _fused_step(M, c, x, logw, K, P, D, robot, q0, q1, given, h, out):
+    """The mapper's common case in one compiled call; False: take the explicit path.
+
+    u = M x - c is affine in x (Eqs. 13-14 and the whitening, every frame at once, then the
+    hemisphere tests of each frame's local quaternion, rows after the P*K*D + P*D of the first
+    two parts); then h (Eqs. 11-12, unless ``given``) and the blend (Eq. 15) into ``out``."""
+    nz = P * K * D
+    nr = P * D if robot else 0
+    n = M.shape[0]
+    u = np.empty(n)
+    for flip in range(2):
+        for i in range(n):
+            s = -c[i]
+            for j in range(D):
+                s += M[i, j] * x[j]
+            u[i] = s
+        if q1 == q0:
+            break
+        hi, lo = -np.inf, np.inf
+        for i in range(nz + nr, n):
+            hi, lo = max(hi, u[i]), min(lo, u[i])
+        if flip == 0 and hi < 0.0:
+            # every local quaternion on the far side: x's quaternion is the other sign of the
+            # same rotation (e.g. w ~ 0); -q flips them all back, the result is the same
+            for j in range(q0, q1):
+                x[j] = -x[j]
+            continue
+        if lo < 0.0:
+            return False
+        break
+    if not given:
+        logp = np.empty(P * K)  # log pi_i N(.) per (frame, state)
+        for b in range(P * K):
+            s = 0.0
+            for d in range(b * D, (b + 1) * D):
+                s += u[d] * u[d]
+            logp[b] = logw[b] - 0.5 * s
+        top = logp.max()
+        total = 0.0
+        for p in range(P):
+            w = 0.0
+            for k in range(K):
+                w += math.exp(logp[p * K + k] - top)
+            h[p] = w  # Eq. 11, up to a common factor
+            total += w
+        for p in range(P):
+            h[p] /= total  # Eq. 12
+    if not robot:
+        return True
+    for d in range(D):
+        s = 0.0
+        for p in range(P):
+            s += h[p] * u[nz + p * D + d]
+        out[d] = s  # Eq. 15
+    if q1 > q0:
+        nq = 0.0
+        for d in range(q0, q1):
+            nq += out[d] * out[d]
+        for p in range(P):
+            dot = 0.0
+            for d in range(q0, q1):
+                dot += u[nz + p * D + d] * out[d]
+            if dot < 0.0:  # robot-side quaternions disagree in sign
+                return False
+        nq = 1.0 / math.sqrt(nq)
+        for d in range(q0, q1):
+            out[d] *= nq
+    return True
 
 
 class FrameMapper:
@@ -102,51 +174,24 @@ class FrameMapper:
         self._f_c = np.concatenate(offsets)
         self._f_nz = P * K * D
         self._f_nr = P * D if self._A_r is not None else 0
-        self._f_S = -0.5 * self._s_sum
 
     def step(self, x: np.ndarray, h: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray | None]:
         """(h, mapped state) for one state x (D,): the hot path of mixed teleoperation.
 
-        With ``h`` given (the operator's, from the wire) only Eqs. 13-15 are computed. After the
-        one fused product, the few numbers left (P*K log-weights, P frames' states) are handled
-        as Python floats: on arrays this small each numpy call costs more than its arithmetic."""
-        u = self._f_M @ x
-        u -= self._f_c  # Eqs. 13-14 and the whitening, for every frame at once
-        nz, nr = self._f_nz, self._f_nr
-        if self._s_quat:
-            hemi = u[nz + nr :].tolist()
-            if max(hemi) < 0.0:
-                # every local quaternion on the far side: x's quaternion is the other sign of
-                # the same rotation (e.g. w ~ 0); -q flips them all back, the result is the same
-                x = x.copy()
-                x[self._q] = -x[self._q]
-                u = self._f_M @ x
-                u -= self._f_c
-                hemi = u[nz + nr :].tolist()
-            if min(hemi) < 0.0:
-                return self._step_general(x, h)
-        P, K = self.P, self.K
-        if h is None:
-            z = u[:nz]
-            logp = (self._f_S @ (z * z) + self._s_logw).tolist()  # log pi_i N(.) per (frame, state)
-            top = max(logp)
-            e = [math.exp(v - top) for v in logp]
-            w = [sum(e[j * K : (j + 1) * K]) for j in range(P)]  # Eq. 11, up to a common factor
-            total = sum(w)
-            h = np.array([v / total for v in w])  # Eq. 12
-        if not nr:
-            return h, None
-        per = u[nz : nz + nr].reshape(P, self.D)
-        out = h @ per  # Eq. 15
-        if self._s_quat:
-            qs = self._q
-            q = per[:, qs]
-            qo = out[qs]
-            if min((q @ qo).tolist()) < 0.0:  # robot-side quaternions disagree in sign
-                return self._step_general(x, h)
-            w0, w1, w2, w3 = qo.tolist()
-            out[qs] = qo * (1.0 / math.sqrt(w0 * w0 + w1 * w1 + w2 * w2 + w3 * w3))
-        return h, out
+        With ``h`` given (the operator's, from the wire) only Eqs. 13-15 are computed. One
+        compiled call (:func:`_fused_step`) does the common case; a local quaternion off its
+        learned hemisphere takes the explicit path."""
+        x = np.array(x, dtype=float)  # a copy: the compiled step may flip its quaternion
+        h_out = np.empty(self.P)
+        out = np.empty(self.D)
+        given = h is not None
+        if given:
+            h_out[:] = h
+        q0, q1 = (self._q.start, self._q.stop) if self._s_quat else (0, 0)
+        if not _fused_step(self._f_M, self._f_c, x, self._s_logw, self.K, self.P, self.D, self._f_nr > 0,
+                           q0, q1, given, h_out, out):
+            return self._step_general(x, h_out if given else None)
+        return h_out, (out if self._f_nr else None)
 
     def _step_general(self, x: np.ndarray, h: np.ndarray | None) -> tuple[np.ndarray, np.ndarray | None]:
         """The same with explicit hemisphere flips (a local quaternion off its learned side)."""
