@@ -165,6 +165,17 @@ class ArmCore:
         self._out = np.empty(impedance.N_OUT)
         self._perception = FramePerception(c.frame_noise_pos_std, c.frame_noise_rot_std, c.frame_bias_pos, c.frame_bias_rot, c.seed)
         self.reset(c.q0)
+        self._compile_kernel()
+
+    def _compile_kernel(self) -> None:
+        """Compile (or load from Numba's disk cache) the control law now, on the real argument
+        types: the first call in a process costs ~0.5 s, which must not land in a control tick."""
+        pm, pd = self.pin_model, self.pin_data
+        q, dq = self._qpos_arm.copy(), self._qvel_arm.copy()
+        tau_g = _gravity(pm, pd, q)
+        J = _frame_jacobian(pm, pd, q, self._fid, _LOCAL_WORLD_ALIGNED)
+        arm_torques(_se3_to_xyzquat(self._tool_placement), J, dq, tau_g, np.zeros(13), self._KD_hold, self._params,
+                    0.0, True, np.empty(impedance.N_OUT))
 
     # ----------------------------------------------------------------- state
 

@@ -22,6 +22,7 @@ import numpy as np
 
 from fathom.tphsmm import TPHSMM, Frame
 from fathom.tphsmm import quaternion as quat
+from fathom.tphsmm.mapping import compile_kernels
 from fathom.wire.messages import (
     ArmState,
     ArmTarget,
@@ -66,6 +67,7 @@ class EngineCore:
     def __init__(self, config: EngineConfig | None = None, model: TPHSMM | None = None):
         self.config = config or EngineConfig()
         c = self.config
+        compile_kernels()  # the frame mapper's compiled step, before the first mixed tick
         self._Kmix = np.diag(c.mixed_stiffness)
         self._Dmix = np.diag(c.mixed_damping)
         self.mode = HOLD

@@ -91,6 +91,13 @@ def _fused_step(M, c, x, logw, K, P, D, robot, q0, q1, given, h, out):
     return True
 
 
+def compile_kernels() -> None:
+    """Compile (or load from Numba's disk cache) the one-sample step now: the first call in a
+    process costs ~0.5 s, which a service must not pay inside a control tick."""
+    z2, z1 = np.zeros((3, 1)), np.zeros(1)
+    _fused_step(z2, np.zeros(3), z1, z1, 1, 1, 1, True, 0, 0, False, np.empty(1), np.empty(1))
+
+
 class FrameMapper:
     """h_t and the mapped state for fixed operator and robot frame sets.
 
@@ -136,6 +143,7 @@ class FrameMapper:
         else:
             self._A_r = None
         self._prepare_single()
+        compile_kernels()  # microseconds after the first time in a process
 
     def _prepare_single(self) -> None:
         """Flat block matrices for one sample at a time: a few dense products in all."""
