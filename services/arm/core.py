@@ -27,7 +27,7 @@ from .config import ArmConfig
 from . import impedance
 from .impedance import WrenchLimits, arm_torques
 from .perception import FramePerception
-from .quat import quat_conj, quat_from_matrix, quat_mul, quat_normalize
+from fathom.tphsmm import quaternion as quat
 
 MODES = ("mixed", "autonomous", "hold", "direct")
 
@@ -134,7 +134,7 @@ class ArmCore:
         self._b_handle = self.mj_model.body(scene.HANDLE_BODY).id
         base_site = self.mj_model.site(scene.BASE_SITE).id
         mujoco.mj_kinematics(self.mj_model, self.mj_data)
-        self.base_pose = np.concatenate([self.mj_data.site_xpos[base_site], quat_from_matrix(self.mj_data.site_xmat[base_site].reshape(3, 3))])
+        self.base_pose = np.concatenate([self.mj_data.site_xpos[base_site], quat.from_rotation_matrix(self.mj_data.site_xmat[base_site].reshape(3, 3))])
 
         self._limits = WrenchLimits(c.max_pos_error, c.max_rot_error, c.max_force, c.max_moment)
         self._K_default, self._D_default = np.diag(c.default_stiffness), np.diag(c.default_damping)
@@ -366,7 +366,7 @@ class ArmCore:
         # MuJoCo weld data: anchor(3), relpose pos(3) + quat(4) of body2 in body1, torquescale
         m.eq_data[self._weld, 0:3] = 0.0
         m.eq_data[self._weld, 3:6] = R1.T @ (p2 - p1)
-        m.eq_data[self._weld, 6:10] = quat_normalize(quat_mul(quat_conj(q1), q2))
+        m.eq_data[self._weld, 6:10] = quat.normalize(quat.mul(quat.conj(q1), q2))
         d.eq_active[self._weld] = 1
         self._weld_on = True
         self._dwell = 0.0

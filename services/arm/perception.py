@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .quat import quat_exp, quat_mul, quat_normalize
+from fathom.tphsmm import quaternion as quat
 
 
 class FramePerception:
@@ -18,15 +18,15 @@ class FramePerception:
         self._rot_std = float(rot_std)
         # bias as a small rigid transform applied on the world side of the true pose
         self._bias_pos = np.asarray(bias_pos, dtype=float)
-        self._bias_q = quat_exp(0.5 * np.asarray(bias_rot, dtype=float))
+        self._bias_q = quat.exp(0.5 * np.asarray(bias_rot, dtype=float))
         self._rng = np.random.default_rng(seed)
 
     def perceive(self, true_pose: np.ndarray) -> np.ndarray:
         true_pose = np.asarray(true_pose, dtype=float)
         p = true_pose[:3] + self._bias_pos + self._rng.normal(0.0, self._pos_std, 3) if self._pos_std else true_pose[:3] + self._bias_pos
-        dq = quat_exp(0.5 * self._rng.normal(0.0, self._rot_std, 3)) if self._rot_std else _IDENTITY
+        dq = quat.exp(0.5 * self._rng.normal(0.0, self._rot_std, 3)) if self._rot_std else _IDENTITY
         # orientation error about the frame's own origin: q = dq * bias * q_true
-        q = quat_normalize(quat_mul(quat_normalize(quat_mul(dq, self._bias_q)), true_pose[3:]))
+        q = quat.normalize(quat.mul(quat.normalize(quat.mul(dq, self._bias_q)), true_pose[3:]))
         if q[0] < 0.0:
             q = -q
         return np.concatenate([p, q])

@@ -19,7 +19,7 @@ from typing import Mapping
 
 import numpy as np
 
-from .quat import pose_compose, quat_about_axis, quat_normalize
+from fathom.tphsmm import quaternion as quat
 
 ARM_JOINTS = ("j1", "j2", "j3", "j4", "j5", "j6")
 ARM_LINKS = ("link1", "link2", "link3", "link4", "link5", "link6")
@@ -61,7 +61,7 @@ def as_pose(value, what: str = "pose") -> np.ndarray:
     if p.shape != (7,) or not np.all(np.isfinite(p)):
         raise ValueError(f"{what}: expected 7 finite numbers [x y z qw qx qy qz], got {value!r}")
     try:
-        q = quat_normalize(p[3:])
+        q = quat.normalize(p[3:])
     except ValueError as exc:
         raise ValueError(f"{what}: {exc}") from None
     return np.concatenate([p[:3], q])
@@ -69,14 +69,14 @@ def as_pose(value, what: str = "pose") -> np.ndarray:
 
 def grasp_pose(valve_pose, turn: float = 0.0) -> np.ndarray:
     """World tool pose that grasps the handle of a valve at ``valve_pose`` turned by ``turn`` rad."""
-    turned = pose_compose(as_pose(valve_pose, "valve_pose"), np.concatenate([np.zeros(3), quat_about_axis([0, 0, 1], turn)]))
-    return pose_compose(turned, GRASP_IN_VALVE)
+    turned = quat.pose_compose(as_pose(valve_pose, "valve_pose"), np.concatenate([np.zeros(3), quat.from_axis_angle([0, 0, 1], turn)]))
+    return quat.pose_compose(turned, GRASP_IN_VALVE)
 
 
 def pregrasp_pose(valve_pose, standoff: float) -> np.ndarray:
     """Grasp pose backed off by ``standoff`` metres along the valve axis (towards the arm)."""
-    v = pose_compose(as_pose(valve_pose, "valve_pose"), np.array([0.0, 0.0, standoff, 1.0, 0.0, 0.0, 0.0]))
-    return pose_compose(v, GRASP_IN_VALVE)
+    v = quat.pose_compose(as_pose(valve_pose, "valve_pose"), np.array([0.0, 0.0, standoff, 1.0, 0.0, 0.0, 0.0]))
+    return quat.pose_compose(v, GRASP_IN_VALVE)
 
 
 def buoyancy_map(buoyancy: float | Mapping[str, float]) -> dict[str, float]:

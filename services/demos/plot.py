@@ -6,7 +6,7 @@ from pathlib import Path
 
 import numpy as np
 
-from fathom.services.arm.quat import pose_compose, pose_inverse
+from fathom.tphsmm.quaternion import pose_compose, pose_inverse
 
 
 def plot_dataset(data: dict, path: str | Path) -> Path:

@@ -10,7 +10,9 @@ from fathom.services.arm.config import ArmConfig
 from fathom.services.arm.core import ArmCore, Target
 from fathom.services.arm.headless import run_headless
 from fathom.services.arm.impedance import WrenchLimits, impedance_wrench
-from fathom.services.arm.quat import quat_about_axis, quat_angle, quat_mul
+from fathom.tphsmm.quaternion import angle_between as quat_angle
+from fathom.tphsmm.quaternion import from_axis_angle as quat_about_axis
+from fathom.tphsmm.quaternion import mul as quat_mul
 
 LOOSE = WrenchLimits(10.0, 10.0, 1e9, 1e9)
 

@@ -8,7 +8,10 @@ import pytest
 
 from fathom.services.arm import scene
 from fathom.services.arm.core import ArmCore, Target
-from fathom.services.arm.quat import quat_about_axis, quat_conj, quat_log, quat_mul
+from fathom.tphsmm.quaternion import conj as quat_conj
+from fathom.tphsmm.quaternion import from_axis_angle as quat_about_axis
+from fathom.tphsmm.quaternion import log as quat_log
+from fathom.tphsmm.quaternion import mul as quat_mul
 
 
 def test_handle_pose_is_valve_times_turn_times_grasp():

@@ -185,3 +185,16 @@ def tangent_jacobian(q: np.ndarray) -> np.ndarray:
             [y, -x, w],
         ]
     )
+
+
+def pose_compose(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """a o b for 7-vector poses [p, q wxyz]: b expressed in a's frame, result in a's parent."""
+    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    return np.concatenate([a[:3] + to_rotation_matrix(a[3:]) @ b[:3], normalize(mul(a[3:], b[3:]))])
+
+
+def pose_inverse(a: np.ndarray) -> np.ndarray:
+    """The pose b with a o b = identity."""
+    a = np.asarray(a, dtype=float)
+    qc = conj(normalize(a[3:]))
+    return np.concatenate([-(to_rotation_matrix(qc) @ a[:3]), qc])
