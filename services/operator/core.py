@@ -47,7 +47,7 @@ class OperatorCore:
         if plan.mode == "direct":
             if robot_valve is None:
                 raise ValueError("direct teleoperation needs the robot's valve pose (what the video shows)")
-            self.direct = MoveAndWait(robot_valve, HOME_TOOL_POSE, seed=plan.seed)
+            self.direct = MoveAndWait(robot_valve, HOME_TOOL_POSE, seed=plan.seed, reaction_s=plan.reaction_s)
         self._period = 1.0 / plan.rate_hz
         self._next = self.t_start
         self._seq = 0

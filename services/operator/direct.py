@@ -44,6 +44,8 @@ class MoveAndWait:
         self._t0 = 0.0
         self._t_end = 0.0
         self._seen: list[tuple[float, np.ndarray, bool, float, float]] = []  # (t_arrival, pose, grasped, angle, speed)
+        self._rest_at: float | None = None  # when the picture first showed the arm at rest after the last move
+        self._slow_before = False  # the previous picture since the move ended showed it at rest
         self.moves = 0
         self.directions: list[np.ndarray] = []
 
@@ -58,14 +60,26 @@ class MoveAndWait:
 
     def on_feedback(self, now: float, tool_pose, tool_twist, grasped: bool, valve_angle: float) -> None:
         speed = float(np.linalg.norm(np.asarray(tool_twist[:3])))
+        if now > self._t_end:  # pictures of the arm after the move was commanded to its end
+            slow = speed < self.settle_speed
+            if not slow:
+                self._rest_at = None  # still (or again) moving
+            elif self._slow_before and self._rest_at is None:
+                self._rest_at = now  # two pictures in a row show it at rest
+            self._slow_before = slow
         self._seen.append((now, np.asarray(tool_pose, dtype=float), grasped, float(valve_angle), speed))
         if len(self._seen) > 50:
             del self._seen[:-50]
 
     def _settled(self, now: float) -> bool:
-        """The picture shows the arm at rest, in frames that arrived after the move ended."""
-        after = [s for s in self._seen if s[0] >= self._t_end + self.reaction_s]
-        return len(after) >= 2 and all(s[4] < self.settle_speed for s in after[-2:])
+        """reaction_s have passed since the (delayed) picture showed the arm at rest after the
+        last move ended: the time to judge the picture and decide the next move."""
+        return self._rest_at is not None and now >= self._rest_at + self.reaction_s
+
+    def _started(self, now: float, duration: float) -> None:
+        """A move (or a wait, with duration 0) begins now: watch for rest after it ends."""
+        self._t0, self._t_end = now, now + duration
+        self._rest_at, self._slow_before = None, False
 
     def _plan_move(self, now: float, target: np.ndarray) -> None:
         seen_pose = self._seen[-1][1]
@@ -86,7 +100,7 @@ class MoveAndWait:
         self._to = np.concatenate([self.command[:3] + step_p, quat.mul(quat.exp(step_r / 2), quat.align_hemisphere(self.command[3:], target[3:]))])
         if np.linalg.norm(step_p) > 1e-4:
             self.directions.append(step_p / np.linalg.norm(step_p))
-        self._t0, self._t_end = now, now + self.move_s
+        self._started(now, self.move_s)
         self.moves += 1
         self.phase = "move" if self.phase != "turn" else "turn-move"
 
@@ -113,7 +127,7 @@ class MoveAndWait:
                 step = min(self.turn_step, self.turn_total - angle)
                 self._from = self.command.copy()
                 self._to = np.concatenate([self.command[:3], quat.mul(quat.from_axis_angle(self.axis, step), self.command[3:])])
-                self._t0, self._t_end = now, now + self.move_s * 1.5
+                self._started(now, self.move_s * 1.5)
                 self.moves += 1
                 self.phase = "turn-move"
                 return self.command
@@ -121,7 +135,7 @@ class MoveAndWait:
             close = np.linalg.norm(pose[:3] - self.goal[:3]) < self.pos_tol and quat.angle_between(pose[3:], self.goal[3:]) < self.rot_tol
             if close:
                 self.phase = "wait"  # on the handle: the grasp closes by itself, keep still
-                self._t_end = now
+                self._started(now, 0.0)
                 return self.command
             self._plan_move(now, self.goal)
         return self.command

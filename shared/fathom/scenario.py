@@ -79,6 +79,8 @@ class OperatorPlan(_Strict):
     tremor_m: float = Field(default=0.002, ge=0.0)
     request_autonomous_at_s: float | None = Field(default=None, ge=0.0)
     confirm_after_restore: bool = False
+    reaction_s: float = Field(default=1.0, gt=0.0, le=30.0,
+                              description="direct mode: the person's time to judge the delayed picture of the arm at rest and decide the next move")
     seed: int = 0
 
 
