@@ -117,16 +117,17 @@ def _run_case(args) -> dict:
     os.environ.setdefault("MUJOCO_GL", "egl")
     from fathom.runner.sim import run_sim
 
-    scenario_json, seed = args
+    scenario_json, seed, video = args
     sc = Scenario.model_validate_json(scenario_json)
-    r = run_sim(sc, seed=seed)
+    r = run_sim(sc, seed=seed, video=video)
     d = asdict(r)
     d["modes"] = [list(m) for m in r.modes]
     return d
 
 
-def _run_cases(scenarios: list[tuple[Scenario, int]], workers: int, progress) -> list[dict]:
-    jobs = [(sc.model_dump_json(), seed) for sc, seed in scenarios]
+def _run_cases(scenarios: list[tuple[Scenario, int]], workers: int, progress, video: bool | None = None) -> list[dict]:
+    """``video``: False skips rendering the direct mode's camera (it only adds to the traffic)."""
+    jobs = [(sc.model_dump_json(), seed, video) for sc, seed in scenarios]
     results = []
     # fresh interpreters, not forks: a fork of a process that holds GL or Zenoh threads can
     # crash (EGL) or deadlock in the child
@@ -173,8 +174,10 @@ def cut_sweep(cases: int, workers: int, progress, seed: int = 0) -> dict:
             "failures": [r["reason"] for r in res if not r["success"]][:10], "runs": res}
 
 
-def teleop_comparison(trials: int, workers: int, progress, seed: int = 0) -> dict:
-    """Sects. 5.4-5.5: direct teleop with video over GEO (move-and-wait) vs mixed teleop."""
+def teleop_comparison(trials: int, workers: int, progress, seed: int = 0, reactions: tuple[float, ...] = ()) -> dict:
+    """Sects. 5.4-5.5: direct teleop with video over GEO (move-and-wait) vs mixed teleop.
+    ``reactions``: other reaction times of the simulated direct-teleop person to rerun its
+    trials with (without video), to show how much the speed-up owes to that one parameter."""
     rng = np.random.default_rng(seed + 13)
     valves = [_moved_valve(rng, load_scenario("mixed-geo").scene.operator_valve, 0.08, 15.0) for _ in range(trials)]
     out = {}
@@ -201,6 +204,18 @@ def teleop_comparison(trials: int, workers: int, progress, seed: int = 0) -> dic
     if out["direct"]["time_s_mean"] and out["mixed"]["time_s_mean"]:
         out["speedup_whole_task"] = out["direct"]["time_s_mean"] / out["mixed"]["time_s_mean"]
     out["paper"] = {"direct_s": [58.9, 24.4], "mixed_s": [5.69, 1.9]}
+    base = load_scenario("direct-geo")
+    rows = []
+    for reaction in reactions:
+        op = base.operator.model_copy(update={"reaction_s": reaction})
+        scs = [(base.model_copy(update={"operator": op, "scene": base.scene.model_copy(update={"robot_valve": v}), "name": f"direct-r{reaction}-{i}"}), seed + i)
+               for i, v in enumerate(valves)]
+        progress(f" direct, reaction {reaction} s: {trials} trials (no video)")
+        res = _run_cases(scs, workers, progress, video=False)
+        reach = _mean([r["grasp_time_s"] for r in res if r["success"] and r["grasp_time_s"] is not None])
+        rows.append({"reaction_s": reaction, "direct_reach_s_mean": reach,
+                     "speedup": reach / out["mixed"]["reach_s_mean"] if reach and out["mixed"]["reach_s_mean"] else None})
+    out["reaction_sensitivity"] = rows
     return out
 
 
@@ -252,7 +267,7 @@ def run_eval(quick: bool = False, out_base: Path = ROOT / "eval", workers: int =
     progress(f"[eval] 4/7 link cut at a random moment, {n['cut_cases']} cases (Sect. 5.6)")
     results["cut"] = cut_sweep(n["cut_cases"], workers, progress, seed)
     progress(f"[eval] 5/7 direct vs mixed over GEO, {n['teleop_trials']} trials each (Sects. 5.4-5.5)")
-    results["teleop"] = teleop_comparison(n["teleop_trials"], workers, progress, seed)
+    results["teleop"] = teleop_comparison(n["teleop_trials"], workers, progress, seed, reactions=() if quick else (0.5, 1.0, 2.0))
     progress("[eval] 6/7 bandwidth per link profile")
     results["bandwidth"] = bandwidth_by_profile(workers, progress, seed, quick)
     progress("[eval] 7/7 fitting and replanning times")
@@ -421,6 +436,20 @@ def report_md(r: dict) -> str:
         "chords, of the operator's hand and of the robot's tool) does not reproduce the paper's coarse direct",
         "motions, since the volunteers' exploratory corrections are not modelled.",
         "",
+    ]
+    sens = tele.get("reaction_sensitivity") or []
+    if len(sens) > 1:
+        lines += [
+            "The direct time is mostly moves and waits, so it scales with the person's reaction time (the time to",
+            "judge the delayed picture of the arm at rest and decide the next move; 1 s by default, not fitted to",
+            "the paper). The same trials, direct mode without its video (which only adds traffic), per reaction time:",
+            "",
+            "| reaction (s) | direct reach (s) | speed-up |",
+            "|---:|---:|---:|",
+        ]
+        lines += [f"| {row['reaction_s']:.1f} | {_fmt(row['direct_reach_s_mean'], '.1f')} | {_fmt(row['speedup'], '.1f')}x |" for row in sens]
+        lines.append("")
+    lines += [
         "![teleop](teleop.png)",
         "",
         "## 6. Bandwidth per link profile (mixed mode)",
