@@ -25,7 +25,10 @@ def test_eval_quick_meets_the_targets_it_covers(tmp_path):
     assert saved["rmse"]["test_pos_m"] <= 0.053
     # Sect. 4: the planar autonomous reproductions
     assert all(v["autonomous_success"] == 1.0 for v in saved["planar"].values())
-    # Sects. 5.4-5.5: mixed faster than direct (the simulated person: ~5x; target 5x, see report)
+    # Sects. 5.4-5.5: mixed >= 5x faster than direct over GEO, to the handle (the paper's measure);
+    # the simulated person gives 6.1x on these 4 trials (5.8x on the full eval's 15)
     assert saved["teleop"]["mixed"]["success_rate"] == 1.0
-    assert saved["teleop"]["speedup"] >= 3.0  # reach to the handle, the paper's measure
+    assert saved["teleop"]["direct"]["success_rate"] == 1.0
+    assert saved["teleop"]["speedup"] >= 5.0
+    assert saved["checks"]["speedup"] is True
     assert results["wall_s"] < 600
