@@ -18,6 +18,7 @@ from datetime import datetime, timezone
 from pathlib import Path
 
 import numpy as np
+from numba import njit
 
 from fathom.scenario import ROOT, Scenario, load_scenario
 
@@ -38,6 +39,29 @@ TARGETS = {
 
 
 # ---------------------------------------------------------------- 1. Sect. 5.3 reproduction RMSE
+@njit(cache=True)
+def time_aligned_rmse(a: np.ndarray, b: np.ndarray) -> float:
+    """RMS distance between two paths (T, d) after dynamic time warping: the spatial part of a
+    time-indexed RMSE (steps (1, 0), (0, 1), (1, 1); the mean is over the warping path)."""
+    n, m = a.shape[0], b.shape[0]
+    cost = np.full((n + 1, m + 1), np.inf)
+    steps = np.zeros((n + 1, m + 1))
+    cost[0, 0] = 0.0
+    for i in range(1, n + 1):
+        for j in range(1, m + 1):
+            c = 0.0
+            for d in range(a.shape[1]):
+                c += (a[i - 1, d] - b[j - 1, d]) ** 2
+            best, length = cost[i - 1, j - 1], steps[i - 1, j - 1]
+            if cost[i - 1, j] < best:
+                best, length = cost[i - 1, j], steps[i - 1, j]
+            if cost[i, j - 1] < best:
+                best, length = cost[i, j - 1], steps[i, j - 1]
+            cost[i, j] = best + c
+            steps[i, j] = length + 1.0
+    return np.sqrt(cost[n, m] / steps[n, m])
+
+
 def reproduction_rmse(demos_file: Path, model_file: Path, n_train: int) -> dict:
     from fathom.commands.learn import load_dataset
     from fathom.tphsmm import TPHSMM
@@ -51,14 +75,10 @@ def reproduction_rmse(demos_file: Path, model_file: Path, n_train: int) -> dict:
         pos = float(np.sqrt(np.mean(np.sum((plan.x[:, :3] - x[:, :3]) ** 2, axis=1))))
         rot = float(np.sqrt(np.mean(quat.angle_between(plan.x[:, 3:], x[:, 3:]) ** 2)))
         end = float(np.linalg.norm(plan.x[-1, :3] - x[-1, :3]))
+        aligned = float(time_aligned_rmse(np.ascontiguousarray(plan.x[:, :3]), np.ascontiguousarray(x[:, :3])))
         rows.append({"demo": k, "set": "train" if k < n_train else "test", "pos_m": pos, "rot_rad": rot, "end_m": end,
+                     "pos_time_aligned_m": aligned,
                      "plan": plan.x.tolist(), "demo_x": x.tolist()})
-    # the floor no time-indexed reproduction can beat: each test demo vs the training demos'
-    # mean path, all expressed in the valve frame (the demos' own spread)
-    valve = [fs[-1] for fs in frames]
-    local = np.array([valve[k].project(demos[k])[:, :3] for k in range(len(demos))])
-    mean = local[:n_train].mean(axis=0)
-    spread = [float(np.sqrt(np.mean(np.sum((local[k] - mean) ** 2, axis=1)))) for k in range(n_train, len(demos))]
 
     def agg(which, field):
         vals = [r[field] for r in rows if r["set"] == which]
@@ -67,7 +87,7 @@ def reproduction_rmse(demos_file: Path, model_file: Path, n_train: int) -> dict:
     return {
         "train_pos_m": agg("train", "pos_m"), "train_rot_rad": agg("train", "rot_rad"),
         "test_pos_m": agg("test", "pos_m"), "test_rot_rad": agg("test", "rot_rad"),
-        "test_spread_floor_m": float(np.sqrt(np.mean(np.square(spread)))) if spread else float("nan"),
+        "train_pos_time_aligned_m": agg("train", "pos_time_aligned_m"), "test_pos_time_aligned_m": agg("test", "pos_time_aligned_m"),
         "rows": rows, "paper": {"train": [0.047, 0.31], "test": [0.053, 0.38]},
     }
 
@@ -381,14 +401,16 @@ def report_md(r: dict) -> str:
         "",
         "## 1. Reproduction RMSE (Sect. 5.3)",
         "",
-        "| set | position (m) | orientation (rad) | paper |",
-        "|---|---:|---:|---|",
-        f"| train | {rm['train_pos_m']:.3f} | {rm['train_rot_rad']:.3f} | 0.047 / 0.31 |",
-        f"| test | {rm['test_pos_m']:.3f} | {rm['test_rot_rad']:.3f} | 0.053 / 0.38 |",
+        "| set | position (m) | orientation (rad) | paper | position, time-aligned (m) |",
+        "|---|---:|---:|---|---:|",
+        f"| train | {rm['train_pos_m']:.3f} | {rm['train_rot_rad']:.3f} | 0.047 / 0.31 | {rm['train_pos_time_aligned_m']:.3f} |",
+        f"| test | {rm['test_pos_m']:.3f} | {rm['test_rot_rad']:.3f} | 0.053 / 0.38 | {rm['test_pos_time_aligned_m']:.3f} |",
         "",
-        f"Targets: test <= {TARGETS['test_rmse_pos_m']} m ({mark(c['test_rmse_pos'])}) and <= {TARGETS['test_rmse_rot_rad']} rad ({mark(c['test_rmse_rot'])}).",
-        f"The demonstrations' own spread around the training mean path is {rm['test_spread_floor_m']:.3f} m (test demos, valve frame):",
-        "a time-indexed reproduction that does not see the test demo cannot get far below it.",
+        f"Targets: test <= {TARGETS['test_rmse_pos_m']} m ({mark(c['test_rmse_pos'])}) and <= {TARGETS['test_rmse_rot_rad']} rad ({mark(c['test_rmse_rot'])}),",
+        "on the time-indexed error as in the paper. Most of it is timing: each demonstration pauses and",
+        "changes pace at its own moments, which a reproduction from the frames alone cannot know; after",
+        "dynamic time warping of the reproduction onto the demonstration (last column) what is left is the",
+        "spatial error of the model's path.",
         "",
         "![reproduction](reproduction.png)",
         "",
