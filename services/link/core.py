@@ -32,12 +32,12 @@ class Delivery:
 
 
 class LinkCore:
-    def __init__(self, profile: Profile, now: float, seed: int = 0, keep_dropped: bool = False):
+    def __init__(self, profile: Profile, now: float, seed: int = 0, keep_dropped: bool = False, bin_s: float = 1.0):
         self.seed = seed
         self.t_start = now
         self._now = now
         self._generation = 0
-        self.accounting = Accounting(now)
+        self.accounting = Accounting(now, bin_s=bin_s)  # bin_s: the delivery timeline's bins
         self.shapers: dict[str, DirectionShaper] = {}
         self.outages: OutageSchedule | None = None
         # With keep_dropped: (direction, item, cause) of every message dropped after it was
@@ -144,6 +144,7 @@ class LinkCore:
         now = max(now, self._now)
         body = dict(
             profile=self.profile.name,
+            t_start=self.t_start,
             elapsed_s=now - self.t_start,
             state=self.state(now),
             directions=self.accounting.snapshot(timeline=timeline),

@@ -255,15 +255,35 @@ def _mean_bandwidth(results: list[dict]) -> dict:
     return out
 
 
+BANDWIDTH_MODES = ("mixed", "autonomous", "direct")
+
+
 def bandwidth_by_profile(workers: int, progress, seed: int = 0, quick: bool = False) -> dict:
-    """Mixed-mode traffic on each link profile (one run each), plus the direct baseline on GEO."""
+    """Traffic per engine mode on each link profile, from the link's accounting: a mixed run,
+    a run whose operator asks for autonomy at the start (autonomous with the link up), and the
+    direct baseline with its video; each mode's kbit/s is read from the run's delivery timeline
+    while the engine was in it."""
+    from fathom.services.link.profile import load_profile
+
     profiles = ["lab", "geo-vsat", "leo"] if quick else ["lab", "geo-vsat", "leo", "l-band", "degraded"]
-    base = load_scenario("mixed-geo")
-    scs = [(base.model_copy(update={"link": base.link.model_copy(update={"profile": f"netem/{p}.yaml"}), "name": f"bw-{p}"}), seed)
-           for p in profiles]
-    res = _run_cases(scs, workers, progress)
-    return {p: {"success": r["success"], **{d: r["bandwidth"].get(d, {}).get("kbit_s_mean", 0.0) for d in ("uplink", "downlink")}}
-            for p, r in zip(profiles, res)}
+    mixed, direct = load_scenario("mixed-geo"), load_scenario("direct-geo")
+    auto = mixed.model_copy(update={"operator": mixed.operator.model_copy(update={"request_autonomous_at_s": 0.5})})
+    runs = {"mixed": mixed, "autonomous": auto, "direct": direct}
+    scs = [(sc.model_copy(update={"link": sc.link.model_copy(update={"profile": f"netem/{p}.yaml"}), "name": f"bw-{mode}-{p}"}), seed)
+           for p in profiles for mode, sc in runs.items()]
+    res = iter(_run_cases(scs, workers, progress))
+    out = {}
+    for p in profiles:
+        prof = load_profile(ROOT / "netem" / f"{p}.yaml")
+        row = {"capacity_kbps": {d: prof.direction(d).bandwidth_kbps for d in ("uplink", "downlink")}}
+        for mode in runs:
+            r = next(res)
+            m = r["bandwidth_by_mode"].get(mode, {})
+            row[mode] = {"success": r["success"], "seconds": m.get("seconds", 0.0),
+                         "uplink": m.get("uplink_kbit_s", 0.0), "downlink": m.get("downlink_kbit_s", 0.0),
+                         "grasp_time_s": r["grasp_time_s"]}
+        out[p] = row
+    return out
 
 
 # ---------------------------------------------------------------- report
@@ -370,16 +390,22 @@ def figures(r: dict, out: Path) -> None:
     fig.tight_layout()
     fig.savefig(out / "teleop.png", dpi=100)
     plt.close(fig)
-    # bandwidth per profile
+    # bandwidth per mode and profile, against the link's capacity
     bw = r["bandwidth"]
-    fig, ax = plt.subplots(figsize=(7, 3.6))
     names = list(bw)
     x = np.arange(len(names))
-    ax.bar(x - 0.2, [bw[p]["uplink"] for p in names], 0.4, label="uplink")
-    ax.bar(x + 0.2, [bw[p]["downlink"] for p in names], 0.4, label="downlink")
-    ax.set_xticks(x, names)
-    ax.set_ylabel("mean kbit/s (mixed mode)")
-    ax.legend()
+    fig, axes = plt.subplots(1, 2, figsize=(12, 3.8), sharey=True)
+    for ax, direction in zip(axes, ("uplink", "downlink")):
+        for k, mode in enumerate(BANDWIDTH_MODES):
+            ax.bar(x + (k - 1) * 0.27, [max(bw[p][mode][direction], 1e-3) for p in names], 0.27, label=mode)
+        caps = [bw[p]["capacity_kbps"][direction] for p in names]
+        ax.scatter([i for i, c in enumerate(caps) if c], [c for c in caps if c], marker="_", s=900, color="k", label="link capacity")
+        ax.set_yscale("log")
+        ax.set_ylim(0.5, 3e4)
+        ax.set_xticks(x, names)
+        ax.set_title(direction)
+    axes[0].set_ylabel("mean kbit/s while in the mode")
+    axes[1].legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     fig.tight_layout()
     fig.savefig(out / "bandwidth.png", dpi=100)
     plt.close(fig)
@@ -474,13 +500,24 @@ def report_md(r: dict) -> str:
     lines += [
         "![teleop](teleop.png)",
         "",
-        "## 6. Bandwidth per link profile (mixed mode)",
+        "## 6. Bandwidth per mode and link profile",
         "",
-        "| profile | success | uplink kbit/s | downlink kbit/s |",
-        "|---|---|---:|---:|",
+        "Mean kbit/s up / down while the engine was in each mode, from the link's accounting (messages as",
+        "delivered, with authentication envelopes and the modem overhead): a mixed run, a run whose",
+        "operator asks for autonomy at its start (autonomous with the link up) and the direct baseline",
+        "with its 25 fps video. Direct mode also gives the time to the handle (s); * marks a failed run.",
+        "",
+        "| profile | capacity up / down | mixed | autonomous | direct | direct reach (s) |",
+        "|---|---:|---:|---:|---:|---:|",
     ]
+
+    def cap(v):
+        return "unlimited" if v is None else f"{v:g}"
+
     for p, v in r["bandwidth"].items():
-        lines.append(f"| {p} | {v['success']} | {v['uplink']:.1f} | {v['downlink']:.1f} |")
+        cells = [f"{v[m]['uplink']:.1f} / {v[m]['downlink']:.1f}{'' if v[m]['success'] else ' *'}" for m in BANDWIDTH_MODES]
+        lines.append(f"| {p} | {cap(v['capacity_kbps']['uplink'])} / {cap(v['capacity_kbps']['downlink'])} | {' | '.join(cells)} | "
+                     f"{_fmt(v['direct']['grasp_time_s'], '.1f')} |")
     b = r["bench_core"]
     lines += [
         "",

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import bisect
 import json
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
@@ -24,6 +25,7 @@ class ScenarioResult:
     direction_change_rad: float | None = None  # operator's hand: mean change of direction per 1 cm (Fig. 11)
     tool_direction_change_rad: float | None = None  # the same for the robot's tool
     bandwidth: dict = field(default_factory=dict)  # per direction: bytes, messages, kbit/s mean
+    bandwidth_by_mode: dict = field(default_factory=dict)  # per engine mode: seconds, kbit/s per direction (sim)
     wall_s: float = 0.0
     sim_s: float = 0.0
     seed: int = 0
@@ -51,4 +53,36 @@ def summarize_bandwidth(stats: dict) -> dict:
             keys[key] = {"bytes": b, "messages": int(delivered.get("messages", 0))}
             total_bytes += b
         out[direction] = {"bytes": total_bytes, "kbit_s_mean": 8 * total_bytes / elapsed / 1000.0, "keys": keys}
+    return out
+
+
+def bandwidth_by_mode(stats: dict, mode_changes: list[tuple[float, str]], t_end: float) -> dict:
+    """kbit/s per engine mode and direction, from the link's delivery timeline (``stats`` with
+    ``timeline``, on the clock of ``mode_changes``: (time the engine entered a mode, mode)).
+
+    Each timeline bin counts for the mode the engine was in at the bin's middle. Messages are
+    binned by their delivery, so the first bins of a mode may still carry a link latency's worth
+    of the mode before: use bins much shorter than the modes last."""
+    changes = sorted((float(t), m) for t, m in mode_changes)
+    if not changes:
+        return {}
+    starts = [t for t, _ in changes]
+    seconds: dict[str, float] = {}
+    for (t, m), t_next in zip(changes, starts[1:] + [max(t_end, starts[-1])]):
+        seconds[m] = seconds.get(m, 0.0) + (t_next - t)
+    t0 = float(stats.get("t_start", 0.0))
+    out = {m: {"seconds": s} for m, s in seconds.items()}
+    for direction, body in stats.get("directions", {}).items():
+        tl = body.get("timeline")
+        if not tl:
+            continue
+        bin_s = float(tl["bin_s"])
+        sent = dict.fromkeys(seconds, 0.0)
+        for t_s, n_bytes, *_ in tl["rows"]:
+            mid = t0 + t_s + 0.5 * bin_s
+            i = bisect.bisect_right(starts, mid) - 1
+            if i >= 0:
+                sent[changes[i][1]] += n_bytes
+        for m, s in seconds.items():
+            out[m][f"{direction}_kbit_s"] = 8.0 * sent[m] / s / 1000.0 if s > 0 else 0.0
     return out

@@ -15,7 +15,7 @@ from collections.abc import Callable
 
 import numpy as np
 
-from fathom.runner.result import ScenarioResult, summarize_bandwidth
+from fathom.runner.result import ScenarioResult, bandwidth_by_mode, summarize_bandwidth
 from fathom.scenario import Scenario
 from fathom.services.arm import scene
 from fathom.services.arm.core import ArmCore, Target
@@ -100,7 +100,7 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
     op_plan = sc.operator.model_copy(update={"seed": seed})
     operator = OperatorCore(op_plan, model, sc.scene.operator_valve, robot_valve=robot_valve)
     profile = load_profile(sc.path(sc.link.profile))
-    link = LinkCore(profile, 0.0, seed=sc.link.seed + seed)
+    link = LinkCore(profile, 0.0, seed=sc.link.seed + seed, bin_s=0.1)  # 0.1 s bins: traffic per engine mode
     direct = sc.operator.mode == "direct"
     camera = None
     if (direct if video is None else video):
@@ -238,6 +238,7 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
     if camera is not None:
         camera.close()
     sim_s = now
+    stats = link.stats(now, timeline=True)
     modes = [(t - t0_op, m, r) for t, m, r in engine.timeline]
     autonomous = any(m == "autonomous" for _, m, _ in modes)
     success = done_at is not None
@@ -257,7 +258,8 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
         operator_moves=operator.direct.moves if operator.direct is not None else None,
         direction_change_rad=direction_changes([p[:3] for _, p, _ in operator.pose_log]),
         tool_direction_change_rad=direction_changes(tool_path),
-        bandwidth=summarize_bandwidth(link.stats(now)), wall_s=time.perf_counter() - t_wall, sim_s=sim_s, seed=seed,
+        bandwidth=summarize_bandwidth(stats), bandwidth_by_mode=bandwidth_by_mode(stats, [(t, m) for t, m, _ in engine.timeline], now),
+        wall_s=time.perf_counter() - t_wall, sim_s=sim_s, seed=seed,
     )
 
 
