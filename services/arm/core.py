@@ -22,12 +22,12 @@ import numpy as np
 import pinocchio as pin
 from pydantic import ValidationError
 
-from . import scene
+from fathom.tphsmm import quaternion as quat
+
+from . import impedance, scene
 from .config import ArmConfig
-from . import impedance
 from .impedance import WrenchLimits, arm_torques
 from .perception import FramePerception
-from fathom.tphsmm import quaternion as quat
 
 MODES = ("mixed", "autonomous", "hold", "direct")
 
