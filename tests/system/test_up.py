@@ -104,6 +104,10 @@ def test_bandwidth_mixed_uplink_vs_direct_video(mixed, direct, runs):
     assert 0 < mixed_up * 8 < video
     table = compare_markdown([mixed[2], run_dir])
     assert "video kbit/s" in table and "1/" in table
+    # per engine mode, from the link's timeline: the video while direct, the operator's stream while mixed
+    assert result["bandwidth_by_mode"]["direct"]["downlink_kbit_s"] > 200.0
+    by_mode = mixed[1]["bandwidth_by_mode"]["mixed"]
+    assert by_mode["seconds"] > 2.0 and 20.0 < by_mode["uplink_kbit_s"] < 150.0
     assert not _leftovers(runs)
 
 

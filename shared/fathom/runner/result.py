@@ -25,7 +25,7 @@ class ScenarioResult:
     direction_change_rad: float | None = None  # operator's hand: mean change of direction per 1 cm (Fig. 11)
     tool_direction_change_rad: float | None = None  # the same for the robot's tool
     bandwidth: dict = field(default_factory=dict)  # per direction: bytes, messages, kbit/s mean
-    bandwidth_by_mode: dict = field(default_factory=dict)  # per engine mode: seconds, kbit/s per direction (sim)
+    bandwidth_by_mode: dict = field(default_factory=dict)  # per engine mode: seconds, kbit/s per direction
     wall_s: float = 0.0
     sim_s: float = 0.0
     seed: int = 0
@@ -64,7 +64,7 @@ def bandwidth_by_mode(stats: dict, mode_changes: list[tuple[float, str]], t_end:
     binned by their delivery, so the first bins of a mode may still carry a link latency's worth
     of the mode before: use bins much shorter than the modes last."""
     changes = sorted((float(t), m) for t, m in mode_changes)
-    if not changes:
+    if not changes or not any(body.get("timeline") for body in stats.get("directions", {}).values()):
         return {}
     starts = [t for t, _ in changes]
     seconds: dict[str, float] = {}

@@ -23,7 +23,7 @@ import numpy as np
 
 from fathom.bus import free_port, open_session
 from fathom.launch import Deployment, ServiceSpec
-from fathom.runner.result import ScenarioResult, summarize_bandwidth
+from fathom.runner.result import ScenarioResult, bandwidth_by_mode, summarize_bandwidth
 from fathom.scenario import ROOT, Scenario
 from fathom.services.arm import scene
 from fathom.tphsmm import quaternion as quat
@@ -303,5 +303,9 @@ def _result(sc: Scenario, watch: _Watch, reason: str, link_stats: dict, wall: fl
         grasp_time_s=None if watch.grasp is None else watch.grasp[0] - t0,
         grasp_pos_error_m=grasp_err[0], grasp_rot_error_deg=grasp_err[1], valve_angle_deg=angle,
         modes=modes, autonomous=autonomous, bandwidth=summarize_bandwidth(link_stats) if link_stats else {},
+        # the link's delivery timeline (1 s bins, its monotonic clock: the watcher's too) split
+        # where the watcher saw the engine change mode
+        bandwidth_by_mode=bandwidth_by_mode(link_stats, [(t, m) for t, m, _ in watch.modes],
+                                            float(link_stats.get("t_start", 0.0)) + float(link_stats.get("elapsed_s", 0.0))) if link_stats else {},
         wall_s=wall, sim_s=wall, seed=sc.operator.seed,
     )
