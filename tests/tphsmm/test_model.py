@@ -269,3 +269,19 @@ def test_one_sample_mapper_step_equals_the_batch_path(pose_model, pose_data):
             assert abs(np.linalg.norm(out1[3:]) - 1.0) < 1e-12
     assert 0 < explicit < 3 * len(xs)  # both paths ran
     np.testing.assert_allclose(mapper.importance(xs[5]), mapper.importance(xs[5:6])[0], atol=1e-9)
+
+
+def test_fit_warns_when_states_outnumber_what_the_demos_share(shared_data):
+    """Too many states for the demonstrations: some are learned from one demo only, whose
+    Gaussians cannot tell the frames apart. The fit says so and names them."""
+    import warnings
+
+    from fathom.tphsmm import FitWarning
+
+    demos, frames = _data02(shared_data)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", FitWarning)
+        TPHSMM(n_states=3, seed=0).fit(demos, frames)  # 4 demos, 3 states: every state shared
+    with pytest.warns(FitWarning, match=r"state\(s\) \[.*\] are visited by one demonstration only"):
+        m = TPHSMM(n_states=12, seed=0).fit(demos[:2], frames[:2])
+    assert m.n_states == 12  # still a model: the warning is advice

@@ -41,9 +41,11 @@ def load_dataset(path: Path):
 
 
 def run(args) -> int:
+    import sys
     import time
+    import warnings
 
-    from fathom.tphsmm import TPHSMM
+    from fathom.tphsmm import TPHSMM, FitWarning
 
     demos, frames, names, dt = load_dataset(args.demos)
     n = args.train or len(demos)
@@ -51,8 +53,12 @@ def run(args) -> int:
         raise ValueError(f"--train must be between 2 and {len(demos)}, got {n}")
     t0 = time.perf_counter()
     model = TPHSMM(n_states=args.states, seed=args.seed, dt=dt, task=args.task, frame_names=names)
-    model.fit(demos[:n], frames[:n])
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", FitWarning)
+        model.fit(demos[:n], frames[:n])
     ms = (time.perf_counter() - t0) * 1e3
+    for w in caught:
+        print(f"warning: {w.message}", file=sys.stderr)
     args.out.parent.mkdir(parents=True, exist_ok=True)
     model.save(args.out)
     print(f"learned {model!r} from {n} demos in {ms:.1f} ms ({model.n_iter_} EM iterations) -> {args.out}")

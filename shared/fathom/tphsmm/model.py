@@ -9,6 +9,7 @@ Per-run state (a forward variable, a mapper for a frame pair) lives beside it.
 from __future__ import annotations
 
 import hashlib
+import warnings
 from dataclasses import dataclass
 from functools import cached_property
 from pathlib import Path
@@ -252,6 +253,14 @@ class TPHSMM:
         inv = np.empty(K, dtype=int)
         inv[perm] = np.arange(K)
         labels = [inv[lab] for lab in labels]
+        lonely = _single_demo_states(labels, K, self.min_segment) if M > 1 else []
+        if lonely:
+            # kept (rejecting such fits made others worse), but said: such a state's Gaussian in
+            # each frame comes from one sample of the frames, so it cannot tell which frame matters
+            warnings.warn(
+                f"TPHSMM.fit: state(s) {lonely} are visited by one demonstration only: with new frames "
+                f"their products land between the frames' guesses; use fewer than {K} states or more "
+                "demonstrations", FitWarning, stacklevel=2)
 
         stats = hsmm.TemporalStats.empty(K)
         for lab in labels:
@@ -663,6 +672,19 @@ def _collapse_reason(labels: list[np.ndarray], K: int, M: int, min_segment: int)
         if longest[k] < min_segment:
             return f"state {k} never lasts {min_segment} steps"
     return None
+
+
+class FitWarning(UserWarning):
+    """A fit that succeeded but will generalise poorly."""
+
+
+def _single_demo_states(labels: list[np.ndarray], K: int, min_segment: int) -> list[int]:
+    """States that only one demo visits for at least ``min_segment`` steps."""
+    visitors = np.zeros(K, dtype=int)
+    for lab in labels:
+        seen = {state for state, dur in hsmm.segments(lab, min_segment) if dur >= min_segment}
+        visitors[sorted(seen)] += 1
+    return [int(k) for k in np.flatnonzero(visitors < 2)]
 
 
 def _temporal_order(labels: list[np.ndarray], K: int) -> np.ndarray:
