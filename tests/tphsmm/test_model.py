@@ -14,6 +14,8 @@ def _data02(shared_data):
     return demos, frames
 
 
+# k-means starts on 4 demos may leave a state to one demo: EM is still monotone, the fit warns
+@pytest.mark.filterwarnings("ignore::fathom.tphsmm.FitWarning")
 def test_em_log_likelihood_never_decreases(pose_model, shared_data):
     assert np.all(np.diff(pose_model.log_likelihood_) >= -1e-9 * np.abs(pose_model.log_likelihood_[:-1]))
     demos, frames = _data02(shared_data)
