@@ -194,6 +194,12 @@ def cut_sweep(cases: int, workers: int, progress, seed: int = 0) -> dict:
             "failures": [r["reason"] for r in res if not r["success"]][:10], "runs": res}
 
 
+def _trials(base: Scenario, valves: list, prefix: str, seed: int) -> list[tuple[Scenario, int]]:
+    """One scenario per robot valve pose, each with its own seed."""
+    return [(base.model_copy(update={"scene": base.scene.model_copy(update={"robot_valve": v}), "name": f"{prefix}-{i}"}), seed + i)
+            for i, v in enumerate(valves)]
+
+
 def teleop_comparison(trials: int, workers: int, progress, seed: int = 0, reactions: tuple[float, ...] = ()) -> dict:
     """Sects. 5.4-5.5: direct teleop with video over GEO (move-and-wait) vs mixed teleop.
     ``reactions``: other reaction times of the simulated direct-teleop person to rerun its
@@ -202,11 +208,8 @@ def teleop_comparison(trials: int, workers: int, progress, seed: int = 0, reacti
     valves = [_moved_valve(rng, load_scenario("mixed-geo").scene.operator_valve, 0.08, 15.0) for _ in range(trials)]
     out = {}
     for mode, name in (("direct", "direct-geo"), ("mixed", "mixed-geo")):
-        base = load_scenario(name)
-        scs = [(base.model_copy(update={"scene": base.scene.model_copy(update={"robot_valve": v}), "name": f"{mode}-{i}"}), seed + i)
-               for i, v in enumerate(valves)]
         progress(f" {mode}: {trials} trials")
-        res = _run_cases(scs, workers, progress)
+        res = _run_cases(_trials(load_scenario(name), valves, mode, seed), workers, progress)
         times = [r["time_to_complete_s"] for r in res if r["success"]]
         reach = [r["grasp_time_s"] for r in res if r["success"] and r["grasp_time_s"] is not None]
         dirs = [r["direction_change_rad"] for r in res if r["direction_change_rad"] is not None]
@@ -224,14 +227,12 @@ def teleop_comparison(trials: int, workers: int, progress, seed: int = 0, reacti
     if out["direct"]["time_s_mean"] and out["mixed"]["time_s_mean"]:
         out["speedup_whole_task"] = out["direct"]["time_s_mean"] / out["mixed"]["time_s_mean"]
     out["paper"] = {"direct_s": [58.9, 24.4], "mixed_s": [5.69, 1.9]}
-    base = load_scenario("direct-geo")
+    direct = load_scenario("direct-geo")
     rows = []
     for reaction in reactions:
-        op = base.operator.model_copy(update={"reaction_s": reaction})
-        scs = [(base.model_copy(update={"operator": op, "scene": base.scene.model_copy(update={"robot_valve": v}), "name": f"direct-r{reaction}-{i}"}), seed + i)
-               for i, v in enumerate(valves)]
+        base = direct.model_copy(update={"operator": direct.operator.model_copy(update={"reaction_s": reaction})})
         progress(f" direct, reaction {reaction} s: {trials} trials (no video)")
-        res = _run_cases(scs, workers, progress, video=False)
+        res = _run_cases(_trials(base, valves, f"direct-r{reaction}", seed), workers, progress, video=False)
         reach = _mean([r["grasp_time_s"] for r in res if r["success"] and r["grasp_time_s"] is not None])
         rows.append({"reaction_s": reaction, "direct_reach_s_mean": reach,
                      "speedup": reach / out["mixed"]["reach_s_mean"] if reach and out["mixed"]["reach_s_mean"] else None})
