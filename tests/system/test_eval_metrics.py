@@ -25,11 +25,11 @@ def test_bandwidth_by_mode_splits_the_link_timeline_at_the_mode_changes():
 
     # 0.1 s bins: 1 kB per bin up for 2 s, then 0.1 kB; 10 kB in one bin down at 2.55 s
     up = [[round(0.1 * i, 10), 1000.0 if i < 20 else 100.0, 1, 0] for i in range(40)]
-    stats = {"t_start": 10.0, "directions": {
+    stats = {"t_start": 10.0, "elapsed_s": 4.0, "directions": {
         "uplink": {"timeline": {"bin_s": 0.1, "rows": up}},
         "downlink": {"timeline": {"bin_s": 0.1, "rows": [[2.5, 10_000.0, 1, 0]]}},
     }}
-    out = bandwidth_by_mode(stats, [(10.0, "hold"), (10.5, "mixed"), (12.0, "autonomous")], 14.0)
+    out = bandwidth_by_mode(stats, [(10.0, "hold"), (10.5, "mixed"), (12.0, "autonomous")])
     assert out["hold"]["seconds"] == pytest.approx(0.5)
     assert out["mixed"]["seconds"] == pytest.approx(1.5)
     assert out["autonomous"]["seconds"] == pytest.approx(2.0)
@@ -38,4 +38,4 @@ def test_bandwidth_by_mode_splits_the_link_timeline_at_the_mode_changes():
     assert out["autonomous"]["uplink_kbit_s"] == pytest.approx(8 * 20 * 100 / 2.0 / 1000)  # 8 kbit/s
     assert out["autonomous"]["downlink_kbit_s"] == pytest.approx(8 * 10_000 / 2.0 / 1000)
     assert out["mixed"]["downlink_kbit_s"] == 0.0
-    assert bandwidth_by_mode(stats, [], 14.0) == {}
+    assert bandwidth_by_mode(stats, []) == {}

@@ -56,9 +56,10 @@ def summarize_bandwidth(stats: dict) -> dict:
     return out
 
 
-def bandwidth_by_mode(stats: dict, mode_changes: list[tuple[float, str]], t_end: float) -> dict:
+def bandwidth_by_mode(stats: dict, mode_changes: list[tuple[float, str]]) -> dict:
     """kbit/s per engine mode and direction, from the link's delivery timeline (``stats`` with
-    ``timeline``, on the clock of ``mode_changes``: (time the engine entered a mode, mode)).
+    ``timeline``, on the clock of ``mode_changes``: (time the engine entered a mode, mode)); the
+    last mode lasts until the end of the link's accounting.
 
     Each timeline bin counts for the mode the engine was in at the bin's middle. Messages are
     binned by their delivery, so the first bins of a mode may still carry a link latency's worth
@@ -66,11 +67,12 @@ def bandwidth_by_mode(stats: dict, mode_changes: list[tuple[float, str]], t_end:
     changes = sorted((float(t), m) for t, m in mode_changes)
     if not changes or not any(body.get("timeline") for body in stats.get("directions", {}).values()):
         return {}
+    t0 = float(stats.get("t_start", 0.0))
+    t_end = t0 + float(stats.get("elapsed_s", 0.0))
     starts = [t for t, _ in changes]
     seconds: dict[str, float] = {}
     for (t, m), t_next in zip(changes, starts[1:] + [max(t_end, starts[-1])]):
         seconds[m] = seconds.get(m, 0.0) + (t_next - t)
-    t0 = float(stats.get("t_start", 0.0))
     out = {m: {"seconds": s} for m, s in seconds.items()}
     for direction, body in stats.get("directions", {}).items():
         tl = body.get("timeline")

@@ -258,7 +258,7 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
         operator_moves=operator.direct.moves if operator.direct is not None else None,
         direction_change_rad=direction_changes([p[:3] for _, p, _ in operator.pose_log]),
         tool_direction_change_rad=direction_changes(tool_path),
-        bandwidth=summarize_bandwidth(stats), bandwidth_by_mode=bandwidth_by_mode(stats, [(t, m) for t, m, _ in engine.timeline], now),
+        bandwidth=summarize_bandwidth(stats), bandwidth_by_mode=bandwidth_by_mode(stats, [(t, m) for t, m, _ in engine.timeline]),
         wall_s=time.perf_counter() - t_wall, sim_s=sim_s, seed=seed,
     )
 

@@ -305,7 +305,6 @@ def _result(sc: Scenario, watch: _Watch, reason: str, link_stats: dict, wall: fl
         modes=modes, autonomous=autonomous, bandwidth=summarize_bandwidth(link_stats) if link_stats else {},
         # the link's delivery timeline (1 s bins, its monotonic clock: the watcher's too) split
         # where the watcher saw the engine change mode
-        bandwidth_by_mode=bandwidth_by_mode(link_stats, [(t, m) for t, m, _ in watch.modes],
-                                            float(link_stats.get("t_start", 0.0)) + float(link_stats.get("elapsed_s", 0.0))) if link_stats else {},
+        bandwidth_by_mode=bandwidth_by_mode(link_stats, [(t, m) for t, m, _ in watch.modes]) if link_stats else {},
         wall_s=wall, sim_s=wall, seed=sc.operator.seed,
     )
