@@ -43,7 +43,7 @@ class MoveAndWait:
         self._to = self.command.copy()
         self._t0 = 0.0
         self._t_end = 0.0
-        self._seen: list[tuple[float, np.ndarray, bool, float, float]] = []  # (t_arrival, pose, grasped, angle, speed)
+        self._seen: tuple[np.ndarray, bool, float] | None = None  # the latest picture: (tool pose, grasped, valve angle)
         self._rest_at: float | None = None  # when the picture first showed the arm at rest after the last move
         self._slow_before = False  # the previous picture since the move ended showed it at rest
         self.moves = 0
@@ -67,9 +67,7 @@ class MoveAndWait:
             elif self._slow_before and self._rest_at is None:
                 self._rest_at = now  # two pictures in a row show it at rest
             self._slow_before = slow
-        self._seen.append((now, np.asarray(tool_pose, dtype=float), grasped, float(valve_angle), speed))
-        if len(self._seen) > 50:
-            del self._seen[:-50]
+        self._seen = (np.asarray(tool_pose, dtype=float), grasped, float(valve_angle))
 
     def _settled(self, now: float) -> bool:
         """reaction_s have passed since the (delayed) picture showed the arm at rest after the
@@ -82,7 +80,7 @@ class MoveAndWait:
         self._rest_at, self._slow_before = None, False
 
     def _plan_move(self, now: float, target: np.ndarray) -> None:
-        seen_pose = self._seen[-1][1]
+        seen_pose = self._seen[0]
         err_p = target[:3] - seen_pose[:3]
         step_p = self.gain * err_p if np.linalg.norm(err_p) > 3 * self.pos_tol else err_p
         n = np.linalg.norm(step_p)
@@ -113,9 +111,9 @@ class MoveAndWait:
             if now >= self._t_end:
                 self.phase = "wait" if self.phase == "move" else "turn-wait"
             return self.command
-        if not self._seen:
+        if self._seen is None:
             return self.command
-        t_seen, pose, grasped, angle, _ = self._seen[-1]
+        pose, grasped, angle = self._seen
         if self.phase == "done":
             return self.command
         if self.phase == "look" or (self.phase in ("wait", "turn-wait") and self._settled(now)):
