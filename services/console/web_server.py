@@ -1,0 +1,164 @@
+"""The page's transport: one port serving the built page over HTTP and a WebSocket at /ws
+(the ``websockets`` library on its own asyncio thread). Messages from the page go into a
+thread-safe queue with their arrival time; the service's loop drains it. Everything the page
+sends is bounded (8 KiB a message) and decoded by the service, never trusted."""
+
+from __future__ import annotations
+
+import asyncio
+import json
+import queue
+import threading
+import time
+from dataclasses import dataclass
+from http import HTTPStatus
+from pathlib import Path
+
+MAX_MESSAGE_BYTES = 8 * 1024
+_TYPES = {".html": "text/html; charset=utf-8", ".js": "text/javascript; charset=utf-8", ".css": "text/css"}
+
+
+class PageNotBuilt(FileNotFoundError):
+    """The bundled page (dist/console.js) is missing: build it from npm first."""
+
+
+def page_files(web_dir: Path) -> dict[str, Path]:
+    files = {"/": web_dir / "index.html", "/console.js": web_dir / "dist" / "console.js"}
+    missing = [str(p) for p in files.values() if not p.exists()]
+    if missing:
+        raise PageNotBuilt(f"the console page is not built ({', '.join(missing)} missing): run "
+                           f"`npm --prefix {web_dir} ci && npm --prefix {web_dir} run build`")
+    return files
+
+
+@dataclass
+class PageMessage:
+    client: int
+    t_recv: float  # time.monotonic()
+    body: dict | None  # None: the page went away
+    error: str = ""
+
+
+class PageServer:
+    def __init__(self, web_dir: Path, host: str = "127.0.0.1", port: int = 0):
+        self.files = page_files(Path(web_dir))
+        self.host, self.port = host, port
+        self.inbox: queue.Queue[PageMessage] = queue.Queue(10_000)
+        self.on_connect = None  # called (in the server thread) with a client id: returns the first message to send
+        self._clients: dict[int, object] = {}
+        self._loop: asyncio.AbstractEventLoop | None = None
+        self._thread: threading.Thread | None = None
+        self._ready = threading.Event()
+        self._stop: asyncio.Event | None = None
+        self._error: BaseException | None = None
+        self._next_id = 0
+
+    @property
+    def url(self) -> str:
+        return f"http://{self.host}:{self.port}/"
+
+    @property
+    def clients(self) -> int:
+        return len(self._clients)
+
+    def start(self) -> "PageServer":
+        self._thread = threading.Thread(target=self._run, name="console-web", daemon=True)
+        self._thread.start()
+        self._ready.wait(10.0)
+        if self._error is not None:
+            raise OSError(f"console page server on {self.host}:{self.port}: {self._error}")
+        return self
+
+    def close(self) -> None:
+        if self._loop is not None and self._stop is not None:
+            self._loop.call_soon_threadsafe(self._stop.set)
+        if self._thread is not None:
+            self._thread.join(5.0)
+
+    def broadcast(self, message: dict | bytes) -> None:
+        """Send to every page (from any thread); a slow page drops messages, never the loop."""
+        if self._loop is None or not self._clients:
+            return
+        data = message if isinstance(message, bytes) else json.dumps(message, separators=(",", ":"))
+        self._loop.call_soon_threadsafe(self._send_all, data)
+
+    def _send_all(self, data) -> None:
+        for ws in list(self._clients.values()):
+            transport = getattr(ws, "transport", None)
+            if transport is not None and transport.get_write_buffer_size() > 4 * 1024 * 1024:
+                continue  # that page is not reading: skip it rather than queue without bound
+            asyncio.ensure_future(self._send(ws, data))
+
+    @staticmethod
+    async def _send(ws, data) -> None:
+        try:
+            await ws.send(data)
+        except Exception:  # a page that closed meanwhile: its handler cleans up
+            pass
+
+    # ------------------------------------------------------------------ the server thread
+    def _run(self) -> None:
+        try:
+            asyncio.run(self._main())
+        except BaseException as exc:  # reported by start()
+            self._error = exc
+            self._ready.set()
+
+    async def _main(self) -> None:
+        from websockets.asyncio.server import serve
+
+        self._loop = asyncio.get_running_loop()
+        self._stop = asyncio.Event()
+        async with serve(self._handler, self.host, self.port, process_request=self._http, max_size=MAX_MESSAGE_BYTES,
+                         ping_interval=None, compression=None) as server:
+            self.port = server.sockets[0].getsockname()[1]
+            self._ready.set()
+            await self._stop.wait()
+
+    def _http(self, connection, request):
+        from websockets.datastructures import Headers
+        from websockets.http11 import Response
+
+        path = request.path.split("?", 1)[0]
+        if path == "/ws":
+            return None  # the WebSocket handshake goes on
+        f = self.files.get(path)
+        if f is None:
+            return connection.respond(HTTPStatus.NOT_FOUND, f"no such page: {path}\n")
+        body = f.read_bytes()
+        headers = Headers([("Content-Type", _TYPES.get(f.suffix, "application/octet-stream")),
+                           ("Content-Length", str(len(body))), ("Cache-Control", "no-store"),
+                           ("Connection", "close")])
+        return Response(200, "OK", headers, body)
+
+    async def _handler(self, ws) -> None:
+        self._next_id += 1
+        cid = self._next_id
+        self._clients[cid] = ws
+        try:
+            if self.on_connect is not None:
+                await ws.send(json.dumps(self.on_connect(cid), separators=(",", ":")))
+            async for raw in ws:
+                now = time.monotonic()
+                if isinstance(raw, bytes):
+                    self._put(PageMessage(cid, now, {}, "binary messages are not accepted"))
+                    continue
+                try:
+                    body = json.loads(raw)
+                    if not isinstance(body, dict):
+                        raise ValueError("a message must be a JSON object")
+                except ValueError as exc:
+                    self._put(PageMessage(cid, now, {}, f"bad message from the page: {exc}"))
+                    continue
+                self._put(PageMessage(cid, now, body))
+        except Exception:  # a page that vanished mid-message (closed tab, killed browser)
+            pass
+        finally:
+            self._clients.pop(cid, None)
+            self._put(PageMessage(cid, time.monotonic(), None))
+
+    def _put(self, msg: PageMessage) -> None:
+        try:
+            self.inbox.put_nowait(msg)
+        except queue.Full:
+            pass
