@@ -137,8 +137,8 @@ class ConsoleCore:
                               else f"page silent for {self.page_timeout_s:g} s: operator state stream stopped")
         if not present or now < self._next:
             return out
-        # keep the phase while on time; after a gap (a page that came back) start afresh
-        self._next = self._next + self._period if now - self._next < self._period else now + self._period
+        # the scripted operator's schedule (OperatorCore.step): the phase kept, a late tick not made up
+        self._next = now + self._period if self._seq == 0 else max(self._next + self._period, now)
         self._seq += 1
         if self.direct:
             h = np.zeros(0)  # direct mode: the robot's pose, unmapped (as the scripted baseline)

@@ -41,6 +41,7 @@ WEB_DIR = Path(__file__).resolve().parent / "web"
 _DOWN = {keys.ENGINE_STATUS: EngineStatus, keys.ENGINE_PREDICTION: EnginePrediction, keys.ARM_STATE_DOWN: ArmState,
          keys.ARM_CAMERA: CameraFrame}
 MAX_STATS_BYTES = 256 * 1024
+GHOST_BODIES = ("arm_base", "link1", "link2", "link3", "link4", "link5", "link6")
 
 
 def ellipsoids(model, frame_poses: dict) -> list[dict]:
@@ -150,7 +151,8 @@ class Station:
                 "frames": {n: p.tolist() for n, p in c.frame_poses.items()}, "ellipsoids": ellipsoids(c.model, c.frame_poses),
                 "workspace": {"lo": list(c.workspace.lo), "hi": list(c.workspace.hi), "centre": list(c.workspace.centre),
                               "reach": c.workspace.reach_m},
-                "pose": c.pose.tolist(), "valve": c.valve.tolist(), "rate_hz": 1.0 / c._period, "model_id": c.model.short_id}
+                "pose": c.pose.tolist(), "valve": c.valve.tolist(), "rate_hz": 1.0 / c._period, "model_id": c.model.short_id,
+                "frame_names": self.frame_names}
 
     # ------------------------------------------------------------------ the loop
     def run(self, stop: threading.Event) -> None:
@@ -297,8 +299,13 @@ class Station:
         rate = (len(times) - 1) / (times[-1] - times[0]) if len(times) > 10 and times[-1] > times[0] else 0.0
         lat = np.array(self.latencies_ms) if self.latencies_ms else None
         hb_age = None if self.heartbeat_at is None else now - self.heartbeat_at
+        valve_angle = 0.0 if self.arm is None else float(self.arm.valve_angle)
+        ghost = None
+        if self.arm is not None:
+            ghost = {n: p for n, p in self.kin.body_poses(self.arm.q).items() if n in GHOST_BODIES}
         return {
-            "type": "view", "pose": c.pose.tolist(), "q": self.kin.q.tolist(), "h": c.h.tolist(), "direct": c.direct,
+            "type": "view", "pose": c.pose.tolist(), "q": self.kin.q.tolist(), "bodies": self.kin.body_poses(valve_angle=valve_angle),
+            "ghost_bodies": ghost, "h": c.h.tolist(), "direct": c.direct,
             "frame_names": self.frame_names, "streaming": c.streaming,
             "ghost": None if self.arm is None else {"q": list(self.arm.q), "valve_angle": self.arm.valve_angle,
                                                     "grasped": self.arm.grasped, "age_s": now - self.arm_at},

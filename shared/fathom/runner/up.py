@@ -89,8 +89,9 @@ class Supervisor:
     one-shot judge). Cuts the link through its control API as the scenario schedules.
     """
 
-    def __init__(self, scenario: Scenario, onshore: str, offshore: str, key: bytes, progress=print):
+    def __init__(self, scenario: Scenario, onshore: str, offshore: str, key: bytes, progress=print, time_limit: bool = True):
         self.sc = scenario
+        self.time_limit = time_limit  # False with a person at the console: no deadline
         self.on, self.off, self.key = onshore, offshore, key
         self.progress = progress
         self.watch = _Watch(key)
@@ -138,7 +139,7 @@ class Supervisor:
                 reason = f"service exited: {', '.join(gone)}"
                 break
             t0 = watch.operator_start
-            if t0 is None and now - start_wait > 120.0:
+            if self.time_limit and t0 is None and now - start_wait > 120.0:
                 reason = "the operator never started"
                 break
             if t0 is not None and cuts is None:
@@ -157,7 +158,7 @@ class Supervisor:
             if watch.done_at is not None and now > watch.done_at + 0.5:
                 reason = "valve turned"
                 break
-            if t0 is not None and now > t0 + sc.time_limit_s:
+            if self.time_limit and t0 is not None and now > t0 + sc.time_limit_s:
                 reason = f"time limit {sc.time_limit_s:g} s"
                 break
             if now >= next_print and arm is not None:
@@ -200,7 +201,8 @@ class Supervisor:
 
 
 def run_up(scenario: Scenario, *, runs_dir: Path = ROOT / "runs", registry_dir: Path = ROOT / "var" / "registry",
-           progress=print, ready_timeout_s: float = 60.0) -> tuple[ScenarioResult, Path]:
+           progress=print, ready_timeout_s: float = 60.0, operator: str = "script",
+           console_port: int | None = None) -> tuple[ScenarioResult, Path]:
     sc = scenario
     t_wall = time.perf_counter()
     run = new_run_dir(sc, runs_dir)
@@ -229,10 +231,15 @@ def run_up(scenario: Scenario, *, runs_dir: Path = ROOT / "runs", registry_dir: 
         ServiceSpec("operator", ["operator", "--router", on, "--scenario", str(_scenario_file(sc, run))],
                     ready_line="fathom operator ready"),
     ]
+    if operator == "console":  # a person in the browser instead of the scripted operator, no time limit
+        port = console_port or free_port()
+        specs[-1] = ServiceSpec("console", ["console", "--router", on, "--scenario", str(_scenario_file(sc, run)), "--port", str(port),
+                                            "--stats-file", str(run / "console_stats.json")], ready_line="fathom console ready")
+        progress(f"[up] operator station: http://127.0.0.1:{port}/ (run folder {run})")
     stop = threading.Event()
     previous = {s: signal.signal(s, lambda *_: stop.set()) for s in (signal.SIGINT, signal.SIGTERM)}
     reason = "interrupted"
-    sup = Supervisor(sc, on, off, key, progress)
+    sup = Supervisor(sc, on, off, key, progress, time_limit=operator != "console")
     try:
         with Deployment(run, env) as dep, sup:
             for spec in specs:
