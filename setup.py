@@ -11,5 +11,5 @@ setup(
     packages=library + services,
     package_dir={"fathom": "shared/fathom", "fathom.services": "services"},
     include_package_data=True,
-    package_data={"fathom": ["py.typed"]},
+    package_data={"fathom": ["py.typed"], "fathom.services.console": ["web/index.html", "web/dist/console.js"]},
 )

@@ -139,6 +139,8 @@ class Station:
         self.counts = {"states": 0, "frames": 0, "commands": 0, "refused": 0, "clamped": 0, "rejected_downlink": 0,
                        "video_frames": 0, "page_messages": 0, "page_errors": 0, "pages_gone": 0}
         self.latencies_ms: deque = deque(maxlen=20_000)
+        self.latency_parts: deque = deque(maxlen=20_000)
+        self._pose_timing: tuple = (None, None)
         self.publish_times: deque = deque(maxlen=200)
         self.page_fps: deque = deque(maxlen=600)
         self._last_lat_stamp = None
@@ -178,7 +180,11 @@ class Station:
                 stamp = self.core.published_input_stamp
                 if stamp is not None and stamp != self._last_lat_stamp:
                     self._last_lat_stamp = stamp  # input (page event time, epoch ms) -> its first publish
-                    self.latencies_ms.append(time.time() * 1000.0 - stamp)
+                    wall_ms = time.time() * 1000.0
+                    self.latencies_ms.append(wall_ms - stamp)
+                    sent, received = self._pose_timing
+                    if sent is not None:  # where it went: in the page, page -> console, console -> publish
+                        self.latency_parts.append((sent - stamp, received - sent, wall_ms - received))
                 te.operator_state(self.tel, out.state, self.frame_names)
             if out.frames is not None:
                 self.counts["frames"] += 1
@@ -245,6 +251,8 @@ class Station:
                 if kind == "pose":
                     stamp = m.body.get("t")
                     stamp = float(stamp) if isinstance(stamp, (int, float)) and np.isfinite(stamp) else None
+                    sent = m.body.get("s")
+                    self._pose_timing = (float(sent) if isinstance(sent, (int, float)) and np.isfinite(sent) else None, m.wall_ms)
                     verdict = self.core.on_pose(now, m.body.get("pose"), stamp)
                     if not verdict.accepted:
                         self.counts["refused"] += 1
@@ -323,7 +331,10 @@ class Station:
     def summary(self) -> dict:
         lat = np.array(self.latencies_ms)
         fps = np.array(self.page_fps)
+        parts = np.array(self.latency_parts).reshape(-1, 3)
         return {"counts": self.counts,
+                "latency_parts_ms_median": {} if not len(parts) else dict(zip(("in_page", "page_to_console", "console_to_publish"),
+                                                                             np.median(parts, axis=0).round(2).tolist())),
                 "latency_ms": {} if not len(lat) else {"n": int(len(lat)), "median": float(np.median(lat)),
                                                        "p95": float(np.percentile(lat, 95)), "max": float(lat.max())},
                 "page_fps": {} if not len(fps) else {"n": int(len(fps)), "median": float(np.median(fps)), "min": float(fps.min())},

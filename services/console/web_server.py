@@ -37,6 +37,7 @@ class PageMessage:
     t_recv: float  # time.monotonic()
     body: dict | None  # None: the page went away
     error: str = ""
+    wall_ms: float = 0.0  # epoch ms at arrival (the page stamps its inputs on the same clock)
 
 
 class PageServer:
@@ -139,7 +140,7 @@ class PageServer:
             if self.on_connect is not None:
                 await ws.send(json.dumps(self.on_connect(cid), separators=(",", ":")))
             async for raw in ws:
-                now = time.monotonic()
+                now, wall_ms = time.monotonic(), time.time() * 1000.0
                 if isinstance(raw, bytes):
                     self._put(PageMessage(cid, now, {}, "binary messages are not accepted"))
                     continue
@@ -150,7 +151,7 @@ class PageServer:
                 except ValueError as exc:
                     self._put(PageMessage(cid, now, {}, f"bad message from the page: {exc}"))
                     continue
-                self._put(PageMessage(cid, now, body))
+                self._put(PageMessage(cid, now, body, wall_ms=wall_ms))
         except Exception:  # a page that vanished mid-message (closed tab, killed browser)
             pass
         finally:

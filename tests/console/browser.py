@@ -27,8 +27,10 @@ def open_chromium(width: int = 1280, height: int = 760):
 
     opts = webdriver.ChromeOptions()
     opts.binary_location = CHROMIUM
+    # no GPU here: WebGL on SwiftShader, and software compositing (--disable-gpu), which on
+    # this 2-core machine gave ~50 fps where SwiftShader compositing gave 10-15
     for arg in ("--headless=new", "--no-sandbox", "--disable-dev-shm-usage", f"--window-size={width},{height}",
-                "--use-angle=swiftshader", "--enable-unsafe-swiftshader", "--ignore-gpu-blocklist",
+                "--disable-gpu", "--enable-unsafe-swiftshader", "--ignore-gpu-blocklist",
                 "--disable-background-timer-throttling", "--disable-renderer-backgrounding", "--no-first-run"):
         opts.add_argument(arg)
     return webdriver.Chrome(service=Service(DRIVER), options=opts)

@@ -145,7 +145,7 @@ function nowEpochMs() { return performance.timeOrigin + performance.now(); }
 
 function sendPose(ts) {
   const p = tool.position, q = tool.quaternion;
-  send({ type: 'pose', pose: [p.x, p.y, p.z, q.w, q.x, q.y, q.z], t: ts });
+  send({ type: 'pose', pose: [p.x, p.y, p.z, q.w, q.x, q.y, q.z], t: ts, s: nowEpochMs() });
   lastLocalInput = performance.now();
 }
 
@@ -297,13 +297,15 @@ for (const k of Object.keys(VIEWS)) $('v-' + k).onclick = () => setView(k);
 $('t-ell').onchange = () => { if (ellipsoidGroup) ellipsoidGroup.visible = $('t-ell').checked; };
 
 // ---------------------------------------------------------------- the loop
-let frames = 0, fpsT0 = performance.now(), fps = 0, lastT = performance.now(), lastHb = 0;
+let renderMs = 0, frames = 0, fpsT0 = performance.now(), fps = 0, lastT = performance.now(), lastHb = 0;
 function frame(t) {
   const dt = Math.min(0.1, (t - lastT) / 1000);
   lastT = t;
   pollGamepad(dt);
   followXR();
+  const r0 = performance.now();
   renderer.render(scene, camera);
+  renderMs = 0.95 * renderMs + 0.05 * (performance.now() - r0);
   frames++;
   if (t - fpsT0 >= 1000) {
     fps = (frames * 1000) / (t - fpsT0); frames = 0; fpsT0 = t;
@@ -337,6 +339,8 @@ window.fathomConsole = {
   get view() { return latest.view; },
   get fps() { return fps; },
   get renderScale() { return renderScale; },
+  get renderStats() { return { ms: renderMs, calls: renderer.info.render.calls, triangles: renderer.info.render.triangles }; },
+  debug: { scene, renderer, gizmo },
   get built() { return built; },
   get gamepad() { return gamepadSeen; },
   get xr() { return !!renderer.xr.enabled; },
