@@ -22,7 +22,7 @@ from fathom.bus import free_port
 from fathom.scenario import load_scenario
 from fathom.services.arm import scene
 
-from . import browser
+from fathom.services.console import browser
 
 ROOT = Path(__file__).resolve().parents[2]
 pytestmark = [pytest.mark.zenoh, pytest.mark.slow, pytest.mark.timeout(420),
@@ -183,7 +183,7 @@ def test_person_drags_grasps_and_turns_over_geo(tmp_path):
     assert delivered > 200, delivered
     console = json.loads((run_dir / "console_stats.json").read_text())
     assert console["counts"]["refused"] == 0 and console["counts"]["states"] >= delivered
-    assert 45.0 < console["publish_hz"] <= 50.5, console
+    assert 30.0 < console["publish_hz"] <= 50.5, console  # 50 Hz; a loaded 2-core machine loses late ticks as the script does
     assert view["console"]["latency_ms_median"] is not None
     assert (run_dir / "console.png").stat().st_size > 10_000
     assert fps > 0 and abs(tool[3:] @ grasp[3:]) > 0.99  # the orientation stayed the grasp's

@@ -1,4 +1,4 @@
-"""Debian's Chromium, headless, driven through chromium-driver (Selenium): shared by the
+"""Debian's Chromium, headless, driven through chromium-driver (Selenium): used by the
 console's browser tests and its page benchmark. WebGL runs in software (SwiftShader)."""
 
 from __future__ import annotations

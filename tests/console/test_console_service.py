@@ -1,0 +1,105 @@
+"""`fathom console` as a real process on a real router: a WebSocket client plays a page that
+sends garbage, a NaN pose, an oversized message and then vanishes; the console refuses each
+with a reason, keeps publishing the last valid pose while the page is there, stops the stream
+when it is gone, and does not crash."""
+
+from __future__ import annotations
+
+import contextlib
+import json
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from fathom.bus import free_port, open_session
+from fathom.wire import keys
+from fathom.wire.codec import decode
+from fathom.wire.messages import OperatorState
+
+ROOT = Path(__file__).resolve().parents[2]
+pytestmark = [pytest.mark.zenoh, pytest.mark.slow, pytest.mark.timeout(180)]
+
+
+def _wait_line(proc, text: str, timeout: float = 90.0) -> str:
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        line = proc.stdout.readline()
+        if not line and proc.poll() is not None:
+            break
+        if text in line:
+            return line
+    raise AssertionError(f"no {text!r} from {proc.args}")
+
+
+def test_bad_page_input_is_refused_and_a_vanished_page_stops_the_stream(tmp_path):
+    from websockets.sync.client import connect
+
+    rport, wport = free_port(), free_port()
+    router = subprocess.Popen([sys.executable, "-m", "fathom", "router", "--listen", f"tcp/127.0.0.1:{rport}"], cwd=ROOT,
+                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    stats = tmp_path / "console_stats.json"
+    console = subprocess.Popen([sys.executable, "-m", "fathom", "console", "--insecure-dev", "--router", f"tcp/127.0.0.1:{rport}",
+                                "--model-file", str(ROOT / "models" / "valve.tphsmm"), "--port", str(wport), "--stats-file", str(stats)],
+                               cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    got: list[tuple[float, OperatorState]] = []
+    try:
+        _wait_line(console, "fathom console ready")
+        with open_session(f"tcp/127.0.0.1:{rport}", retry_s=10.0) as session, contextlib.ExitStack() as stack:
+            session.declare_subscriber(keys.OPERATOR_STATE,
+                                       lambda s: got.append((time.monotonic(), decode(s.payload.to_bytes(), OperatorState))))
+            ws = stack.enter_context(connect(f"ws://127.0.0.1:{wport}/ws", max_size=None))
+            scene = json.loads(ws.recv(timeout=10))
+            assert scene["type"] == "scene" and scene["geometry"] and len(scene["ellipsoids"]) == 5
+            good = [1.3, 0.02, -0.18, 0.0, 0.7071067811865476, 0.0, 0.7071067811865476]
+            ws.send(json.dumps({"type": "pose", "pose": good, "t": time.time() * 1000.0}))
+            time.sleep(0.2)  # published a few ticks before the bad input comes
+            ws.send('{"type": "pose", "pose": [NaN, 0, 0, 1, 0, 0, 0]}')  # what a broken page could send
+            ws.send(json.dumps({"type": "pose", "pose": [9.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0]}))  # far outside: clamped
+            ws.send("not json at all")
+            ws.send(json.dumps({"type": "warp"}))
+            notices = []
+            t_end = time.monotonic() + 2.0
+            while time.monotonic() < t_end:  # the page keeps itself present as a real one does
+                ws.send(json.dumps({"type": "hb", "fps": 60}))
+                try:
+                    msg = json.loads(ws.recv(timeout=0.1))
+                    if msg.get("type") == "view":
+                        notices.append(msg["console"]["notice"])
+                except TimeoutError:
+                    pass
+            with pytest.raises(Exception):  # a message over the bound closes that connection, nothing else
+                ws.send(json.dumps({"type": "hb", "pad": "x" * 20_000}))
+                ws.recv(timeout=2)
+            time.sleep(1.5)
+            n_after_gone = len(got)
+            gone_at = time.monotonic()
+            time.sleep(1.0)
+            assert len(got) == n_after_gone, "the stream goes on after the page vanished"
+            assert console.poll() is None, "the console died"
+            # a new page is served and streams again
+            ws2 = stack.enter_context(connect(f"ws://127.0.0.1:{wport}/ws", max_size=None))
+            ws2.recv(timeout=10)
+            for _ in range(10):
+                ws2.send(json.dumps({"type": "hb"}))
+                time.sleep(0.05)
+            time.sleep(0.3)
+            ws2.close()
+            assert len(got) > n_after_gone
+    finally:
+        console.terminate()
+        console.wait(20)
+        router.terminate()
+        router.wait(20)
+    states = [s for t, s in got if t < gone_at]
+    assert len(states) > 60
+    poses = [s.pose for s in states]
+    assert all(all(map(lambda v: v == v, p)) for p in poses)  # never a NaN on the wire
+    assert max(p[0] for p in poses) <= 1.75 + 1e-6  # the far pose was clamped into the workspace
+    assert any(abs(p[0] - 1.3) < 1e-6 for p in poses)
+    summary = json.loads(stats.read_text())
+    assert summary["counts"]["refused"] == 1 and summary["counts"]["clamped"] == 1
+    assert summary["counts"]["page_errors"] >= 3  # the NaN, the non-JSON, the unknown type
+    assert any("refused" in n for n in notices)
