@@ -17,6 +17,8 @@ def add_arguments(parser) -> None:
     rec.add_argument("--start-jitter", type=float, default=0.1, help="uniform joint jitter of the start pose, rad")
     rec.add_argument("--out", default="models/valve_demos.npz", help="output file (default models/valve_demos.npz)")
     rec.add_argument("--quiet", action="store_true", help="no progress lines")
+    rec.add_argument("--console", action="store_true", help="a person performs them at the operator station's page (fathom console)")
+    rec.add_argument("--port", type=int, default=8765, help="with --console: the page's port (default 8765; 0: a free one)")
     show = sub.add_parser("show", help="summarise a dataset file")
     show.add_argument("path")
     show.add_argument("--plot", help="also draw the demonstrations into this PNG")
@@ -53,6 +55,14 @@ def run(args) -> int:
                   f"valve {info['valve_angle_deg']:.1f} deg",
                   file=sys.stderr, flush=True)
 
+    if args.console:
+        from fathom.services.console.demos import PersonDemoRecorder
+        from fathom.services.console.record import record_with_console
+
+        recorder = PersonDemoRecorder(args.n, seed=args.seed, T=args.T, dt=args.dt, turn=args.turn_deg > 0, start_jitter=args.start_jitter)
+        say = (lambda m: None) if args.quiet else (lambda m: print(m, file=sys.stderr, flush=True))
+        print(f"recording {args.n} demonstrations from a person at the console", file=sys.stderr, flush=True)
+        return 0 if record_with_console(recorder, args.out, port=args.port, progress=say) is not None else 1
     data = record_dataset(n=args.n, seed=args.seed, T=args.T, dt=args.dt, start_jitter=args.start_jitter, progress=progress,
                           turn_deg=args.turn_deg)
     path = save_dataset(args.out, data)

@@ -122,6 +122,11 @@ function buildScene(msg) {
   scene.add(new THREE.GridHelper(3, 30, 0x2a4258, 0x1a2c3d).rotateX(Math.PI / 2).translateY(-0.75));
   setPose(tool, msg.pose);
   hbars(msg.frame_names || ['base', 'valve']);
+  if (msg.demos) { // recording demonstrations: record / stop instead of the link's controls
+    $('demos').style.display = 'block';
+    $('b-record').onclick = () => send({ type: 'button', name: 'record' });
+    $('b-stop').onclick = () => send({ type: 'button', name: 'stop' });
+  }
   built = true;
 }
 
@@ -137,6 +142,7 @@ function connect() {
     if (typeof ev.data !== 'string') { showVideo(ev.data); return; }
     const msg = JSON.parse(ev.data);
     if (msg.type === 'scene' && !built) buildScene(msg);
+    else if (msg.type === 'reload') location.reload(); // a new scene (the next demonstration's valve)
     else if (msg.type === 'view') onView(msg);
   };
 }
@@ -264,7 +270,7 @@ function onView(msg) {
   (msg.h || []).forEach((v, i) => setBar(i, 0, v));
   hbarEls.forEach((_, i) => setBar(i, 1, e && e.h ? e.h[i] : undefined));
   const l = msg.link;
-  $('linkstate').textContent = `${l.state}${e ? ` (engine sees ${e.link_health})` : ''}`;
+  $('linkstate').textContent = `${l.state}${e && e.link_health ? ` (engine sees ${e.link_health})` : ''}`;
   $('up').textContent = `${l.up_kbit_s.toFixed(1)} kbit/s`;
   $('down').textContent = `${l.down_kbit_s.toFixed(1)} kbit/s`;
   $('ghostage').textContent = msg.ghost ? `${msg.ghost.age_s.toFixed(1)} s${msg.ghost.grasped ? ', grasped' : ''}, valve ${(msg.ghost.valve_angle * 180 / Math.PI).toFixed(0)}°` : '-';
