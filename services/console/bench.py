@@ -67,6 +67,8 @@ def bench_console(fps_seconds: float = 15.0, drag_seconds: float = 12.0, progres
                    draw_calls=render["calls"], triangles=render["triangles"])
         say(f"synthetic drags and keys for {drag_seconds:g} s")
         _drag_for(driver, drag_seconds)
+        counts = driver.execute_script("return window.fathomConsole.inputCounts")
+        out.update(pointermove_events=counts["pointermove"], pointerrawupdate_events=counts["pointerrawupdate"])
     finally:
         if driver is not None:
             driver.quit()

@@ -159,6 +159,17 @@ function sendPose(ts) {
 renderer.domElement.addEventListener('pointermove', (e) => { lastInputTs = performance.timeOrigin + e.timeStamp; }, { capture: true });
 renderer.domElement.addEventListener('pointerdown', (e) => { lastInputTs = performance.timeOrigin + e.timeStamp; }, { capture: true });
 gizmo.addEventListener('objectChange', () => sendPose(lastInputTs || nowEpochMs()));
+// Chromium hands pointermove to the page once per animation frame; pointerrawupdate comes as
+// the input arrives (secure contexts, which 127.0.0.1 is): while dragging, move the gizmo on it
+// so the pose leaves for the console without waiting for the next frame
+const inputCounts = { pointermove: 0, pointerrawupdate: 0 };
+renderer.domElement.addEventListener('pointermove', () => { inputCounts.pointermove++; });
+renderer.domElement.addEventListener('pointerrawupdate', (e) => {
+  inputCounts.pointerrawupdate++;
+  if (!gizmo.dragging) return;
+  lastInputTs = performance.timeOrigin + e.timeStamp;
+  gizmo.pointerMove(gizmo._getPointer(e));
+});
 gizmo.addEventListener('dragging-changed', (e) => { dragging = e.value; });
 
 // ---------------------------------------------------------------- keyboard nudges
@@ -346,6 +357,7 @@ window.fathomConsole = {
   get fps() { return fps; },
   get renderScale() { return renderScale; },
   get renderStats() { return { ms: renderMs, calls: renderer.info.render.calls, triangles: renderer.info.render.triangles }; },
+  get inputCounts() { return inputCounts; },
   debug: { scene, renderer, gizmo },
   get built() { return built; },
   get gamepad() { return gamepadSeen; },
