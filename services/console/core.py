@@ -105,8 +105,8 @@ class ConsoleCore:
         self.on_page(now)
         if what == "mixed":
             self.direct = False
-            if self.engine_status is not None and self.engine_status.mode == "autonomous":
-                self._pending_cmd.append("confirm")  # take back from autonomy
+            if self.engine_status is not None and self.engine_status.mode in ("autonomous", "hold"):
+                self._pending_cmd.append("confirm")  # take back from autonomy, or clear an abort
             return "mixed teleoperation"
         if what == "direct":
             self.direct = True

@@ -141,6 +141,7 @@ class Station:
         self.latencies_ms: deque = deque(maxlen=20_000)
         self.latency_parts: deque = deque(maxlen=20_000)
         self._pose_timing: tuple = (None, None)
+        self._ik_pending = False
         self.publish_times: deque = deque(maxlen=200)
         self.page_fps: deque = deque(maxlen=600)
         self._last_lat_stamp = None
@@ -261,7 +262,7 @@ class Station:
                         self.counts["clamped"] += 1
                         self.notice = verdict.reason
                     if verdict.accepted:
-                        self.kin.solve(verdict.pose)
+                        self._ik_pending = True  # solved once per view message, not per input
                 elif kind == "button":
                     self.notice = self.core.on_button(now, str(m.body.get("name")))
                 elif kind == "link":
@@ -302,6 +303,9 @@ class Station:
 
     def view_message(self, now: float) -> dict:
         c, st = self.core, self.core.engine_status
+        if self._ik_pending:
+            self._ik_pending = False
+            self.kin.solve(c.pose)
         status_age = None if self.status_at is None else now - self.status_at
         times = list(self.publish_times)
         rate = (len(times) - 1) / (times[-1] - times[0]) if len(times) > 10 and times[-1] > times[0] else 0.0

@@ -64,6 +64,10 @@ def test_frames_every_two_seconds_and_commands_as_the_script_sends_them():
     assert out.command.command == "request_autonomous"
     c.on_button(2.2, "abort")
     assert c.step(2.2).command.command == "abort"
+    c.on_engine_status(2.2, EngineStatus(seq=1, stamp=2.2, mode="hold", model_id=MODEL.short_id, h=(), link_up=True,
+                                         link_health="up", phase=0.3, distance_to_goal=0.1))
+    c.on_button(2.25, "mixed")  # back in control after the abort
+    assert c.step(2.25).command.command == "confirm"
     c.on_button(2.3, "direct")
     c.on_page(2.4)
     st = c.step(2.4).state

@@ -105,14 +105,16 @@ function buildScene(msg) {
   valvePose = msg.valve;
   valveAxis = new THREE.Vector3(0, 0, 1).applyQuaternion(mjQuat(valvePose.slice(3)));
   ellipsoidGroup = new THREE.Group();
-  const ellMat = new THREE.MeshLambertMaterial({ color: 0xb38cff, transparent: true, opacity: 0.28, depthWrite: false });
+  // 2-sigma, drawn over the arm: the states lie along the approach, inside the gripper's path
+  const ellMat = new THREE.MeshLambertMaterial({ color: 0xd070ff, transparent: true, opacity: 0.35, depthWrite: false, depthTest: false });
   const unit = new THREE.SphereGeometry(1, 20, 14);
   for (const e of msg.ellipsoids) {
     const m = new THREE.Mesh(unit, ellMat);
     const a = e.axes; // rows: the principal axes
     const basis = new THREE.Matrix4().makeBasis(new THREE.Vector3(...a[0]), new THREE.Vector3(...a[1]), new THREE.Vector3(...a[2]));
     m.quaternion.setFromRotationMatrix(basis);
-    m.scale.set(...e.radii);
+    m.scale.set(...e.radii.map((r) => 2 * r));
+    m.renderOrder = 10;
     m.position.set(...e.centre);
     ellipsoidGroup.add(m);
   }
