@@ -16,8 +16,9 @@ import pytest
 
 from fathom.bus import free_port, open_session
 from fathom.wire import keys
-from fathom.wire.codec import decode
-from fathom.wire.messages import OperatorState
+from fathom.wire.auth import Signer, Verifier, write_key_file
+from fathom.wire.codec import decode, encode
+from fathom.wire.messages import CameraFrame, OperatorState
 
 ROOT = Path(__file__).resolve().parents[2]
 pytestmark = [pytest.mark.zenoh, pytest.mark.slow, pytest.mark.timeout(180)]
@@ -41,18 +42,44 @@ def test_bad_page_input_is_refused_and_a_vanished_page_stops_the_stream(tmp_path
     router = subprocess.Popen([sys.executable, "-m", "fathom", "router", "--listen", f"tcp/127.0.0.1:{rport}"], cwd=ROOT,
                               stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     stats = tmp_path / "console_stats.json"
-    console = subprocess.Popen([sys.executable, "-m", "fathom", "console", "--insecure-dev", "--router", f"tcp/127.0.0.1:{rport}",
+    key_file = write_key_file(tmp_path / "link.key")
+    key = key_file.read_text().strip().encode()
+    console = subprocess.Popen([sys.executable, "-m", "fathom", "console", "--auth-key-file", str(key_file), "--router", f"tcp/127.0.0.1:{rport}",
                                 "--model-file", str(ROOT / "models" / "valve.tphsmm"), "--port", str(wport), "--stats-file", str(stats)],
                                cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     got: list[tuple[float, OperatorState]] = []
+    unsigned: list[bytes] = []
     try:
         _wait_line(console, "fathom console ready")
         with open_session(f"tcp/127.0.0.1:{rport}", retry_s=10.0) as session, contextlib.ExitStack() as stack:
-            session.declare_subscriber(keys.OPERATOR_STATE,
-                                       lambda s: got.append((time.monotonic(), decode(s.payload.to_bytes(), OperatorState))))
+            verifier = Verifier(key)
+
+            def on_state(s):  # (a callback: count, the test asserts)
+                payload = s.payload.to_bytes()
+                att = None if s.attachment is None else s.attachment.to_bytes()
+                if not verifier.verify(str(s.key_expr), payload, att, time.time()):
+                    unsigned.append(payload)
+                got.append((time.monotonic(), decode(payload, OperatorState)))
+
+            session.declare_subscriber(keys.OPERATOR_STATE, on_state)
             ws = stack.enter_context(connect(f"ws://127.0.0.1:{wport}/ws", max_size=None))
             scene = json.loads(ws.recv(timeout=10))
             assert scene["type"] == "scene" and scene["geometry"] and len(scene["ellipsoids"]) == 5
+            # the wrist camera (direct mode): a signed frame reaches the page, an unsigned one does not
+            jpeg, forged = b"\xff\xd8signed-frame", b"\xff\xd8forged-frame"
+            for data, sign in ((forged, False), (jpeg, True)):
+                payload = encode(CameraFrame(seq=1 if not sign else 2, stamp=time.time(), width=4, height=4, jpeg=data))
+                session.put(keys.ARM_CAMERA, payload, attachment=Signer(key).sign(keys.ARM_CAMERA, payload, time.time()) if sign else None)
+            frames = []
+            t_end = time.monotonic() + 5.0
+            while time.monotonic() < t_end and not frames:
+                try:
+                    msg = ws.recv(timeout=0.2)
+                except TimeoutError:
+                    continue
+                if isinstance(msg, bytes):
+                    frames.append(msg)
+            assert frames == [jpeg]
             good = [1.3, 0.02, -0.18, 0.0, 0.7071067811865476, 0.0, 0.7071067811865476]
             ws.send(json.dumps({"type": "pose", "pose": good, "t": time.time() * 1000.0}))
             time.sleep(0.2)  # published a few ticks before the bad input comes
@@ -93,6 +120,7 @@ def test_bad_page_input_is_refused_and_a_vanished_page_stops_the_stream(tmp_path
         console.wait(20)
         router.terminate()
         router.wait(20)
+    assert not unsigned, "the console published states that do not verify"
     states = [s for t, s in got if t < gone_at]
     assert len(states) > 60
     poses = [s.pose for s in states]
@@ -102,4 +130,5 @@ def test_bad_page_input_is_refused_and_a_vanished_page_stops_the_stream(tmp_path
     summary = json.loads(stats.read_text())
     assert summary["counts"]["refused"] == 1 and summary["counts"]["clamped"] == 1
     assert summary["counts"]["page_errors"] >= 3  # the NaN, the non-JSON, the unknown type
+    assert summary["counts"]["rejected_downlink"] >= 1 and summary["counts"]["video_frames"] == 1
     assert any("refused" in n for n in notices)
