@@ -132,3 +132,52 @@ def test_bad_page_input_is_refused_and_a_vanished_page_stops_the_stream(tmp_path
     assert summary["counts"]["page_errors"] >= 3  # the NaN, the non-JSON, the unknown type
     assert summary["counts"]["rejected_downlink"] >= 1 and summary["counts"]["video_frames"] == 1
     assert any("refused" in n for n in notices)
+
+
+def test_the_page_cuts_and_restores_the_link_through_its_control_api(tmp_path):
+    from websockets.sync.client import connect
+
+    on, off, wport = free_port(), free_port(), free_port()
+    key_file = write_key_file(tmp_path / "link.key")
+    procs = [subprocess.Popen([sys.executable, "-m", "fathom", "router", "--listen", f"tcp/127.0.0.1:{p}"], cwd=ROOT,
+                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL) for p in (on, off)]
+    try:
+        link = subprocess.Popen([sys.executable, "-m", "fathom", "link", "--onshore", f"tcp/127.0.0.1:{on}", "--offshore",
+                                 f"tcp/127.0.0.1:{off}", "--profile", str(ROOT / "netem" / "lab.yaml"), "--auth-key-file",
+                                 str(key_file), "--run-dir", str(tmp_path)], cwd=ROOT, stdout=subprocess.PIPE,
+                                stderr=subprocess.STDOUT, text=True)
+        procs.append(link)
+        _wait_line(link, "fathom link:")
+        console = subprocess.Popen([sys.executable, "-m", "fathom", "console", "--auth-key-file", str(key_file), "--router",
+                                    f"tcp/127.0.0.1:{on}", "--model-file", str(ROOT / "models" / "valve.tphsmm"),
+                                    "--port", str(wport)], cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        procs.append(console)
+        _wait_line(console, "fathom console ready")
+        with connect(f"ws://127.0.0.1:{wport}/ws", max_size=None) as ws:
+            ws.recv(timeout=10)
+
+            def notice_after(op: str) -> str:
+                ws.send(json.dumps({"type": "link", "op": op}))
+                t_end = time.monotonic() + 15.0
+                while time.monotonic() < t_end:
+                    ws.send(json.dumps({"type": "hb"}))
+                    try:
+                        msg = json.loads(ws.recv(timeout=0.2))
+                    except TimeoutError:
+                        continue
+                    if isinstance(msg, dict) and msg.get("type") == "view" and msg["console"]["notice"].startswith(f"link {op}"):
+                        return msg["console"]["notice"]
+                raise AssertionError(f"no answer to link {op}")
+
+            assert notice_after("cut") == "link cut: cut"
+            assert notice_after("restore") == "link restore: up"
+            ws.send(json.dumps({"type": "link", "op": "set_profile"}))  # the page may not re-profile the link
+            time.sleep(0.5)
+        assert console.poll() is None
+    finally:
+        for p in reversed(procs):
+            p.terminate()
+            try:
+                p.wait(20)
+            except subprocess.TimeoutExpired:
+                p.kill()
