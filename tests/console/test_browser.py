@@ -183,7 +183,9 @@ def test_person_drags_grasps_and_turns_over_geo(tmp_path):
     assert delivered > 200, delivered
     console = json.loads((run_dir / "console_stats.json").read_text())
     assert console["counts"]["refused"] == 0 and console["counts"]["states"] >= delivered
-    assert 30.0 < console["publish_hz"] <= 50.5, console  # 50 Hz; a loaded 2-core machine loses late ticks as the script does
+    # 50 Hz (exact on a virtual clock: test_console_core); on a loaded 2-core machine late ticks
+    # are dropped as the scripted operator drops them (36 Hz seen at a load average of 35)
+    assert 20.0 < console["publish_hz"] <= 50.5, console
     assert view["console"]["latency_ms_median"] is not None
     assert (run_dir / "console.png").stat().st_size > 10_000
     assert fps > 0 and abs(tool[3:] @ grasp[3:]) > 0.99  # the orientation stayed the grasp's
