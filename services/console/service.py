@@ -122,6 +122,7 @@ class Station:
         self.clock = time.monotonic
         self.core = ConsoleCore(model, scenario.scene.operator_valve, rate_hz=scenario.operator.rate_hz,
                                 page_timeout_s=settings.page_timeout_s)
+        self.core.direct = scenario.operator.mode == "direct"  # a direct-mode scenario starts direct (the page switches)
         self.kin = ArmKinematics(scenario.scene.operator_valve)
         self.kin.solve(self.core.pose)
         self.signer, self.verifier = Signer(key), Verifier(key)
