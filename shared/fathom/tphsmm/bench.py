@@ -1,7 +1,8 @@
 """Benchmark of the learning core: ``fathom bench core``.
 
 Medians over repeated runs on the seeded synthetic valve-reach set (P=2 frames, M=6 demos,
-T=200, D=7 pose, K=5), the configuration the paper quotes ~3 s for.
+T=200, D=7 pose, K=5), the configuration the paper quotes ~3 s for. The fit is the default
+full TP-HSMM EM (left-right); ``fit_ms_paper`` is the paper's method (TP-GMM EM, then counts).
 """
 
 from __future__ import annotations
@@ -30,6 +31,8 @@ def bench_core(repeats: int = 20, progress=None) -> dict:
     say("fit")
     fit_ms = _median_ms(fit, max(5, repeats // 2))
     model = fit()
+    fit_paper = lambda: TPHSMM(n_states=5, seed=0, method="paper").fit(demos[:6], frames[:6])  # noqa: E731
+    fit_paper_ms = _median_ms(fit_paper, max(5, repeats // 2))
     new_frames = frames[7]
     x0 = demos[7][0]
 
@@ -70,11 +73,13 @@ def bench_core(repeats: int = 20, progress=None) -> dict:
 
     return {
         "fit_ms": round(fit_ms, 3),
+        "fit_em_iterations": int(model.n_iter_),
+        "fit_ms_paper": round(fit_paper_ms, 3),
         "product_us": round(product_us, 2),
         "forward_ms_T200": round(forward200, 3),
         "forward_ms_T2000": round(forward2000, 3),
         "lqt_gains_ms": round(gains_ms, 3),
         "replan_ms": round(replan_ms, 3),
         "importance_map_us": round(imp_us, 2),
-        "config": {"P": 2, "M": 6, "T": 200, "D": 7, "K": 5, "repeats": repeats},
+        "config": {"P": 2, "M": 6, "T": 200, "D": 7, "K": 5, "method": model.method, "topology": model.topology, "repeats": repeats},
     }

@@ -17,14 +17,16 @@ from pathlib import Path
 import numpy as np
 
 from fathom import __version__
-from fathom.tphsmm import hsmm, lqt
+from fathom.tphsmm import hsmm, hsmm_em, lqt
 from fathom.tphsmm import quaternion as quat
 from fathom.tphsmm.frames import Frame, as_frames
 from fathom.tphsmm.gaussian import product, whitening
 from fathom.tphsmm.mapping import FrameMapper
-from fathom.tphsmm.tpgmm import fit_em
+from fathom.tphsmm.tpgmm import fit_em, initial_responsibilities
 
 LAYOUTS = ("euclidean", "pose")
+METHODS = ("em", "paper")
+TOPOLOGIES = hsmm_em.TOPOLOGIES
 POSITION = slice(0, 3)
 ORIENTATION = slice(3, 7)
 
@@ -69,14 +71,21 @@ class TPHSMM:
     seed: seeds every random choice (k-means initialisation, restarts).
     layout: "euclidean", "pose" ([p (3), q (4, w x y z)]) or "auto" (pose when D == 7 and the
         last four columns are unit quaternions).
-    init: "time" (equal time slices, the robust default) or "kmeans".
+    method: "em" (the full TP-HSMM EM: forward-backward over the explicit-duration model,
+        spatial, duration and transition parameters re-estimated together) or "paper" (the
+        paper's Sect. 3.1: TP-GMM EM, then transitions and durations counted on its labels).
+    topology: for method "em": "left-right" (one task sequence 0 -> 1 -> ... -> K-1 that
+        every demo traverses) or "ergodic" (learned transitions, for cyclic data).
+    init: "time" (equal time slices, the robust default) or "kmeans" (for "paper" and
+        "ergodic": the TP-GMM start; a left-right fit always starts from time slices).
     variance_floor: covariance regularisation, a fraction of the data variance per frame and
         block (see :mod:`fathom.tphsmm.tpgmm`).
     block_diagonal: keep only the (position | orientation) blocks of each covariance
         (None = True for pose states). Full 7x7 covariances over few demos go rank-deficient in
         the frame that does not matter, which then wins the product.
     dt: sampling period of the demonstrations and plans (s).
-    control_cost: r in R = r I (Eq. 7).
+    control_cost: r in R = r W (Eq. 7), W = 1 / (the demos' variance) per block (position,
+        orientation or all axes), so the same r gives the same plan in metres or millimetres.
     d_max: longest duration the forward variable represents (None: from the data).
     duration_floor: minimum duration variance (steps^2).
     """
@@ -85,17 +94,19 @@ class TPHSMM:
         self,
         n_states: int = 5,
         *,
+        method: str = "em",
+        topology: str = "left-right",
         seed: int = 0,
         layout: str = "auto",
         init: str = "time",
         variance_floor: float = 1e-3,
         block_diagonal: bool | None = None,
         dt: float = 0.01,
-        control_cost: float = 1e-2,
+        control_cost: float = 1e-4,
         d_max: int | None = None,
         duration_floor: float = 1.0,
         max_iter: int = 100,
-        tol: float = 1e-4,
+        tol: float | None = None,
         n_init: int = 3,
         min_segment: int = hsmm.MIN_SEGMENT,
         task: str = "task",
@@ -105,12 +116,18 @@ class TPHSMM:
             raise ValueError(f"n_states must be a positive integer, got {n_states!r}")
         if layout not in LAYOUTS + ("auto",):
             raise ValueError(f"layout must be one of {LAYOUTS + ('auto',)}, got {layout!r}")
+        if method not in METHODS:
+            raise ValueError(f"method must be one of {METHODS}, got {method!r}")
+        if topology not in TOPOLOGIES:
+            raise ValueError(f"topology must be one of {TOPOLOGIES}, got {topology!r}")
         if init not in ("time", "kmeans"):
             raise ValueError(f"init must be 'time' or 'kmeans', got {init!r}")
         for name, value in (("variance_floor", variance_floor), ("dt", dt), ("control_cost", control_cost), ("duration_floor", duration_floor)):
             if not (np.isfinite(value) and value > 0):
                 raise ValueError(f"{name} must be a positive number, got {value!r}")
         self.n_states = int(n_states)
+        self.method = method
+        self.topology = topology
         self.seed = int(seed)
         self.layout = layout
         self.init = init
@@ -121,7 +138,13 @@ class TPHSMM:
         self.d_max = d_max
         self.duration_floor = float(duration_floor)
         self.max_iter = int(max_iter)
-        self.tol = float(tol)
+        # EM stops when an iteration gains less than tol nats per sample: 1e-4 for the paper's
+        # TP-GMM; 1e-3 for the full EM, whose later iterations were seen to trade the tight end
+        # state for a longer one on tuning sets (pose_reach seeds 1-4, not the benchmark's)
+        if tol is not None and not (np.isfinite(tol) and tol > 0):
+            raise ValueError(f"tol must be a positive number, got {tol!r}")
+        self.tol = tol
+        self.tol_ = float(tol) if tol is not None else (1e-4 if method == "paper" else 1e-3)
         self.n_init = int(n_init)
         self.min_segment = int(min_segment)
         self.task = task
@@ -132,6 +155,8 @@ class TPHSMM:
     def get_params(self) -> dict:
         return {
             "n_states": self.n_states,
+            "method": self.method,
+            "topology": self.topology,
             "seed": self.seed,
             "layout": self.layout,
             "init": self.init,
@@ -221,6 +246,34 @@ class TPHSMM:
             X, quat_refs = _align_local_quaternions(X)
         lengths = [len(x) for x in demos]
 
+        if self.method == "paper":
+            fitted = self._fit_paper(X, lengths, blocks, M)
+        else:
+            fitted = self._fit_em(X, lengths, blocks, M)
+        priors, means, covs, stats, ll, n_iter, converged = fitted
+
+        self.layout_ = layout
+        self.blocks_ = blocks
+        self.n_frames_ = P
+        self.dim_ = D
+        self.priors_ = _readonly(priors)
+        self.means_ = _readonly(means)
+        self.covariances_ = _readonly(covs)
+        self.quat_refs_ = None if quat_refs is None else _readonly(quat_refs)
+        self.control_weights_ = _readonly(_control_weights(demos, layout))
+        self.temporal_stats_ = stats
+        self.log_likelihood_ = _readonly(ll)
+        self.n_iter_ = n_iter
+        self.converged_ = converged
+        self.dataset_hash_ = _demo_hash(demos, frames)
+        self.n_demos_ = M
+        self._finish_temporal()
+        self._fitted = True
+        return self
+
+    def _fit_paper(self, X, lengths, blocks, M):
+        """Sect. 3.1: TP-GMM EM, then durations and transitions counted on its labels."""
+        K = self.n_states
         rng = np.random.default_rng(self.seed)
         best = None
         # The configured initialisation first, then seeded k-means restarts: keep the best fit
@@ -234,7 +287,7 @@ class TPHSMM:
                 break
             res = fit_em(
                 X, lengths, K, init=init, variance_floor=floor, blocks=blocks,
-                max_iter=self.max_iter, tol=self.tol, rng=rng,
+                max_iter=self.max_iter, tol=self.tol_, rng=rng,
             )
             labels = _split(np.argmax(res.responsibilities, axis=1), lengths)
             collapsed = _collapse_reason(labels, K, M, self.min_segment)
@@ -260,29 +313,38 @@ class TPHSMM:
             warnings.warn(
                 f"TPHSMM.fit: state(s) {lonely} are visited by one demonstration only: with new frames "
                 f"their products land between the frames' guesses; use fewer than {K} states or more "
-                "demonstrations", FitWarning, stacklevel=2)
-
+                "demonstrations", FitWarning, stacklevel=3)
         stats = hsmm.TemporalStats.empty(K)
         for lab in labels:
             stats = stats.add_demo(lab, self.min_segment)
+        return res.priors[perm], res.means[perm], res.covariances[perm], stats, res.log_likelihood, res.n_iter, res.converged
 
-        self.layout_ = layout
-        self.blocks_ = blocks
-        self.n_frames_ = P
-        self.dim_ = D
-        self.priors_ = _readonly(res.priors[perm])
-        self.means_ = _readonly(res.means[perm])
-        self.covariances_ = _readonly(res.covariances[perm])
-        self.quat_refs_ = None if quat_refs is None else _readonly(quat_refs)
-        self.temporal_stats_ = stats
-        self.log_likelihood_ = _readonly(res.log_likelihood)
-        self.n_iter_ = res.n_iter
-        self.converged_ = res.converged
-        self.dataset_hash_ = _demo_hash(demos, frames)
-        self.n_demos_ = M
-        self._finish_temporal()
-        self._fitted = True
-        return self
+    def _fit_em(self, X, lengths, blocks, M):
+        """The full TP-HSMM EM (:mod:`fathom.tphsmm.hsmm_em`)."""
+        K = self.n_states
+        trans0 = init0 = None
+        if self.topology == "left-right":
+            # equal time slices: the chain's order is the task's, from the first pass on
+            resp0 = initial_responsibilities(X, lengths, K, "time", np.random.default_rng(self.seed))
+        else:
+            # a cycle has no time order: start from the paper's fit (TP-GMM labels, counts)
+            priors, means, covs, stats, *_ = self._fit_paper(X, lengths, blocks, M)
+            from fathom.tphsmm.tpgmm import _log_component_densities
+
+            logp = np.log(priors)[None] + _log_component_densities(X, means, covs)[0]
+            resp0 = np.eye(K)[np.argmax(logp, axis=1)]
+            trans0, init0 = stats.transition_counts, stats.initial_counts
+        res = hsmm_em.fit_hsmm_em(
+            X, lengths, K, resp0, topology=self.topology,
+            transition_counts0=trans0, initial_counts0=init0,
+            variance_floor=self.variance_floor, blocks=blocks, duration_floor=self.duration_floor,
+            max_iter=self.max_iter, tol=self.tol_,
+        )
+        self.variance_floor_used_ = self.variance_floor
+        count = res.duration_count
+        m2 = res.duration_var * np.maximum(count - 1.0, 0.0)  # so DurationStats.variance gives it back
+        stats = hsmm.TemporalStats(res.transition_counts, res.initial_counts, hsmm.DurationStats(count, res.duration_mean, m2))
+        return res.priors, res.means, res.covariances, stats, res.log_likelihood, res.n_iter, res.converged
 
     def _finish_temporal(self) -> None:
         stats = self.temporal_stats_
@@ -328,6 +390,32 @@ class TPHSMM:
         new.dataset_hash_ = h.hexdigest()
         new._finish_temporal()
         return new
+
+    def decode(self, demo, frames) -> np.ndarray:
+        """The state sequence (T,) of a demonstration seen in its frames: the argmax of the
+        HSMM's smoothed state posteriors (forward-backward over the whole demo)."""
+        self._require_fitted()
+        demos, fs = self._check_demos([demo], [frames])
+        x = demos[0]
+        if x.shape[1] != self.dim_ or len(fs[0]) != self.n_frames_:
+            raise ValueError(f"the demo must be (T, {self.dim_}) with {self.n_frames_} frames")
+        if self.layout_ == "pose":
+            x = np.concatenate([x[:, :3], quat.make_continuous(quat.normalize(x[:, 3:]))], axis=1)
+        X = np.stack([f.project(x) for f in fs[0]], axis=1)
+        if self.quat_refs_ is not None:
+            X, _ = _align_local_quaternions(X, self.quat_refs_)
+        from fathom.tphsmm.tpgmm import _log_component_densities
+
+        obs, _ = hsmm_em._scaled_obs(_log_component_densities(X, self.means_, self.covariances_)[0])
+        chain = self.method == "em" and self.topology == "left-right"
+        trans = np.eye(self.n_states, k=1) if chain else self.transitions_ * (1.0 - np.eye(self.n_states))
+        d_max = max(len(x), self.d_max_)
+        pmf = hsmm.duration_pmf(self.duration_mean_, self.duration_var_, d_max)
+        support = np.full(self.n_states, d_max, dtype=np.int64)
+        ll, gamma, *_ = hsmm_em._forward_backward(obs, trans, self.initial_, pmf, chain, support)
+        if not np.isfinite(ll):
+            raise ValueError("the demonstration cannot be segmented by this model")
+        return np.argmax(gamma, axis=1)
 
     # ------------------------------------------------------------------ helpers
     def _require_fitted(self) -> None:
@@ -392,7 +480,7 @@ class TPHSMM:
 
     def lqt_gains(self, sigma: np.ndarray, kind: str = "discrete") -> list[lqt.Gains]:
         """Infinite-horizon gains per state for the product covariances (Appendix III)."""
-        R = self.control_cost * np.eye(self.dim_)
+        R = self.control_cost * np.diag(self.control_weights_)
         return [lqt.infinite_horizon_gains(lqt.tracking_cost(np.linalg.inv(s)), R, self.dt, kind) for s in sigma]
 
     def planner(self, frames) -> "Planner":
@@ -629,6 +717,20 @@ class Locator:
     def located(self) -> hsmm.ForwardResult | None:
         """What :meth:`Planner.plan` continues from (None before any observation)."""
         return None if self._filter.joint is None else self._filter.result()
+
+
+def _control_weights(demos: list[np.ndarray], layout: str) -> np.ndarray:
+    """W (D,) in R = r W: 1 / the demos' mean variance per block (position | orientation for
+    poses, all axes otherwise), so r is relative to the data's spread, not to its units."""
+    X = np.concatenate(demos, axis=0)
+    var = X.var(axis=0)
+    blocks = [POSITION, ORIENTATION] if layout == "pose" else [slice(0, X.shape[1])]
+    w = np.empty(X.shape[1])
+    for blk in blocks:
+        spread = float(var[blk].mean())
+        # a block that never moves (a constant orientation) has no spread to be relative to
+        w[blk] = 1.0 / spread if spread > 1e-12 else 1.0
+    return w
 
 
 def _align_local_quaternions(X: np.ndarray, refs: np.ndarray | None = None):

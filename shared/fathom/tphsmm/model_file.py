@@ -17,7 +17,10 @@ from fathom.tphsmm import hsmm
 from fathom.tphsmm.gaussian import is_spd
 
 FORMAT = "fathom.tphsmm"
-FORMAT_VERSION = 1
+FORMAT_VERSION = 2
+# Version 1 (before the full EM): no 'control_weights' (the control cost was absolute) and
+# hyper-parameters without 'method' / 'topology' (always the paper's fit). Still read.
+READABLE_VERSIONS = (1, 2)
 
 
 class ModelFileError(ValueError):
@@ -63,6 +66,7 @@ def encode(model) -> bytes:
         "duration_mean": st.durations.mean,
         "duration_m2": st.durations.m2,
         "log_likelihood": model.log_likelihood_,
+        "control_weights": model.control_weights_,
     }
     if model.quat_refs_ is not None:
         arrays["quat_refs"] = model.quat_refs_
@@ -107,8 +111,8 @@ def decode(data: bytes):
     if not isinstance(doc, dict) or doc.get("format") != FORMAT:
         raise ModelFileError("not a fathom TP-HSMM model file (format marker missing)")
     version = doc.get("version")
-    if version != FORMAT_VERSION:
-        raise ModelFileError(f"unknown model file version {version!r} (this library reads {FORMAT_VERSION})")
+    if version not in READABLE_VERSIONS:
+        raise ModelFileError(f"unknown model file version {version!r} (this library reads {list(READABLE_VERSIONS)})")
     meta = doc.get("metadata")
     arrays = doc.get("arrays")
     if not isinstance(meta, dict) or not isinstance(arrays, dict):
@@ -170,8 +174,19 @@ def decode(data: bytes):
     if np.any(np.diag(got["transition_counts"]) != 0):
         raise ModelFileError("transition_counts has self-transitions (the HSMM counts i != j only)")
 
+    if version >= 2:
+        if "control_weights" not in arrays:
+            raise ModelFileError("array 'control_weights' is missing")
+        control_weights = _unpack_array("control_weights", arrays["control_weights"])
+        if control_weights.shape != (D,) or np.any(control_weights <= 0):
+            raise ModelFileError(f"array 'control_weights' must be {D} positive numbers")
+    else:
+        control_weights = np.ones(D)
+
     model = TPHSMM.__new__(TPHSMM)
     params = dict(hyper)
+    if version == 1:
+        params.setdefault("method", "paper")
     try:
         TPHSMM.__init__(model, **params, task=task, frame_names=names)
     except TypeError as exc:
@@ -191,6 +206,7 @@ def decode(data: bytes):
         hsmm.DurationStats(got["duration_count"], got["duration_mean"], got["duration_m2"]),
     )
     model.log_likelihood_ = _readonly(ll)
+    model.control_weights_ = _readonly(control_weights)
     model.n_iter_ = int(meta.get("n_iter", 0))
     model.converged_ = bool(meta.get("converged", False))
     model.dataset_hash_ = dataset_hash
@@ -199,7 +215,10 @@ def decode(data: bytes):
     model._finish_temporal()
     model.d_max_ = d_max
     model._fitted = True
-    if bytes(data) != model.model_bytes:
+    if version == 1:
+        # an old file keeps its bytes, so its model_id (the file's hash) is unchanged
+        model.__dict__["model_bytes"] = bytes(data)
+    elif bytes(data) != model.model_bytes:
         # Re-encoding must give the same bytes, else model_id would not be the file's hash.
         raise ModelFileError("model file is not in canonical form (re-encoding differs)")
     return model
