@@ -62,7 +62,7 @@ def test_forward_backward_equals_enumeration(end_in_last):
     pmf /= pmf.sum(axis=1, keepdims=True)
     initial = rng.dirichlet(np.ones(K))
     obs = rng.uniform(0.05, 1.0, (T, K))
-    ll, gamma, dur, tr, first = hsmm_em._forward_backward(obs, trans, initial, pmf, end_in_last, np.full(K, d_max))
+    ll, gamma, dur, tr, first = hsmm_em.forward_backward(obs, trans, initial, pmf, end_in_last)
     g_ref, d_ref, t_ref, lik = _enumerate_posteriors(trans, initial, pmf, obs, end_in_last)
     np.testing.assert_allclose(ll, np.log(lik), atol=1e-10)
     np.testing.assert_allclose(gamma, g_ref, atol=1e-12)
@@ -169,3 +169,40 @@ def test_a_demo_too_short_for_the_chain_is_refused():
     demos, frames, _ = pose_reach(3, 200, seed=1)
     with pytest.raises(ValueError, match="too few samples"):
         TPHSMM(n_states=5).fit([demos[0], demos[1][:8]], frames[:2])
+
+
+def test_auto_states_choose_by_leave_one_out_and_keep_the_curve():
+    demos, frames, _ = pose_reach(5, 200, seed=6)
+    m = TPHSMM(n_states="auto", states_range=(2, 5), seed=0).fit(demos, frames)
+    ks = [k for k, _ in m.n_states_curve_]
+    errs = np.array([e for _, e in m.n_states_curve_])
+    assert ks == [2, 3, 4, 5] and np.all(np.isfinite(errs)) and np.all(errs > 0)
+    # the smallest K within 2 % of the best leave-one-out error
+    assert m.n_states == min(k for k, e in m.n_states_curve_ if e <= 1.02 * errs.min())
+    assert m.means_.shape[0] == m.n_states and m.get_params()["n_states"] == "auto"
+    loaded = TPHSMM.from_bytes(m.to_bytes())
+    assert loaded.n_states == m.n_states and loaded.n_states_curve_ == m.n_states_curve_
+    # one state is a worse explanation of a reach-and-insert than several
+    assert errs[0] > errs.min()
+    with pytest.raises(ValueError, match="at least 3 demos"):
+        TPHSMM(n_states="auto").fit(demos[:2], frames[:2])
+    with pytest.raises(ValueError, match="positive integer or 'auto'"):
+        TPHSMM(n_states="many")
+
+
+def test_learn_command_prints_the_states_curve(tmp_path, capsys):
+    from fathom.commands import learn
+
+    demos, frames, valves = pose_reach(4, 120, seed=7)
+    base = np.array([0, 0, 0, 1.0, 0, 0, 0])
+    np.savez(tmp_path / "d.npz", x=np.stack(demos), frame_poses=np.stack([np.stack([base, v]) for v in valves]),
+             frame_names=np.array(["base", "valve"]), dt=0.02)
+    parser = __import__("argparse").ArgumentParser()
+    learn.add_arguments(parser)
+    args = parser.parse_args([str(tmp_path / "d.npz"), "--out", str(tmp_path / "m.tphsmm"), "--states", "auto",
+                              "--states-range", "2", "4"])
+    assert learn.run(args) == 0
+    out = capsys.readouterr().out
+    assert "leave-one-demo-out" in out and "<- chosen" in out
+    assert len([line for line in out.splitlines() if line[:1] in "234" and "." in line]) == 3
+    assert TPHSMM.load(tmp_path / "m.tphsmm").n_states_curve_ is not None

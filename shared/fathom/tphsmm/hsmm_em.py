@@ -58,7 +58,20 @@ class HSMMResult:
     converged: bool
 
 
-@njit(cache=True)
+# one signature, compiled once and cached: (obs, trans, initial, pmf, end_in_last, support)
+_SIGNATURE = "Tuple((f8, f8[:, :], f8[:, :], f8[:, :], f8[:]))(f8[:, ::1], f8[:, ::1], f8[::1], f8[:, ::1], b1, i8[::1])"
+
+
+def forward_backward(obs, trans, initial, pmf, end_in_last: bool, support=None):
+    """:func:`_forward_backward` with its arguments made the compiled signature's types."""
+    c = lambda a: np.require(a, np.float64, ["C", "W"])  # noqa: E731  (a read-only model array: copied)
+    if support is None:
+        support = np.full(pmf.shape[0], pmf.shape[1])
+    return _forward_backward(c(obs), c(trans), c(initial), c(pmf), bool(end_in_last),
+                             np.ascontiguousarray(support, dtype=np.int64))
+
+
+@njit(_SIGNATURE, cache=True)
 def _forward_backward(obs, trans, initial, pmf, end_in_last, support):
     """One demo. obs (T, K) emission likelihoods scaled per step (max 1); trans (K, K) with a
     zero diagonal; pmf (K, d_max) durations 1..d_max, zero beyond ``support[i]`` (K,) for state
@@ -244,12 +257,12 @@ def fit_hsmm_em(
         for m in range(len(lengths)):
             a, b = starts[m], starts[m + 1]
             obs, offset = _scaled_obs(log_dens[a:b])
-            ll, g, dc, tc, fs = _forward_backward(obs, trans, initial, pmf, end_in_last, support)
+            ll, g, dc, tc, fs = forward_backward(obs, trans, initial, pmf, end_in_last, support)
             if not np.isfinite(ll) and d_max < T_max:
                 # the truncated support cannot place this demo's segments: use all of it
                 pmf_full = duration_pmf(dur_mean, dur_var, T_max)
                 full = np.full(K, T_max, dtype=np.int64)
-                ll, g, dc_full, tc, fs = _forward_backward(obs, trans, initial, pmf_full, end_in_last, full)
+                ll, g, dc_full, tc, fs = forward_backward(obs, trans, initial, pmf_full, end_in_last, full)
                 if np.isfinite(ll):
                     grown = np.zeros((K, T_max))
                     grown[:, : dur_counts.shape[1]] = dur_counts

@@ -67,7 +67,10 @@ class TPHSMM:
 
     Parameters
     ----------
-    n_states: K, the number of Gaussian states.
+    n_states: K, the number of Gaussian states, or "auto": K from ``states_range`` chosen by
+        leave-one-demo-out reproduction error (:func:`fathom.tphsmm.selection.select_n_states`);
+        the fitted model's ``n_states`` is then the chosen K and ``n_states_curve_`` the curve.
+    states_range: (lowest, highest) K tried by "auto".
     seed: seeds every random choice (k-means initialisation, restarts).
     layout: "euclidean", "pose" ([p (3), q (4, w x y z)]) or "auto" (pose when D == 7 and the
         last four columns are unit quaternions).
@@ -92,8 +95,9 @@ class TPHSMM:
 
     def __init__(
         self,
-        n_states: int = 5,
+        n_states: int | str = 5,
         *,
+        states_range: tuple[int, int] = (2, 8),
         method: str = "em",
         topology: str = "left-right",
         seed: int = 0,
@@ -112,8 +116,11 @@ class TPHSMM:
         task: str = "task",
         frame_names: list[str] | None = None,
     ):
-        if not isinstance(n_states, (int, np.integer)) or n_states < 1:
-            raise ValueError(f"n_states must be a positive integer, got {n_states!r}")
+        if n_states != "auto" and (not isinstance(n_states, (int, np.integer)) or isinstance(n_states, bool) or n_states < 1):
+            raise ValueError(f"n_states must be a positive integer or 'auto', got {n_states!r}")
+        lo, hi = (int(v) for v in states_range)
+        if not 1 <= lo <= hi:
+            raise ValueError(f"states_range must be (lowest, highest) with 1 <= lowest <= highest, got {states_range!r}")
         if layout not in LAYOUTS + ("auto",):
             raise ValueError(f"layout must be one of {LAYOUTS + ('auto',)}, got {layout!r}")
         if method not in METHODS:
@@ -125,7 +132,10 @@ class TPHSMM:
         for name, value in (("variance_floor", variance_floor), ("dt", dt), ("control_cost", control_cost), ("duration_floor", duration_floor)):
             if not (np.isfinite(value) and value > 0):
                 raise ValueError(f"{name} must be a positive number, got {value!r}")
-        self.n_states = int(n_states)
+        self.n_states_param = n_states if n_states == "auto" else int(n_states)
+        self.n_states = self.n_states_param  # the chosen K once fitted
+        self.states_range = (lo, hi)
+        self.n_states_curve_ = None
         self.method = method
         self.topology = topology
         self.seed = int(seed)
@@ -154,7 +164,8 @@ class TPHSMM:
     # ------------------------------------------------------------------ hyper-parameters
     def get_params(self) -> dict:
         return {
-            "n_states": self.n_states,
+            "n_states": self.n_states_param,
+            "states_range": list(self.states_range),
             "method": self.method,
             "topology": self.topology,
             "seed": self.seed,
@@ -219,6 +230,12 @@ class TPHSMM:
         """Learn from demos (list of (T_m, D)) seen in frames (per demo, a list of P Frames)."""
         demos, frames = self._check_demos(demos, frames)
         M = len(demos)
+        if self.n_states_param == "auto":
+            from fathom.tphsmm.selection import select_n_states
+
+            params = {**self.get_params(), "task": self.task, "frame_names": self.frame_names}
+            self.n_states, curve = select_n_states(demos, frames, params, self.states_range)
+            self.n_states_curve_ = tuple(curve)
         K = self.n_states
         D = demos[0].shape[1]
         P = len(frames[0])
@@ -411,8 +428,7 @@ class TPHSMM:
         trans = np.eye(self.n_states, k=1) if chain else self.transitions_ * (1.0 - np.eye(self.n_states))
         d_max = max(len(x), self.d_max_)
         pmf = hsmm.duration_pmf(self.duration_mean_, self.duration_var_, d_max)
-        support = np.full(self.n_states, d_max, dtype=np.int64)
-        ll, gamma, *_ = hsmm_em._forward_backward(obs, trans, self.initial_, pmf, chain, support)
+        ll, gamma, *_ = hsmm_em.forward_backward(obs, trans, self.initial_, pmf, chain)
         if not np.isfinite(ll):
             raise ValueError("the demonstration cannot be segmented by this model")
         return np.argmax(gamma, axis=1)

@@ -55,6 +55,8 @@ def encode(model) -> bytes:
     meta["d_max"] = model.d_max_
     meta["n_iter"] = int(model.n_iter_)
     meta["converged"] = bool(model.converged_)
+    if model.n_states_curve_ is not None:
+        meta["n_states_curve"] = [[int(k), float(e)] for k, e in model.n_states_curve_]
     st = model.temporal_stats_
     arrays = {
         "priors": model.priors_,
@@ -207,6 +209,12 @@ def decode(data: bytes):
     )
     model.log_likelihood_ = _readonly(ll)
     model.control_weights_ = _readonly(control_weights)
+    model.n_states = K
+    curve = meta.get("n_states_curve")
+    if curve is not None:
+        if not isinstance(curve, list) or not all(isinstance(c, list) and len(c) == 2 for c in curve):
+            raise ModelFileError("metadata 'n_states_curve' must be a list of [K, error] pairs")
+        model.n_states_curve_ = tuple((int(k), float(e)) for k, e in curve)
     model.n_iter_ = int(meta.get("n_iter", 0))
     model.converged_ = bool(meta.get("converged", False))
     model.dataset_hash_ = dataset_hash
