@@ -72,3 +72,27 @@ def test_batch_lqt_is_no_worse_than_the_infinite_horizon_policy():
     # both end on the last target; the batch solution is cheaper because it sees the switch coming
     np.testing.assert_allclose(batch[-1, :D], mus[-1], atol=0.02)
     np.testing.assert_allclose(inf[-1, :D], mus[-1], atol=0.02)
+
+
+def test_finite_horizon_rollout_equals_the_batch_solution():
+    """The backward Riccati pass along a state sequence against the one-shot least-squares
+    LQT over the same horizon, in 2-D and 7-D, from a moving start."""
+    from fathom.tphsmm import lqt
+
+    rng = np.random.default_rng(0)
+    for D in (2, 7):
+        K, T = 3, 60
+        mu = rng.normal(size=(K, D))
+        L = rng.normal(size=(K, D, D))
+        sigma = L @ np.swapaxes(L, -1, -2) + 0.1 * np.eye(D)
+        states = np.repeat(np.arange(K), T // K)
+        xi0 = rng.normal(size=2 * D)
+        xi, stiffness, damping = lqt.finite_horizon_rollout(states, mu, sigma, xi0, 0.01, 1e-3 * np.eye(D))
+        ref = lqt.batch_lqt(mu[states], np.linalg.inv(sigma)[states], xi0, 0.01, 1e-3)
+        np.testing.assert_allclose(xi, ref, atol=1e-9)
+        assert stiffness.shape == (T, D, D) and damping.shape == (T, D, D)
+        # one state held long: far from the horizon's end the gains are the infinite-horizon ones
+        _, k_long, d_long = lqt.finite_horizon_rollout(np.zeros(400, dtype=int), mu, sigma, xi0, 0.01, 1e-3 * np.eye(D))
+        inf = lqt.infinite_horizon_gains(lqt.tracking_cost(np.linalg.inv(sigma[0])), 1e-3 * np.eye(D), 0.01)
+        np.testing.assert_allclose(k_long[0], inf.stiffness, rtol=1e-4, atol=1e-5 * np.abs(inf.stiffness).max())
+        np.testing.assert_allclose(d_long[0], inf.damping, rtol=1e-4, atol=1e-5 * np.abs(inf.damping).max())

@@ -149,15 +149,16 @@ def test_version_1_model_files_still_load():
     """A file from before the full EM (version 1: absolute control cost, no method) loads as
     the paper's fit, keeps its bytes and so its model_id, and plans as it did."""
     demos, frames, _ = pose_reach(6, 200, seed=1)
-    m = TPHSMM(n_states=5, method="paper", control_cost=1e-2).fit(demos, frames)
+    m = TPHSMM(n_states=5, method="paper", horizon="infinite").fit(demos, frames)
     doc = msgpack.unpackb(m.to_bytes(), raw=False)
     doc["version"] = 1
     del doc["arrays"]["control_weights"]
-    for key in ("method", "topology"):
+    doc["metadata"]["hyperparameters"]["control_cost"] = 1e-2
+    for key in ("method", "topology", "horizon", "states_range"):
         del doc["metadata"]["hyperparameters"][key]
     old = msgpack.packb(doc, use_bin_type=True)
     loaded = TPHSMM.from_bytes(old)
-    assert loaded.method == "paper"
+    assert loaded.method == "paper" and loaded.horizon == "infinite"
     assert loaded.to_bytes() == old and loaded.model_id == hashlib.sha256(old).hexdigest()
     np.testing.assert_array_equal(loaded.control_weights_, np.ones(7))
     # version 1 meant R = 1e-2 I: the same as this model's r W only if W were 1

@@ -11,6 +11,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from numba import njit
 from scipy.linalg import cho_factor, cho_solve, solve_continuous_are, solve_discrete_are
 
 
@@ -181,3 +182,145 @@ def batch_lqt(
     rhs = Su.T @ Q @ (target - Sx @ xi0)
     u = cho_solve(cho_factor(lhs), rhs)
     return (Sx @ xi0 + Su @ u).reshape(T, n)
+
+
+@njit(cache=True)
+def _finite_horizon(h, R, lam, mu, states, xi0):
+    """Backward Riccati recursion over the state sequence, then the forward rollout, in the
+    double integrator's D x D blocks (xi = [x, dx], A = [[I, hI], [0, I]], B = [a I; h I]).
+
+    Reference r_t = [mu_q, 0], Q_t = blkdiag(Lambda_q, 0), q = states[t]:
+        S = R + B'P B,  [Kx Kv] = S^-1 B'P A,  P <- Q + A'P A - (B'P A)' S^-1 (B'P A)
+        v <- (A - B K)' v + Q r,  u_t = -[Kx Kv] xi_t + S^-1 B' v_{t+1}
+    Returns xi (T, 2D), stiffness Kx (T, D, D), damping Kv (T, D, D)."""
+    T = states.shape[0]
+    D = mu.shape[1]
+    K = mu.shape[0]
+    a = 0.5 * h * h
+    lm = np.zeros((K, D))  # Lambda_q mu_q
+    for k in range(K):
+        for i in range(D):
+            for j in range(D):
+                lm[k, i] += lam[k, i, j] * mu[k, j]
+    last = states[T - 1]
+    P11 = lam[last].copy()
+    P12 = np.zeros((D, D))
+    P22 = np.zeros((D, D))
+    v1 = lm[last].copy()
+    v2 = np.zeros(D)
+    Kx = np.zeros((T, D, D))
+    Kv = np.zeros((T, D, D))
+    ff = np.zeros((T, D))
+    M1 = np.empty((D, D))
+    M2 = np.empty((D, D))
+    S = np.empty((D, D))
+    G2 = np.empty((D, D))
+    w = np.empty(D)
+    n11 = np.empty((D, D))
+    n12 = np.empty((D, D))
+    n22 = np.empty((D, D))
+    nv1 = np.empty(D)
+    nv2 = np.empty(D)
+    L = np.empty((D, D))
+    y = np.empty(D)
+    for t in range(T - 2, -1, -1):
+        for i in range(D):
+            w[i] = a * v1[i] + h * v2[i]  # B' v
+            for j in range(D):
+                M1[i, j] = a * P11[i, j] + h * P12[i, j]  # the rows of P B
+                M2[i, j] = a * P12[j, i] + h * P22[i, j]
+        for i in range(D):
+            for j in range(D):
+                S[i, j] = R[i, j] + a * M1[i, j] + h * M2[i, j]
+                G2[i, j] = h * M1[j, i] + M2[j, i]  # G1 = M1^T
+        # Cholesky S = L L^T, then S^-1 [G1 G2 w] by two triangular solves per column
+        for i in range(D):
+            for j in range(i + 1):
+                acc = S[i, j]
+                for k in range(j):
+                    acc -= L[i, k] * L[j, k]
+                if i == j:
+                    L[i, i] = np.sqrt(acc)
+                else:
+                    L[i, j] = acc / L[j, j]
+        kx = Kx[t]
+        kv = Kv[t]
+        f = ff[t]
+        for c in range(2 * D + 1):
+            for i in range(D):
+                if c < D:
+                    acc = M1[c, i]
+                elif c < 2 * D:
+                    acc = G2[i, c - D]
+                else:
+                    acc = w[i]
+                for k in range(i):
+                    acc -= L[i, k] * y[k]
+                y[i] = acc / L[i, i]
+            for i in range(D - 1, -1, -1):
+                acc = y[i]
+                for k in range(i + 1, D):
+                    acc -= L[k, i] * y[k]
+                y[i] = acc / L[i, i]
+            for i in range(D):
+                if c < D:
+                    kx[i, c] = y[i]
+                elif c < 2 * D:
+                    kv[i, c - D] = y[i]
+                else:
+                    f[i] = y[i]
+        q = states[t]
+        # P <- Q + A'P A - G' S^-1 G, G = [G1 G2] = B'P A; v <- (A - B K)' v + Q r
+        for i in range(D):
+            for j in range(D):
+                g1k = 0.0
+                g1v = 0.0
+                g2v = 0.0
+                for k in range(D):
+                    g1k += M1[i, k] * kx[k, j]  # G1 = M1^T
+                    g1v += M1[i, k] * kv[k, j]
+                    g2v += G2[k, i] * kv[k, j]
+                n11[i, j] = P11[i, j] - g1k + lam[q, i, j]
+                n12[i, j] = h * P11[i, j] + P12[i, j] - g1v
+                n22[i, j] = h * h * P11[i, j] + h * (P12[i, j] + P12[j, i]) + P22[i, j] - g2v
+            s1 = 0.0
+            s2 = 0.0
+            for k in range(D):
+                s1 += kx[k, i] * w[k]
+                s2 += kv[k, i] * w[k]
+            nv1[i] = v1[i] - s1 + lm[q, i]
+            nv2[i] = h * v1[i] + v2[i] - s2
+        for i in range(D):
+            v1[i] = nv1[i]
+            v2[i] = nv2[i]
+            for j in range(D):
+                P11[i, j] = 0.5 * (n11[i, j] + n11[j, i])
+                P12[i, j] = n12[i, j]
+                P22[i, j] = 0.5 * (n22[i, j] + n22[j, i])
+    xi = np.empty((T, 2 * D))
+    x = xi0[:D].copy()
+    dx = xi0[D:].copy()
+    for t in range(T):
+        xi[t, :D] = x
+        xi[t, D:] = dx
+        if t < T - 1:
+            u = ff[t] - Kx[t] @ x - Kv[t] @ dx
+            x = x + h * dx + a * u
+            dx = dx + h * u
+    if T > 1:
+        Kx[T - 1] = Kx[T - 2]
+        Kv[T - 1] = Kv[T - 2]
+    return xi, Kx, Kv
+
+
+def finite_horizon_rollout(states, mu, sigma, xi0, dt: float, R: np.ndarray, precision=None):
+    """The plan of a finite-horizon LQT over the whole state sequence (Sect. 3.3 with the
+    plan's horizon, Eq. 7 summed to T): it anticipates each next state instead of lagging
+    behind it. states (T,), mu (K, D), sigma (K, D, D) (or its inverse as ``precision``),
+    R (D, D) -> (xi (T, 2D), stiffness (T, D, D), damping (T, D, D)), the time-varying
+    feedback per unit mass. Equal to :func:`batch_lqt` to rounding, in O(T D^3)."""
+    if precision is None:
+        precision = np.linalg.inv(sigma)
+        precision = 0.5 * (precision + np.swapaxes(precision, -1, -2))
+    c = lambda x: np.ascontiguousarray(x, dtype=float)  # noqa: E731
+    return _finite_horizon(float(dt), c(R), c(precision), c(mu), np.ascontiguousarray(states, dtype=np.int64), c(xi0))

@@ -89,6 +89,11 @@ class TPHSMM:
     dt: sampling period of the demonstrations and plans (s).
     control_cost: r in R = r W (Eq. 7), W = 1 / (the demos' variance) per block (position,
         orientation or all axes), so the same r gives the same plan in metres or millimetres.
+        None: 3e-3 for the finite horizon, 1e-4 for the infinite one (chosen on the tuning sets
+        of ``fathom bench generalize``: synthetic seeds 0-2 and the letter C).
+    horizon: "finite" (the LQT over the whole plan: a backward Riccati pass along the state
+        sequence, which anticipates the next state) or "infinite" (per-state gains from the
+        algebraic Riccati equation, Appendix III, which lag behind each switch).
     d_max: longest duration the forward variable represents (None: from the data).
     duration_floor: minimum duration variance (steps^2).
     """
@@ -106,7 +111,8 @@ class TPHSMM:
         variance_floor: float = 1e-3,
         block_diagonal: bool | None = None,
         dt: float = 0.01,
-        control_cost: float = 1e-4,
+        control_cost: float | None = None,
+        horizon: str = "finite",
         d_max: int | None = None,
         duration_floor: float = 1.0,
         max_iter: int = 100,
@@ -129,7 +135,11 @@ class TPHSMM:
             raise ValueError(f"topology must be one of {TOPOLOGIES}, got {topology!r}")
         if init not in ("time", "kmeans"):
             raise ValueError(f"init must be 'time' or 'kmeans', got {init!r}")
-        for name, value in (("variance_floor", variance_floor), ("dt", dt), ("control_cost", control_cost), ("duration_floor", duration_floor)):
+        if horizon not in ("finite", "infinite"):
+            raise ValueError(f"horizon must be 'finite' or 'infinite', got {horizon!r}")
+        if control_cost is not None and not (np.isfinite(control_cost) and control_cost > 0):
+            raise ValueError(f"control_cost must be a positive number, got {control_cost!r}")
+        for name, value in (("variance_floor", variance_floor), ("dt", dt), ("duration_floor", duration_floor)):
             if not (np.isfinite(value) and value > 0):
                 raise ValueError(f"{name} must be a positive number, got {value!r}")
         self.n_states_param = n_states if n_states == "auto" else int(n_states)
@@ -144,7 +154,9 @@ class TPHSMM:
         self.variance_floor = float(variance_floor)
         self.block_diagonal = block_diagonal
         self.dt = float(dt)
-        self.control_cost = float(control_cost)
+        self.control_cost_param = None if control_cost is None else float(control_cost)
+        self.horizon = horizon
+        self.control_cost = self.control_cost_param if control_cost is not None else (3e-3 if horizon == "finite" else 1e-4)
         self.d_max = d_max
         self.duration_floor = float(duration_floor)
         self.max_iter = int(max_iter)
@@ -174,7 +186,8 @@ class TPHSMM:
             "variance_floor": self.variance_floor,
             "block_diagonal": self.block_diagonal,
             "dt": self.dt,
-            "control_cost": self.control_cost,
+            "control_cost": self.control_cost_param,
+            "horizon": self.horizon,
             "d_max": self.d_max,
             "duration_floor": self.duration_floor,
             "max_iter": self.max_iter,
@@ -626,6 +639,9 @@ class Planner:
         self._D = D
         self._order = hsmm.topological_order(model.transitions_)
         self._powers = lqt.ClosedLoopPowers(self.F, self.g)
+        lam = np.linalg.inv(self.sigma)
+        self._precision = 0.5 * (lam + np.swapaxes(lam, -1, -2))
+        self._R = model.control_cost * np.diag(model.control_weights_)
 
     def _align(self, x: np.ndarray) -> np.ndarray:
         """Observed quaternions onto the hemisphere the states' means live on."""
@@ -676,7 +692,11 @@ class Planner:
             fw = hsmm.generative(m.transitions_, pmf, n_steps, initial=m.initial_, order=self._order)
         states = np.argmax(fw.alpha, axis=1)
         xi0 = np.concatenate([self._align(x0[None])[0], dx0])
-        xi = self._powers.rollout(states, xi0)
+        if m.horizon == "finite":
+            xi, stiffness, damping = lqt.finite_horizon_rollout(states, self.mu, None, xi0, m.dt, self._R, self._precision)
+        else:
+            xi = self._powers.rollout(states, xi0)
+            stiffness, damping = self.stiffness[states], self.damping[states]
         D = m.dim_
         x = xi[:, :D]
         if m.layout_ == "pose":
@@ -684,7 +704,7 @@ class Planner:
             x[:, ORIENTATION] /= np.linalg.norm(x[:, ORIENTATION], axis=1, keepdims=True)
         return Plan(
             x=x, dx=xi[:, D:], states=states, alpha=fw.alpha,
-            stiffness=self.stiffness[states], damping=self.damping[states],
+            stiffness=stiffness, damping=damping,
             mu=self.mu, sigma=self.sigma, dt=m.dt,
         )
 

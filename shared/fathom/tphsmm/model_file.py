@@ -19,7 +19,8 @@ from fathom.tphsmm.gaussian import is_spd
 FORMAT = "fathom.tphsmm"
 FORMAT_VERSION = 2
 # Version 1 (before the full EM): no 'control_weights' (the control cost was absolute) and
-# hyper-parameters without 'method' / 'topology' (always the paper's fit). Still read.
+# hyper-parameters without 'method' / 'topology' / 'horizon' (always the paper's fit and
+# per-state infinite-horizon gains). Still read, and planned as before.
 READABLE_VERSIONS = (1, 2)
 
 
@@ -189,6 +190,7 @@ def decode(data: bytes):
     params = dict(hyper)
     if version == 1:
         params.setdefault("method", "paper")
+        params.setdefault("horizon", "infinite")
     try:
         TPHSMM.__init__(model, **params, task=task, frame_names=names)
     except TypeError as exc:

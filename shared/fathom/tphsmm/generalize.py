@@ -1,0 +1,277 @@
+"""Generalization benchmark of the learning core: ``fathom bench generalize``.
+
+Three task sets, each with the TP-HSMM (full EM, and the paper's method) beside two
+references run on the same splits (:mod:`fathom.tphsmm.references`): the time-aligned
+per-step product (an oracle that knows the time index) and time-driven TP-GMR.
+
+(a) ``synthetic``: a seeded pose task of our own (7-D [p, q], 200 steps, two frames - a start
+    and a goal pose - each moved ~10 cm and turned ~0.2 rad per demo; the motion lifts in the
+    start frame, crosses, approaches and ends at an offset in the goal frame, at a pace of its
+    own). N = 4, 6, 10 training demos; the test frames are new draws no demo had.
+    Hyper-parameters were chosen on the tuning seeds (0-2); the figures are on REPORT_SEEDS.
+(b) ``letters``: leave-one-out on the 2Dletters sets (frames at each letter's first and last
+    point); C was the tuning letter, S is reported (C is listed too, marked).
+(c) ``valve``: leave-one-out on the recorded valve demos (models/valve_demos.npz).
+"""
+
+from __future__ import annotations
+
+import os
+import time
+import warnings
+from pathlib import Path
+
+import numpy as np
+
+from fathom.tphsmm import quaternion as quat
+from fathom.tphsmm.frames import Frame
+
+TUNING_SEEDS = (0, 1, 2)
+REPORT_SEEDS = (100, 101, 102, 103, 104)
+N_DEMOS = (4, 6, 10)
+N_TEST = 5  # held-out frame pairs per seed
+T = 200
+METHODS = ("tphsmm", "tphsmm_paper", "oracle", "gmr")
+
+
+# ---------------------------------------------------------------- (a) the synthetic pose task
+def _random_turn(rng, angle_mean: float = 0.2) -> np.ndarray:
+    axis = rng.normal(size=3)
+    return quat.from_axis_angle(axis / np.linalg.norm(axis), rng.uniform(0.5, 1.5) * angle_mean)
+
+
+def _random_pose(rng, p0, q0, move: float = 0.1) -> np.ndarray:
+    d = rng.normal(size=3)
+    p = np.asarray(p0) + d / np.linalg.norm(d) * rng.uniform(0.5, 1.5) * move
+    return np.concatenate([p, quat.mul(_random_turn(rng), q0)])
+
+
+START_P, START_Q = np.array([0.3, -0.2, 0.1]), quat.from_axis_angle([0, 0, 1], 0.0)
+GOAL_P, GOAL_Q = np.array([0.6, 0.25, 0.05]), quat.from_axis_angle([0, 0, 1], np.pi / 2)
+LIFT = np.array([0.0, 0.0, 0.12])  # in the start frame
+APPROACH = np.array([-0.12, 0.0, 0.05])  # in the goal frame
+END = np.array([-0.03, 0.0, 0.0])  # in the goal frame: the motion ends at an offset
+END_TURN = quat.from_axis_angle([0, 1, 0], 0.3)  # the tool's orientation in the goal frame
+
+
+def _mj(s):
+    return 10 * s**3 - 15 * s**4 + 6 * s**5
+
+
+def pose_task_demo(start: np.ndarray, goal: np.ndarray, rng, n_steps: int = T, noise: float = 1e-3) -> np.ndarray:
+    """One demonstration (T, 7) between a start and a goal frame pose, at a pace of its own."""
+    Rs, Rg = quat.to_rotation_matrix(start[3:]), quat.to_rotation_matrix(goal[3:])
+    pts = [start[:3], start[:3] + Rs @ (LIFT * rng.uniform(0.85, 1.15)),
+           goal[:3] + Rg @ (APPROACH * rng.uniform(0.85, 1.15)), goal[:3] + Rg @ END]
+    fr = np.array([rng.uniform(0.15, 0.22), rng.uniform(0.3, 0.4), rng.uniform(0.18, 0.25)])
+    lengths = np.maximum(np.round(fr * n_steps).astype(int), 2)
+    hold = n_steps - lengths.sum()
+    bulge = rng.normal(0, 0.02, 3)
+    segs = []
+    for k, n in enumerate(lengths):
+        s = _mj(np.linspace(0, 1, n + 1)[1:])[:, None]
+        seg = pts[k] + (pts[k + 1] - pts[k]) * s
+        if k == 1:
+            seg = seg + np.sin(np.pi * s) * bulge  # the crossing bends its own way
+        segs.append(seg)
+    p = np.vstack([pts[0][None], *segs, np.repeat(pts[3][None], hold - 1, axis=0)])
+    q0, q1 = start[3:], quat.mul(goal[3:], END_TURN)
+    q1 = quat.align_hemisphere(q1, q0)
+    r = quat.log(quat.mul(q1, quat.conj(q0)))
+    progress = _mj(np.clip(np.arange(n_steps) / max(lengths.sum(), 1), 0, 1))
+    q = quat.mul(quat.exp(progress[:, None] * r), q0)
+    p = p + rng.normal(0, noise, p.shape)
+    q = quat.make_continuous(quat.normalize(q + rng.normal(0, noise, q.shape)))
+    return np.concatenate([p, q], axis=1)
+
+
+def pose_task(n_demos: int, seed: int, n_test: int = N_TEST):
+    """(train demos, train frames, test demos, test frames) of the synthetic pose task."""
+    rng = np.random.default_rng(seed)
+
+    def draw(n):
+        demos, frames = [], []
+        for _ in range(n):
+            s, g = _random_pose(rng, START_P, START_Q), _random_pose(rng, GOAL_P, GOAL_Q)
+            demos.append(pose_task_demo(s, g, rng))
+            frames.append([Frame.from_pose(s), Frame.from_pose(g)])
+        return demos, frames
+
+    train = draw(n_demos)
+    test = draw(n_test)  # frames no training demo had
+    return train[0], train[1], test[0], test[1]
+
+
+# ---------------------------------------------------------------- methods and metrics
+def _errors(x: np.ndarray, y: np.ndarray) -> dict:
+    """Time-indexed errors of a reproduction x against a demonstration y."""
+    out = {"rmse": float(np.sqrt(np.mean(np.sum((x[:, :3] - y[:, :3]) ** 2, axis=1)))) if x.shape[1] == 7
+           else float(np.sqrt(np.mean(np.sum((x - y) ** 2, axis=1)))),
+           "final": float(np.linalg.norm((x[-1] - y[-1])[:3] if x.shape[1] == 7 else x[-1] - y[-1]))}
+    if x.shape[1] == 7:
+        out["rot_rmse"] = float(np.sqrt(np.mean(quat.angle_between(x[:, 3:], y[:, 3:]) ** 2)))
+    return out
+
+
+def _fit_all(demos, frames, n_states: int, dt: float):
+    from fathom.tphsmm import TPHSMM
+    from fathom.tphsmm.references import TimeGMR
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # the paper's fit warns on few demos; its figures say it
+        models = {
+            "tphsmm": TPHSMM(n_states=n_states, dt=dt).fit(demos, frames),
+            "tphsmm_paper": TPHSMM(n_states=n_states, dt=dt, method="paper").fit(demos, frames),
+        }
+    models["gmr"] = TimeGMR(n_states=n_states).fit(demos, frames)
+    return models
+
+
+def _reproduce_all(models, demos, frames, x0, new_frames, n_steps: int) -> dict:
+    from fathom.tphsmm.references import per_step_product
+
+    out = {k: models[k].reproduce(new_frames, x0, n_steps=n_steps).x for k in ("tphsmm", "tphsmm_paper")}
+    out["oracle"] = per_step_product(demos, frames, new_frames)
+    out["gmr"] = models["gmr"].predict(new_frames, n_steps)
+    return out
+
+
+def _summary(rows: list[dict]) -> dict:
+    """Median over the rows of each method's metrics."""
+    out = {}
+    for m in METHODS:
+        keys = rows[0][m].keys()
+        out[m] = {k: float(np.median([r[m][k] for r in rows])) for k in keys}
+    return out
+
+
+def synthetic(seeds=REPORT_SEEDS, n_demos=N_DEMOS, n_states: int = 5, keep: list | None = None) -> dict:
+    results = {}
+    for N in n_demos:
+        held, train, chains = [], [], []
+        for seed in seeds:
+            demos, frames, tests, test_frames = pose_task(N, seed)
+            models = _fit_all(demos, frames, n_states, 0.01)
+            same_chain = all(_chain(models["tphsmm"].decode(d, f)) == list(range(n_states)) for d, f in zip(demos, frames))
+            chains.append(same_chain)
+            seed_rows = []
+            for y, fs in zip(tests, test_frames):
+                plans = _reproduce_all(models, demos, frames, y[0], fs, len(y))
+                seed_rows.append({m: _errors(plans[m], y) for m in METHODS})
+                if keep is not None and N == n_demos[len(n_demos) // 2] and seed == seeds[0] and len(keep) < 3:
+                    keep.append((y, plans))
+            held.append(_summary(seed_rows))
+            tr = []
+            for y, fs in zip(demos, frames):
+                plans = _reproduce_all(models, demos, frames, y[0], fs, len(y))
+                tr.append({m: _errors(plans[m], y) for m in METHODS})
+            train.append(_summary(tr))
+        results[f"N{N}"] = {"held_out": _summary(held), "train": _summary(train), "same_chain_all_seeds": bool(all(chains))}
+    return {"seeds": list(seeds), "n_test_per_seed": N_TEST, "n_states": n_states, "by_n": results}
+
+
+def _chain(states) -> list[int]:
+    return [int(s) for k, s in enumerate(states) if k == 0 or s != states[k - 1]]
+
+
+# ---------------------------------------------------------------- (b) 2Dletters, (c) valve
+def data_dir() -> Path:
+    """The public data sets: $FATHOM_SHARED_DATA (or $FATHOM_DATA_DIR), else ../shared/data."""
+    from fathom.scenario import project_root
+
+    env = os.environ.get("FATHOM_SHARED_DATA") or os.environ.get("FATHOM_DATA_DIR")
+    return Path(env) if env else project_root().parent / "shared" / "data"
+
+
+def _leave_one_out(demos, frames, n_states: int, dt: float, keep: list | None = None) -> dict:
+    rows = []
+    for k in range(len(demos)):
+        tr = [i for i in range(len(demos)) if i != k]
+        d, f = [demos[i] for i in tr], [frames[i] for i in tr]
+        models = _fit_all(d, f, n_states, dt)
+        plans = _reproduce_all(models, d, f, demos[k][0], frames[k], len(demos[k]))
+        rows.append({m: _errors(plans[m], demos[k]) for m in METHODS})
+        if keep is not None and len(keep) < 3:
+            keep.append((demos[k], plans))
+    return {"n_demos": len(demos), **_summary(rows)}
+
+
+def letters(n_states: int = 5, keep: dict | None = None) -> dict:
+    folder = data_dir()
+    out = {"data_dir": str(folder), "tuning_letter": "C", "reported_letter": "S"}
+    files = sorted(folder.glob("2Dletters_*.npz")) if folder.is_dir() else []
+    if not files:
+        return {**out, "skipped": f"no 2Dletters_*.npz in {folder} (set FATHOM_SHARED_DATA)"}
+    for path in files:
+        name = path.stem.split("_", 1)[1]
+        pos = np.load(path, allow_pickle=False)["pos"]
+        demos = [pos[m] for m in range(len(pos))]
+        frames = [[Frame(np.eye(2), x[0]), Frame(np.eye(2), x[-1])] for x in demos]
+        k = keep.setdefault(name, []) if keep is not None else None
+        out[name] = _leave_one_out(demos, frames, n_states, 0.01, k)
+    return out
+
+
+def valve(n_states: int = 5, keep: list | None = None) -> dict:
+    from fathom.commands.learn import load_dataset
+    from fathom.scenario import project_root
+
+    demos, frames, _, dt = load_dataset(project_root() / "models" / "valve_demos.npz")
+    return _leave_one_out(demos, frames, n_states, dt, keep)
+
+
+# ---------------------------------------------------------------- plots and the command
+def plots(kept: dict, out: Path) -> list[str]:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    out.mkdir(parents=True, exist_ok=True)
+    style = {"tphsmm": ("C0", "-", "TP-HSMM (EM)"), "tphsmm_paper": ("C1", "--", "TP-HSMM (paper)"),
+             "oracle": ("C2", ":", "per-step product (oracle)"), "gmr": ("C3", "-.", "time-driven TP-GMR")}
+    written = []
+    for name, cases in kept.items():
+        if not cases:
+            continue
+        fig, axes = plt.subplots(1, len(cases), figsize=(4.2 * len(cases), 3.8), squeeze=False)
+        for ax, (y, plans) in zip(axes[0], cases):
+            ax.plot(y[:, 0], y[:, 1], "k", lw=2.5, alpha=0.35, label="held-out demo")
+            for m, x in plans.items():
+                c, ls, label = style[m]
+                ax.plot(x[:, 0], x[:, 1], color=c, ls=ls, lw=1.3, label=label)
+            ax.set_aspect("equal", adjustable="datalim")
+            ax.set_xlabel("x")
+            ax.set_ylabel("y")
+        axes[0][0].legend(fontsize=7)
+        fig.suptitle(f"generalize: {name}, reproductions against held-out demos (x-y)")
+        fig.tight_layout()
+        path = out / f"generalize_{name}.png"
+        fig.savefig(path, dpi=90)
+        plt.close(fig)
+        written.append(str(path))
+    return written
+
+
+def bench_generalize(quick: bool = False, out: Path | None = None, progress=None) -> dict:
+    """All three task sets; ``quick``: two report seeds, N = 6 only (for ``fathom eval --quick``)."""
+    from fathom.scenario import project_root
+
+    say = progress or (lambda msg: None)
+    t0 = time.perf_counter()
+    kept: dict = {"synthetic": []}
+    say("synthetic pose task")
+    seeds = REPORT_SEEDS[:2] if quick else REPORT_SEEDS
+    res = {"synthetic": synthetic(seeds, (6,) if quick else N_DEMOS, keep=kept["synthetic"])}
+    say("2Dletters leave-one-out")
+    letter_keep: dict = {}
+    res["letters"] = letters(keep=letter_keep)
+    for name, cases in letter_keep.items():
+        kept[f"letter_{name}"] = cases
+    say("valve demos leave-one-out")
+    kept["valve"] = []
+    res["valve"] = valve(keep=kept["valve"])
+    res["plots"] = plots(kept, Path(out) if out else project_root() / "eval" / "generalize")
+    res["wall_s"] = round(time.perf_counter() - t0, 1)
+    res["quick"] = quick
+    return res
