@@ -5,13 +5,15 @@ from __future__ import annotations
 import importlib
 import json
 import sys
+from pathlib import Path
 
 NAME = "bench"
-HELP = "run a benchmark and print its figures: core, link, arm, engine, registry, telemetry, sim"
+HELP = "run a benchmark and print its figures: core, generalize, link, arm, engine, registry, telemetry, sim"
 
 # area -> (module, function)
 AREAS = {
     "core": ("fathom.tphsmm.bench", "bench_core"),
+    "generalize": ("fathom.tphsmm.generalize", "bench_generalize"),
     "link": ("fathom.services.link.bench", "bench_link"),
     "arm": ("fathom.services.arm.bench", "bench_arm"),
     "engine": ("fathom.services.engine.bench", "bench_engine"),
@@ -24,6 +26,8 @@ AREAS = {
 def add_arguments(p):
     p.add_argument("area", choices=sorted(AREAS), help="what to benchmark")
     p.add_argument("--json", action="store_true", help="print one JSON object only")
+    p.add_argument("--quick", action="store_true", help="a smaller run, where the benchmark has one (generalize)")
+    p.add_argument("--out", type=Path, default=None, help="folder for the benchmark's plots, where it draws some (generalize)")
 
 
 def run(args) -> int:
@@ -36,6 +40,9 @@ def run(args) -> int:
     kwargs = {}
     if "progress" in func.__code__.co_varnames:
         kwargs["progress"] = lambda msg: print(f"[bench {args.area}] {msg} ...", file=sys.stderr, flush=True)
+    for name in ("quick", "out"):
+        if name in func.__code__.co_varnames and getattr(args, name, None):
+            kwargs[name] = getattr(args, name)
     result = func(**kwargs)
     if args.json:
         print(json.dumps(result))

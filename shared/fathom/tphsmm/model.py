@@ -83,6 +83,11 @@ class TPHSMM:
         "ergodic": the TP-GMM start; a left-right fit always starts from time slices).
     variance_floor: covariance regularisation, a fraction of the data variance per frame and
         block (see :mod:`fathom.tphsmm.tpgmm`).
+    shrinkage: beta in [0, 1): each learned covariance block becomes (1 - beta) Sigma + beta
+        (tr Sigma / n) I once EM is done. A frame that does not matter at some phase is seen
+        through a few demos' frames only; its covariance is then thin along some direction and
+        wins the product there. Shrinking toward its own isotropic part (relative, units-free)
+        keeps its spread in every direction.
     block_diagonal: keep only the (position | orientation) blocks of each covariance
         (None = True for pose states). Full 7x7 covariances over few demos go rank-deficient in
         the frame that does not matter, which then wins the product.
@@ -109,6 +114,7 @@ class TPHSMM:
         layout: str = "auto",
         init: str = "time",
         variance_floor: float = 1e-3,
+        shrinkage: float = 0.3,
         block_diagonal: bool | None = None,
         dt: float = 0.01,
         control_cost: float | None = None,
@@ -151,6 +157,9 @@ class TPHSMM:
         self.seed = int(seed)
         self.layout = layout
         self.init = init
+        if not (np.isfinite(shrinkage) and 0.0 <= shrinkage < 1.0):
+            raise ValueError(f"shrinkage must be in [0, 1), got {shrinkage!r}")
+        self.shrinkage = float(shrinkage)
         self.variance_floor = float(variance_floor)
         self.block_diagonal = block_diagonal
         self.dt = float(dt)
@@ -184,6 +193,7 @@ class TPHSMM:
             "layout": self.layout,
             "init": self.init,
             "variance_floor": self.variance_floor,
+            "shrinkage": self.shrinkage,
             "block_diagonal": self.block_diagonal,
             "dt": self.dt,
             "control_cost": self.control_cost_param,
@@ -281,6 +291,7 @@ class TPHSMM:
         else:
             fitted = self._fit_em(X, lengths, blocks, M)
         priors, means, covs, stats, ll, n_iter, converged = fitted
+        covs = _shrink(covs, blocks or (D,), self.shrinkage)
 
         self.layout_ = layout
         self.blocks_ = blocks
@@ -753,6 +764,20 @@ class Locator:
     def located(self) -> hsmm.ForwardResult | None:
         """What :meth:`Planner.plan` continues from (None before any observation)."""
         return None if self._filter.joint is None else self._filter.result()
+
+
+def _shrink(covs: np.ndarray, blocks: tuple[int, ...], beta: float) -> np.ndarray:
+    """(1 - beta) Sigma + beta (tr Sigma / n) I per diagonal block of each covariance."""
+    if beta == 0.0:
+        return covs
+    out = covs * (1.0 - beta)
+    start = 0
+    for n in blocks:
+        blk = slice(start, start + n)
+        iso = np.trace(covs[..., blk, blk], axis1=-2, axis2=-1) / n
+        out[..., blk, blk] += beta * iso[..., None, None] * np.eye(n)
+        start += n
+    return out
 
 
 def _control_weights(demos: list[np.ndarray], layout: str) -> np.ndarray:

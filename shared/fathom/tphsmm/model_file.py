@@ -191,6 +191,7 @@ def decode(data: bytes):
     if version == 1:
         params.setdefault("method", "paper")
         params.setdefault("horizon", "infinite")
+        params.setdefault("shrinkage", 0.0)
     try:
         TPHSMM.__init__(model, **params, task=task, frame_names=names)
     except TypeError as exc:
