@@ -313,6 +313,10 @@ def run_eval(quick: bool = False, out_base: Path = ROOT / "eval", workers: int =
     results["bandwidth"] = bandwidth_by_profile(workers, progress, seed, quick)
     progress("[eval] 7/7 fitting and replanning times")
     results["bench_core"] = bench_core(repeats=5 if quick else 20)
+    progress("[eval] + generalization of the learning core (fathom bench generalize)")
+    from fathom.tphsmm.generalize import bench_generalize
+
+    results["generalize"] = bench_generalize(quick=quick, out=out)
     results["wall_s"] = time.perf_counter() - t0
     results["checks"] = checks(results)
     (out / "results.json").write_text(json.dumps(_strip(results), indent=1))
@@ -533,4 +537,8 @@ def report_md(r: dict) -> str:
         "The paper: ~3 s to fit, sampling below 1 ms.",
         "",
     ]
+    if "generalize" in r:
+        from fathom.tphsmm.generalize import report_lines
+
+        lines += report_lines(r["generalize"])
     return "\n".join(lines)

@@ -196,7 +196,7 @@ def _leave_one_out(demos, frames, n_states: int, dt: float, keep: list | None = 
     return {"n_demos": len(demos), **_summary(rows)}
 
 
-def letters(n_states: int = 5, keep: dict | None = None) -> dict:
+def letters(n_states: int = 5, keep: dict | None = None, only: str | None = None) -> dict:
     folder = data_dir()
     out = {"data_dir": str(folder), "tuning_letter": "C", "reported_letter": "S"}
     files = sorted(folder.glob("2Dletters_*.npz")) if folder.is_dir() else []
@@ -204,6 +204,8 @@ def letters(n_states: int = 5, keep: dict | None = None) -> dict:
         return {**out, "skipped": f"no 2Dletters_*.npz in {folder} (set FATHOM_SHARED_DATA)"}
     for path in files:
         name = path.stem.split("_", 1)[1]
+        if only is not None and name != only:
+            continue
         pos = np.load(path, allow_pickle=False)["pos"]
         demos = [pos[m] for m in range(len(pos))]
         frames = [[Frame(np.eye(2), x[0]), Frame(np.eye(2), x[-1])] for x in demos]
@@ -254,7 +256,8 @@ def plots(kept: dict, out: Path) -> list[str]:
 
 
 def bench_generalize(quick: bool = False, out: Path | None = None, progress=None) -> dict:
-    """All three task sets; ``quick``: two report seeds, N = 6 only (for ``fathom eval --quick``)."""
+    """All three task sets; ``quick``: two report seeds, N = 6 only, the letter S only (for
+    ``fathom eval --quick``)."""
     from fathom.scenario import project_root
 
     say = progress or (lambda msg: None)
@@ -265,7 +268,7 @@ def bench_generalize(quick: bool = False, out: Path | None = None, progress=None
     res = {"synthetic": synthetic(seeds, (6,) if quick else N_DEMOS, keep=kept["synthetic"])}
     say("2Dletters leave-one-out")
     letter_keep: dict = {}
-    res["letters"] = letters(keep=letter_keep)
+    res["letters"] = letters(keep=letter_keep, only="S" if quick else None)
     for name, cases in letter_keep.items():
         kept[f"letter_{name}"] = cases
     say("valve demos leave-one-out")
@@ -275,3 +278,35 @@ def bench_generalize(quick: bool = False, out: Path | None = None, progress=None
     res["wall_s"] = round(time.perf_counter() - t0, 1)
     res["quick"] = quick
     return res
+
+
+def report_lines(r: dict) -> list[str]:
+    """The ``fathom eval`` report's section: median errors beside the two references."""
+    names = {"tphsmm": "TP-HSMM (EM)", "tphsmm_paper": "TP-HSMM (paper)", "oracle": "per-step product (oracle)",
+             "gmr": "time-driven TP-GMR"}
+    syn = r["synthetic"]
+    lines = ["## 8. Generalization of the learning core (fathom bench generalize)", "",
+             f"(a) Synthetic pose task, held-out frames, median over seeds {syn['seeds']} "
+             f"({syn['n_test_per_seed']} test frame pairs each; hyper-parameters chosen on seeds {list(TUNING_SEEDS)}).",
+             "Position RMSE / final position error (m) / orientation RMSE (rad); training demos in their own frames: RMSE.", "",
+             "| N | " + " | ".join(names[m] for m in METHODS) + " | TP-HSMM train | one chain |",
+             "|---|" + "---:|" * (len(METHODS) + 2)]
+    for key, v in syn["by_n"].items():
+        held = v["held_out"]
+        cells = [f"{held[m]['rmse']:.3f} / {held[m]['final']:.3f} / {held[m]['rot_rmse']:.3f}" for m in METHODS]
+        lines.append(f"| {key[1:]} | {' | '.join(cells)} | {v['train']['tphsmm']['rmse']:.3f} | {'yes' if v['same_chain_all_seeds'] else 'no'} |")
+    lines += ["", "(b) 2Dletters, leave-one-out, median RMSE (data units; C was the tuning letter):", ""]
+    let = r["letters"]
+    if "skipped" in let:
+        lines.append(f"skipped: {let['skipped']}")
+    else:
+        lines += ["| letter | " + " | ".join(names[m] for m in METHODS) + " |", "|---|" + "---:|" * len(METHODS)]
+        for name in sorted(k for k in let if isinstance(let[k], dict)):
+            lines.append(f"| {name}{' (tuning)' if name == let['tuning_letter'] else ''} | "
+                         + " | ".join(f"{let[name][m]['rmse']:.3f}" for m in METHODS) + " |")
+    v = r["valve"]
+    lines += ["", f"(c) Valve demos, leave-one-out ({v['n_demos']} demos), position RMSE / final (m) / orientation RMSE (rad):", "",
+              "| " + " | ".join(names[m] for m in METHODS) + " |", "|" + "---:|" * len(METHODS),
+              "| " + " | ".join(f"{v[m]['rmse']:.3f} / {v[m]['final']:.4f} / {v[m]['rot_rmse']:.3f}" for m in METHODS) + " |", ""]
+    lines += [f"![{p.rsplit('/', 1)[-1]}]({p.rsplit('/', 1)[-1]})" for p in r.get("plots", [])] + [""]
+    return lines

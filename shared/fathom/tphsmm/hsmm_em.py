@@ -58,12 +58,10 @@ class HSMMResult:
     converged: bool
 
 
-# one signature, compiled once and cached: (obs, trans, initial, pmf, end_in_last, support)
-_SIGNATURE = "Tuple((f8, f8[:, :], f8[:, :], f8[:, :], f8[:]))(f8[:, ::1], f8[:, ::1], f8[::1], f8[:, ::1], b1, i8[::1])"
-
-
 def forward_backward(obs, trans, initial, pmf, end_in_last: bool, support=None):
-    """:func:`_forward_backward` with its arguments made the compiled signature's types."""
+    """:func:`_forward_backward` with its arguments always of the same types, so it is compiled
+    once (on first use, not at import: services that only need quaternions do not pay for it)
+    and then loaded from the on-disk cache."""
     c = lambda a: np.require(a, np.float64, ["C", "W"])  # noqa: E731  (a read-only model array: copied)
     if support is None:
         support = np.full(pmf.shape[0], pmf.shape[1])
@@ -71,7 +69,7 @@ def forward_backward(obs, trans, initial, pmf, end_in_last: bool, support=None):
                              np.ascontiguousarray(support, dtype=np.int64))
 
 
-@njit(_SIGNATURE, cache=True)
+@njit(cache=True)
 def _forward_backward(obs, trans, initial, pmf, end_in_last, support):
     """One demo. obs (T, K) emission likelihoods scaled per step (max 1); trans (K, K) with a
     zero diagonal; pmf (K, d_max) durations 1..d_max, zero beyond ``support[i]`` (K,) for state
