@@ -1,36 +1,67 @@
 """Loop timing for the arm shell: a 1 kHz wall-clock schedule (sleep-until on an absolute
 timeline, so sleep jitter never accumulates into drift) or a virtual clock for headless runs.
-Both count overruns and keep step-time statistics.
+Both keep the loop's timing figures (:class:`LoopStats`).
+
+A step is *late* when it ends after its deadline, the next tick (tick + period); a tick the
+loop skipped because it fell too far behind is late too. ``max_late_ms`` is the most any step
+ended after its deadline. Step compute times go into a fixed histogram (5 us bins up to
+20 ms), so the run's median and p99 cost O(1) per step and a few microseconds to read.
 """
 
 from __future__ import annotations
 
 import time
-from collections import deque
 
 import numpy as np
 
+BIN_S = 5e-6
+N_BINS = 4000  # 20 ms; longer steps land in the last bin (step_us_max keeps the true maximum)
+
 
 class LoopStats:
-    """Step compute times (rolling window) and schedule misses."""
+    """Step compute times (whole-run histogram) and schedule misses."""
 
-    def __init__(self, window: int = 10_000):
-        self.step_s: deque[float] = deque(maxlen=window)
+    def __init__(self):
+        self.hist = np.zeros(N_BINS, dtype=np.int64)
         self.steps = 0
-        self.overruns = 0  # steps that finished after the next tick was due
+        self.overruns = 0  # steps that ended after their deadline (the next tick)
         self.skipped = 0  # ticks dropped when the loop fell too far behind
-        self.max_late_s = 0.0
+        self.max_late_s = 0.0  # the most a step ended after its deadline
+        self.max_step_s = 0.0
+
+    def add_step(self, step_s: float, late_s: float) -> None:
+        i = int(step_s / BIN_S)
+        self.hist[i if i < N_BINS else N_BINS - 1] += 1
+        self.steps += 1
+        if step_s > self.max_step_s:
+            self.max_step_s = step_s
+        if late_s > 0.0:
+            self.overruns += 1
+            if late_s > self.max_late_s:
+                self.max_late_s = late_s
+
+    @property
+    def late_steps(self) -> int:
+        return self.overruns + self.skipped
+
+    def quantile_us(self, q: float) -> float:
+        if self.steps == 0:
+            return 0.0
+        i = int(np.searchsorted(np.cumsum(self.hist), q * self.steps))
+        return (min(i, N_BINS - 1) + 0.5) * BIN_S * 1e6
 
     def summary(self) -> dict:
-        us = np.asarray(self.step_s) * 1e6 if self.step_s else np.zeros(1)
+        ticks = self.steps + self.skipped
         return {
             "steps": self.steps,
             "overruns": self.overruns,
             "skipped": self.skipped,
+            "late_steps": self.late_steps,
+            "late_fraction": self.late_steps / ticks if ticks else 0.0,
             "max_late_ms": 1e3 * self.max_late_s,
-            "step_us_median": float(np.median(us)),
-            "step_us_p99": float(np.percentile(us, 99)),
-            "step_us_max": float(us.max()),
+            "step_us_median": self.quantile_us(0.5),
+            "step_us_p99": self.quantile_us(0.99),
+            "step_us_max": 1e6 * self.max_step_s,
         }
 
 
@@ -54,7 +85,6 @@ class RealtimeSchedule:
                 pass
         else:
             late = now - self.t_next
-            self.stats.max_late_s = max(self.stats.max_late_s, late)
             if late > self.max_catchup * self.period:
                 # too far behind to catch up without a burst of steps: drop the missed ticks
                 missed = int(late / self.period)
@@ -64,11 +94,8 @@ class RealtimeSchedule:
 
     def done(self, t_started: float) -> None:
         end = time.monotonic()
-        self.stats.step_s.append(end - t_started)
-        self.stats.steps += 1
-        self.t_next += self.period
-        if end > self.t_next:
-            self.stats.overruns += 1
+        self.t_next += self.period  # this step's deadline: the next tick
+        self.stats.add_step(end - t_started, end - self.t_next)
 
 
 class VirtualSchedule:
@@ -92,6 +119,5 @@ class VirtualSchedule:
         return t
 
     def done(self, t_started: float) -> None:
-        self.stats.step_s.append(time.monotonic() - t_started)
-        self.stats.steps += 1
+        self.stats.add_step(time.monotonic() - t_started, 0.0)  # no deadline on a virtual clock
         self.k += 1

@@ -2,13 +2,21 @@
 
 Subscribes ARM_TARGET; steps the core at 1 kHz (wall clock, or a virtual clock when headless);
 publishes ARM_STATE (>= 100 Hz), ARM_FRAMES (perceived task frames, ~10 Hz), ARM_STATE_DOWN
-(low rate, for the downlink) and, when enabled, ARM_CAMERA (JPEG). Zenoh callbacks only copy and
-enqueue (fathom.bus.subscribe); the loop thread decodes the newest target each step.
+(low rate, for the downlink), ARM_LOOP (the loop's timing, 1 Hz) and, when enabled, ARM_CAMERA
+(JPEG, rendered in a separate process: :mod:`.camera`). Zenoh callbacks only copy and enqueue
+(fathom.bus.subscribe); the loop thread decodes the newest target each step.
+
+The loop keeps its deadline on a small, busy machine by scheduling, not by luck: its thread asks
+for SCHED_FIFO (``rt_priority``), else a lower nice value (``loop_nice``), else runs as it is and
+says so; the interpreter's thread switch interval is cut to 0.5 ms so another thread of this
+process (Zenoh callbacks, the telemetry flusher) hands the GIL back within a fraction of a step.
 """
 
 from __future__ import annotations
 
 import logging
+import os
+import sys
 import threading
 import time
 
@@ -17,7 +25,7 @@ from fathom.telemetry import Telemetry
 from fathom.telemetry import entities as te
 from fathom.wire import codec, keys
 from fathom.wire.auth import Signer, load_key
-from fathom.wire.messages import ArmTarget
+from fathom.wire.messages import ArmLoopTiming, ArmTarget
 
 from .config import ArmConfig
 from .core import ArmCore
@@ -44,6 +52,7 @@ class ArmService:
         self._pub_state = self.session.declare_publisher(keys.ARM_STATE)
         self._pub_frames = self.session.declare_publisher(keys.ARM_FRAMES)
         self._pub_down = self.session.declare_publisher(keys.ARM_STATE_DOWN)
+        self._pub_loop = self.session.declare_publisher(keys.ARM_LOOP)
         # what goes down through the link is signed (with the link's key, when one is configured)
         key = load_key(settings.auth_key_file)
         self._signer = Signer(key)
@@ -54,13 +63,16 @@ class ArmService:
         self._n_camera = _every(settings.camera_rate_hz, dt)
         self._camera = None
         if self._n_camera:
-            from .camera import CameraPublisher  # needs an offscreen GL (MUJOCO_GL=egl|osmesa)
+            from .camera import CameraProcess  # its own process; needs an offscreen GL (MUJOCO_GL=egl|osmesa)
 
-            self._camera = CameraPublisher(self.core.mj_model, self.session, settings.camera_width, settings.camera_height, settings.camera_quality,
-                                           signer=Signer(key))
+            self._camera = CameraProcess(self.core.mj_model, settings.router, settings.camera_width, settings.camera_height,
+                                         settings.camera_quality, settings.camera_rate_hz, key_file=settings.auth_key_file)
+        self.priority = "normal"
         self.stats = LoopStats()
         self.counts = {"targets": 0, "targets_rejected": 0, "state": 0, "frames": 0, "state_down": 0, "camera": 0}
-        self._seq = {"state": 0, "frames": 0, "state_down": 0}
+        self._seq = {"state": 0, "frames": 0, "state_down": 0, "loop": 0}
+        self._n_loop = _every(1.0, dt)
+        self._late_reported = 0
         self._last_reject_log = -1e9
         self._tel = Telemetry.open("arm", settings.run_dir, settings.recording_id)  # no-op outside a recorded run
 
@@ -69,7 +81,7 @@ class ArmService:
         self._tel.close()
         if self._camera is not None:
             self._camera.close()
-        for ent in (self._sub, self._pub_state, self._pub_frames, self._pub_down):
+        for ent in (self._sub, self._pub_state, self._pub_frames, self._pub_down, self._pub_loop):
             try:
                 ent.undeclare()
             except Exception:  # already gone with the session
@@ -116,13 +128,43 @@ class ArmService:
             self.counts["state_down"] += 1
         if self._camera is not None and k % self._n_camera == 0:
             self._camera.submit(self.core.mj_data.qpos, stamp)
+        if k % self._n_loop == 0:
+            self._publish_loop(stamp)
+
+    def _publish_loop(self, stamp: float) -> None:
+        """The loop's timing so far: ARM_LOOP, the recording, and a warning when steps were late."""
+        st = self.stats
+        self._seq["loop"] += 1
+        p99 = st.quantile_us(0.99)
+        msg = ArmLoopTiming(seq=self._seq["loop"], stamp=stamp, steps=st.steps, late_steps=st.late_steps,
+                            skipped=st.skipped, max_late_ms=1e3 * st.max_late_s, step_us_p99=p99,
+                            step_us_max=1e6 * st.max_step_s, priority=self.priority)
+        self._pub_loop.put(codec.encode(msg))
+        te.arm_loop(self._tel, msg)
+        if st.late_steps > self._late_reported:
+            log.warning("loop missed deadlines: %d late step(s) in the last second (%d of %d so far, max %.2f ms late)",
+                        st.late_steps - self._late_reported, st.late_steps, st.steps + st.skipped, 1e3 * st.max_late_s)
+            self._late_reported = st.late_steps
 
     def run(self, stop: threading.Event) -> dict:
         """Run the loop until ``stop`` is set (or duration_s elapsed); returns the statistics."""
         s = self.settings
         dt = self.core.dt
-        if s.rt_priority and not s.headless:
-            _raise_priority(s.rt_priority)
+        restore = None
+        switch = sys.getswitchinterval()
+        if not s.headless:
+            self.priority, restore = _raise_priority(s.rt_priority, s.loop_nice)
+            sys.setswitchinterval(5e-4)
+        try:
+            return self._loop(stop)
+        finally:
+            sys.setswitchinterval(switch)
+            if restore is not None:
+                restore()
+
+    def _loop(self, stop: threading.Event) -> dict:
+        s = self.settings
+        dt = self.core.dt
         if s.headless:
             sched = VirtualSchedule(dt, self.stats, s.time_scale)
         else:
@@ -147,25 +189,43 @@ class ArmService:
                 next_log += s.stats_interval_s
                 st = self.stats.summary()
                 log.info(
-                    "t=%.0fs steps=%d overruns=%d skipped=%d step p50=%.0fus p99=%.0fus targets=%d rejected=%d holding=%s grasped=%s valve=%.1fdeg",
-                    elapsed, st["steps"], st["overruns"], st["skipped"], st["step_us_median"], st["step_us_p99"],
+                    "t=%.0fs steps=%d late=%d skipped=%d max-late=%.2fms step p50=%.0fus p99=%.0fus targets=%d rejected=%d holding=%s grasped=%s valve=%.1fdeg",
+                    elapsed, st["steps"], st["late_steps"], st["skipped"], st["max_late_ms"], st["step_us_median"], st["step_us_p99"],
                     self.counts["targets"], self.counts["targets_rejected"], out.holding, out.grasped, out.valve_angle * 57.29578,
                 )
         if self._camera is not None:
             self.counts["camera"] = self._camera.published
-        return {**self.stats.summary(), **self.counts, "sim_time_s": self.core.sim_time}
+        self._publish_loop(time.time())
+        return {**self.stats.summary(), **self.counts, "sim_time_s": self.core.sim_time, "priority": self.priority}
 
 
-def _raise_priority(priority: int) -> None:
-    """SCHED_FIFO for the calling (loop) thread, so other processes cannot preempt a step.
-    Needs CAP_SYS_NICE; without it the loop runs on at normal priority, with a warning."""
-    import os
-
-    try:
-        os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(priority))
-        log.info("loop thread runs SCHED_FIFO priority %d", priority)
-    except (AttributeError, PermissionError, OSError) as exc:
-        log.warning("could not raise the loop to SCHED_FIFO %d (%s); running at normal priority", priority, exc)
+def _raise_priority(rt_priority: int, nice: int):
+    """Raise the calling (loop) thread: SCHED_FIFO ``rt_priority`` (0: skip), else nice ``nice``
+    (0: skip), else leave it. SCHED_FIFO needs CAP_SYS_NICE or RLIMIT_RTPRIO (compose's
+    ``ulimits: rtprio``) and, with RT group scheduling, an RT budget for the cgroup; a lower nice
+    needs CAP_SYS_NICE or RLIMIT_NICE. Returns (what it got, a function that undoes it)."""
+    tid = threading.get_native_id()
+    errors = []
+    if rt_priority:
+        try:
+            before = os.sched_getscheduler(0), os.sched_getparam(0)
+            os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(rt_priority))
+            log.info("loop thread runs SCHED_FIFO priority %d", rt_priority)
+            return f"SCHED_FIFO {rt_priority}", lambda: os.sched_setscheduler(0, before[0], before[1])
+        except (AttributeError, OSError) as exc:
+            errors.append(f"SCHED_FIFO {rt_priority}: {exc.strerror if isinstance(exc, OSError) else exc}")
+    if nice:
+        try:
+            before_nice = os.getpriority(os.PRIO_PROCESS, tid)
+            os.setpriority(os.PRIO_PROCESS, tid, nice)  # a thread id: this thread only (Linux)
+            msg = f"{'; '.join(errors)}; " if errors else ""
+            log.info("loop thread runs at nice %d (%sno real-time scheduling)", nice, msg)
+            return f"nice {nice}", lambda: os.setpriority(os.PRIO_PROCESS, tid, before_nice)
+        except (AttributeError, OSError) as exc:
+            errors.append(f"nice {nice}: {exc.strerror if isinstance(exc, OSError) else exc}")
+    if errors:
+        log.warning("loop thread runs at normal priority (%s): other processes may delay its steps", "; ".join(errors))
+    return "normal", None
 
 
 def serve(settings: ArmSettings, stop: threading.Event) -> dict:

@@ -30,6 +30,7 @@ class ArmSettings(ServiceSettings, ArmConfig):
     time_scale: float = Field(default=0.0, ge=0.0, description="headless only: pace at this multiple of real time (0: as fast as possible)")
     duration_s: float | None = Field(default=None, gt=0.0, description="stop after this much (loop) time; None: until signalled")
     spin_us: float = Field(default=0.0, ge=0.0, le=1000.0, description="real time: spin this long before each tick instead of sleeping (sharper ticks, burns CPU)")
-    rt_priority: int = Field(default=0, ge=0, le=99, description="real time: run the loop thread under SCHED_FIFO at this priority (0: normal scheduling)")
+    rt_priority: int = Field(default=10, ge=0, le=99, description="real time: run the loop thread under SCHED_FIFO at this priority where permitted (0: never)")
+    loop_nice: int = Field(default=-10, ge=-20, le=0, description="real time: the loop thread's nice value when SCHED_FIFO is not permitted (0: leave it)")
     max_catchup_steps: int = Field(default=20, ge=1, description="late by more steps than this: skip ahead instead of catching up")
     stats_interval_s: float = Field(default=10.0, gt=0.0, description="period of the loop-timing log line")

@@ -11,6 +11,7 @@ from fathom.wire import codec
 from fathom.wire.codec import WireError, decode, decode_any, encode
 from fathom.wire.messages import (
     ALL_MESSAGES,
+    ArmLoopTiming,
     ArmState,
     ArmTarget,
     CameraFrame,
@@ -47,6 +48,8 @@ def examples():
         CameraFrame(seq=10, stamp=10.0, width=320, height=240, jpeg=b"\xff\xd8" + bytes(range(256)) * 10),
         Heartbeat(seq=11, stamp=11.0, direction="downlink"),
         LinkStats(stamp=12.0, body={"uplink": {"messages": 3, "bytes": 1.5e3, "keys": ["a", "b"]}}),
+        ArmLoopTiming(seq=13, stamp=13.0, steps=40000, late_steps=3, skipped=0, max_late_ms=0.8,
+                      step_us_p99=92.5, step_us_max=640.0, priority="SCHED_FIFO 10"),
     ]
 
 

@@ -37,6 +37,9 @@ model/product/state<i>          engine     Ellipsoids3D: product of Gaussians in
 arm/tau/j<i>                    arm        joint torque command, N m (<= 50 Hz)
 arm/valve_angle                 arm        rad
 arm/grasped                     arm        1 while the handle is held
+arm/loop/late_steps             arm        1 kHz loop: steps that ended after the next tick, so far (1 Hz)
+arm/loop/max_late_ms            arm        the most a step ended after its deadline, so far
+arm/loop/step_us_p99            arm        99th percentile of a step's compute time, so far
 link/state                      link       0 up, 1 outage, 2 cut (1 Hz)
 link/<uplink|downlink>/kbps     link       delivered throughput over the last second
 link/<dir>/latency_s            link       mean one-way delay of what was delivered in that second

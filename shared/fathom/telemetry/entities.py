@@ -109,6 +109,14 @@ def arm_state(tel: NullTelemetry, msg) -> None:
     tel.scalar("arm/grasped", 1.0 if msg.grasped else 0.0, t=t)
 
 
+def arm_loop(tel: NullTelemetry, msg) -> None:
+    """``arm/loop/late_steps``, ``arm/loop/max_late_ms``, ``arm/loop/step_us_p99`` (ArmLoopTiming, 1 Hz)."""
+    t = tel.now()
+    tel.scalar("arm/loop/late_steps", float(msg.late_steps), t=t)
+    tel.scalar("arm/loop/max_late_ms", msg.max_late_ms, t=t)
+    tel.scalar("arm/loop/step_us_p99", msg.step_us_p99, t=t)
+
+
 # ---------------------------------------------------------------------- model
 def _ellipsoids(rr, mus: np.ndarray, sigmas: np.ndarray):
     """Ellipsoids3D for position Gaussians: eigen-axes of each 3x3 covariance."""

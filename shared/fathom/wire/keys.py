@@ -29,6 +29,7 @@ ARM_CAMERA = "fathom/arm/camera"  # JPEG frames (direct mode)
 ARM_STATE = "fathom/arm/state"
 ARM_TARGET = "fathom/arm/target"
 ARM_FRAMES = "fathom/arm/frames"  # perceived task frames
+ARM_LOOP = "fathom/arm/loop"  # the 1 kHz loop's timing (ArmLoopTiming, 1 Hz)
 
 # the link itself
 LINK_CONTROL = "fathom/link/control"  # queryable (cut, restore, set_profile, stats)

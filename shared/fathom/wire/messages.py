@@ -248,6 +248,23 @@ class LinkStats(WireMessage):
     WIRE_ID: ClassVar[int] = 11
 
 
+
+class ArmLoopTiming(WireMessage):
+    """The arm's 1 kHz loop, whole run so far (1 Hz, offshore only): a step is late when it
+    ends after the next tick; skipped ticks count as late steps."""
+
+    seq: Seq
+    stamp: Stamp
+    steps: Annotated[int, Field(ge=0)]
+    late_steps: Annotated[int, Field(ge=0)]
+    skipped: Annotated[int, Field(ge=0)]
+    max_late_ms: Annotated[float, Field(ge=0.0)]
+    step_us_p99: Annotated[float, Field(ge=0.0)]
+    step_us_max: Annotated[float, Field(ge=0.0)]
+    priority: Label  # how the loop thread is scheduled: "SCHED_FIFO 10", "nice -10", "normal"
+
+    WIRE_ID: ClassVar[int] = 12
+
 ALL_MESSAGES: tuple[type[WireMessage], ...] = (
     OperatorState,
     OperatorFrames,
@@ -260,6 +277,7 @@ ALL_MESSAGES: tuple[type[WireMessage], ...] = (
     CameraFrame,
     Heartbeat,
     LinkStats,
+    ArmLoopTiming,
 )
 BY_WIRE_ID: dict[int, type[WireMessage]] = {m.WIRE_ID: m for m in ALL_MESSAGES}
 assert len(BY_WIRE_ID) == len(ALL_MESSAGES), "duplicate WIRE_ID"
