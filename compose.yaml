@@ -1,6 +1,6 @@
 # fathom as containers: two Zenoh islands on two networks, the link (and the judge) on both.
 #
-#   docker compose build                         # or: DOCKER_BUILDKIT=1 docker build -t fathom:latest .
+#   docker compose build                         # or docker-compose build, or docker build -t fathom:latest .
 #   docker compose up --exit-code-from watch     # runs $FATHOM_SCENARIO (default mixed-geo)
 #   docker compose down -v                       # -v: also the volumes (key, registry, cache, run)
 #
@@ -14,18 +14,19 @@ x-fathom: &fathom
   init: true
   environment:
     FATHOM_AUTH_KEY_FILE: /data/keys/link.key
-    FATHOM_RUN_DIR: /data/run
+    FATHOM_RUN_DIR: /data/runs/current
     FATHOM_SCENARIO: ${FATHOM_SCENARIO:-mixed-geo}
     # One Rerun recording for the run (fathom.telemetry): every service's part shares the id
     # and the start instant (unset: the first service to start writes it into the run folder).
     FATHOM_RECORDING_ID: ${FATHOM_RECORDING_ID:-fathom-compose}
     FATHOM_RUN_START: ${FATHOM_RUN_START:-}
-  volumes: &volumes  # the key, read-only, and the run folder all services write their parts into
+  volumes: &volumes  # the key, read-only, and the runs volume: this run is /data/runs/current
     - keys:/data/keys:ro
-    - runs:/data/run
+    - runs:/data/runs
 
 # Healthchecks ask each service a real question (docker/healthcheck.py); after a success they
-# re-ask every 30 s and pass on the marker in between, so checking costs next to nothing.
+# re-ask every 30 s and pass on the marker in between, so checking costs next to nothing. The
+# marker belongs to one container start: a restarted container is asked again from its first check.
 x-health: &health
   interval: 2s
   timeout: 15s
@@ -36,20 +37,23 @@ x-scenario: &scenario_exec ["python", "/opt/fathom/docker/scenario_exec.py"]
 
 services:
   # First, before any service: the link's pre-shared key (kept if the volume has one, else a new
-  # random one) and a fresh run folder (an earlier run's files move to previous-<stamp>/); see
-  # docker/prepare.py. Then it idles, healthy, with no network: it must not exit, because
-  # --exit-code-from stops everything at the first exit, an init container's included.
+  # random one) and a fresh run folder /data/runs/current (an earlier run moves to
+  # /data/runs/previous-<stamp>, the newest 5 kept); see docker/prepare.py. Then it idles,
+  # healthy, with no network: it must not exit, because --exit-code-from stops everything at the
+  # first exit, an init container's included. When the stack stops it merges the services'
+  # recording parts into current/recording.rrd.
   prepare:
     <<: *fathom
     network_mode: none
     volumes:
       - keys:/data/keys
-      - runs:/data/run
-    entrypoint: ["sh", "-c"]
-    command: ["python /opt/fathom/docker/prepare.py && touch /tmp/prepared && exec sleep infinity"]
+      - runs:/data/runs
+    entrypoint: ["python", "/opt/fathom/docker/prepare.py"]
+    command: ["--serve", "--keep", "${FATHOM_KEEP_RUNS:-5}"]
+    stop_grace_period: 30s  # at the stop: wait for the services' parts, then merge the recording
     healthcheck:
       <<: *health
-      test: ["CMD", "test", "-f", "/tmp/prepared"]
+      test: ["CMD", "python", "/opt/fathom/docker/healthcheck.py", "prepared"]
 
   router-onshore:
     <<: *fathom
@@ -74,7 +78,7 @@ services:
     networks: [onshore]
     volumes:
       - keys:/data/keys:ro
-      - runs:/data/run
+      - runs:/data/runs
       - registry:/data/registry
     depends_on:
       prepare: {condition: service_healthy}
@@ -87,7 +91,7 @@ services:
     <<: *fathom
     entrypoint: *scenario_exec
     command: ["link", "--onshore", "tcp/router-onshore:7447", "--offshore", "tcp/router-offshore:7447",
-              "--run-dir", "/data/run", "--stats-file", "/data/run/link_stats.json"]
+              "--run-dir", "/data/runs/current", "--stats-file", "/data/runs/current/link_stats.json"]
     networks: [onshore, offshore]
     depends_on:
       prepare: {condition: service_healthy}
@@ -100,8 +104,13 @@ services:
   arm:
     <<: *fathom
     entrypoint: *scenario_exec
-    command: ["arm", "--router", "tcp/router-offshore:7447", "--stats-file", "/data/run/arm_stats.json"]
+    command: ["arm", "--router", "tcp/router-offshore:7447", "--stats-file", "/data/runs/current/arm_stats.json"]
     networks: [offshore]
+    # The 1 kHz loop's thread may take SCHED_FIFO (rtprio) where the kernel gives containers an
+    # RT budget, else a lower nice value (nice 40: down to -20), without any capability.
+    ulimits:
+      rtprio: 20
+      nice: 40
     depends_on:
       prepare: {condition: service_healthy}
       router-offshore: {condition: service_healthy}
@@ -116,7 +125,7 @@ services:
     networks: [offshore]
     volumes:
       - keys:/data/keys:ro
-      - runs:/data/run
+      - runs:/data/runs
       - engine-cache:/data/cache
     depends_on:
       registry: {condition: service_healthy}
@@ -127,13 +136,15 @@ services:
       test: ["CMD", "python", "/opt/fathom/docker/healthcheck.py", "sample", "tcp/router-offshore:7447", "fathom/engine/status"]
 
   # The judge: fathom up's supervisor on its own. Applies the scenario's cuts through the link's
-  # control API, prints progress, writes /data/run/result.json (+ the bandwidth report), exits 0
-  # only on success.
+  # control API, prints progress, names a service that falls silent, writes the verdict into
+  # /data/runs/current/result.json at once, then ends the link's accounting ("finish": the link
+  # writes link_stats.json with its timeline) and completes result.json and the bandwidth report
+  # from it; exits 0 only on success.
   watch:
     <<: *fathom
     entrypoint: ["fathom"]
     command: ["watch", "${FATHOM_SCENARIO:-mixed-geo}", "--onshore", "tcp/router-onshore:7447",
-              "--offshore", "tcp/router-offshore:7447", "--out", "/data/run"]
+              "--offshore", "tcp/router-offshore:7447", "--out", "/data/runs/current"]
     networks: [onshore, offshore]
     volumes: *volumes
     depends_on:

@@ -2,8 +2,11 @@
 # The compose deployment, for real, as CI runs it on a fresh Debian machine (as root):
 #   1. Debian's docker.io + docker-compose (apt) if missing; dockerd started by hand if not up
 #   2. the base image from a debootstrap rootfs (docker/build-base.sh; no registry needed)
-#   3. the fathom image, with this machine's CA bundle as a BuildKit secret when there is one
-#   4. `compose up --exit-code-from watch` for the scenario (fresh volumes: a new key), verdict
+#   3. the fathom image with the classic builder (no BuildKit or buildx needed), with this
+#      machine's CA bundle in docker/ca/ for pip when there is one (in no layer of the image)
+#   4. `compose up --exit-code-from watch` for the scenario (fresh volumes: a new key), then the
+#      run folder copied out and checked: the verdict, the bandwidth report (markdown + PNG) and
+#      bandwidth_by_mode from the link's final accounting, the recording, the arm loop's timing
 #   5. `compose down -v`, always; logs printed on any failure; exit non-zero on any failure
 # Idempotent: leftovers of an earlier run (same project name) are removed first.
 #
@@ -39,10 +42,8 @@ if ! command -v dockerd >/dev/null 2>&1 || ! { command -v docker-compose >/dev/n
         >"$apt_log" 2>&1 || { tail -n 30 "$apt_log" >&2; die "apt-get install docker.io docker-compose (log: $apt_log)"; }
 fi
 
-# The client that builds with BuildKit: a client with the buildx plugin, else Debian's own client,
-# whose built-in BuildKit needs no plugin (a newer client without buildx refuses --secret).
-docker=docker
-if ! docker buildx version >/dev/null 2>&1 && [ -x /usr/bin/docker ]; then docker=/usr/bin/docker; fi
+# Any client builds the Dockerfile (classic builder: no buildx plugin needed).
+docker="${DOCKER:-docker}"
 export DOCKER="$docker"
 
 started_dockerd=""
@@ -74,6 +75,7 @@ cleanup() {
         "${compose[@]}" ps >&2
         "${compose[@]}" logs --no-color --tail=150 >&2
     fi
+    rm -f docker/ca/ci-host-ca.crt
     "${compose[@]}" down -v --remove-orphans >/dev/null 2>&1
     if [ -n "$started_dockerd" ] && [ "${FATHOM_CI_KEEP_DOCKERD:-0}" != 1 ]; then
         kill "$started_dockerd" 2>/dev/null && wait "$started_dockerd" 2>/dev/null
@@ -88,10 +90,10 @@ t=$SECONDS
 bash docker/build-base.sh
 say "base image: $((SECONDS - t)) s"
 t=$SECONDS
-secret=()
-if [ -s "$ca" ]; then secret=(--secret "id=ca,src=$ca"); fi
-DOCKER_BUILDKIT=1 "$docker" build --progress=plain "${secret[@]}" -t fathom:latest . >"$out.build.log" 2>&1 \
+if [ -s "$ca" ]; then cp "$ca" docker/ca/ci-host-ca.crt; fi  # read by the dependency stage only
+DOCKER_BUILDKIT=0 "$docker" build -t fathom:latest . >"$out.build.log" 2>&1 \
     || { tail -n 60 "$out.build.log" >&2; die "image build (full log: $out.build.log)"; }
+rm -f docker/ca/ci-host-ca.crt
 say "fathom image: $((SECONDS - t)) s ($("$docker" image inspect -f '{{.Size}}' fathom:latest | awk '{printf "%.2f GB", $1/1e9}'))"
 
 # ---- 4. run the scenario
@@ -104,24 +106,48 @@ rc=$?
 set -e
 say "compose up: exit $rc after $((SECONDS - t)) s"
 
-# After the stop: the services' recording parts -> /data/run/recording.rrd (as fathom up does,
-# for `fathom view RUN`), and the bandwidth report again from the accounting the link wrote as it
-# stopped (complete, with the profile's caps; the judge's copy came from a live stats request).
-"${compose[@]}" run --rm --no-deps --entrypoint python watch -c "$(cat <<'PY'
-from pathlib import Path
-from fathom.telemetry import merge_run
-from fathom.services.link.report import bandwidth_report
-print("recording:", merge_run("/data/run"))
-stats = Path("/data/run/link_stats.json")
-if stats.exists():
-    bandwidth_report(stats, stats.parent)
-PY
-)" || echo "[ci-compose] recording merge / bandwidth report failed (the verdict stands)" >&2
+# The run folder as the services and the judge left it (the link's final accounting, the report
+# made from it, the recording prepare merged at the stop): this run only, no previous-* runs.
 rm -rf "$out" && mkdir -p "$out"
 watch_id="$("${compose[@]}" ps -q watch 2>/dev/null || true)"
-[ -n "$watch_id" ] && "$docker" cp "$watch_id:/data/run/." "$out/" 2>/dev/null || true
+[ -n "$watch_id" ] && "$docker" cp "$watch_id:/data/runs/current/." "$out/" 2>/dev/null || true
 [ -f "$out/result.json" ] || die "no result.json from the watch service (compose up exit $rc)"
 cat "$out/result.json"; echo
 [ "$rc" = 0 ] || die "compose up exited $rc (124: the $limit s limit)"
-grep -Eq '"success": *true' "$out/result.json" || die "result.json does not report success"
-say "SUCCESS: $scenario under compose; verdict and link accounting in $out/"
+python3 - "$out" <<'PY' || die "the run folder is not what fathom up writes (above)"
+import json, re, sys
+from pathlib import Path
+run = Path(sys.argv[1])
+res = json.loads((run / "result.json").read_text())
+stats = json.loads((run / "link_stats.json").read_text())
+problems = []
+if not res.get("success"):
+    problems.append(f"result.json: success is {res.get('success')} ({res.get('reason')})")
+if not res.get("bandwidth") or not res.get("bandwidth_by_mode"):
+    problems.append("result.json: bandwidth or bandwidth_by_mode empty")
+if not all(body.get("timeline") for body in stats.get("directions", {}).values()) or "profile_config" not in stats:
+    problems.append("link_stats.json: not the link's final accounting (no timeline or profile)")
+md = (run / "link_stats-bandwidth.md").read_text() if (run / "link_stats-bandwidth.md").exists() else ""
+m = re.search(r"Run length ([0-9.]+) s", md)
+if not m or abs(float(m.group(1)) - stats.get("elapsed_s", -1)) > 0.05:
+    problems.append(f"bandwidth report missing or not made from link_stats.json ({m and m.group(1)} s vs {stats.get('elapsed_s')})")
+if "unlimited" in md:
+    problems.append("bandwidth report without the profile's caps")
+for name in ("link_stats-bandwidth.png", "recording.rrd", "arm_stats.json"):
+    if not (run / name).is_file() or (run / name).stat().st_size == 0:
+        problems.append(f"{name} missing")
+loop = res.get("arm_loop") or {}
+if not loop.get("steps"):
+    problems.append("result.json: no arm loop timing")
+if any(p.name.startswith("previous-") for p in run.iterdir()):
+    problems.append("earlier runs copied along")
+print("[ci-compose] run folder:", ", ".join(sorted(p.name for p in run.iterdir())))
+if loop:
+    print(f"[ci-compose] arm loop: {loop['late_steps']} of {loop['steps'] + loop['skipped']} steps late "
+          f"({100 * loop['late_fraction']:.3f} %), max {loop['max_late_ms']:.2f} ms late, p99 step "
+          f"{loop['step_us_p99']:.0f} us ({loop['priority']})")
+for p in problems:
+    print("[ci-compose] run folder:", p, file=sys.stderr)
+sys.exit(1 if problems else 0)
+PY
+say "SUCCESS: $scenario under compose; the run folder (verdict, report, recording) in $out/"

@@ -5,12 +5,17 @@
     python docker/healthcheck.py link ROUTER                   # the link answers a signed 'state' request
     python docker/healthcheck.py sample ROUTER KEY             # someone publishes on KEY (arm, engine)
     python docker/healthcheck.py connected N PORT              # this container holds N TCP sessions to PORT
+    python docker/healthcheck.py prepared                      # docker/prepare.py finished in this start
 
 Exit 0 healthy, 1 not (with one line on stderr saying why). A real check opens a Zenoh session
 and imports the library (~0.5 CPU-s); Docker repeats checks for a container's whole life, so
 after a success further checks within ``FATHOM_HEALTH_RECHECK_S`` (default 30 s) pass on the
 marker file alone. Start-up stays quick (compose polls every few seconds) while the steady cost
 on a small machine stays far below the real-time services' needs.
+
+The marker names the container start it belongs to (the boot id and the start time of the
+container's PID 1): a restarted container keeps its /tmp, but its first checks ask the service
+again, since the marker of the earlier start no longer matches.
 """
 
 from __future__ import annotations
@@ -20,14 +25,42 @@ import sys
 import time
 
 MARKER = "/tmp/fathom-healthy"
+PREPARED = "/tmp/fathom-prepared"  # written by docker/prepare.py, with the same identity
+
+
+def container_start() -> str:
+    """This container start's identity: boot id and PID 1's start time (clock ticks since boot)."""
+    try:
+        boot = open("/proc/sys/kernel/random/boot_id").read().strip()
+        stat = open("/proc/1/stat").read()
+        start = stat[stat.rindex(")") + 2:].split()[19]  # field 22, counted after "pid (comm)"
+    except (OSError, ValueError, IndexError):
+        return "unknown"
+    return f"{boot}/{start}"
+
+
+def mark(path: str) -> None:
+    with open(path, "w") as fh:
+        fh.write(container_start())
+
+
+def marked(path: str, max_age_s: float | None = None) -> bool:
+    """The marker was written in this container start (and, with ``max_age_s``, recently)."""
+    try:
+        if open(path).read() != container_start():
+            return False
+        return max_age_s is None or time.time() - os.stat(path).st_mtime < max_age_s
+    except OSError:
+        return False
 
 
 def _recent_success() -> bool:
-    try:
-        age = time.time() - os.stat(MARKER).st_mtime
-    except OSError:
-        return False
-    return age < float(os.environ.get("FATHOM_HEALTH_RECHECK_S", "30"))
+    return marked(MARKER, float(os.environ.get("FATHOM_HEALTH_RECHECK_S", "30")))
+
+
+def check_prepared() -> None:
+    if not marked(PREPARED):
+        raise RuntimeError("docker/prepare.py has not finished in this container start")
 
 
 def _key() -> bytes | None:
@@ -96,14 +129,14 @@ def check_connected(count: str, port: str) -> None:
 
 
 CHECKS = {"tcp": check_tcp, "registry": check_registry, "link": check_link, "sample": check_sample,
-          "connected": check_connected}
+          "connected": check_connected, "prepared": check_prepared}
 
 
 def main(argv: list[str]) -> int:
     if not argv or argv[0] not in CHECKS:
         print(f"usage: healthcheck.py {{{'|'.join(CHECKS)}}} ARGS...", file=sys.stderr)
         return 2
-    if _recent_success():
+    if argv[0] != "prepared" and _recent_success():
         return 0
     try:
         CHECKS[argv[0]](*argv[1:])
@@ -113,9 +146,8 @@ def main(argv: list[str]) -> int:
     except Exception as exc:  # any failure is "not healthy", said in one line
         print(f"healthcheck {argv[0]}: {type(exc).__name__}: {exc}", file=sys.stderr)
         return 1
-    with open(MARKER, "w"):
-        pass
-    os.utime(MARKER)
+    if argv[0] != "prepared":
+        mark(MARKER)
     return 0
 
 

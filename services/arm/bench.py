@@ -5,12 +5,20 @@
   changes every 5 ms (as an engine streaming at 200 Hz would). Target p99 <= 200 us.
 - realtime_factor_headless: virtual seconds per wall second of the same run through
   run_headless. Target >= 10.
+- loaded_*: the real 1 kHz loop under load, as a deployment runs it: ``fathom arm`` as its own
+  process on a Zenoh router, its camera on (25 frames/s, rendered and encoded in the camera's
+  process), its recording on, an engine stand-in streaming targets at 200 Hz, and one busy
+  process per CPU core at normal priority standing in for the other services (and whatever
+  else shares the machine). Figures from the arm's own loop statistics: the fraction of steps
+  late (ended after the next tick, skipped ticks included), the most a step was late, the p99
+  step. Targets (issue 15): <= 0.1 % late, none late by more than 2 ms.
 """
 
 from __future__ import annotations
 
 import math
 import time
+from pathlib import Path
 
 import numpy as np
 
@@ -32,7 +40,94 @@ def _scenario(core: ArmCore, seconds: float, period_steps: int = 5) -> list[Targ
     return out
 
 
-def bench_arm(seconds: float = 5.0, seed: int = 0) -> dict:
+def _burn(stop_at: float) -> None:  # pragma: no cover - runs in a child process
+    x = 0
+    while time.monotonic() < stop_at:
+        x += 1
+
+
+def bench_arm_loaded(seconds: float = 15.0, camera_hz: float = 25.0, burners: int | None = None) -> dict:
+    """The arm's loop timing over ``seconds`` with the camera, recording, targets and CPU load."""
+    import json
+    import multiprocessing
+    import os
+    import subprocess
+    import sys
+    import tempfile
+    import uuid
+
+    from fathom.bus import free_port, open_session
+    from fathom.launch import _port_open
+    from fathom.wire import codec, keys
+    from fathom.wire.auth import write_key_file
+    from fathom.services.arm.wire_convert import target_to_wire
+
+    n_burn = (os.cpu_count() or 2) if burners is None else burners
+    with tempfile.TemporaryDirectory(prefix="fathom-bench-arm-") as tmp:
+        run = Path(tmp)
+        key_file = write_key_file(run / "link.key")
+        port = free_port()
+        router = f"tcp/127.0.0.1:{port}"
+        env = {**os.environ, "FATHOM_AUTH_KEY_FILE": str(key_file), "FATHOM_RUN_DIR": str(run),
+               "FATHOM_RECORDING_ID": str(uuid.uuid4()), "FATHOM_RUN_START": repr(time.time()),
+               "MUJOCO_GL": os.environ.get("MUJOCO_GL", "egl")}
+        procs = [subprocess.Popen([sys.executable, "-m", "fathom", "router", "--listen", router], env=env,
+                                  stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)]
+        try:
+            deadline = time.monotonic() + 30.0
+            while not _port_open(port):
+                if time.monotonic() > deadline:
+                    raise RuntimeError("the bench's Zenoh router did not open its port within 30 s")
+                time.sleep(0.1)
+            stats_file = run / "arm_stats.json"
+            arm = subprocess.Popen([sys.executable, "-m", "fathom", "arm", "--router", router, "--duration", str(seconds),
+                                    "--camera-rate", str(camera_hz), "--stats-file", str(stats_file)],
+                                   env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+            procs.append(arm)
+            core = ArmCore()
+            targets = _scenario(core, seconds + 5.0, period_steps=5)
+            ctx = multiprocessing.get_context("spawn")
+            burn = [ctx.Process(target=_burn, args=(time.monotonic() + seconds + 30.0,), daemon=True) for _ in range(n_burn)]
+            for b in burn:
+                b.start()
+            try:
+                with open_session(connect=[router]) as session:
+                    pub = session.declare_publisher(keys.ARM_TARGET)
+                    i, t_next = 0, time.monotonic()
+                    while arm.poll() is None:
+                        pub.put(codec.encode(target_to_wire(targets[min(i, len(targets) - 1)], i, time.time())))
+                        i += 1
+                        t_next += 0.005
+                        time.sleep(max(0.0, t_next - time.monotonic()))
+                    pub.undeclare()
+            finally:
+                for b in burn:
+                    b.terminate()
+            _, err = arm.communicate(timeout=30.0)
+            if arm.returncode != 0 or not stats_file.exists():
+                raise RuntimeError(f"fathom arm failed under load (exit {arm.returncode}): {err[-800:]}")
+            st = json.loads(stats_file.read_text())
+        finally:
+            for p in procs:
+                if p.poll() is None:
+                    p.terminate()
+                    p.wait(10.0)
+    return {
+        "loaded_seconds": seconds,
+        "loaded_burners": n_burn,
+        "loaded_camera_frames": st["camera"],
+        "loaded_steps": st["steps"],
+        "loaded_late_steps": st["late_steps"],
+        "loaded_late_percent": 100.0 * st["late_fraction"],
+        "loaded_max_late_ms": st["max_late_ms"],
+        "loaded_step_us_p99": st["step_us_p99"],
+        "loaded_step_us_max": st["step_us_max"],
+        "loaded_priority": st["priority"],
+        "loaded_ok": bool(st["late_fraction"] <= 1e-3 and st["max_late_ms"] <= 2.0),
+    }
+
+
+def bench_arm(seconds: float = 5.0, seed: int = 0, loaded: bool = True) -> dict:
     del seed  # deterministic scenario; kept for a uniform bench signature
     period = 5
     # per-step timing
@@ -78,6 +173,7 @@ def bench_arm(seconds: float = 5.0, seed: int = 0) -> dict:
         "grasped_end": bool(out.grasped),
         "targets_p99_ok": bool(np.percentile(us, 99) <= 200.0),
         "realtime_ok": bool(tr.realtime_factor >= 10.0),
+        **(bench_arm_loaded() if loaded else {}),
     }
 
 

@@ -139,8 +139,9 @@ def _run(shm_name: str) -> int:
     stop = threading.Event()
     signal.signal(signal.SIGTERM, lambda *_: stop.set())
     signal.signal(signal.SIGINT, lambda *_: stop.set())
-    try:
-        os.nice(int(cfg["nice"]))  # below the loop: a frame can wait, a step cannot
+    try:  # below the loop: a frame can wait, a step cannot
+        os.sched_setscheduler(0, os.SCHED_OTHER, os.sched_param(0))  # never inherit real-time scheduling
+        os.nice(int(cfg["nice"]))
     except OSError:
         pass
     parent = os.getppid()

@@ -14,6 +14,7 @@ process (Zenoh callbacks, the telemetry flusher) hands the GIL back within a fra
 
 from __future__ import annotations
 
+import gc
 import logging
 import os
 import sys
@@ -155,6 +156,11 @@ class ArmService:
         if not s.headless:
             self.priority, restore = _raise_priority(s.rt_priority, s.loop_nice)
             sys.setswitchinterval(5e-4)
+            # Everything imported and built so far (MuJoCo, Pinocchio, Numba's compiled law) is
+            # moved out of the collector's reach: a full collection over it takes tens of ms,
+            # and it would run inside whichever step happened to allocate.
+            gc.collect()
+            gc.freeze()
         try:
             return self._loop(stop)
         finally:
@@ -199,33 +205,77 @@ class ArmService:
         return {**self.stats.summary(), **self.counts, "sim_time_s": self.core.sim_time, "priority": self.priority}
 
 
+def _threads() -> list[int]:
+    try:
+        return [int(t) for t in os.listdir("/proc/self/task")]
+    except OSError:
+        return [threading.get_native_id()]
+
+
 def _raise_priority(rt_priority: int, nice: int):
-    """Raise the calling (loop) thread: SCHED_FIFO ``rt_priority`` (0: skip), else nice ``nice``
-    (0: skip), else leave it. SCHED_FIFO needs CAP_SYS_NICE or RLIMIT_RTPRIO (compose's
-    ``ulimits: rtprio``) and, with RT group scheduling, an RT budget for the cgroup; a lower nice
-    needs CAP_SYS_NICE or RLIMIT_NICE. Returns (what it got, a function that undoes it)."""
-    tid = threading.get_native_id()
+    """Raise the calling (loop) thread to SCHED_FIFO ``rt_priority`` (0: skip), else to nice
+    ``nice`` (0: skip), else leave it; returns (what it got, a function that undoes it).
+
+    The process's other threads (Zenoh's, the telemetry flusher) go one step below the loop, not
+    left behind: the loop waits for the GIL whenever one of them holds it, and a holder that
+    ordinary processes can preempt would make the loop wait for them (priority inversion).
+    SCHED_FIFO needs CAP_SYS_NICE or RLIMIT_RTPRIO (compose: ``ulimits: rtprio``) and, where the
+    kernel has RT group scheduling, an RT budget for the cgroup; a lower nice needs CAP_SYS_NICE
+    or RLIMIT_NICE (compose: ``ulimits: nice``)."""
+    me = threading.get_native_id()
+    others = [t for t in _threads() if t != me]
     errors = []
     if rt_priority:
+        undo = []
         try:
-            before = os.sched_getscheduler(0), os.sched_getparam(0)
-            os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(rt_priority))
-            log.info("loop thread runs SCHED_FIFO priority %d", rt_priority)
-            return f"SCHED_FIFO {rt_priority}", lambda: os.sched_setscheduler(0, before[0], before[1])
+            for tid, prio in [(me, rt_priority), *((t, max(1, rt_priority - 1)) for t in others)]:
+                try:
+                    before = os.sched_getscheduler(tid), os.sched_getparam(tid)
+                    os.sched_setscheduler(tid, os.SCHED_FIFO, os.sched_param(prio))
+                    undo.append((tid, before))
+                except ProcessLookupError:  # a thread that ended meanwhile
+                    pass
+            log.info("loop thread runs SCHED_FIFO priority %d (the process's %d other threads %d)",
+                     rt_priority, len(others), max(1, rt_priority - 1))
+            return f"SCHED_FIFO {rt_priority}", lambda: _undo_fifo(undo)
         except (AttributeError, OSError) as exc:
+            _undo_fifo(undo)
             errors.append(f"SCHED_FIFO {rt_priority}: {exc.strerror if isinstance(exc, OSError) else exc}")
     if nice:
+        undo_nice = []
         try:
-            before_nice = os.getpriority(os.PRIO_PROCESS, tid)
-            os.setpriority(os.PRIO_PROCESS, tid, nice)  # a thread id: this thread only (Linux)
-            msg = f"{'; '.join(errors)}; " if errors else ""
-            log.info("loop thread runs at nice %d (%sno real-time scheduling)", nice, msg)
-            return f"nice {nice}", lambda: os.setpriority(os.PRIO_PROCESS, tid, before_nice)
+            for tid in [me, *others]:  # a thread id: that thread only (Linux)
+                try:
+                    before_nice = os.getpriority(os.PRIO_PROCESS, tid)
+                    os.setpriority(os.PRIO_PROCESS, tid, nice)
+                    undo_nice.append((tid, before_nice))
+                except ProcessLookupError:
+                    pass
+            log.info("loop thread (and the process's other threads) at nice %d; no real-time scheduling (%s)",
+                     nice, "; ".join(errors) or "not asked")
+            return f"nice {nice}", lambda: _undo_nice(undo_nice)
         except (AttributeError, OSError) as exc:
+            _undo_nice(undo_nice)
             errors.append(f"nice {nice}: {exc.strerror if isinstance(exc, OSError) else exc}")
     if errors:
         log.warning("loop thread runs at normal priority (%s): other processes may delay its steps", "; ".join(errors))
     return "normal", None
+
+
+def _undo_fifo(undo) -> None:
+    for tid, (policy, param) in reversed(undo):
+        try:
+            os.sched_setscheduler(tid, policy, param)
+        except OSError:
+            pass
+
+
+def _undo_nice(undo) -> None:
+    for tid, value in reversed(undo):
+        try:
+            os.setpriority(os.PRIO_PROCESS, tid, value)
+        except OSError:
+            pass
 
 
 def serve(settings: ArmSettings, stop: threading.Event) -> dict:

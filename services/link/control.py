@@ -8,6 +8,9 @@ parameters ``?op=cut;duration_s=5``), signed like every other message when the l
     {"op": "restore"}
     {"op": "set_profile", "profile": "netem/leo.yaml"}   or an inline profile mapping
     {"op": "stats"}                        the accounting body
+    {"op": "finish"}                       end the run's accounting: the final body (with its
+                                           timeline and profile) is written to the stats file
+                                           and returned; forwarding goes on until the link stops
     {"op": "state"}                        "up" | "cut" | "outage"
 
 Reply: JSON ``{"ok": true, "state": ..., ...}``; a refused request gets a Zenoh error reply
@@ -24,7 +27,7 @@ from typing import Any
 from fathom.wire import keys
 from fathom.wire.auth import Signer
 
-OPS = ("cut", "restore", "set_profile", "stats", "state")
+OPS = ("cut", "restore", "set_profile", "stats", "state", "finish")
 
 
 class ControlError(ValueError):

@@ -128,7 +128,8 @@ class LinkService:
         self._signer = Signer(key)
         self._control_verifier = Verifier(key)
         self._hb_seq = {d: 0 for d in SOURCE}
-        self.final_stats: dict | None = None
+        self.final_stats: dict | None = None  # the run's accounting, set by "finish" or stop()
+        self._stopped = False
         self._telemetry = LinkView(Telemetry.open("link", settings.run_dir, settings.recording_id))  # no-op outside a recorded run
 
     # ---------------------------------------------------------------- lifecycle
@@ -164,30 +165,54 @@ class LinkService:
         return self
 
     def stop(self) -> dict:
-        """Stop forwarding, close both sessions, write and return the final accounting."""
-        if self.final_stats is not None:
+        """Stop forwarding, write the final accounting, close both sessions; returns the accounting.
+
+        Quick whatever state the network is in (compose gives a container 10 s after SIGTERM):
+        the accounting is written before the sessions close, and closing a session whose router
+        is unreachable (an unplugged network) is given a bounded time."""
+        if self._stopped:
             return self.final_stats
+        self._stopped = True
         self._stopping.set()
         self._ingress.put(("wake", None, None))
         if self._worker is not None:
-            self._worker.join(timeout=5.0)
-        with self._lock:
-            self._take_overload(self.clock())
-            self.final_stats = self._stats_body(timeline=True)
-            self.final_stats["profile_config"] = self.core.profile.model_dump(mode="json")
-        for pending in self._pending.values():
-            pending.query.drop()
-        self._pending.clear()
-        self._close_sessions()
+            self._worker.join(timeout=2.0)
+        locked = self._lock.acquire(timeout=2.0)  # a worker stuck in a put must not keep the accounting
+        try:
+            if self.final_stats is None:  # else the run's end came earlier, with a "finish" request
+                self.final_stats = self._final_body()
+                self._write_final()
+            for pending in self._pending.values():
+                pending.query.drop()
+            self._pending.clear()
+        finally:
+            if locked:
+                self._lock.release()
         self._telemetry.tel.close()
+        closer = threading.Thread(target=self._close_sessions, name="fathom-link-close", daemon=True)
+        closer.start()
+        closer.join(timeout=3.0)
+        if closer.is_alive():
+            log.warning("closing the Zenoh sessions took over 3 s (a router unreachable?); leaving them")
+        return self.final_stats
+
+    def _final_body(self) -> dict:
+        """The accounting with its delivery timeline and profile (caller holds the lock)."""
+        self._take_overload(self.clock())
+        body = self._stats_body(timeline=True)
+        body["profile_config"] = self.core.profile.model_dump(mode="json")
+        return body
+
+    def _write_final(self) -> None:
         path = self.settings.stats_file or Path(self.settings.run_dir) / "link_stats.json"
         try:
             path.parent.mkdir(parents=True, exist_ok=True)
-            path.write_text(json.dumps(self.final_stats, indent=1))
+            tmp = path.with_name(path.name + ".tmp")
+            tmp.write_text(json.dumps(self.final_stats, indent=1))
+            tmp.replace(path)  # whole or not at all: a reader never sees half a file
             log.info("link stats written to %s", path)
         except OSError as exc:
             log.error("cannot write link stats to %s: %s", path, exc)
-        return self.final_stats
 
     def _close_sessions(self) -> None:
         for obj in reversed(self._declared):
@@ -456,9 +481,16 @@ class LinkService:
             profile = load_profile(spec) if isinstance(spec, str) else parse_profile(spec)
             self.core.set_profile(now, profile)
             log.warning("link profile set to %s", profile.name)
+        elif op == "finish" and self.final_stats is None:
+            # the judge ends the run: its accounting ends here, written now, kept at stop
+            self.final_stats = self._final_body()
+            self._write_final()
+            log.info("run finished: accounting of %.1f s final", self.final_stats.get("elapsed_s", 0.0))
         reply = {"ok": True, "op": op, "state": self.core.state(now), "profile": self.core.profile.name}
         if op == "stats":
             reply["stats"] = self._stats_body()
+        elif op == "finish":
+            reply["stats"] = self.final_stats
         return reply
 
 

@@ -35,11 +35,27 @@ def test_services_and_islands(compose_doc):
 def test_prepare_comes_first_offline_and_stays(compose_doc):
     prepare = compose_doc["services"]["prepare"]
     assert prepare["network_mode"] == "none" and "networks" not in prepare
-    assert prepare["volumes"] == ["keys:/data/keys", "runs:/data/run"]  # the only writer of the key
-    assert prepare["healthcheck"]["test"] == ["CMD", "test", "-f", "/tmp/prepared"]
-    assert prepare["command"][0].endswith("&& exec sleep infinity")  # no exit: --exit-code-from would stop the run
+    assert prepare["volumes"] == ["keys:/data/keys", "runs:/data/runs"]  # the only writer of the key
+    assert prepare["healthcheck"]["test"] == ["CMD", "python", "/opt/fathom/docker/healthcheck.py", "prepared"]
+    assert prepare["entrypoint"][-1].endswith("docker/prepare.py")
+    assert "--serve" in prepare["command"]  # no exit: --exit-code-from would stop the run
     for name in ("registry", "link", "arm"):  # every key reader waits for it (the rest via these)
         assert compose_doc["services"][name]["depends_on"]["prepare"] == {"condition": "service_healthy"}
+
+
+def test_every_service_writes_this_run_into_current(compose_doc):
+    services = compose_doc["services"]
+    for name, svc in services.items():
+        assert "runs:/data/runs" in svc["volumes"], name
+        assert svc["environment"]["FATHOM_RUN_DIR"] == "/data/runs/current", name
+    assert services["watch"]["command"][services["watch"]["command"].index("--out") + 1] == "/data/runs/current"
+    link = services["link"]["command"]
+    assert link[link.index("--stats-file") + 1] == "/data/runs/current/link_stats.json"
+    # the arm's loop may raise its priority without a capability
+    assert services["arm"]["ulimits"] == {"rtprio": 20, "nice": 40}
+    # the documented copy takes this run only
+    doc = (ROOT / "docs" / "compose.md").read_text()
+    assert ':/data/runs/current/. ' in doc and ':/data/run/.' not in doc
 
 
 def test_health_init_and_ordering(compose_doc):

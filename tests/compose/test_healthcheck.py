@@ -49,6 +49,33 @@ def test_recheck_window(hc, listener, monkeypatch):
     assert hc.main(["tcp", dead]) == 1  # past it, the real question again
 
 
+def test_marker_of_an_earlier_container_start_is_not_trusted(hc, listener, monkeypatch):
+    _, port = listener
+    dead = f"127.0.0.1:{_closed_port()}"
+    assert hc.main(["tcp", f"127.0.0.1:{port}"]) == 0
+    assert hc.main(["tcp", dead]) == 0  # the same start: the marker answers
+    # the container restarted: /tmp kept, PID 1 new
+    monkeypatch.setattr(hc, "container_start", lambda: "boot/999999")
+    assert hc.main(["tcp", dead]) == 1  # the first check after the restart asks the service
+
+
+def test_prepared_is_per_container_start(hc, tmp_path, monkeypatch, capsys):
+    monkeypatch.setattr(hc, "PREPARED", str(tmp_path / "prepared"))
+    assert hc.main(["prepared"]) == 1
+    assert "has not finished in this container start" in capsys.readouterr().err
+    hc.mark(hc.PREPARED)
+    assert hc.main(["prepared"]) == 0
+    monkeypatch.setattr(hc, "container_start", lambda: "boot/1")
+    assert hc.main(["prepared"]) == 1
+
+
+def test_container_start_reads_pid1():
+    import re
+
+    mod = load_script("healthcheck")
+    assert re.fullmatch(r"[0-9a-f-]{36}/[0-9]+", mod.container_start())
+
+
 def test_connected_counts_established_sessions(hc, listener):
     srv, port = listener
     with socket.create_connection(("127.0.0.1", port)), socket.create_connection(("127.0.0.1", port)):

@@ -15,8 +15,10 @@ import pytest
 import yaml
 import zenoh
 
-from linktestlib import TEST_KEY, running_link, wait_until
-from fathom.bus import LinkMonitor, open_session, subscribe
+from linktestlib import TEST_KEY, Islands, link_settings, running_link, wait_until
+from fathom.bus import LinkMonitor, free_endpoint, open_session, subscribe
+from fathom.services.link.profile import parse_profile
+from fathom.services.link.service import LinkService
 from fathom.services.link.control import ControlError, request_link
 from fathom.wire import keys
 from fathom.wire.auth import Signer, Verifier
@@ -379,3 +381,47 @@ def test_queries_whose_replies_are_lost_still_end(islands, tmp_path):
             k = link.stats_now()["directions"]["uplink"]["keys"]
             assert k[keys.REGISTRY_GET]["dropped"]["loss"]["messages"] == 1
             qa.undeclare()
+
+
+def test_finish_ends_the_accounting_and_stop_keeps_it(tmp_path):
+    """The judge's "finish": the final accounting (timeline, profile) comes back and is written
+    at once; a later stop keeps that file and is quick even with a router gone."""
+    on, off = free_endpoint(), free_endpoint()
+    with open_session(listen=[on], mode="router"):
+        router_off = open_session(listen=[off], mode="router")
+        link = LinkService(link_settings(Islands(on, off), tmp_path), parse_profile({"name": "lab", "uplink": {"latency_ms": 20}}),
+                           TEST_KEY).start()
+        try:
+            time.sleep(0.3)
+            with open_session(on) as s_on:
+                for _ in range(30):
+                    put_stamped(s_on)
+                    time.sleep(0.01)
+                time.sleep(0.2)
+                final = request_link(s_on, "finish", key=TEST_KEY)["stats"]
+                again = request_link(s_on, "finish", key=TEST_KEY)["stats"]
+            assert again == final  # one end of the run, however often it is asked
+            up = final["directions"]["uplink"]
+            assert up["keys"][keys.OPERATOR_STATE]["delivered"]["messages"] == 30
+            assert sum(row[1] for row in up["timeline"]["rows"]) == up["keys"][keys.OPERATOR_STATE]["delivered"]["bytes"] \
+                + sum(k["delivered"]["bytes"] for name, k in up["keys"].items() if name != keys.OPERATOR_STATE)
+            assert final["profile_config"]["name"] == "lab"
+            written = json.loads((tmp_path / "link_stats.json").read_text())
+            assert written == final
+        finally:
+            router_off.close()  # the offshore island goes away before the stop
+            t0 = time.monotonic()
+            stopped = link.stop()
+            took = time.monotonic() - t0
+    assert took < 5.0
+    assert stopped == final and json.loads((tmp_path / "link_stats.json").read_text()) == final
+
+
+def test_stop_writes_the_accounting_before_closing_sessions(islands, tmp_path):
+    link = LinkService(link_settings(islands, tmp_path), parse_profile({"name": "lab"}), TEST_KEY).start()
+    closed_with_file = []
+    original = link._close_sessions
+    link._close_sessions = lambda: (closed_with_file.append((tmp_path / "link_stats.json").exists()), original())
+    stats = link.stop()
+    assert closed_with_file == [True]
+    assert all("timeline" in d for d in stats["directions"].values()) and "profile_config" in stats

@@ -19,7 +19,7 @@ def add_arguments(parser) -> None:
     parser.add_argument("--auth-key-file", help="pre-shared key file (else $FATHOM_AUTH_KEY)")
     parser.add_argument("--insecure-dev", action="store_true", default=None,
                         help="run without a pre-shared key (development only)")
-    parser.add_argument("--control", choices=["cut", "restore", "set_profile", "stats", "state"],
+    parser.add_argument("--control", choices=["cut", "restore", "set_profile", "stats", "state", "finish"],
                         help="send this request to a running link instead of running one")
     parser.add_argument("--via", help="router to send --control through (default: --onshore)")
     parser.add_argument("--duration-s", type=float, help="with --control cut: restore after this long")

@@ -1,7 +1,14 @@
 """``fathom watch SCENARIO``: judge a running deployment (compose's one-shot supervisor).
 
 Attaches to both islands, applies the scenario's scheduled link cuts through the control API,
-shows progress, writes result.json (and the bandwidth report) and exits 0 only on success.
+shows progress (and a warning when the arm's 1 kHz loop misses deadlines), and ends the run at
+the verdict: it prints it and writes result.json at once, then ends the link's accounting with a
+"finish" request (the link writes its final accounting, timeline included, into the run folder)
+and completes result.json (bandwidth, bandwidth_by_mode, arm loop timing) and the bandwidth
+report from it, as ``fathom up`` does after its stop. A link that does not answer (paused,
+unplugged from both islands) is waited for ``--accounting-wait`` seconds. It sees no processes,
+so a service whose stream falls silent (arm state 1 s, engine status 2.5 s) ends the run as
+stopped, named. Exits 0 only on success.
 """
 
 from __future__ import annotations
@@ -18,6 +25,8 @@ def add_arguments(parser) -> None:
     parser.add_argument("--offshore", required=True, help="offshore router endpoint")
     parser.add_argument("--key-file", help="pre-shared key file (else $FATHOM_AUTH_KEY_FILE / $FATHOM_AUTH_KEY)")
     parser.add_argument("--out", type=Path, default=Path("runs/watch"), help="where result.json goes")
+    parser.add_argument("--accounting-wait", type=float, default=20.0,
+                        help="seconds to wait for the link's final accounting after the verdict (default 20)")
 
 
 def run(args) -> int:
@@ -41,8 +50,18 @@ def run(args) -> int:
     args.out.mkdir(parents=True, exist_ok=True)
     with Supervisor(scenario, args.onshore, args.offshore, key, progress=lambda m: print(m, flush=True)) as sup:
         sup.attach(timeout_s=120.0)
-        reason = sup.run(stop)
-        result = sup.finish(reason, args.out, time.perf_counter() - t0, runner="watch")
-    verdict = "SUCCESS" if result.success else "FAILED"
-    print(f"[watch] {scenario.name}: {verdict} ({result.reason}); result in {args.out / 'result.json'}", flush=True)
+        reason = sup.run(stop, dead=sup.silent)
+        wall = time.perf_counter() - t0
+        result = sup.finish(reason, args.out, wall, runner="watch")  # the verdict, before any wait
+        verdict = "SUCCESS" if result.success else "FAILED"
+        print(f"[watch] {scenario.name}: {verdict} ({result.reason}); result in {args.out / 'result.json'}", flush=True)
+        stats_file = args.out / "link_stats.json"
+        sup.link_stats = sup.final_accounting(args.accounting_wait, stats_file)
+        result = sup.finish(reason, args.out, wall, stats_file=stats_file if stats_file.exists() else None, runner="watch")
+    loop = result.arm_loop
+    if loop:
+        print(f"[watch] arm loop: {loop['late_steps']} of {loop['steps'] + loop['skipped']} steps late "
+              f"({100 * loop['late_fraction']:.3f} %), max {loop['max_late_ms']:.2f} ms late, "
+              f"p99 step {loop['step_us_p99']:.0f} us ({loop['priority']})", flush=True)
+    print(f"[watch] run folder complete: {', '.join(sorted(p.name for p in args.out.iterdir()))}", flush=True)
     return 0 if result.success else 1

@@ -26,6 +26,9 @@ class ScenarioResult:
     tool_direction_change_rad: float | None = None  # the same for the robot's tool
     bandwidth: dict = field(default_factory=dict)  # per direction: bytes, messages, kbit/s mean
     bandwidth_by_mode: dict = field(default_factory=dict)  # per engine mode: seconds, kbit/s per direction
+    # the arm's 1 kHz loop (up/compose): steps, late_steps (ended after the next tick, skipped
+    # ticks included), late_fraction, max_late_ms, step_us_p99, step_us_max, priority
+    arm_loop: dict = field(default_factory=dict)
     wall_s: float = 0.0
     sim_s: float = 0.0
     seed: int = 0

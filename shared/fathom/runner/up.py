@@ -30,7 +30,7 @@ from fathom.tphsmm import quaternion as quat
 from fathom.wire import keys
 from fathom.wire.auth import Verifier, write_key_file
 from fathom.wire.codec import decode
-from fathom.wire.messages import ArmState, EngineStatus, OperatorState
+from fathom.wire.messages import ArmLoopTiming, ArmState, EngineStatus, OperatorState
 
 
 def new_run_dir(scenario: Scenario, base: Path) -> Path:
@@ -56,11 +56,19 @@ class _Watch:
         self.modes: list[tuple[float, str, str]] = []
         self.operator_start: float | None = None
         self.done_at: float | None = None
+        self.loop: ArmLoopTiming | None = None  # the arm loop's timing, latest (1 Hz)
+        self.last_seen: dict[str, float] = {}  # service -> when its stream was last heard
+
+    def on_loop(self, sample) -> None:
+        msg = decode(sample.payload.to_bytes(), ArmLoopTiming)
+        with self.lock:
+            self.loop = msg
 
     def on_arm(self, sample) -> None:
         msg = decode(sample.payload.to_bytes(), ArmState)
         now = time.monotonic()
         with self.lock:
+            self.last_seen["arm"] = now
             self.arm = msg
             if msg.grasped and self.grasp is None:
                 self.grasp = (now, np.asarray(msg.tool_pose))
@@ -72,11 +80,13 @@ class _Watch:
             return
         msg = decode(payload, EngineStatus)
         with self.lock:
+            self.last_seen["engine"] = time.monotonic()
             if self.status is None or self.status.mode != msg.mode:
                 self.modes.append((time.monotonic(), msg.mode, msg.link_health))
             self.status = msg
 
     def on_operator(self, sample) -> None:
+        self.last_seen["operator"] = time.monotonic()
         if self.operator_start is None:
             decode(sample.payload.to_bytes(), OperatorState)
             self.operator_start = time.monotonic()
@@ -111,6 +121,7 @@ class Supervisor:
                 time.sleep(0.5)
         w = self.watch
         self.offshore.declare_subscriber(keys.ARM_STATE, w.on_arm)
+        self.offshore.declare_subscriber(keys.ARM_LOOP, w.on_loop)
         self.offshore.declare_subscriber(keys.ENGINE_STATUS, w.on_status)  # offshore: a cut hides it onshore
         self.onshore.declare_subscriber(keys.OPERATOR_STATE, w.on_operator)
         return self
@@ -124,12 +135,25 @@ class Supervisor:
     def __exit__(self, *exc) -> None:
         self.close()
 
+    # How long a service's stream may fall silent before the judge calls it stopped (compose's
+    # judge sees no processes): the arm publishes its state at 200 Hz, the engine its status at 2 Hz.
+    SILENCE_S = {"arm": 1.0, "engine": 2.5}
+
+    def silent(self) -> list[str]:
+        """Services whose stream was heard once and then stopped (dead, paused or stuck)."""
+        now = time.monotonic()
+        with self.watch.lock:
+            seen = dict(self.watch.last_seen)
+        return [f"{name} (silent for {now - seen[name]:.1f} s)" for name, limit in self.SILENCE_S.items()
+                if name in seen and now - seen[name] > limit]
+
     def run(self, stop: threading.Event, dead=lambda: []) -> str:
         """Until success, the time limit, a dead service or ``stop``: the reason it ended."""
         sc, watch = self.sc, self.watch
         cuts = None
         next_print = 0.0
         start_wait = time.monotonic()
+        late_said = 0
         reason = "interrupted"
         while not stop.is_set():
             now = time.monotonic()
@@ -167,15 +191,44 @@ class Supervisor:
                 mode = status.mode if status else "?"
                 link = status.link_health if status else "?"
                 self.progress(f"[up] t={t_rel:5.1f}s mode={mode:<10} link={link:<7} to-handle={dist:.3f} m valve={np.degrees(arm.valve_angle):5.1f} deg")
+                loop = watch.loop
+                if loop is not None and loop.late_steps > late_said:
+                    self.progress(f"[up] WARNING arm loop missed deadlines: {loop.late_steps - late_said} more late step(s), "
+                                  f"{loop.late_steps} of {loop.steps + loop.skipped} "
+                                  f"({100.0 * loop.late_steps / max(1, loop.steps + loop.skipped):.2f} %), "
+                                  f"max {loop.max_late_ms:.2f} ms late (loop {loop.priority})")
+                    late_said = loop.late_steps
             time.sleep(0.05)
-        try:  # the accounting, asked of the link (compose: its files are in its container)
-            reply = _control(self.onshore, self.key, "stats")
-            self.link_stats = reply.get("stats", reply)
-        except Exception:
-            self.link_stats = {}
         return reason
 
-    def finish(self, reason: str, out_dir: Path, wall: float, stats_file: Path | None = None, runner: str = "up") -> ScenarioResult:
+    def final_accounting(self, wait_s: float, stats_file: Path | None = None) -> dict:
+        """The link's final accounting (with its timeline): asked with a "finish" request on
+        either island, or read from ``stats_file`` once the link wrote it; tried for ``wait_s``
+        (a paused or unplugged link may come back), then {}."""
+        deadline = time.monotonic() + wait_s
+        said = False
+        while True:
+            for session in (self.onshore, self.offshore):
+                try:
+                    reply = _control(session, self.key, "finish", timeout_s=1.5)
+                    return reply.get("stats") or {}
+                except Exception:
+                    pass
+                if stats_file is not None and stats_file.exists():
+                    try:
+                        return json.loads(stats_file.read_text())
+                    except ValueError:
+                        pass
+            if time.monotonic() > deadline:
+                self.progress(f"[up] the link did not answer within {wait_s:g} s: no bandwidth accounting in this run's folder")
+                return {}
+            if not said:
+                self.progress("[up] waiting for the link's final accounting (it does not answer yet)")
+                said = True
+            time.sleep(0.5)
+
+    def finish(self, reason: str, out_dir: Path, wall: float, stats_file: Path | None = None, runner: str = "up",
+               arm_stats_file: Path | None = None) -> ScenarioResult:
         stats = self.link_stats
         if stats_file is not None and stats_file.exists():
             try:
@@ -188,6 +241,7 @@ class Supervisor:
             stats_file.write_text(json.dumps(stats, indent=1))
         result = _result(self.sc, self.watch, reason, stats, wall)
         result.runner = runner
+        result.arm_loop = _loop_timing(self.watch.loop, arm_stats_file)
         result.write(Path(out_dir) / "result.json")
         if stats_file is not None and stats_file.exists():
             from fathom.services.link.report import bandwidth_report
@@ -253,8 +307,28 @@ def run_up(scenario: Scenario, *, runs_dir: Path = ROOT / "runs", registry_dir: 
         merge_run(run)
     except ValueError as exc:
         progress(f"[up] recording merge failed: {exc}")
-    result = sup.finish(reason, run, time.perf_counter() - t_wall, stats_file=run / "link_stats.json")
+    result = sup.finish(reason, run, time.perf_counter() - t_wall, stats_file=run / "link_stats.json",
+                        arm_stats_file=run / "arm_stats.json")
     return result, run
+
+
+def _loop_timing(latest: ArmLoopTiming | None, arm_stats_file: Path | None) -> dict:
+    """The arm loop's timing for result.json: the arm's final figures when it wrote them (fathom
+    up, after the stop), else the last ones it published (compose: <= 1 s before the end)."""
+    fields = ("steps", "late_steps", "skipped", "max_late_ms", "step_us_p99", "step_us_max", "priority")
+    out: dict = {}
+    if arm_stats_file is not None and arm_stats_file.exists():
+        try:
+            doc = json.loads(arm_stats_file.read_text())
+            out = {k: doc[k] for k in fields if k in doc}
+        except (ValueError, OSError):
+            out = {}
+    if not out and latest is not None:
+        out = {k: getattr(latest, k) for k in fields}
+    if out:
+        ticks = max(1, int(out.get("steps", 0)) + int(out.get("skipped", 0)))
+        out["late_fraction"] = int(out.get("late_steps", 0)) / ticks
+    return out
 
 
 def _scenario_file(sc: Scenario, run: Path) -> Path:
@@ -275,10 +349,10 @@ def _cut_plan(sc: Scenario, t0: float) -> list[tuple[float, float | None]]:
     return sorted(plan, key=lambda c: c[0])
 
 
-def _control(session, key: bytes, op: str, **args) -> dict:
+def _control(session, key: bytes, op: str, timeout_s: float = 5.0, **args) -> dict:
     from fathom.services.link.control import request_link
 
-    return request_link(session, op, key=key, **args)
+    return request_link(session, op, key=key, timeout_s=timeout_s, **args)
 
 
 def _result(sc: Scenario, watch: _Watch, reason: str, link_stats: dict, wall: float) -> ScenarioResult:
