@@ -80,6 +80,35 @@ def wait_for_parts(run: Path, quiet_s: float = 1.0, limit_s: float = 7.0) -> boo
     return False
 
 
+def complete_from_link(run: Path) -> None:
+    """When the judge could not get the link's final accounting (the link paused or unplugged
+    from both islands until the stop), the link still wrote it at its stop: the bandwidth report
+    and result.json's ``bandwidth`` come from it here (``bandwidth_by_mode`` needs the judge's
+    clock and stays empty)."""
+    import json
+
+    stats_file, result_file = run / "link_stats.json", run / "result.json"
+    if not stats_file.exists():
+        return
+    try:
+        stats = json.loads(stats_file.read_text())
+        if not (run / "link_stats-bandwidth.md").exists():
+            from fathom.services.link.report import bandwidth_report
+
+            bandwidth_report(stats_file, run)
+            print("fathom prepare: bandwidth report made from the link's accounting at its stop", flush=True)
+        if result_file.exists():
+            result = json.loads(result_file.read_text())
+            if not result.get("bandwidth"):
+                from fathom.runner.result import summarize_bandwidth
+
+                result["bandwidth"] = summarize_bandwidth(stats)
+                result_file.write_text(json.dumps(result, indent=2))
+                print("fathom prepare: result.json's bandwidth filled from the link's accounting at its stop", flush=True)
+    except (OSError, ValueError) as exc:
+        print(f"fathom prepare: completing the run folder failed: {exc}", file=sys.stderr, flush=True)
+
+
 def serve(run: Path, merge_wait_s: float) -> int:
     """Healthy, idle; at SIGTERM the run's recording."""
     sys.path.insert(0, str(Path(__file__).resolve().parent))
@@ -92,6 +121,7 @@ def serve(run: Path, merge_wait_s: float) -> int:
     print("fathom prepare: ready; the recording is merged when the stack stops", flush=True)
     stop.wait()
     quiet = wait_for_parts(run, limit_s=merge_wait_s)
+    complete_from_link(run)
     try:
         from fathom.telemetry import merge_run
 

@@ -46,6 +46,35 @@ def _burn(stop_at: float) -> None:  # pragma: no cover - runs in a child process
         x += 1
 
 
+def loop_floor(seconds: float = 5.0, rt_priority: int = 10, nice: int = -10) -> dict:
+    """A bare 1 kHz sleeping loop (no work, no other thread) at the loop's priority: how late the
+    machine itself wakes a thread up, the reference for the loaded figures."""
+    import threading
+
+    from .loop import LoopStats, RealtimeSchedule
+    from .service import _raise_priority
+
+    out: dict = {}
+
+    def run() -> None:
+        priority, restore = _raise_priority(rt_priority, nice)
+        st = LoopStats()
+        sched = RealtimeSchedule(0.001, 20, st)
+        for _ in range(int(seconds * 1000)):
+            sched.wait()
+            sched.done(time.monotonic())
+        if restore is not None:
+            restore()
+        s = st.summary()
+        out.update(floor_late_percent=100.0 * s["late_fraction"], floor_max_late_ms=s["max_late_ms"],
+                   floor_priority=priority)
+
+    t = threading.Thread(target=run)  # its own thread: the priority goes with it
+    t.start()
+    t.join()
+    return out
+
+
 def bench_arm_loaded(seconds: float = 15.0, camera_hz: float = 25.0, burners: int | None = None) -> dict:
     """The arm's loop timing over ``seconds`` with the camera, recording, targets and CPU load."""
     import json
@@ -173,6 +202,7 @@ def bench_arm(seconds: float = 5.0, seed: int = 0, loaded: bool = True) -> dict:
         "grasped_end": bool(out.grasped),
         "targets_p99_ok": bool(np.percentile(us, 99) <= 200.0),
         "realtime_ok": bool(tr.realtime_factor >= 10.0),
+        **(loop_floor() if loaded else {}),
         **(bench_arm_loaded() if loaded else {}),
     }
 

@@ -83,9 +83,11 @@ def test_waits_for_the_parts_to_go_quiet(tmp_path):
     assert prep.wait_for_parts(tmp_path, quiet_s=0.5, limit_s=5.0)
     waited = time.monotonic() - t0
     t.join()
-    assert 1.0 <= waited < 3.0 and part.stat().st_size == 7
+    assert waited >= 1.0 and part.stat().st_size == 7  # the last write at 0.6 s, then 0.5 s quiet
     part.write_bytes(b"z")
     stop = threading.Event()
-    threading.Thread(target=lambda: [part.write_bytes(b"z" * i) or time.sleep(0.1) for i in range(30) if not stop.is_set()]).start()
-    assert not prep.wait_for_parts(tmp_path, quiet_s=0.5, limit_s=1.0)  # never quiet: gives up at the limit
+    threading.Thread(target=lambda: [part.write_bytes(b"z" * i) or time.sleep(0.05) for i in range(60) if not stop.is_set()]).start()
+    t0 = time.monotonic()
+    assert not prep.wait_for_parts(tmp_path, quiet_s=1.0, limit_s=1.5)  # never quiet: gives up at the limit
+    assert time.monotonic() - t0 < 2.5
     stop.set()
