@@ -12,7 +12,7 @@ x-fathom: &fathom
   build:
     context: .
   init: true
-  environment:
+  environment: &environment
     FATHOM_AUTH_KEY_FILE: /data/keys/link.key
     FATHOM_RUN_DIR: /data/runs/current
     FATHOM_SCENARIO: ${FATHOM_SCENARIO:-mixed-geo}
@@ -105,12 +105,16 @@ services:
     <<: *fathom
     entrypoint: *scenario_exec
     command: ["arm", "--router", "tcp/router-offshore:7447", "--stats-file", "/data/runs/current/arm_stats.json"]
+    environment:
+      <<: *environment
+      FATHOM_EXEC_NICE: "-10"
     networks: [offshore]
-    # The 1 kHz loop's thread may take SCHED_FIFO (rtprio) where the kernel gives containers an
-    # RT budget, else a lower nice value (nice 40: down to -20), without any capability.
-    ulimits:
-      rtprio: 20
-      nice: 40
+    # The 1 kHz loop's priority: scenario_exec.py starts as root with CAP_SYS_NICE only to lower
+    # the nice value (every thread of the arm inherits it), then drops to the user fathom before
+    # the exec. (SCHED_FIFO in a container needs an RT budget for its cgroup; the loop tries it
+    # and falls back to this.)
+    user: "0"
+    cap_add: [SYS_NICE]
     depends_on:
       prepare: {condition: service_healthy}
       router-offshore: {condition: service_healthy}

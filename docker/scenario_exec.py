@@ -9,6 +9,12 @@ main process, signals reach it directly.
 
     python docker/scenario_exec.py arm --router tcp/router-offshore:7447
     python docker/scenario_exec.py --print arm      # show the command instead of running it
+
+Priority (the arm's 1 kHz loop): started as root with CAP_SYS_NICE (compose.yaml gives the arm
+``user: "0"`` and ``cap_add: [SYS_NICE]``) and ``FATHOM_EXEC_NICE=-10``, it lowers its nice value
+to that, then drops to the image's service user ``fathom`` before the exec: the service runs
+unprivileged and every thread it starts inherits the nice value (a process may always raise its
+own nice again, as the arm's camera process does). Without the capability it says so and goes on.
 """
 
 from __future__ import annotations
@@ -56,6 +62,28 @@ def command(argv: list[str], environ: dict[str, str]) -> tuple[list[str], dict[s
     return ["fathom", service, *flags, *given], {**env, **{k: v for k, v in environ.items() if k in env}}
 
 
+SERVICE_USER = "fathom"
+
+
+def drop_root(nice: str | None) -> None:
+    """As root: the nice value asked for (needs CAP_SYS_NICE), then the service user's ids."""
+    if os.geteuid() != 0:
+        return
+    if nice:
+        try:
+            os.setpriority(os.PRIO_PROCESS, 0, int(nice))
+            print(f"scenario_exec: nice {int(nice)}", flush=True)
+        except (OSError, ValueError) as exc:
+            print(f"scenario_exec: cannot set nice {nice} ({exc}); running at the default priority", flush=True)
+    import pwd
+
+    user = pwd.getpwnam(SERVICE_USER)
+    os.setgroups([])
+    os.setgid(user.pw_gid)
+    os.setuid(user.pw_uid)
+    os.environ["HOME"] = user.pw_dir
+
+
 def main(argv: list[str]) -> int:
     show = bool(argv) and argv[0] == "--print"
     if show:
@@ -70,6 +98,7 @@ def main(argv: list[str]) -> int:
         return 0
     print(f"scenario_exec: {os.environ.get('FATHOM_SCENARIO') or DEFAULT_SCENARIO}: {shlex.join(cmd)}", flush=True)
     os.environ.update(env)
+    drop_root(os.environ.get("FATHOM_EXEC_NICE"))
     os.execvp(cmd[0], cmd)
     return 127  # not reached
 

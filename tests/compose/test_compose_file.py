@@ -51,8 +51,8 @@ def test_every_service_writes_this_run_into_current(compose_doc):
     assert services["watch"]["command"][services["watch"]["command"].index("--out") + 1] == "/data/runs/current"
     link = services["link"]["command"]
     assert link[link.index("--stats-file") + 1] == "/data/runs/current/link_stats.json"
-    # the arm's loop may raise its priority without a capability
-    assert services["arm"]["ulimits"] == {"rtprio": 20, "nice": 40}
+    # the arm's loop: a lower nice value set as root, then the service user (scenario_exec.py)
+    assert services["arm"]["cap_add"] == ["SYS_NICE"] and services["arm"]["environment"]["FATHOM_EXEC_NICE"] == "-10"
     # the documented copy takes this run only
     doc = (ROOT / "docs" / "compose.md").read_text()
     assert ':/data/runs/current/. ' in doc and ':/data/run/.' not in doc

@@ -71,9 +71,9 @@ def test_a_stats_file_written_by_the_link_is_taken(islands, tmp_path):
 def test_a_silent_stream_names_its_service():
     sup = up.Supervisor(load_scenario("mixed-geo"), "tcp/127.0.0.1:1", "tcp/127.0.0.1:2", KEY)
     now = time.monotonic()
-    sup.watch.last_seen = {"arm": now - 0.2, "engine": now - 3.0}
-    assert [s.split()[0] for s in sup.silent()] == ["engine"] and "silent for 3.0 s" in sup.silent()[0]
-    sup.watch.last_seen["arm"] = now - 1.5
+    sup.watch.last_seen = {"arm": now - 0.2, "engine": now - 5.0}
+    assert [s.split()[0] for s in sup.silent()] == ["engine"] and "silent for 5.0 s" in sup.silent()[0]
+    sup.watch.last_seen["arm"] = now - 3.5
     assert [s.split()[0] for s in sup.silent()] == ["arm", "engine"]
     sup.watch.last_seen = {}  # never heard: not yet started, not dead
     assert sup.silent() == []

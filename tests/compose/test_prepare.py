@@ -86,7 +86,14 @@ def test_waits_for_the_parts_to_go_quiet(tmp_path):
     assert waited >= 1.0 and part.stat().st_size == 7  # the last write at 0.6 s, then 0.5 s quiet
     part.write_bytes(b"z")
     stop = threading.Event()
-    threading.Thread(target=lambda: [part.write_bytes(b"z" * i) or time.sleep(0.05) for i in range(60) if not stop.is_set()]).start()
+    def busy():  # a part that keeps changing for 3 s
+        for i in range(60):
+            if stop.is_set():
+                return
+            part.write_bytes(b"z" * (i + 2))
+            time.sleep(0.05)
+
+    threading.Thread(target=busy).start()
     t0 = time.monotonic()
     assert not prep.wait_for_parts(tmp_path, quiet_s=1.0, limit_s=1.5)  # never quiet: gives up at the limit
     assert time.monotonic() - t0 < 2.5

@@ -7,7 +7,7 @@ the verdict: it prints it and writes result.json at once, then ends the link's a
 and completes result.json (bandwidth, bandwidth_by_mode, arm loop timing) and the bandwidth
 report from it, as ``fathom up`` does after its stop. A link that does not answer (paused,
 unplugged from both islands) is waited for ``--accounting-wait`` seconds. It sees no processes,
-so a service whose stream falls silent (arm state 1 s, engine status 2.5 s) ends the run as
+so a service whose stream falls silent (arm state 3 s, engine status 4 s) ends the run as
 stopped, named. Exits 0 only on success.
 """
 

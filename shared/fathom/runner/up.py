@@ -136,8 +136,9 @@ class Supervisor:
         self.close()
 
     # How long a service's stream may fall silent before the judge calls it stopped (compose's
-    # judge sees no processes): the arm publishes its state at 200 Hz, the engine its status at 2 Hz.
-    SILENCE_S = {"arm": 1.0, "engine": 2.5}
+    # judge sees no processes): the arm publishes its state at 200 Hz, the engine its status at
+    # 2 Hz; the margins let a badly overloaded machine stall a process for a second or two.
+    SILENCE_S = {"arm": 3.0, "engine": 4.0}
 
     def silent(self) -> list[str]:
         """Services whose stream was heard once and then stopped (dead, paused or stuck)."""
