@@ -45,3 +45,43 @@ def test_realtime_schedule_has_no_drift():
     # individual sleeps overshot
     assert t - start == pytest.approx(0.199 + 0.001 * st.skipped, abs=1e-9)
     assert time.monotonic() - start >= 0.199
+
+
+def test_late_steps_lateness_and_percentiles():
+    st = LoopStats()
+    for _ in range(985):
+        st.add_step(50e-6, -0.9e-3)  # 50 us, well before the deadline
+    for late in (0.2e-3, 1.5e-3):
+        st.add_step(1.2e-3, late)
+    for _ in range(13):
+        st.add_step(400e-6, -0.5e-3)
+    st.skipped = 3
+    s = st.summary()
+    assert s["steps"] == 1000 and s["overruns"] == 2 and s["late_steps"] == 5
+    assert s["late_fraction"] == pytest.approx(5 / 1003)
+    assert s["max_late_ms"] == pytest.approx(1.5)
+    assert s["step_us_median"] == pytest.approx(52.5)  # the 5 us bin's middle
+    assert s["step_us_p99"] == pytest.approx(402.5) and s["step_us_max"] == pytest.approx(1200.0)
+
+
+def test_shared_arm_state_crosses_processes():
+    import subprocess
+    import sys
+
+    import numpy as np
+
+    from fathom.services.arm.camera import SharedArmState
+
+    state = SharedArmState(7)
+    try:
+        assert state.read() is None  # nothing written yet
+        state.write(np.arange(7.0), 12.5)
+        code = ("import sys; from fathom.services.arm.camera import SharedArmState as S; "
+                f"s = S(7, name={state.name!r}); seq, q, t = s.read(); print(seq, q.tolist(), t); s.close()")
+        out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+        assert out.returncode == 0, out.stderr
+        assert out.stdout.split(None, 1)[0] == "2.0"  # one whole write: the sequence went 0 -> 1 -> 2
+        assert "[0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0] 12.5" in out.stdout
+        assert "leaked" not in out.stderr  # the reader does not unlink the creator's block
+    finally:
+        state.close()
