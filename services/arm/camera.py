@@ -6,7 +6,8 @@ The loop and the camera share the arm's state through a small shared-memory bloc
 the loop writes ``qpos`` and the stamp between two increments of a sequence number (odd while
 writing), the camera copies them and retries if the number moved meanwhile. The loop's side
 costs a few microseconds and never waits. The camera process has its own Zenoh session and
-signs its frames with the link's key; it runs at a lower priority (nice +10) than the loop.
+signs its frames with the link's key; it runs at normal priority (nice 0, like the other
+services), below the loop's real-time or raised priority.
 
     python -m fathom.services.arm.camera SHM_NAME   # started by CameraProcess, model on stdin
 
@@ -30,8 +31,8 @@ import numpy as np
 
 log = logging.getLogger("fathom.arm.camera")
 
-# shared block layout (float64): [seq, stamp, published, failed, qpos...]
-_SEQ, _STAMP, _PUBLISHED, _FAILED, _QPOS = range(5)
+# shared block layout (float64): [seq, stamp, published, failed, ready, qpos...]
+_SEQ, _STAMP, _PUBLISHED, _FAILED, _READY, _QPOS = range(6)
 
 
 def encode_jpeg(rgb: np.ndarray, quality: int) -> bytes:
@@ -92,7 +93,7 @@ class CameraProcess:
     """Starts and owns the camera process; the loop calls :meth:`submit` (a seqlock write)."""
 
     def __init__(self, model, router: str, width: int, height: int, quality: int, rate_hz: float,
-                 key_file: str | None = None, camera: str = "arm_cam", nice: int = 10):
+                 key_file: str | None = None, camera: str = "arm_cam", nice: int = 0):
         self.state = SharedArmState(model.nq)
         config = {"router": router, "width": width, "height": height, "quality": quality, "rate_hz": rate_hz,
                   "key_file": key_file, "camera": camera, "nice": nice}
@@ -100,6 +101,15 @@ class CameraProcess:
                                      stdin=subprocess.PIPE)
         self.proc.stdin.write(pickle.dumps((model, config)))
         self.proc.stdin.close()  # the child reads to EOF; its stdin is closed from then on
+
+    def wait_ready(self, timeout_s: float) -> bool:
+        """Until the camera process has its renderer and Zenoh session (or gave up)."""
+        deadline = time.monotonic() + timeout_s
+        while time.monotonic() < deadline:
+            if self.state.buf[_READY] or self.failed:
+                return bool(self.state.buf[_READY])
+            time.sleep(0.05)
+        return False
 
     def submit(self, qpos: np.ndarray, stamp: float) -> None:
         self.state.write(qpos, stamp)
@@ -141,7 +151,8 @@ def _run(shm_name: str) -> int:
     signal.signal(signal.SIGINT, lambda *_: stop.set())
     try:  # below the loop: a frame can wait, a step cannot
         os.sched_setscheduler(0, os.SCHED_OTHER, os.sched_param(0))  # never inherit real-time scheduling
-        os.nice(int(cfg["nice"]))
+        if os.getpriority(os.PRIO_PROCESS, 0) < int(cfg["nice"]):  # nor the loop's raised nice value
+            os.setpriority(os.PRIO_PROCESS, 0, int(cfg["nice"]))
     except OSError:
         pass
     parent = os.getppid()
@@ -168,6 +179,7 @@ def _run(shm_name: str) -> int:
     seen, seq = 0.0, 0
     with open_session(connect=[cfg["router"]], retry_s=30.0) as session:
         pub = session.declare_publisher(keys.ARM_CAMERA)
+        state.buf[_READY] = 1.0
         t_next = time.monotonic()
         while not stop.is_set() and os.getppid() == parent:
             t_next += period

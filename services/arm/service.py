@@ -68,6 +68,8 @@ class ArmService:
 
             self._camera = CameraProcess(self.core.mj_model, settings.router, settings.camera_width, settings.camera_height,
                                          settings.camera_quality, settings.camera_rate_hz, key_file=settings.auth_key_file)
+            if not self._camera.wait_ready(60.0):  # the arm is ready when its camera is
+                log.error("camera process not ready within 60 s; the arm runs on without a camera")
         self.priority = "normal"
         self.stats = LoopStats()
         self.counts = {"targets": 0, "targets_rejected": 0, "state": 0, "frames": 0, "state_down": 0, "camera": 0}
