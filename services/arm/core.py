@@ -200,6 +200,33 @@ class ArmCore:
         self._hold_latched = False  # _hold_ref holds where the tool was when holding began
         self._dwell = 0.0
 
+    def snapshot(self) -> dict[str, np.ndarray]:
+        """The simulated world's state (joints, valve, grasp weld), for a restarted process."""
+        d = self.mj_data
+        return {"qpos": d.qpos.copy(), "qvel": d.qvel.copy(), "time": np.array([d.time]),
+                "weld": np.array([1.0 if self._weld_on else 0.0]), "weld_data": self.mj_model.eq_data[self._weld].copy()}
+
+    def restore(self, snap: dict) -> None:
+        """Resume the world from :meth:`snapshot` with no target: the arm holds where it is
+        until a fresh target arrives. Raises ValueError on a snapshot of another scene."""
+        m, d = self.mj_model, self.mj_data
+        shapes = {"qpos": (m.nq,), "qvel": (m.nv,), "time": (1,), "weld": (1,), "weld_data": m.eq_data[self._weld].shape}
+        arrays = {}
+        for name, shape in shapes.items():
+            value = np.asarray(snap.get(name), dtype=float) if name in snap else None
+            if value is None or value.shape != shape or not np.all(np.isfinite(value)):
+                raise ValueError(f"arm state: '{name}' missing or not {shape} finite values")
+            arrays[name] = value
+        self.reset(arrays["qpos"][:6])
+        d.qpos[:] = arrays["qpos"]
+        d.qvel[:] = arrays["qvel"]
+        d.time = float(arrays["time"][0])
+        if arrays["weld"][0] > 0.5:
+            m.eq_data[self._weld] = arrays["weld_data"]
+            d.eq_active[self._weld] = 1
+            self._weld_on = True
+        mujoco.mj_forward(m, d)
+
     @property
     def sim_time(self) -> float:
         return float(self.mj_data.time)

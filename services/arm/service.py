@@ -2,21 +2,29 @@
 
 Subscribes ARM_TARGET; steps the core at 1 kHz (wall clock, or a virtual clock when headless);
 publishes ARM_STATE (>= 100 Hz), ARM_FRAMES (perceived task frames, ~10 Hz), ARM_STATE_DOWN
-(low rate, for the downlink) and, when enabled, ARM_CAMERA (JPEG). Zenoh callbacks only copy and
-enqueue (fathom.bus.subscribe); the loop thread decodes the newest target each step.
+(low rate, for the downlink) and, when enabled, ARM_CAMERA (JPEG), every one signed.
+
+The loop never decodes: Zenoh callbacks refuse a sample over the key's size bound with a length
+check and copy the rest into a queue; a reader thread verifies each target's tag (an unsigned,
+forged or replayed target is counted and dropped), decodes it and leaves the newest valid one
+in a slot the loop takes each step.
 """
 
 from __future__ import annotations
 
 import logging
+import os
 import threading
 import time
+from pathlib import Path
+
+import numpy as np
 
 from fathom.bus import open_session, subscribe
 from fathom.telemetry import Telemetry
 from fathom.telemetry import entities as te
 from fathom.wire import codec, keys
-from fathom.wire.auth import Signer, load_key
+from fathom.wire.auth import Signer, Verifier, require_key
 from fathom.wire.messages import ArmTarget
 
 from .config import ArmConfig
@@ -41,12 +49,18 @@ class ArmService:
         self._own_session = session is None
         self.session = session if session is not None else open_session(connect=[settings.router], retry_s=settings.connect_wait_s)
         self._sub, self._inbox = subscribe(self.session, keys.ARM_TARGET)
+        self._latest_lock = threading.Lock()
+        self._latest = None  # the newest valid target, left by the reader thread
+        self._reader_stop = threading.Event()
+        self._reader = threading.Thread(target=self._read_targets, name="arm-target-reader", daemon=True)
         self._pub_state = self.session.declare_publisher(keys.ARM_STATE)
         self._pub_frames = self.session.declare_publisher(keys.ARM_FRAMES)
         self._pub_down = self.session.declare_publisher(keys.ARM_STATE_DOWN)
-        # what goes down through the link is signed (with the link's key, when one is configured)
-        key = load_key(settings.auth_key_file)
+        # everything is signed; targets are verified (not_before: nothing sent before this
+        # process started can be replayed into it)
+        key = require_key(settings)
         self._signer = Signer(key)
+        self._verifier = Verifier(key, not_before=time.time())
         dt = self.core.dt
         self._n_state = _every(settings.state_rate_hz, dt)
         self._n_frames = _every(settings.frames_rate_hz, dt)
@@ -58,14 +72,26 @@ class ArmService:
 
             self._camera = CameraPublisher(self.core.mj_model, self.session, settings.camera_width, settings.camera_height, settings.camera_quality,
                                            signer=Signer(key))
+        self.resumed = False
+        if settings.state_file is not None and Path(settings.state_file).exists():
+            self._resume(Path(settings.state_file))
+        self._n_state_file = _every(settings.state_file_hz, dt) if settings.state_file is not None else 0
+        self._snapshot_slot: list = []  # the newest snapshot, for the writer thread
+        self._snapshot_ready = threading.Event()
+        self._writer = threading.Thread(target=self._write_snapshots, name="arm-state-writer", daemon=True)
         self.stats = LoopStats()
-        self.counts = {"targets": 0, "targets_rejected": 0, "state": 0, "frames": 0, "state_down": 0, "camera": 0}
+        self.counts = {"targets": 0, "targets_rejected": 0, "targets_unauthenticated": 0, "state": 0, "frames": 0,
+                       "state_down": 0, "camera": 0}
         self._seq = {"state": 0, "frames": 0, "state_down": 0}
         self._last_reject_log = -1e9
         self._tel = Telemetry.open("arm", settings.run_dir, settings.recording_id)  # no-op outside a recorded run
 
     # -- context management: close what we opened
     def close(self) -> None:
+        self._reader_stop.set()
+        for thread in (self._reader, self._writer):
+            if thread.is_alive():
+                thread.join(timeout=1.0)
         self._tel.close()
         if self._camera is not None:
             self._camera.close()
@@ -83,37 +109,92 @@ class ArmService:
     def __exit__(self, *exc):
         self.close()
 
+    def _read_targets(self) -> None:
+        """Reader thread: verify, decode, keep the newest valid target (off the loop's thread)."""
+        while not self._reader_stop.is_set():
+            item = self._inbox.get(timeout=0.1)
+            if item is None:
+                continue
+            self.take_target(item, time.time())
+
+    def take_target(self, item, wall: float) -> bool:
+        """One received target: True if authentic, valid and now the newest."""
+        if not self._verifier.verify(item.key, item.payload, item.attachment, wall):
+            self.counts["targets_unauthenticated"] += 1
+            return False
+        try:
+            target = target_from_wire(codec.decode(item.payload, ArmTarget))
+        except ValueError as exc:
+            self.counts["targets_rejected"] += 1
+            now = time.monotonic()
+            if now - self._last_reject_log > 1.0:
+                log.warning("rejected an arm target: %s", exc)
+                self._last_reject_log = now
+            return False
+        with self._latest_lock:
+            self._latest = target
+        self.counts["targets"] += 1
+        return True
+
     def _newest_target(self, now: float):
-        """Decode queued targets, newest valid one wins; bad ones are counted and logged."""
-        target = None
-        for item in self._inbox.drain():
-            try:
-                target = target_from_wire(codec.decode(item.payload, ArmTarget))
-                self.counts["targets"] += 1
-            except ValueError as exc:
-                self.counts["targets_rejected"] += 1
-                if now - self._last_reject_log > 1.0:
-                    log.warning("rejected an arm target: %s", exc)
-                    self._last_reject_log = now
+        """The newest valid target since the last step (None: none arrived)."""
+        if self._latest is None:
+            return None
+        with self._latest_lock:
+            target, self._latest = self._latest, None
         return target
+
+    # -- the simulated world's state across a restart of this process
+    def _resume(self, path: Path) -> None:
+        try:
+            with np.load(path) as data:
+                self.core.restore({k: data[k] for k in data.files})
+        except (OSError, ValueError, KeyError) as exc:  # unreadable or another scene's: start fresh, say so
+            log.warning("arm state file %s not resumed (%s): starting at rest", path, exc)
+            return
+        self.resumed = True
+        log.warning("resumed the world from %s: valve %.1f deg, grasped %s; holding until a fresh target",
+                    path, np.degrees(self.core.valve_angle), self.core.grasped)
+
+    def _write_snapshots(self) -> None:
+        """Writer thread: the newest snapshot to the state file, atomically (never in the loop)."""
+        path = Path(self.settings.state_file)
+        tmp = path.with_name(path.name + ".tmp.npz")
+        while not self._reader_stop.is_set():
+            if not self._snapshot_ready.wait(0.2):
+                continue
+            self._snapshot_ready.clear()
+            snap = self._snapshot_slot[-1]
+            try:
+                np.savez(tmp, **snap)
+                os.replace(tmp, path)
+            except OSError as exc:
+                log.warning("cannot write the arm state file %s: %s", path, exc)
+
+    def _put_signed(self, publisher, key: str, payload: bytes, stamp: float) -> None:
+        publisher.put(payload, attachment=self._signer.sign(key, payload, stamp))
 
     def _publish(self, k: int, out, stamp: float) -> None:
         if k % self._n_state == 0:
             self._seq["state"] += 1
             msg = state_to_wire(out, self._seq["state"], stamp)
-            self._pub_state.put(codec.encode(msg))
+            self._put_signed(self._pub_state, keys.ARM_STATE, codec.encode(msg), stamp)
             te.arm_state(self._tel, msg)  # <= 50 Hz, buffered: a few µs
             self.counts["state"] += 1
         if k % self._n_frames == 0:
             self._seq["frames"] += 1
             names, poses = self.core.perceived_frames()
-            self._pub_frames.put(codec.encode(frames_to_wire(names, poses, self._seq["frames"], stamp)))
+            self._put_signed(self._pub_frames, keys.ARM_FRAMES,
+                             codec.encode(frames_to_wire(names, poses, self._seq["frames"], stamp)), stamp)
             self.counts["frames"] += 1
         if self._n_down and k % self._n_down == 0:
             self._seq["state_down"] += 1
             payload = codec.encode(state_to_wire(out, self._seq["state_down"], stamp))
-            self._pub_down.put(payload, attachment=self._signer.sign(keys.ARM_STATE_DOWN, payload, stamp))
+            self._put_signed(self._pub_down, keys.ARM_STATE_DOWN, payload, stamp)
             self.counts["state_down"] += 1
+        if self._n_state_file and k % self._n_state_file == 0:
+            self._snapshot_slot[:] = [self.core.snapshot()]  # a few copies of small arrays
+            self._snapshot_ready.set()
         if self._camera is not None and k % self._n_camera == 0:
             self._camera.submit(self.core.mj_data.qpos, stamp)
 
@@ -127,6 +208,10 @@ class ArmService:
             sched = VirtualSchedule(dt, self.stats, s.time_scale)
         else:
             sched = RealtimeSchedule(dt, s.max_catchup_steps, self.stats, s.spin_us * 1e-6)
+        if not self._reader.is_alive():
+            self._reader.start()
+        if self._n_state_file and not self._writer.is_alive():
+            self._writer.start()
         wall0, t_first = time.time(), None
         next_log = s.stats_interval_s
         n_max = None if s.duration_s is None else int(round(s.duration_s / dt))

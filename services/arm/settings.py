@@ -6,6 +6,8 @@ setting too; these are the shell's own: rates, clocking, camera.
 
 from __future__ import annotations
 
+from pathlib import Path
+
 from pydantic import Field
 
 from fathom.config import ServiceSettings, settings_config
@@ -32,4 +34,6 @@ class ArmSettings(ServiceSettings, ArmConfig):
     spin_us: float = Field(default=0.0, ge=0.0, le=1000.0, description="real time: spin this long before each tick instead of sleeping (sharper ticks, burns CPU)")
     rt_priority: int = Field(default=0, ge=0, le=99, description="real time: run the loop thread under SCHED_FIFO at this priority (0: normal scheduling)")
     max_catchup_steps: int = Field(default=20, ge=1, description="late by more steps than this: skip ahead instead of catching up")
+    state_file: Path | None = Field(default=None, description="the simulated world's state (arm, valve, grasp): resumed from at start if present, written while running, so a restarted arm process finds the world where it was")
+    state_file_hz: float = Field(default=10.0, gt=0.0, le=100.0, description="how often the state file is rewritten")
     stats_interval_s: float = Field(default=10.0, gt=0.0, description="period of the loop-timing log line")

@@ -156,6 +156,11 @@ class EngineCore:
             self._history.append((msg.stamp, pose))
             if self._locator is not None:
                 self._unlocated.append(pose)
+                if len(self._unlocated) > self.config.history_s / dt + 1:
+                    # nobody asked where the robot is for a whole history_s (HOLD): the next
+                    # ask restarts the locator on the history anyway, so keep nothing here
+                    self._locator = None
+                    self._unlocated.clear()
         while self._history and msg.stamp - self._history[0][0] > self.config.history_s:
             self._history.popleft()
 

@@ -42,7 +42,8 @@ class EngineService:
         self.clock, self.wall = clock, wall
         self.core = EngineCore(settings)
         self.cache = ModelCache(settings.cache_dir)
-        self.verifier = Verifier(self.key)
+        # not_before: nothing sent before this process started can be replayed into it
+        self.verifier = Verifier(self.key, not_before=wall())
         self.signer = Signer(self.key)
         self.decode_errors = 0
         self._fetching = threading.Lock()
@@ -101,9 +102,10 @@ class EngineService:
         for item in inbox.drain():
             cls = _UPLINK.get(item.key)
             try:
+                # every key is signed, the arm's too (an unsigned ArmState must not end the task)
+                if not self.verifier.verify(item.key, item.payload, item.attachment, self.wall()):
+                    continue
                 if cls is not None:
-                    if not self.verifier.verify(item.key, item.payload, item.attachment, self.wall()):
-                        continue
                     msg = decode(item.payload, cls)
                     if cls is OperatorState:
                         self.core.on_operator_state(item.t_recv, msg)
@@ -133,7 +135,7 @@ class EngineService:
         with open_session(s.router) as session:
             inbox = Inbox()
             subs = [subscribe(session, k, inbox)[0] for k in (*_UPLINK, keys.ARM_STATE, keys.ARM_FRAMES)]
-            monitor = LinkMonitor(session, self.key, "uplink", timeout_s=s.heartbeat_timeout_s)
+            monitor = LinkMonitor(session, self.key, "uplink", timeout_s=s.heartbeat_timeout_s, not_before=self.wall())
             tel = self.tel = Telemetry.open("engine", s.run_dir, s.recording_id)  # no-op outside a recorded run
             self._scene_view, tel_mode = te.ModelView(tel), None
             try:
@@ -149,7 +151,7 @@ class EngineService:
                     for event in out.events:
                         log.info("%s", event)
                     if out.target is not None:
-                        session.put(keys.ARM_TARGET, encode(out.target))
+                        self._put_signed(session, keys.ARM_TARGET, encode(out.target))
                         te.arm_target(tel, out.target)
                     if out.status is not None:
                         self._put_signed(session, keys.ENGINE_STATUS, encode(out.status))

@@ -62,6 +62,7 @@ class LinkCore:
                 self.shapers[name].configure(cfg, self.outages, rng, now, profile.handover)
             else:
                 self.shapers[name] = DirectionShaper(cfg, self.outages, rng, now, profile.handover)
+            self.shapers[name].key_share = profile.key_queue_share
         self.profile = profile
         self._generation += 1
 

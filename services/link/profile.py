@@ -142,6 +142,9 @@ class Profile(_Strict):
     priorities: dict[str, Annotated[int, Field(ge=0, le=9)]] = {}
     default_priority: Annotated[int, Field(ge=0, le=9)] = 5
     heartbeat_hz: Pos = 2.0
+    # Per-key budget: one key may hold at most this share of a direction's queue, so a burst on
+    # one key (camera frames, registry replies) leaves room for the others (cause key_budget).
+    key_queue_share: Annotated[float, Field(gt=0.0, le=1.0)] = 0.5
 
     def direction(self, name: str) -> Direction:
         return self.uplink if name == "uplink" else self.downlink

@@ -3,8 +3,12 @@
 The only process on both islands: one client session per island's router. Zenoh callbacks
 only copy and enqueue; one worker thread feeds the core, asks it what is due, and puts that
 out on the far island. Forwarded messages keep their payload and attachment byte for byte
-(authentication is end to end: the link needs its key only for its own heartbeats and to
-check control requests).
+(authentication is end to end), but the link checks every put before it queues it: a sample
+over its key's size bound is refused on its length alone, and one whose tag does not verify
+(unsigned, forged, stale or replayed: the link keeps a replay window per direction) is refused
+too, both counted in the accounting under their cause (``oversize``, ``auth_<cause>``), so
+unauthenticated traffic never takes the operator stream's place in the queue. Queries and
+replies are size-bounded here and verified by the registry and its client.
 
 Queries: a queryable on the asking island takes the query; the query crosses the link
 (shaped), is re-issued as a get on the answering island, and every reply, then the end of
@@ -27,6 +31,7 @@ import zenoh
 from pydantic import Field
 
 from fathom.bus import declare_token, open_session
+from fathom.bus.subscribe import sample_size
 from fathom.config import ServiceSettings, settings_config
 from fathom.services.link.control import ControlError, parse_request
 from fathom.services.link.core import LinkCore, wait_time
@@ -126,7 +131,10 @@ class LinkService:
         self._pending: dict[int, _PendingQuery] = {}
         self._qids = itertools.count(1)
         self._signer = Signer(key)
-        self._control_verifier = Verifier(key)
+        # not_before: nothing sent before this link started can be replayed through it
+        self._control_verifier = Verifier(key, not_before=wall())
+        self._verifiers = {d: Verifier(key, not_before=wall()) for d in SOURCE}
+        self._verify_locks = {d: threading.Lock() for d in SOURCE}  # callbacks run on several threads
         self._hb_seq = {d: 0 for d in SOURCE}
         self.final_stats: dict | None = None
         self._telemetry = LinkView(Telemetry.open("link", settings.run_dir, settings.recording_id))  # no-op outside a recorded run
@@ -217,21 +225,32 @@ class LinkService:
         self._ingress.put(item)
 
     def _on_put(self, direction: str):
+        verifier, lock = self._verifiers[direction], self._verify_locks[direction]
+
         def callback(sample: zenoh.Sample) -> None:
-            att = sample.attachment
+            key = str(sample.key_expr)
+            if sample_size(sample) > keys.max_bytes(key):
+                self._count_overload(direction, sample, "oversize")  # never copied
+                return
             if self._ingress.qsize() > self.max_backlog:
                 self._count_overload(direction, sample)
                 return
+            att = sample.attachment
+            payload, attachment = sample.payload.to_bytes(), None if att is None else att.to_bytes()
+            with lock:  # HMAC of a small message: microseconds
+                cause = verifier.check(key, payload, attachment, self.wall())
+            if cause is not None:
+                self._count_overload(direction, sample, f"auth_{cause}")
+                return
             self._enqueue(("put", direction, _PutItem(
-                str(sample.key_expr), sample.payload.to_bytes(), None if att is None else att.to_bytes(),
-                self.clock(), sample.kind == zenoh.SampleKind.DELETE,
+                key, payload, attachment, self.clock(), sample.kind == zenoh.SampleKind.DELETE,
                 sample.congestion_control, sample.priority, sample.express)))
         return callback
 
-    def _count_overload(self, direction: str, sample: zenoh.Sample) -> None:
+    def _count_overload(self, direction: str, sample: zenoh.Sample, cause: str = "overload") -> None:
         att = sample.attachment
         with self._overload_lock:
-            c = self._overload.setdefault((direction, str(sample.key_expr)), [0, 0, 0])
+            c = self._overload.setdefault((direction, str(sample.key_expr), cause), [0, 0, 0])
             c[0] += 1
             c[1] += len(sample.payload)
             c[2] += 0 if att is None else len(att)
@@ -241,11 +260,15 @@ class LinkService:
             return
         with self._overload_lock:
             counts, self._overload = self._overload, {}
-        for (direction, key), (n, payload, att) in counts.items():
-            self.core.refuse(now, direction, key, n, payload, att)
+        for (direction, key, cause), (n, payload, att) in counts.items():
+            self.core.refuse(now, direction, key, n, payload, att, cause=cause)
 
     def _on_query(self, direction: str):
         def callback(query: zenoh.Query) -> None:
+            size = (0 if query.payload is None else len(query.payload)) + (0 if query.attachment is None else len(query.attachment))
+            if size > keys.MAX_BYTES_DEFAULT:
+                query.drop()  # the asker times out, as for a lost query
+                return
             self._enqueue(("query", direction, query, self.clock()))
         return callback
 
@@ -256,6 +279,8 @@ class LinkService:
         def callback(reply: zenoh.Reply) -> None:
             if reply.ok is not None:
                 s = reply.ok
+                if sample_size(s) > keys.max_bytes(str(s.key_expr)):
+                    return  # counted by the asker's timeout; never copied
                 att = s.attachment
                 item = _ReplyItem(qid, str(s.key_expr), s.payload.to_bytes(), None if att is None else att.to_bytes())
             else:
@@ -422,8 +447,9 @@ class LinkService:
         body = self._stats_body()
         payload = encode(LinkStats(stamp=self.wall(), body=body))
         self._telemetry.update(body)
+        stamp = self.wall()
         for session in self._sessions.values():
-            session.put(keys.LINK_STATS, payload)
+            session.put(keys.LINK_STATS, payload, attachment=self._signer.sign(keys.LINK_STATS, payload, stamp))
 
     # ---------------------------------------------------------------- control
 

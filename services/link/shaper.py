@@ -40,7 +40,7 @@ class Packet:
 @dataclass(slots=True)
 class Drop:
     packet: Packet
-    cause: str  # "queue_full", "outage", "cut", "loss", "handover"
+    cause: str  # "queue_full", "key_budget", "outage", "cut", "loss", "handover"
     t: float
 
 
@@ -74,6 +74,8 @@ class DirectionShaper:
         self.queue: deque[Packet] = deque()
         self.queued_bytes = 0.0
         self._bytes_by_priority: dict[int, float] = {}  # what is queued, per priority
+        self._bytes_by_key: dict[str, float] = {}  # and per key (the per-key budget)
+        self.key_share = 1.0  # set by LinkCore from the profile's key_queue_share
         self._in_flight: list[tuple[float, int, Packet]] = []  # heap by delivery time
         self._last_deliver = -math.inf
         self._drops: list[Drop] = []
@@ -105,7 +107,9 @@ class DirectionShaper:
         packet.t_arrival = now
         packet.order = next(self._order)
         drops: list[Drop] = []
-        if self.queued_bytes + packet.size > self.cfg.queue():
+        if self._bytes_by_key.get(packet.key, 0.0) + packet.size > self.key_share * self.cfg.queue():
+            drops = [Drop(packet, "key_budget", now)]
+        elif self.queued_bytes + packet.size > self.cfg.queue():
             drops = self._make_room(now, packet)
         if not drops or drops[-1].packet is not packet:
             self.queue.append(packet)
@@ -142,6 +146,11 @@ class DirectionShaper:
     def _count(self, packet: Packet, sign: int) -> None:
         self.queued_bytes += sign * packet.size
         self._bytes_by_priority[packet.priority] = self._bytes_by_priority.get(packet.priority, 0.0) + sign * packet.size
+        left = self._bytes_by_key.get(packet.key, 0.0) + sign * packet.size
+        if left > 1e-9:
+            self._bytes_by_key[packet.key] = left
+        else:
+            self._bytes_by_key.pop(packet.key, None)  # keys come and go (query keys): keep only queued ones
 
     def _tx_time(self, head: Packet) -> float:
         if math.isinf(self.bucket.rate):

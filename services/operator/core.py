@@ -33,7 +33,7 @@ class OperatorOutputs:
 
 class OperatorCore:
     def __init__(self, plan: OperatorPlan, model: TPHSMM, operator_valve, *, robot_valve=None,
-                 start_time: float = 0.0, base_pose=BASE_POSE):
+                 start_time: float = 0.0, base_pose=BASE_POSE, keep_pose_log: bool = False):
         self.plan = plan
         self.model = model
         self.valve = np.asarray(operator_valve, dtype=float)
@@ -59,7 +59,10 @@ class OperatorCore:
         self.engine_status: EngineStatus | None = None
         self._status_at = -1e9
         self.prediction: EnginePrediction | None = None
-        self.pose_log: list[tuple[float, np.ndarray, np.ndarray]] = []  # (t, pose, h)
+        # (t, pose, h) of every tick, for the simulator's metrics only: a service runs for
+        # hours, so it keeps none (keep_pose_log=False)
+        self.keep_pose_log = keep_pose_log
+        self.pose_log: list[tuple[float, np.ndarray, np.ndarray]] = []
         self._ahead: dict[float, tuple[np.ndarray, np.ndarray]] = {}  # tick time -> (pose, h)
 
     def prefetch(self, ticks) -> None:
@@ -136,7 +139,8 @@ class OperatorCore:
         else:
             pose = self.script.pose(now - self.t_start)
             h = self.mapper.importance(pose)  # Eqs. 11-12 on the operator's side
-        self.pose_log.append((now, pose, h))
+        if self.keep_pose_log:
+            self.pose_log.append((now, pose, h))
         out.state = OperatorState(seq=self._seq, stamp=now, model_id=self.model.short_id, pose=pose.tolist(),
                                   h=np.asarray(h, dtype=float).tolist(), direct=self.direct is not None)
         return out

@@ -56,7 +56,7 @@ def main(settings: OperatorSettings) -> int:
     stop = threading.Event()
     for sig in (signal.SIGINT, signal.SIGTERM):
         signal.signal(sig, lambda *_: stop.set())
-    signer, verifier = Signer(key), Verifier(key)
+    signer, verifier = Signer(key), Verifier(key, not_before=time.time())  # no replays from before this start
     counts = {"video_frames": 0, "video_bytes": 0, "status": 0, "predictions": 0, "rejected": 0}
     try:
         session = open_session(settings.router)

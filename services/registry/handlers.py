@@ -71,12 +71,13 @@ class RegistryHandler:
     """
 
     def __init__(self, store: Store, *, key: bytes | None, allow_publish: bool = True,
-                 max_age_s: float = 30.0, max_future_s: float = 5.0):
+                 max_age_s: float = 30.0, max_future_s: float = 5.0, not_before: float | None = None):
         self.store = store
         self.key = key
         self.allow_publish = allow_publish
         self.signer = Signer(key)
-        self.verifier = Verifier(key, max_age_s=max_age_s, max_future_s=max_future_s)
+        # not_before (the service's start): requests sent before it cannot be replayed into it
+        self.verifier = Verifier(key, max_age_s=max_age_s, max_future_s=max_future_s, not_before=not_before)
 
     def handle(self, op: str, payload: bytes | None, params: dict[str, str], attachment: bytes | None = None,
                *, now: float) -> Response:

@@ -86,7 +86,7 @@ def serve(
     try:
         seed(store, settings, clock())
         handler = RegistryHandler(store, key=key, allow_publish=settings.allow_remote_publish,
-                                  max_age_s=settings.auth_max_age_s)
+                                  max_age_s=settings.auth_max_age_s, not_before=clock())
         inbox: queue.Queue = queue.Queue()
         with open_session(connect=[settings.router]) as session:
             queryables = [

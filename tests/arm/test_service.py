@@ -17,9 +17,19 @@ from fathom.services.arm.service import ArmService
 from fathom.services.arm.settings import ArmSettings
 from fathom.services.arm.wire_convert import target_to_wire
 from fathom.wire import codec, keys
+from fathom.wire.auth import Signer
 from fathom.wire.messages import ArmState, PerceivedFrames
 
 pytestmark = pytest.mark.zenoh
+
+TEST_KEY = b"fathom-arm-test-key-0123456789ab"
+SIGNER = Signer(TEST_KEY)
+
+
+@pytest.fixture(autouse=True)
+def auth_key(monkeypatch):
+    """Every arm target must be signed: the arm (and its CLI subprocesses) get this key."""
+    monkeypatch.setenv("FATHOM_AUTH_KEY", TEST_KEY.decode())
 
 
 @pytest.fixture()
@@ -52,11 +62,12 @@ def test_realtime_arm_reaches_and_grasps_over_zenoh(router):
             seq = 0
             while time.monotonic() - t0 < 3.0:  # targets at ~100 Hz for 3 s
                 seq += 1
-                pub.put(codec.encode(target_to_wire(goal, seq, time.time())))
+                payload = codec.encode(target_to_wire(goal, seq, time.time()))
+                pub.put(payload, attachment=SIGNER.sign(keys.ARM_TARGET, payload, time.time()))
                 time.sleep(0.01)
             got = [codec.decode(r.payload, ArmState) for r in states.drain()]
             fr = [codec.decode(r.payload, PerceivedFrames) for r in frames.drain()]
-            pub.put(b"\x00garbage")  # a bad target is counted, not fatal
+            pub.put(b"\x00garbage", attachment=SIGNER.sign(keys.ARM_TARGET, b"\x00garbage", time.time()))  # a bad target is counted, not fatal
             time.sleep(0.1)
     finally:
         stop.set()

@@ -26,11 +26,18 @@ from fathom.wire.messages import LinkStats, OperatorState
 pytestmark = pytest.mark.zenoh
 
 STAMP = struct.Struct("<d")
+SIGNER = Signer(TEST_KEY)  # the link forwards only what verifies
+
+
+def put_signed(session, key, payload: bytes, **kw) -> bytes:
+    attachment = SIGNER.sign(key, payload, time.time())
+    session.put(key, payload, attachment=attachment, **kw)
+    return attachment
 
 
 def put_stamped(session, key=keys.OPERATOR_STATE, pad: int = 0) -> float:
     t = time.monotonic()
-    session.put(key, STAMP.pack(t) + bytes(pad))
+    put_signed(session, key, STAMP.pack(t) + bytes(pad))
     return t
 
 
@@ -59,11 +66,11 @@ def test_forwards_configured_keys_only_both_ways(islands, tmp_path):
             _, on_local = subscribe(on, keys.ARM_TARGET)
             _, stats_in = subscribe(off, keys.LINK_STATS)
             time.sleep(0.3)
-            on.put(keys.OPERATOR_COMMAND, b"cmd", attachment=b"tag")
+            tag = put_signed(on, keys.OPERATOR_COMMAND, b"cmd")
             on.put(keys.ARM_TARGET, b"not forwarded")
-            off.put(keys.ENGINE_STATUS, b"status")
+            put_signed(off, keys.ENGINE_STATUS, b"status")
             got = up.get(timeout=2.0)
-            assert (got.key, got.payload, got.attachment) == (keys.OPERATOR_COMMAND, b"cmd", b"tag")
+            assert (got.key, got.payload, got.attachment) == (keys.OPERATOR_COMMAND, b"cmd", tag)  # byte for byte
             assert down.get(timeout=2.0).payload == b"status"
             assert local.get(timeout=0.5) is None
             assert on_local.get(timeout=0.1).payload == b"not forwarded"  # it stays onshore
@@ -96,7 +103,7 @@ def test_300_ms_latency_median(islands, tmp_path):
 def test_64_kbit_cap_over_10_s(islands, tmp_path):
     profile = {"name": "thin", "overhead_bytes": 40,
                "uplink": {"bandwidth_kbps": 64, "bucket_bytes": 1000, "queue_bytes": 6000}}
-    size = 200 + len(keys.OPERATOR_STATE) + 40  # payload + key + overhead per message
+    size = 200 + 37 + len(keys.OPERATOR_STATE) + 40  # payload + auth envelope + key + overhead per message
     with running_link(islands, tmp_path, profile) as link:
         with open_session(islands.onshore) as on, open_session(islands.offshore) as off:
             _, inbox = subscribe(off, keys.OPERATOR_STATE)
@@ -112,7 +119,8 @@ def test_64_kbit_cap_over_10_s(islands, tmp_path):
     n = np.sum((arrivals >= t0) & (arrivals < t0 + 10.0))
     rate = n * size * 8 / 10.0
     assert rate == pytest.approx(64_000, rel=0.05)
-    assert stats["directions"]["uplink"]["totals"]["dropped"]["queue_full"]["messages"] > 0
+    # one key alone fills its share of the queue first (the per-key budget)
+    assert stats["directions"]["uplink"]["totals"]["dropped"]["key_budget"]["messages"] > 0
 
 
 def test_scheduled_outage_starts_and_ends_on_time(islands, tmp_path):
@@ -260,9 +268,9 @@ def test_accounting_totals_are_exact(islands, tmp_path):
             for i in range(1500):
                 direction = "uplink" if i % 4 else "downlink"
                 key = [keys.OPERATOR_STATE, keys.OPERATOR_FRAMES][i % 2] if direction == "uplink" else keys.ENGINE_STATUS
-                payload, att = bytes(int(rng.integers(1, 400))), bytes(int(rng.integers(0, 50)))
-                (on if direction == "uplink" else off).put(key, payload, attachment=att or None,
-                                                           congestion_control=zenoh.CongestionControl.BLOCK)
+                payload = bytes(int(rng.integers(1, 200)))  # within OPERATOR_STATE's 256 B bound
+                att = put_signed(on if direction == "uplink" else off, key, payload,
+                                 congestion_control=zenoh.CongestionControl.BLOCK)
                 s = sent.setdefault((direction, key), [0, 0, 0])
                 s[0] += 1; s[1] += len(payload); s[2] += len(att)
                 if i % 50 == 0:
@@ -287,12 +295,14 @@ def test_accounting_totals_are_exact(islands, tmp_path):
     assert body["directions"]["uplink"]["timeline"]["rows"]
 
 
-def test_ten_thousand_forged_tampered_replayed_through_the_link(islands, tmp_path):
+def test_ten_thousand_forged_tampered_replayed_refused_by_the_link(islands, tmp_path):
+    """The link verifies before it queues: of 12 000 puts only the genuine 2 000 cross, every
+    other one is refused under its cause, and what arrives verifies at the engine's end."""
     rng = np.random.default_rng(7)
     signer, attacker = Signer(TEST_KEY), Signer(b"attacker-guessing-the-key-xx")
     mid = "00112233445566ff"
     genuine, attacks, expected = 0, 0, {"bad_tag": 0, "replay": 0, "malformed": 0, "stale": 0}
-    with running_link(islands, tmp_path, {"name": "lab", "uplink": {"queue_bytes": 1e8}}):
+    with running_link(islands, tmp_path, {"name": "lab", "uplink": {"queue_bytes": 1e8}}) as link:
         with open_session(islands.onshore) as on, open_session(islands.offshore) as off:
             _, inbox = subscribe(off, keys.OPERATOR_STATE)
             time.sleep(0.3)
@@ -324,14 +334,15 @@ def test_ten_thousand_forged_tampered_replayed_through_the_link(islands, tmp_pat
                 on.put(keys.OPERATOR_STATE, p, attachment=a, congestion_control=zenoh.CongestionControl.BLOCK)
                 if i % 200 == 0:
                     time.sleep(0.01)
-            assert wait_until(lambda: inbox.queue.qsize() >= 12_000, timeout=10.0)
+            assert wait_until(lambda: inbox.queue.qsize() >= genuine, timeout=10.0)
+            time.sleep(0.3)
             verifier = Verifier(TEST_KEY, max_age_s=30.0)
             for r in inbox.drain():
                 verifier.check(r.key, r.payload, r.attachment, time.time())
+            dropped = link.stats_now()["directions"]["uplink"]["keys"][keys.OPERATOR_STATE]["dropped"]
     assert attacks >= 10_000
-    assert verifier.counts["accepted"] == genuine
-    assert verifier.rejected == attacks
-    assert {c: verifier.counts[c] for c in expected} == expected
+    assert verifier.counts["accepted"] == genuine and verifier.rejected == 0
+    assert {c: dropped.get(f"auth_{c}", {}).get("messages", 0) for c in expected} == expected
 
 
 def test_a_flood_beyond_the_backlog_is_counted_not_buffered(islands, tmp_path):
@@ -345,7 +356,7 @@ def test_a_flood_beyond_the_backlog_is_counted_not_buffered(islands, tmp_path):
                        congestion_control=zenoh.CongestionControl.BLOCK)
             time.sleep(0.3)
             link.max_backlog = 100_000
-            on.put(keys.OPERATOR_STATE, bytes(10))
+            put_signed(on, keys.OPERATOR_STATE, bytes(10))
             assert inbox.get(timeout=1.0) is not None and inbox.get(timeout=0.2) is None
             k = link.stats_now()["directions"]["uplink"]["keys"][keys.OPERATOR_STATE]
     assert k["offered"]["messages"] == 51 and k["delivered"]["messages"] == 1

@@ -86,7 +86,7 @@ def test_token_bucket_caps_the_rate():
 
 def test_bounded_queue_drops_by_priority():
     c = core({"uplink": {"bandwidth_kbps": 8, "bucket_bytes": 100, "queue_bytes": 900},
-              "priorities": {"cmd": 0, "cam": 7}})
+              "priorities": {"cmd": 0, "cam": 7}, "key_queue_share": 1.0})  # priorities alone
     # 200 B each: the first leaves at once (bucket), four wait (800 B queued)
     for i in range(5):
         assert c.offer(0.0, "uplink", "cam", 197, item=("cam", i))
@@ -196,7 +196,7 @@ def test_handover_spikes_latency_and_loses():
 
 
 def test_accounting_is_exact():
-    c = core({"overhead_bytes": 28, "uplink": {"bandwidth_kbps": 100, "queue_bytes": 5000,
+    c = core({"overhead_bytes": 28, "key_queue_share": 1.0, "uplink": {"bandwidth_kbps": 100, "queue_bytes": 5000,
                                                 "loss": {"model": "bernoulli", "p": 0.2}},
               "outages": {"scheduled": [{"start_s": 3, "duration_s": 1}]}}, seed=6)
     rng = np.random.default_rng(0)
@@ -265,3 +265,19 @@ def test_bad_profiles_name_the_problem(tmp_path):
         load_profile(bad)
     with pytest.raises(ProfileError, match="not found"):
         load_profile(tmp_path / "nope.yaml")
+
+
+def test_one_key_holds_at_most_its_share_of_the_queue():
+    """The per-key budget: a burst on one key fills half the queue, the other key still fits
+    (without it the burst takes the whole queue and the equal-priority newcomer is dropped)."""
+    for share, op_dropped in ((0.5, 0), (1.0, 5)):
+        c = core({"uplink": {"bandwidth_kbps": 8, "bucket_bytes": 100, "queue_bytes": 2000}, "key_queue_share": share})
+        for i in range(20):
+            c.offer(0.0, "uplink", "burst", 197, item=("burst", i))
+        for i in range(5):
+            c.offer(0.0, "uplink", "op", 197, item=("op", i))
+        c.advance(0.0)  # drops on arrival are reported by advance
+        keys_ = c.stats(0.0)["directions"]["uplink"]["keys"]
+        assert keys_["op"]["dropped"].get("queue_full", {}).get("messages", 0) == op_dropped
+        if share < 1.0:  # 5 x 200 B fit in 1000 B, the other 15 are over the key's budget
+            assert keys_["burst"]["dropped"]["key_budget"]["messages"] == 15

@@ -9,10 +9,19 @@ from fathom.tphsmm import TPHSMM
 from fathom.tphsmm import quaternion as quat
 
 
-def _core():
+def _core(keep_pose_log=True):
     sc = load_scenario("mixed-geo")
     model = TPHSMM.load(sc.path(sc.model))
-    return OperatorCore(sc.operator, model, sc.scene.operator_valve, robot_valve=np.asarray(sc.scene.robot_valve))
+    return OperatorCore(sc.operator, model, sc.scene.operator_valve, robot_valve=np.asarray(sc.scene.robot_valve),
+                        keep_pose_log=keep_pose_log)
+
+
+def test_service_core_keeps_no_pose_log():
+    """The service's core runs for hours: it must not log every tick (23 kB/s before)."""
+    core = _core(keep_pose_log=False)
+    for k in range(500):
+        core.step(core.t_start + 0.02 * k)
+    assert core.pose_log == []
 
 
 def test_script_batch_equals_one_at_a_time_and_reaches_the_handle():

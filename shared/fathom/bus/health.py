@@ -14,6 +14,7 @@ import time
 import zenoh
 
 from fathom.bus.liveliness import LivelinessWatch
+from fathom.bus.subscribe import sample_size
 from fathom.wire import keys
 from fathom.wire.auth import Verifier
 
@@ -34,10 +35,10 @@ class LinkMonitor:
     ``"uplink"`` offshore (the engine's view), ``"downlink"`` onshore."""
 
     def __init__(self, session: zenoh.Session, key: bytes | None, direction: str = "uplink",
-                 timeout_s: float = 1.5, clock=time.monotonic, wall=time.time):
+                 timeout_s: float = 1.5, clock=time.monotonic, wall=time.time, not_before: float | None = None):
         self.timeout_s = timeout_s
         self.clock, self.wall = clock, wall
-        self.verifier = Verifier(key)
+        self.verifier = Verifier(key, not_before=not_before)
         self.last_heartbeat: float | None = None
         self.heartbeats = 0
         self._lock = threading.Lock()
@@ -47,6 +48,8 @@ class LinkMonitor:
 
     def _on_heartbeat(self, sample: zenoh.Sample) -> None:
         att = sample.attachment
+        if sample_size(sample) > keys.max_bytes(str(sample.key_expr)):
+            return
         with self._lock:  # HMAC of ~60 B: a few microseconds
             if self.verifier.verify(str(sample.key_expr), sample.payload.to_bytes(),
                                     None if att is None else att.to_bytes(), self.wall()):

@@ -27,6 +27,11 @@ def add_arguments(parser) -> None:
     parser.add_argument("--camera-rate", dest="camera_rate_hz", type=float, help="ARM_CAMERA JPEG rate, Hz (0: off)")
     parser.add_argument("--frame-noise", dest="frame_noise_pos_std", type=float, help="perceived valve position noise std, m")
     parser.add_argument("--seed", type=int, help="seed of the perception noise")
+    parser.add_argument("--auth-key-file", dest="auth_key_file", help="pre-shared key file (else $FATHOM_AUTH_KEY)")
+    parser.add_argument("--insecure-dev", action="store_const", const=True, dest="insecure_dev",
+                        help="run without a pre-shared key (development only)")
+    parser.add_argument("--state-file", dest="state_file",
+                        help="simulated world's state: resumed from at start when present, kept up to date while running")
     parser.add_argument("--stats-file", help="write the final loop statistics (JSON) here")
     parser.add_argument("--rt-priority", dest="rt_priority", type=int, help="SCHED_FIFO priority of the loop (needs CAP_SYS_NICE; default 0: off)")
     parser.add_argument("--connect-wait", dest="connect_wait_s", type=float, help="seconds to wait for the router at start (default 30)")
@@ -47,6 +52,7 @@ def run(args) -> int:
     from fathom.config import load_settings
     from fathom.services.arm.service import serve
     from fathom.services.arm.settings import ArmSettings
+    from fathom.wire.auth import AuthConfigError
 
     settings = load_settings(
         ArmSettings, args.config, router=args.router,
@@ -55,6 +61,7 @@ def run(args) -> int:
         state_rate_hz=args.state_rate_hz, frames_rate_hz=args.frames_rate_hz, camera_rate_hz=args.camera_rate_hz,
         frame_noise_pos_std=args.frame_noise_pos_std, seed=args.seed, log_level=args.log_level,
         connect_wait_s=args.connect_wait_s, rt_priority=args.rt_priority,
+        auth_key_file=args.auth_key_file, insecure_dev=args.insecure_dev, state_file=args.state_file,
     )
     logging.basicConfig(level=settings.log_level, format="%(asctime)s %(name)s %(levelname)s %(message)s")
     stop = threading.Event()
@@ -65,6 +72,9 @@ def run(args) -> int:
     except ConnectionError as exc:  # no router within connect_wait_s: one line, not a traceback
         print(f"fathom arm: error: {exc}", file=sys.stderr)
         return 1
+    except AuthConfigError as exc:
+        print(f"fathom arm: error: {exc}", file=sys.stderr)
+        return 2
     print("fathom arm: stopped " + json.dumps({k: round(v, 3) if isinstance(v, float) else v for k, v in stats.items()}), flush=True)
     if args.stats_file:
         with open(args.stats_file, "w") as fh:

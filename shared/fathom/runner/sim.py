@@ -98,7 +98,7 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
                   frame_bias_pos=sc.scene.perception_bias_m, seed=seed)
     engine = EngineCore(EngineConfig(restore_policy=sc.engine.restore_policy, operator_timeout_s=sc.engine.operator_timeout_s), model)
     op_plan = sc.operator.model_copy(update={"seed": seed})
-    operator = OperatorCore(op_plan, model, sc.scene.operator_valve, robot_valve=robot_valve)
+    operator = OperatorCore(op_plan, model, sc.scene.operator_valve, robot_valve=robot_valve, keep_pose_log=True)
     profile = load_profile(sc.path(sc.link.profile))
     link = LinkCore(profile, 0.0, seed=sc.link.seed + seed, bin_s=0.1)  # 0.1 s bins: traffic per engine mode
     direct = sc.operator.mode == "direct"

@@ -22,6 +22,7 @@ from pathlib import Path
 import numpy as np
 
 from fathom.bus import free_port, open_session
+from fathom.bus.subscribe import sample_size
 from fathom.launch import Deployment, ServiceSpec
 from fathom.runner.result import ScenarioResult, bandwidth_by_mode, summarize_bandwidth
 from fathom.scenario import ROOT, Scenario
@@ -48,7 +49,7 @@ class _Watch:
     """What the supervisor sees: arm states offshore, engine status and operator start onshore."""
 
     def __init__(self, key: bytes):
-        self.verifier = Verifier(key)
+        self.verifier = Verifier(key, not_before=time.time())
         self.lock = threading.Lock()
         self.arm: ArmState | None = None
         self.grasp: tuple[float, np.ndarray] | None = None
@@ -57,8 +58,21 @@ class _Watch:
         self.operator_start: float | None = None
         self.done_at: float | None = None
 
+    def _authentic(self, sample) -> bytes | None:
+        """The payload of an authentic sample within its key's size bound, else None."""
+        if sample_size(sample) > keys.max_bytes(str(sample.key_expr)):
+            return None
+        att = sample.attachment
+        payload = sample.payload.to_bytes()
+        with self.lock:  # the Verifier's windows: one callback at a time
+            ok = self.verifier.verify(str(sample.key_expr), payload, None if att is None else att.to_bytes(), time.time())
+        return payload if ok else None
+
     def on_arm(self, sample) -> None:
-        msg = decode(sample.payload.to_bytes(), ArmState)
+        payload = self._authentic(sample)  # an unsigned ArmState must not end the task
+        if payload is None:
+            return
+        msg = decode(payload, ArmState)
         now = time.monotonic()
         with self.lock:
             self.arm = msg
@@ -66,9 +80,8 @@ class _Watch:
                 self.grasp = (now, np.asarray(msg.tool_pose))
 
     def on_status(self, sample) -> None:
-        att = sample.attachment
-        payload = sample.payload.to_bytes()
-        if not self.verifier.verify(str(sample.key_expr), payload, None if att is None else att.to_bytes(), time.time()):
+        payload = self._authentic(sample)
+        if payload is None:
             return
         msg = decode(payload, EngineStatus)
         with self.lock:
@@ -78,7 +91,10 @@ class _Watch:
 
     def on_operator(self, sample) -> None:
         if self.operator_start is None:
-            decode(sample.payload.to_bytes(), OperatorState)
+            payload = self._authentic(sample)
+            if payload is None:
+                return
+            decode(payload, OperatorState)
             self.operator_start = time.monotonic()
 
 

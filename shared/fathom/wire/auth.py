@@ -13,6 +13,19 @@ version), ``bad_tag`` (forged or tampered: key expression, payload, seq or stamp
 and ``replay`` (a seq already seen from that sender, or older than the sliding window). It
 never raises on bad input.
 
+Every key is signed, the offshore-local ones too (an unsigned ``ArmTarget`` must not move the
+arm). The tag key is derived from the pre-shared key per *scope* (:func:`scope_of`): ``link``
+for what crosses the satellite link, ``offshore`` and ``onshore`` for each island's local keys
+(:func:`derive_key`, HMAC-SHA256 with a domain label), so a tag made for one island's key never
+verifies on the other's. Everyone holding the key file can derive every scope: the scopes
+separate domains, they do not separate trust between services.
+
+Replays across a receiver's restart: a receiver built with ``not_before`` (its start, on the
+senders' wall clock) refuses stamps older than that (cause ``stale``), so whatever was sent
+before it started, and so before its windows were empty, cannot be replayed into it. Messages
+sent after it started are in its windows. The window's shift is bounded: a jump larger than
+the window clears it instead of shifting by the jump.
+
 Keys: a pre-shared key from the file named by the settings' ``auth_key_file`` or, failing
 that, the ``FATHOM_AUTH_KEY`` environment variable. :func:`require_key` is the one check every
 service runs at start: no key means refuse to start, unless ``insecure_dev`` is set, in which
@@ -32,6 +45,7 @@ from collections import Counter, OrderedDict
 from pathlib import Path
 from typing import Any, Mapping
 
+from fathom.wire import keys
 from fathom.wire.codec import WireError, as_bytes
 
 ENV_KEY = "FATHOM_AUTH_KEY"
@@ -110,13 +124,51 @@ def write_key_file(path: str | Path) -> Path:
     return path
 
 
+# ---------------------------------------------------------------- scopes
+
+SCOPES = ("link", "offshore", "onshore")
+_KEY_DOMAIN = b"fathom-key-v1\x00"
+# Keys that never cross the link, per island (fathom.wire.keys lists them).
+_OFFSHORE_LOCAL = frozenset(keys.OFFSHORE_LOCAL)
+_ONSHORE_LOCAL = frozenset(keys.ONSHORE_LOCAL)
+
+
+def derive_key(master: bytes, scope: str) -> bytes:
+    """The tag key of one scope, from the pre-shared key (HMAC-SHA256 with a domain label)."""
+    if scope not in SCOPES:
+        raise ValueError(f"unknown key scope {scope!r}; expected one of {', '.join(SCOPES)}")
+    return hmac.new(master, _KEY_DOMAIN + scope.encode(), hashlib.sha256).digest()
+
+
+def scope_of(key_expr: str) -> str:
+    """``offshore``/``onshore`` for an island's local keys, ``link`` for everything else."""
+    if key_expr in _OFFSHORE_LOCAL:
+        return "offshore"
+    if key_expr in _ONSHORE_LOCAL:
+        return "onshore"
+    return "link"
+
+
+class _ScopedKeys:
+    """The derived keys of one pre-shared key, computed once."""
+
+    __slots__ = ("master", "_by_scope")
+
+    def __init__(self, master: bytes):
+        self.master = master
+        self._by_scope = {scope: derive_key(master, scope) for scope in SCOPES}
+
+    def for_key(self, key_expr: str) -> bytes:
+        return self._by_scope[scope_of(key_expr)]
+
+
 # ---------------------------------------------------------------- tags
 
 
-def _tag(key: bytes | None, key_expr: str, payload: bytes, head: bytes) -> bytes:
-    if key is None:
+def _tag(keys_: "_ScopedKeys | None", key_expr: str, payload: bytes, head: bytes) -> bytes:
+    if keys_ is None:
         return _NO_TAG
-    mac = hmac.new(key, _DOMAIN, hashlib.sha256)
+    mac = hmac.new(keys_.for_key(key_expr), _DOMAIN, hashlib.sha256)
     mac.update(key_expr.encode())
     mac.update(b"\x00")
     mac.update(struct.pack("<Q", len(payload)))
@@ -130,6 +182,7 @@ class Signer:
 
     def __init__(self, key: bytes | None, sender_id: bytes | None = None):
         self.key = key
+        self._keys = None if key is None else _ScopedKeys(key)
         self.sender_id = sender_id if sender_id is not None else secrets.token_bytes(4)
         if len(self.sender_id) != 4:
             raise ValueError("sender_id must be 4 bytes")
@@ -139,7 +192,7 @@ class Signer:
         """The attachment for ``payload`` put on ``key_expr`` at sender time ``stamp``."""
         self.seq += 1
         head = _HEAD.pack(ENVELOPE_VERSION, self.sender_id, self.seq, float(stamp))
-        return head + _tag(self.key, key_expr, bytes(payload), head)
+        return head + _tag(self._keys, key_expr, bytes(payload), head)
 
 
 class _Window:
@@ -154,7 +207,8 @@ class _Window:
     def accept(self, seq: int, size: int) -> bool:
         if seq > self.highest:
             shift = seq - self.highest
-            self.bits = ((self.bits << shift) | 1) & ((1 << size) - 1)
+            # bounded: a jump past the window forgets it (shifting would allocate shift/8 bytes)
+            self.bits = 1 if shift >= size else ((self.bits << shift) | 1) & ((1 << size) - 1)
             self.highest = seq
             return True
         offset = self.highest - seq
@@ -175,8 +229,13 @@ class Verifier:
         max_future_s: float = 2.0,
         window: int = 1024,
         max_senders: int = 256,
+        not_before: float | None = None,
     ):
+        """``not_before``: refuse stamps before it (the receiver's start), so messages sent
+        before this verifier existed cannot be replayed into it after a restart."""
         self.key = key
+        self._keys = None if key is None else _ScopedKeys(key)
+        self.not_before = not_before
         self.max_age_s = max_age_s
         self.max_future_s = max_future_s
         self.window = window
@@ -213,10 +272,12 @@ class Verifier:
         version, sender, seq, stamp = _HEAD.unpack(head)
         if version != ENVELOPE_VERSION:
             return "malformed"
-        if self.key is not None and not hmac.compare_digest(tag, _tag(self.key, key_expr, payload, head)):
+        if self._keys is not None and not hmac.compare_digest(tag, _tag(self._keys, key_expr, payload, head)):
             return "bad_tag"
         # NaN stamps fail both comparisons below, so test the accepted range positively.
         if not (now - self.max_age_s <= stamp <= now + self.max_future_s):
+            return "stale"
+        if self.not_before is not None and not stamp >= self.not_before:
             return "stale"
         window = self._senders.get(sender)
         if window is None:

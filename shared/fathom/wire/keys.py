@@ -38,10 +38,40 @@ LINK_HEARTBEAT = "fathom/link/heartbeat"  # base; per direction below
 LINK_HEARTBEAT_UP = f"{LINK_HEARTBEAT}/uplink"  # sent onshore, arrives offshore through shaping
 LINK_HEARTBEAT_DOWN = f"{LINK_HEARTBEAT}/downlink"  # sent offshore, arrives onshore through shaping
 
+# Keys that stay on one island (signed with that island's derived key, fathom.wire.auth)
+OFFSHORE_LOCAL = (ARM_STATE, ARM_TARGET, ARM_FRAMES)
+ONSHORE_LOCAL: tuple[str, ...] = ()
+
 # What the link forwards by default, per direction (subscriptions; queries listed separately).
 UPLINK_PUTS = (OPERATOR_STATE, OPERATOR_FRAMES, OPERATOR_COMMAND)
 ONSHORE_QUERYABLES = (REGISTRY_ALL,)  # answered onshore, queried from offshore across the link
 DOWNLINK_PUTS = (ENGINE_STATUS, ENGINE_PREDICTION, ARM_STATE_DOWN, ARM_CAMERA)
 OFFSHORE_QUERYABLES: tuple[str, ...] = ()  # answered offshore, queried from onshore
 
-__all__ = [name for name in dir() if name.isupper()]
+# The most bytes (payload + attachment) a receiver takes on a key before decoding: each is a
+# few times the largest valid message (MAX_* in fathom.wire.messages), so anything larger is
+# refused with a length check alone (never copied, never decoded).
+MAX_BYTES = {
+    OPERATOR_STATE: 256,
+    OPERATOR_FRAMES: 8 * 1024,
+    OPERATOR_COMMAND: 1024,
+    ARM_TARGET: 2048,
+    ARM_STATE: 2048,
+    ARM_STATE_DOWN: 2048,
+    ARM_FRAMES: 8 * 1024,
+    ENGINE_STATUS: 2048,
+    ENGINE_PREDICTION: 128 * 1024,  # MAX_PREDICTION_POSES x 28 B
+    ARM_CAMERA: 4 * 1024 * 1024 + 1024,  # MAX_JPEG_BYTES
+    LINK_HEARTBEAT_UP: 256,
+    LINK_HEARTBEAT_DOWN: 256,
+    LINK_STATS: 1024 * 1024,
+}
+MAX_BYTES_DEFAULT = 8 * 1024 * 1024  # registry queries and replies, anything not listed
+
+
+def max_bytes(key_expr: str) -> int:
+    """The size bound of a key (``MAX_BYTES``, else ``MAX_BYTES_DEFAULT``)."""
+    return MAX_BYTES.get(key_expr, MAX_BYTES_DEFAULT)
+
+
+__all__ = [name for name in dir() if name.isupper()] + ["max_bytes"]
