@@ -105,6 +105,19 @@ class EngineCore:
         if model is not None:
             self.set_model(model)
 
+    # ------------------------------------------------------------------ restart
+    def resume(self, now: float, mode: str, reason: str) -> None:
+        """Take up the mode a previous process of this engine was in (its last recorded mode):
+        MIXED waits for the operator as before (a link loss then goes autonomous as usual);
+        AUTONOMOUS on a lost link resumes the autonomy, which first locates the robot in the
+        task from its observed motion (the forward variable) and plans from where it is."""
+        if mode == MIXED:
+            self.mode, self.reason = MIXED, "resumed after a restart"
+        elif mode == AUTONOMOUS:
+            self._auto = _Autonomy(reason="operator" if reason == "requested by the operator" else "link_lost")
+            self.mode, self.reason = HOLD, "resuming autonomy after a restart"
+        self.timeline.append((now, self.mode, self.reason))
+
     # ------------------------------------------------------------------ inputs
     def set_model(self, model: TPHSMM) -> None:
         if model.layout_ != "pose":

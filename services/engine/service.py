@@ -9,7 +9,9 @@ across the link, are checked (sha256 by the client, full validation by the loade
 
 from __future__ import annotations
 
+import json
 import logging
+import os
 import signal
 import threading
 import time
@@ -126,12 +128,39 @@ class EngineService:
     def _put_signed(self, session, key: str, payload: bytes) -> None:
         session.put(key, payload, attachment=self.signer.sign(key, payload, self.wall()))
 
+    # -------------------------------------------------------------- restart
+    @property
+    def _mode_file(self):
+        return self.settings.cache_dir / "engine_mode.json"
+
+    def _resume_mode(self) -> None:
+        """A previous process of this engine left its mode beside the model cache: take it up."""
+        try:
+            doc = json.loads(self._mode_file.read_text())
+            mode, reason = str(doc["mode"]), str(doc["reason"])
+        except FileNotFoundError:
+            return
+        except (OSError, ValueError, KeyError, TypeError) as exc:
+            log.warning("engine mode file %s unreadable (%s): starting afresh", self._mode_file, exc)
+            return
+        self.core.resume(self.clock(), mode, reason)
+        log.warning("restarted: the previous engine was %s (%s); resuming", mode, reason)
+
+    def _record_mode(self) -> None:
+        try:
+            tmp = self._mode_file.with_suffix(".tmp")
+            tmp.write_text(json.dumps({"mode": self.core.mode, "reason": self.core.reason}))
+            os.replace(tmp, self._mode_file)
+        except OSError as exc:
+            log.warning("cannot record the engine mode: %s", exc)
+
     def serve(self, on_ready=None) -> None:
         s = self.settings
         model = self._initial_model()
         if model is not None:
             self.core.set_model(model)
             log.info("starting with cached model %s", model.short_id)
+        self._resume_mode()
         with open_session(s.router) as session:
             inbox = Inbox()
             subs = [subscribe(session, k, inbox)[0] for k in (*_UPLINK, keys.ARM_STATE, keys.ARM_FRAMES)]
@@ -150,6 +179,8 @@ class EngineService:
                     out = self.core.step(now)
                     for event in out.events:
                         log.info("%s", event)
+                    if out.events:  # a mode change: a restarted engine takes it up from here
+                        self._record_mode()
                     if out.target is not None:
                         self._put_signed(session, keys.ARM_TARGET, encode(out.target))
                         te.arm_target(tel, out.target)

@@ -61,9 +61,10 @@ class Deployment:
         self.env = {**os.environ, **(env or {})}
         self.running: list[Running] = []
 
-    def start(self, spec: ServiceSpec, timeout: float = 60.0) -> Running:
+    def start(self, spec: ServiceSpec, timeout: float = 60.0, wait_ready: bool = True) -> Running:
         log_path = self.run_dir / "logs" / f"{spec.name}.log"
-        log = open(log_path, "wb")
+        restart = any(r.spec.name == spec.name for r in self.running)
+        log = open(log_path, "ab" if restart else "wb")  # a restart appends to the service's log
         proc = subprocess.Popen(
             [sys.executable, "-m", "fathom", *spec.args],
             stdout=log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
@@ -71,7 +72,13 @@ class Deployment:
         )
         log.close()
         run = Running(spec, proc, log_path)
-        self.running.append(run)
+        names = [r.spec.name for r in self.running]
+        if spec.name in names:  # a restart keeps its place in the stop order
+            self.running[names.index(spec.name)] = run
+        else:
+            self.running.append(run)
+        if not wait_ready:
+            return run
         deadline = time.monotonic() + timeout
         while True:
             if not run.alive:

@@ -26,6 +26,7 @@ class ScenarioResult:
     tool_direction_change_rad: float | None = None  # the same for the robot's tool
     bandwidth: dict = field(default_factory=dict)  # per direction: bytes, messages, kbit/s mean
     bandwidth_by_mode: dict = field(default_factory=dict)  # per engine mode: seconds, kbit/s per direction
+    restarts: list = field(default_factory=list)  # fathom up's supervision: {service, exited_at, exit_code, restarted_at, attempt}
     wall_s: float = 0.0
     sim_s: float = 0.0
     seed: int = 0

@@ -25,6 +25,8 @@ from fathom.bus import free_port, open_session
 from fathom.bus.subscribe import sample_size
 from fathom.launch import Deployment, ServiceSpec
 from fathom.runner.result import ScenarioResult, bandwidth_by_mode, summarize_bandwidth
+from fathom.runner.supervise import RestartPolicy
+from fathom.telemetry import NullTelemetry, Telemetry
 from fathom.scenario import ROOT, Scenario
 from fathom.services.arm import scene
 from fathom.tphsmm import quaternion as quat
@@ -111,6 +113,8 @@ class Supervisor:
         self.progress = progress
         self.watch = _Watch(key)
         self.link_stats: dict = {}
+        self.restarts: list = []
+        self._tel = NullTelemetry()  # the supervisor's part of the run's recording (restarts)
         self._stack = contextlib.ExitStack()
         self.onshore = self.offshore = None
 
@@ -140,19 +144,43 @@ class Supervisor:
     def __exit__(self, *exc) -> None:
         self.close()
 
-    def run(self, stop: threading.Event, dead=lambda: []) -> str:
-        """Until success, the time limit, a dead service or ``stop``: the reason it ended."""
+    def run(self, stop: threading.Event, dead=lambda: [], restart=None, policy: RestartPolicy | None = None) -> str:
+        """Until success, the time limit, ``stop``, or a dead service: the reason it ended.
+
+        With ``restart`` (a function starting a service again by name) a service that exits is
+        restarted under ``policy``'s back-off and the run goes on: the task decides success,
+        not whether every process lived. A service given up on ends the run."""
         sc, watch = self.sc, self.watch
         cuts = None
         next_print = 0.0
         start_wait = time.monotonic()
         reason = "interrupted"
+        policy = policy or RestartPolicy()
         while not stop.is_set():
             now = time.monotonic()
             gone = dead()
-            if gone:
+            if gone and restart is None:
                 reason = f"service exited: {', '.join(gone)}"
                 break
+            for name, code in gone:
+                if name in policy._pending:
+                    continue
+                due = policy.exited(name, now, code)
+                if due is None:
+                    break
+                self.progress(f"[up] {name} exited (code {code}): restarting in {due - now:.1f} s")
+                self._tel.text("supervisor/restarts", f"{name} exited with code {code}; restart in {due - now:.1f} s", level="WARN")
+            if policy.gave_up:
+                reason = f"service kept failing: {', '.join(policy.gave_up)} (exited {policy.max_restarts} times)"
+                break
+            for name in policy.due(now):
+                try:
+                    restart(name)
+                    self.progress(f"[up] {name} restarted")
+                    self._tel.text("supervisor/restarts", f"{name} restarted", level="WARN")
+                except Exception as exc:  # could not even start: counts as another exit
+                    self.progress(f"[up] {name} restart failed: {exc}")
+            self.restarts = policy.history
             t0 = watch.operator_start
             if t0 is None and now - start_wait > 120.0:
                 reason = "the operator never started"
@@ -204,6 +232,8 @@ class Supervisor:
             stats_file.write_text(json.dumps(stats, indent=1))
         result = _result(self.sc, self.watch, reason, stats, wall)
         result.runner = runner
+        t0 = self.watch.operator_start or 0.0
+        result.restarts = [r.as_dict(t0) for r in self.restarts]
         result.write(Path(out_dir) / "result.json")
         if stats_file is not None and stats_file.exists():
             from fathom.services.link.report import bandwidth_report
@@ -215,8 +245,27 @@ class Supervisor:
         return result
 
 
+def _kill_at(dep: Deployment, sup: "Supervisor", plan: list[tuple[float, str]], stop: threading.Event, progress) -> None:
+    """Chaos: SIGKILL each named service ``t`` seconds after the operator's first state."""
+    import os
+
+    while sup.watch.operator_start is None and not stop.wait(0.05):
+        pass
+    for t, name in sorted(plan):
+        if stop.wait(max(0.0, sup.watch.operator_start + t - time.monotonic())):
+            return
+        try:
+            run = dep.get(name)
+            os.killpg(run.proc.pid, signal.SIGKILL)
+            progress(f"[up] chaos: killed {name} (SIGKILL) at t={t:.2f} s")
+        except (KeyError, ProcessLookupError) as exc:
+            progress(f"[up] chaos: could not kill {name}: {exc}")
+
+
 def run_up(scenario: Scenario, *, runs_dir: Path = ROOT / "runs", registry_dir: Path = ROOT / "var" / "registry",
-           progress=print, ready_timeout_s: float = 60.0) -> tuple[ScenarioResult, Path]:
+           progress=print, ready_timeout_s: float = 60.0,
+           kill_plan: list[tuple[float, str]] | None = None) -> tuple[ScenarioResult, Path]:
+    """``kill_plan``: (seconds after the operator's start, service) to SIGKILL (chaos tests)."""
     sc = scenario
     t_wall = time.perf_counter()
     run = new_run_dir(sc, runs_dir)
@@ -237,6 +286,7 @@ def run_up(scenario: Scenario, *, runs_dir: Path = ROOT / "runs", registry_dir: 
                              "--seed", str(sc.link.seed), "--run-dir", str(run), "--stats-file", str(run / "link_stats.json")],
                     ready_line="fathom link:", settle_s=0.5),
         ServiceSpec("arm", ["arm", "--router", off, "--valve-pose", " ".join(map(str, sc.scene.robot_valve)),
+                            "--state-file", str(run / "arm_world.npz"),  # a restarted arm finds the world where it was
                             "--frame-noise", str(sc.scene.perception_noise_m), "--camera-rate", "25" if direct else "0",
                             "--stats-file", str(run / "arm_stats.json")], settle_s=0.5),
         ServiceSpec("engine", ["engine", "--router", off, "--cache-dir", str(run / "engine-cache"),
@@ -249,6 +299,8 @@ def run_up(scenario: Scenario, *, runs_dir: Path = ROOT / "runs", registry_dir: 
     previous = {s: signal.signal(s, lambda *_: stop.set()) for s in (signal.SIGINT, signal.SIGTERM)}
     reason = "interrupted"
     sup = Supervisor(sc, on, off, key, progress)
+    sup._tel = Telemetry.open("supervisor", run, env["FATHOM_RECORDING_ID"], start_time=float(env["FATHOM_RUN_START"]))
+    by_name = {spec.name: spec for spec in specs}
     try:
         with Deployment(run, env) as dep, sup:
             for spec in specs:
@@ -258,9 +310,16 @@ def run_up(scenario: Scenario, *, runs_dir: Path = ROOT / "runs", registry_dir: 
                 dep.start(spec, timeout=ready_timeout_s)
                 if spec.name == "router-offshore":  # both islands up: the supervisor watches them
                     sup.attach()
+            if kill_plan and not stop.is_set():
+                threading.Thread(target=_kill_at, args=(dep, sup, kill_plan, stop, progress), daemon=True).start()
             if not stop.is_set():
-                reason = sup.run(stop, dead=lambda: [r.spec.name for r in dep.running if not r.alive and r.spec.name != "operator"])
+                # supervision: a service that exits is restarted (with back-off), the operator
+                # aside: it exits by itself when its script is over
+                reason = sup.run(stop, dead=lambda: [(r.spec.name, r.proc.returncode) for r in dep.running
+                                                     if not r.alive and r.spec.name != "operator"],
+                                 restart=lambda name: dep.start(by_name[name], wait_ready=False))
     finally:
+        sup._tel.close()
         for s, h in previous.items():
             signal.signal(s, h)
     try:  # the services' parts (run/rerun/*.rrd) -> run/recording.rrd, for `fathom view RUN`

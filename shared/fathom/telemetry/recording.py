@@ -130,7 +130,11 @@ class Telemetry(NullTelemetry):
         folder.mkdir(parents=True, exist_ok=True)
         if start_time is None:
             start_time = run_start(folder)
-        return cls(service, folder / f"{service}.rrd", recording_id, start_time, flush_s=flush_s)
+        path, n = folder / f"{service}.rrd", 1
+        while path.exists():  # a restarted service keeps what its earlier process recorded
+            n += 1
+            path = folder / f"{service}-{n}.rrd"
+        return cls(service, path, recording_id, start_time, flush_s=flush_s)
 
     # ------------------------------------------------------------------ primitives
     def now(self) -> float:

@@ -24,6 +24,68 @@ class ModelFileError(ValueError):
     """The bytes are not a valid fathom TP-HSMM model file (the message says why)."""
 
 
+# Bounds on every field, checked before anything is allocated from them: a model file comes
+# over the network, and the engine's cost grows with K * d_max (the HSMM forward pass) and
+# with the array sizes. Each bound is well beyond any model this project learns (K = 5,
+# P = 2, D = 7, d_max ~ 100 steps).
+MAX_FILE_BYTES = 16 * 1024 * 1024
+MAX_STATES = 64
+MAX_FRAMES = 8
+MAX_DIM = 16
+MAX_D_MAX = 2000  # steps
+MAX_STATE_STEPS = 20_000  # K * d_max: the forward variable's width
+MAX_ARRAY_ELEMENTS = 1_000_000
+MAX_COUNT = 1e9  # transition / initial / duration counts
+MAX_ABS_VALUE = 1e6  # means, covariances (SI units: m, rad)
+MAX_DEMOS = 100_000
+MAX_TEXT = 256
+MAX_ITER = 1_000_000
+# hyperparameters that shape the engine's work: (low, high), inclusive
+_HYPER_RANGES = {
+    "n_states": (1, MAX_STATES), "variance_floor": (1e-12, 1e3), "dt": (1e-4, 10.0),
+    "control_cost": (1e-12, 1e6), "d_max": (1, MAX_D_MAX), "duration_floor": (1e-6, MAX_D_MAX ** 2),
+    "max_iter": (0, MAX_ITER), "tol": (0.0, 1e6), "n_init": (1, 1000), "min_segment": (1, MAX_D_MAX),
+    "seed": (0, 2 ** 63 - 1),
+}
+
+
+def _check_hyperparameters(hyper: dict) -> None:
+    if len(hyper) > 32:
+        raise ModelFileError(f"hyperparameters: {len(hyper)} entries, at most 32")
+    for name, value in hyper.items():
+        if not isinstance(name, str) or len(name) > 64:
+            raise ModelFileError("hyperparameters: names must be short strings")
+        if value is None:
+            continue
+        if isinstance(value, str):
+            if len(value) > MAX_TEXT:
+                raise ModelFileError(f"hyperparameter '{name}' is a string over {MAX_TEXT} characters")
+            continue
+        if isinstance(value, bool):
+            continue
+        if not isinstance(value, (int, float)):
+            raise ModelFileError(f"hyperparameter '{name}' has the wrong type ({type(value).__name__})")
+        if name in _HYPER_RANGES:
+            lo, hi = _HYPER_RANGES[name]
+            if not (lo <= value <= hi):  # also refuses NaN
+                raise ModelFileError(f"hyperparameter '{name}' = {value!r} is outside [{lo:g}, {hi:g}]")
+        elif not (abs(value) <= MAX_ABS_VALUE):
+            raise ModelFileError(f"hyperparameter '{name}' = {value!r} is out of range")
+
+
+def _check_durations(got: dict, d_max: int) -> None:
+    """Durations in steps: means within [0, d_max], spreads within d_max (a x10^4 duration
+    would make the engine's duration tables its own size)."""
+    count, mean, m2 = got["duration_count"], got["duration_mean"], got["duration_m2"]
+    if np.any(mean < 0) or np.any(mean > MAX_D_MAX):
+        raise ModelFileError(f"duration_mean must lie in [0, {MAX_D_MAX}] steps")
+    if np.any(count > MAX_COUNT):
+        raise ModelFileError(f"duration_count over {MAX_COUNT:g}")
+    var = np.where(count > 1, m2 / np.maximum(count - 1, 1), 0.0)
+    if np.any(var > float(MAX_D_MAX) ** 2):
+        raise ModelFileError(f"duration spread (m2 / (count - 1)) over {MAX_D_MAX} steps squared")
+
+
 def _pack_array(a: np.ndarray) -> dict:
     a = np.ascontiguousarray(a, dtype="<f8")
     return {"dtype": "<f8", "shape": list(a.shape), "data": a.tobytes()}
@@ -35,11 +97,17 @@ def _unpack_array(name: str, spec) -> np.ndarray:
     if spec["dtype"] != "<f8":
         raise ModelFileError(f"array '{name}' has dtype {spec['dtype']!r}, expected '<f8'")
     shape = spec["shape"]
-    if not isinstance(shape, list) or not all(isinstance(s, int) and s >= 0 for s in shape):
+    if (not isinstance(shape, list) or len(shape) > 4
+            or not all(isinstance(s, int) and not isinstance(s, bool) and 0 <= s <= MAX_ARRAY_ELEMENTS for s in shape)):
         raise ModelFileError(f"array '{name}' has an invalid shape {shape!r}")
+    n = 1
+    for s in shape:  # Python ints: no overflow
+        n *= s
+    if n > MAX_ARRAY_ELEMENTS:
+        raise ModelFileError(f"array '{name}' has {n} elements, at most {MAX_ARRAY_ELEMENTS}")
     data = spec["data"]
-    if not isinstance(data, bytes) or len(data) != 8 * int(np.prod(shape, dtype=np.int64)):
-        raise ModelFileError(f"array '{name}' holds {len(data) if isinstance(data, bytes) else '?'} bytes, its shape {shape} needs {8 * int(np.prod(shape))}")
+    if not isinstance(data, bytes) or len(data) != 8 * n:
+        raise ModelFileError(f"array '{name}' holds {len(data) if isinstance(data, bytes) else '?'} bytes, its shape {shape} needs {8 * n}")
     a = np.frombuffer(data, dtype="<f8").reshape(shape).astype(float)
     if not np.all(np.isfinite(a)):
         raise ModelFileError(f"array '{name}' contains NaN or infinite values")
@@ -95,11 +163,24 @@ def _require(meta: dict, key: str, kind, check=None):
 
 
 def decode(data: bytes):
-    """Bytes -> fitted TPHSMM, or ModelFileError naming what is wrong."""
-    from fathom.tphsmm.model import LAYOUTS, TPHSMM, _readonly
-
+    """Bytes -> fitted TPHSMM, or ModelFileError naming what is wrong (and nothing else)."""
     if not isinstance(data, (bytes, bytearray, memoryview)):
         raise ModelFileError(f"model data must be bytes, got {type(data).__name__}")
+    if len(data) > MAX_FILE_BYTES:
+        raise ModelFileError(f"model file of {len(data)} B is over the {MAX_FILE_BYTES} B bound")
+    try:
+        return _decode(data)
+    except ModelFileError:
+        raise
+    except (TypeError, ValueError, OverflowError, KeyError, AttributeError, IndexError, ZeroDivisionError,
+            FloatingPointError, MemoryError, RecursionError) as exc:
+        # a field of a type or size no check above names: still the one error type, saying where
+        raise ModelFileError(f"malformed model file ({type(exc).__name__}: {exc})") from None
+
+
+def _decode(data: bytes):
+    from fathom.tphsmm.model import LAYOUTS, TPHSMM, _readonly
+
     try:
         doc = msgpack.unpackb(bytes(data), raw=False, strict_map_key=True)
     except Exception as exc:  # msgpack raises several types for malformed input
@@ -114,17 +195,29 @@ def decode(data: bytes):
     if not isinstance(meta, dict) or not isinstance(arrays, dict):
         raise ModelFileError("model file needs 'metadata' and 'arrays' maps")
 
-    K = _require(meta, "n_states", int, lambda v: v >= 1)
-    P = _require(meta, "n_frames", int, lambda v: v >= 1)
-    D = _require(meta, "dim", int, lambda v: v >= 1)
+    K = _require(meta, "n_states", int, lambda v: 1 <= v <= MAX_STATES)
+    P = _require(meta, "n_frames", int, lambda v: 1 <= v <= MAX_FRAMES)
+    D = _require(meta, "dim", int, lambda v: 1 <= v <= MAX_DIM)
     layout = _require(meta, "layout", str, lambda v: v in LAYOUTS)
-    names = _require(meta, "frame_names", list, lambda v: len(v) == P and all(isinstance(n, str) for n in v))
-    task = _require(meta, "task", str)
+    names = _require(meta, "frame_names", list,
+                     lambda v: len(v) == P and all(isinstance(n, str) and 0 < len(n) <= 64 for n in v))
+    task = _require(meta, "task", str, lambda v: len(v) <= MAX_TEXT)
     hyper = _require(meta, "hyperparameters", dict)
-    d_max = _require(meta, "d_max", int, lambda v: v >= 1)
-    n_demos = _require(meta, "n_demos", int, lambda v: v >= 1)
-    dataset_hash = _require(meta, "dataset_hash", str)
+    _check_hyperparameters(hyper)
+    d_max = _require(meta, "d_max", int, lambda v: 1 <= v <= MAX_D_MAX)
+    if K * d_max > MAX_STATE_STEPS:
+        raise ModelFileError(f"n_states x d_max = {K * d_max} is over {MAX_STATE_STEPS} (the forward pass's width)")
+    n_demos = _require(meta, "n_demos", int, lambda v: 1 <= v <= MAX_DEMOS)
+    dataset_hash = _require(meta, "dataset_hash", str, lambda v: len(v) <= MAX_TEXT)
     blocks = meta.get("blocks")
+    if blocks is not None and not (isinstance(blocks, list) and 0 < len(blocks) <= D
+                                   and all(isinstance(b, int) and not isinstance(b, bool) and b >= 1 for b in blocks)
+                                   and sum(blocks) == D):
+        raise ModelFileError(f"metadata 'blocks' must be positive block sizes summing to dim {D}, got {blocks!r}")
+    for name, kind in (("n_iter", int), ("converged", bool)):
+        value = meta.get(name, kind())
+        if not isinstance(value, kind) or kind is int and (isinstance(value, bool) or not 0 <= value <= MAX_ITER):
+            raise ModelFileError(f"metadata '{name}' has an invalid value {value!r}")
     if layout == "pose" and D != 7:
         raise ModelFileError(f"layout 'pose' needs dim 7, the file says {D}")
 
@@ -154,6 +247,18 @@ def decode(data: bytes):
         quat_refs = _unpack_array("quat_refs", arrays["quat_refs"])
         if quat_refs.shape != (P, 4):
             raise ModelFileError(f"array 'quat_refs' has shape {quat_refs.shape}, expected {(P, 4)}")
+
+    if ll.ndim != 1 or len(ll) > MAX_ITER:
+        raise ModelFileError(f"array 'log_likelihood' must be one value per EM iteration, got shape {ll.shape}")
+    for name in ("means", "covariances"):
+        if np.any(np.abs(got[name]) > MAX_ABS_VALUE):
+            raise ModelFileError(f"array '{name}' has values beyond {MAX_ABS_VALUE:g}")
+    for name in ("transition_counts", "initial_counts"):
+        if np.any(got[name] > MAX_COUNT):
+            raise ModelFileError(f"array '{name}' has counts over {MAX_COUNT:g}")
+    _check_durations(got, d_max)
+    if quat_refs is not None and np.any(np.abs(np.linalg.norm(quat_refs, axis=1) - 1.0) > 1e-6):
+        raise ModelFileError("array 'quat_refs' must hold unit quaternions")
 
     priors = got["priors"]
     if np.any(priors < 0) or abs(priors.sum() - 1.0) > 1e-6:
