@@ -9,12 +9,16 @@ and every connection is an explicit endpoint.
 from __future__ import annotations
 
 import json
+import os
 import socket
 import time
 from collections.abc import Iterable
+from pathlib import Path
 from typing import Literal
 
 import zenoh
+
+from fathom.bus import access
 
 Mode = Literal["client", "router", "peer"]
 
@@ -25,8 +29,16 @@ def session_config(
     mode: Mode = "client",
     *,
     connect_timeout_ms: int | None = None,
+    credentials: str | Path | None = None,
+    user: str | None = None,
+    island: str | None = None,
 ) -> zenoh.Config:
-    """A Zenoh config with scouting off and only the given endpoints."""
+    """A Zenoh config with scouting off and only the given endpoints.
+
+    ``credentials`` (default env ``FATHOM_ZENOH_CREDENTIALS``), the deployment's dictionary of
+    users (:mod:`fathom.bus.access`): a router admits only those users (and, given its
+    ``island``, applies that island's access control); a client logs in as ``user`` (default
+    env ``FATHOM_ZENOH_USER``). Without credentials nothing is authenticated (tests, dev)."""
     connect = [connect] if isinstance(connect, str) else list(connect or [])
     listen = [listen] if isinstance(listen, str) else list(listen or [])
     if mode == "client" and not connect:
@@ -47,6 +59,20 @@ def session_config(
     cfg.insert_json5("scouting/delay", "0")
     if connect_timeout_ms is not None:
         cfg.insert_json5("connect/timeout_ms", json.dumps(connect_timeout_ms))
+    credentials = credentials or os.environ.get(access.ENV_CREDENTIALS) or None
+    if credentials is not None:
+        if mode == "router":
+            access.read_credentials(credentials)  # a clear error here rather than a silent open router
+            cfg.insert_json5("transport/auth/usrpwd/dictionary_file", json.dumps(str(credentials)))
+            if island is not None:
+                cfg.insert_json5("access_control", json.dumps(access.acl_config(island)))
+        else:
+            user = user or os.environ.get(access.ENV_USER)
+            if not user:
+                raise access.CredentialsError(f"Zenoh credentials given but no user: set ${access.ENV_USER}")
+            name, password = access.client_login(credentials, user)
+            cfg.insert_json5("transport/auth/usrpwd/user", json.dumps(name))
+            cfg.insert_json5("transport/auth/usrpwd/password", json.dumps(password))
     return cfg
 
 

@@ -9,6 +9,11 @@ def add_arguments(parser) -> None:
                         help="endpoint to listen on, e.g. tcp/127.0.0.1:7447 (repeatable)")
     parser.add_argument("--connect", action="append", default=None, metavar="ENDPOINT",
                         help="another router to connect to (same island only; repeatable)")
+    parser.add_argument("--island", choices=["onshore", "offshore"], default=None,
+                        help="the island this router serves: with credentials, its access control applies")
+    parser.add_argument("--credentials", default=None,
+                        help="the deployment's Zenoh users (user:password lines); else $FATHOM_ZENOH_CREDENTIALS. "
+                             "With them only those users may connect")
 
 
 def run(args) -> int:
@@ -17,4 +22,10 @@ def run(args) -> int:
     from fathom.services.router.service import serve
 
     logging.basicConfig(level=logging.INFO, format="%(asctime)s %(name)s %(levelname)s %(message)s")
-    return serve(args.listen, args.connect)
+    from fathom.bus.access import CredentialsError
+
+    try:
+        return serve(args.listen, args.connect, credentials=args.credentials, island=args.island)
+    except CredentialsError as exc:
+        print(f"fathom router: error: {exc}", file=__import__("sys").stderr)
+        return 2

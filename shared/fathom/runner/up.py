@@ -22,6 +22,7 @@ from pathlib import Path
 import numpy as np
 
 from fathom.bus import free_port, open_session
+from fathom.bus.access import ENV_CREDENTIALS, ENV_USER, write_credentials
 from fathom.bus.subscribe import sample_size
 from fathom.launch import Deployment, ServiceSpec
 from fathom.runner.result import ScenarioResult, bandwidth_by_mode, summarize_bandwidth
@@ -107,7 +108,8 @@ class Supervisor:
     one-shot judge). Cuts the link through its control API as the scenario schedules.
     """
 
-    def __init__(self, scenario: Scenario, onshore: str, offshore: str, key: bytes, progress=print):
+    def __init__(self, scenario: Scenario, onshore: str, offshore: str, key: bytes, progress=print, auth: dict | None = None):
+        self.auth = auth or {}  # Zenoh login (fathom.bus.access); env FATHOM_ZENOH_* when not given
         self.sc = scenario
         self.on, self.off, self.key = onshore, offshore, key
         self.progress = progress
@@ -122,8 +124,8 @@ class Supervisor:
         deadline = time.monotonic() + timeout_s
         while True:
             try:
-                self.onshore = self._stack.enter_context(open_session(self.on))
-                self.offshore = self._stack.enter_context(open_session(self.off))
+                self.onshore = self._stack.enter_context(open_session(self.on, **self.auth))
+                self.offshore = self._stack.enter_context(open_session(self.off, **self.auth))
                 break
             except ConnectionError:
                 if time.monotonic() > deadline:
@@ -271,15 +273,18 @@ def run_up(scenario: Scenario, *, runs_dir: Path = ROOT / "runs", registry_dir: 
     run = new_run_dir(sc, runs_dir)
     key_file = write_key_file(run / "link.key")
     key = key_file.read_text().strip().encode()
+    # Zenoh users of this deployment: the routers admit only them (fathom.bus.access)
+    credentials = write_credentials(run / "zenoh-users.txt")
     ports = {"onshore": free_port(), "offshore": free_port()}
     on, off = (f"tcp/127.0.0.1:{ports[i]}" for i in ("onshore", "offshore"))
     env = {"FATHOM_AUTH_KEY_FILE": str(key_file), "FATHOM_RUN_DIR": str(run), "MUJOCO_GL": "egl",
+           ENV_CREDENTIALS: str(credentials),
            # one Rerun recording for the run: every service's part shares id and start (fathom.telemetry)
            "FATHOM_RECORDING_ID": str(uuid.uuid4()), "FATHOM_RUN_START": repr(time.time())}
     direct = sc.operator.mode == "direct"
     specs = [
-        ServiceSpec("router-onshore", ["router", "--listen", on], ready_port=ports["onshore"]),
-        ServiceSpec("router-offshore", ["router", "--listen", off], ready_port=ports["offshore"]),
+        ServiceSpec("router-onshore", ["router", "--listen", on, "--island", "onshore"], ready_port=ports["onshore"]),
+        ServiceSpec("router-offshore", ["router", "--listen", off, "--island", "offshore"], ready_port=ports["offshore"]),
         ServiceSpec("registry", ["registry", "--router", on, "--store", str(registry_dir), "--seed-from", str(sc.path(sc.model))],
                     ready_line="fathom registry ready"),
         ServiceSpec("link", ["link", "--onshore", on, "--offshore", off, "--profile", str(sc.path(sc.link.profile)),
@@ -298,7 +303,9 @@ def run_up(scenario: Scenario, *, runs_dir: Path = ROOT / "runs", registry_dir: 
     stop = threading.Event()
     previous = {s: signal.signal(s, lambda *_: stop.set()) for s in (signal.SIGINT, signal.SIGTERM)}
     reason = "interrupted"
-    sup = Supervisor(sc, on, off, key, progress)
+    for spec in specs:  # each service logs in to its router as itself
+        spec.env[ENV_USER] = spec.name.split("-")[0] if spec.name.startswith("router") else spec.name
+    sup = Supervisor(sc, on, off, key, progress, auth={"credentials": credentials, "user": "watch"})
     sup._tel = Telemetry.open("supervisor", run, env["FATHOM_RECORDING_ID"], start_time=float(env["FATHOM_RUN_START"]))
     by_name = {spec.name: spec for spec in specs}
     try:
