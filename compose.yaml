@@ -12,8 +12,11 @@ x-fathom: &fathom
   build:
     context: .
   init: true
-  environment:
+  environment: &env
     FATHOM_AUTH_KEY_FILE: /data/keys/link.key
+    # the deployment's Zenoh users (docker/prepare.py): routers admit only them; each service
+    # logs in as FATHOM_ZENOH_USER (fathom.bus.access)
+    FATHOM_ZENOH_CREDENTIALS: /data/keys/zenoh-users.txt
     FATHOM_RUN_DIR: /data/run
     FATHOM_SCENARIO: ${FATHOM_SCENARIO:-mixed-geo}
     # One Rerun recording for the run (fathom.telemetry): every service's part shares the id
@@ -31,6 +34,12 @@ x-health: &health
   timeout: 15s
   retries: 60
   start_period: 5s
+
+# Supervision: a service that dies is restarted by Docker (its back-off doubles from 100 ms).
+# The routers, registry, link, arm and engine resume (docs/security.md); the operator and the
+# judge are the run itself. NOTE: `--exit-code-from watch` implies --abort-on-container-exit;
+# whether compose stops the run at a crash before the policy restarts it is to be verified.
+x-restart: &restart on-failure
 
 x-scenario: &scenario_exec ["python", "/opt/fathom/docker/scenario_exec.py"]
 
@@ -53,7 +62,9 @@ services:
 
   router-onshore:
     <<: *fathom
-    command: ["router", "--listen", "tcp/0.0.0.0:7447"]
+    command: ["router", "--listen", "tcp/0.0.0.0:7447", "--island", "onshore"]
+    environment: {<<: *env, FATHOM_ZENOH_USER: router}
+    restart: *restart
     networks: [onshore]
     healthcheck:
       <<: *health
@@ -61,7 +72,9 @@ services:
 
   router-offshore:
     <<: *fathom
-    command: ["router", "--listen", "tcp/0.0.0.0:7447"]
+    command: ["router", "--listen", "tcp/0.0.0.0:7447", "--island", "offshore"]
+    environment: {<<: *env, FATHOM_ZENOH_USER: router}
+    restart: *restart
     networks: [offshore]
     healthcheck:
       <<: *health
@@ -71,6 +84,8 @@ services:
     <<: *fathom
     entrypoint: *scenario_exec
     command: ["registry", "--router", "tcp/router-onshore:7447", "--store", "/data/registry"]
+    environment: {<<: *env, FATHOM_ZENOH_USER: registry}
+    restart: *restart
     networks: [onshore]
     volumes:
       - keys:/data/keys:ro
@@ -88,6 +103,8 @@ services:
     entrypoint: *scenario_exec
     command: ["link", "--onshore", "tcp/router-onshore:7447", "--offshore", "tcp/router-offshore:7447",
               "--run-dir", "/data/run", "--stats-file", "/data/run/link_stats.json"]
+    environment: {<<: *env, FATHOM_ZENOH_USER: link}
+    restart: *restart
     networks: [onshore, offshore]
     depends_on:
       prepare: {condition: service_healthy}
@@ -100,7 +117,10 @@ services:
   arm:
     <<: *fathom
     entrypoint: *scenario_exec
-    command: ["arm", "--router", "tcp/router-offshore:7447", "--stats-file", "/data/run/arm_stats.json"]
+    command: ["arm", "--router", "tcp/router-offshore:7447", "--stats-file", "/data/run/arm_stats.json",
+              "--state-file", "/data/run/arm_world.npz"]
+    environment: {<<: *env, FATHOM_ZENOH_USER: arm}
+    restart: *restart
     networks: [offshore]
     depends_on:
       prepare: {condition: service_healthy}
@@ -113,6 +133,8 @@ services:
     <<: *fathom
     entrypoint: *scenario_exec
     command: ["engine", "--router", "tcp/router-offshore:7447", "--cache-dir", "/data/cache"]
+    environment: {<<: *env, FATHOM_ZENOH_USER: engine}
+    restart: *restart
     networks: [offshore]
     volumes:
       - keys:/data/keys:ro
@@ -134,6 +156,7 @@ services:
     entrypoint: ["fathom"]
     command: ["watch", "${FATHOM_SCENARIO:-mixed-geo}", "--onshore", "tcp/router-onshore:7447",
               "--offshore", "tcp/router-offshore:7447", "--out", "/data/run"]
+    environment: {<<: *env, FATHOM_ZENOH_USER: watch}
     networks: [onshore, offshore]
     volumes: *volumes
     depends_on:
@@ -147,6 +170,7 @@ services:
     <<: *fathom
     entrypoint: *scenario_exec
     command: ["operator", "--router", "tcp/router-onshore:7447"]
+    environment: {<<: *env, FATHOM_ZENOH_USER: operator}
     networks: [onshore]
     depends_on:
       registry: {condition: service_healthy}

@@ -4,6 +4,8 @@
 
 - Key: kept if the key volume has one, else a new random one (fathom.wire.auth.write_key_file,
   owner-only). It lives in a volume, never in the checkout.
+- Zenoh users (``zenoh-users.txt`` beside the key): kept, else new random passwords for every
+  service (fathom.bus.access.write_credentials); the routers admit only these users.
 - Run folder: what an earlier `up` left in it (result, accounting, recording parts and the run's
   start instant) moves to ``previous-<UTC stamp>/`` in the same volume, so this run's recording
   is not merged with the last one's and nothing earlier is lost.
@@ -27,6 +29,15 @@ def ensure_key(folder: Path) -> str:
         load_key(path)  # an existing key must still be a valid one: fail here, clearly, not later
         return f"kept the existing key in {path}"
     return f"new key in {write_key_file(path)}"
+
+
+def ensure_credentials(folder: Path) -> str:
+    from fathom.bus.access import write_credentials
+
+    path = folder / "zenoh-users.txt"
+    existed = path.exists()
+    write_credentials(path)  # an existing file must still be valid: fails clearly otherwise
+    return f"{'kept the existing' if existed else 'new'} Zenoh users in {path}"
 
 
 def archive_run(run: Path, now: datetime | None = None) -> Path | None:
@@ -53,6 +64,7 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     try:
         print(f"fathom prepare: {ensure_key(args.keys)}", flush=True)
+        print(f"fathom prepare: {ensure_credentials(args.keys)}", flush=True)
         args.run.mkdir(parents=True, exist_ok=True)
         moved = archive_run(args.run)
     except (ValueError, OSError) as exc:

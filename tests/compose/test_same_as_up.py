@@ -16,7 +16,7 @@ from fathom.scenario import SCENARIO_DIR, load_scenario
 SCENARIOS = sorted(p.stem for p in SCENARIO_DIR.glob("*.yaml"))
 # Flags whose values differ by deployment on purpose: endpoints, paths in the run folder or
 # volumes, and how the operator is handed its scenario (a dumped file vs the name).
-PLACE = {"router", "onshore", "offshore", "listen", "run_dir", "stats_file", "store_dir", "cache_dir", "scenario"}
+PLACE = {"router", "onshore", "offshore", "listen", "run_dir", "stats_file", "store_dir", "cache_dir", "scenario", "state_file"}
 
 
 class _Recorder:
@@ -88,7 +88,8 @@ def test_compose_gives_every_service_what_up_gives(scenario, compose_doc, tmp_pa
         for dest, value in theirs.items():
             if dest not in PLACE:
                 assert ours[dest] == value, f"{name} --{dest}: compose {ours[dest]!r}, fathom up {value!r}"
-        assert spec.env == {k: extra_env.get(k) for k in spec.env}, name
+        own_env = {**svc.get("environment", {}), **extra_env}  # the container's own, then the scenario's
+        assert spec.env == {k: own_env.get(k) for k in spec.env}, name
     # the settings every process gets: same names (values are per run / per container)
     common = set(services["arm"]["environment"]) | {"MUJOCO_GL"}
     assert set(env) <= common, f"fathom up sets {sorted(set(env) - common)} that compose does not"
