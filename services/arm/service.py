@@ -238,7 +238,8 @@ class ArmService:
                 )
         if self._camera is not None:
             self.counts["camera"] = self._camera.published
-        return {**self.stats.summary(), **self.counts, "sim_time_s": self.core.sim_time}
+        return {**self.stats.summary(), **self.counts, "targets_oversize": self._inbox.oversize,
+                "targets_overflow": self._inbox.overflow, "resumed": self.resumed, "sim_time_s": self.core.sim_time}
 
 
 def _raise_priority(priority: int) -> None:

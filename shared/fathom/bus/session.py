@@ -19,8 +19,10 @@ from typing import Literal
 import zenoh
 
 from fathom.bus import access
+from fathom.wire import keys
 
 Mode = Literal["client", "router", "peer"]
+MAX_MESSAGE_BYTES = keys.MAX_BYTES_DEFAULT + 64 * 1024  # the largest key bound plus headers
 
 
 def session_config(
@@ -59,6 +61,10 @@ def session_config(
     cfg.insert_json5("scouting/delay", "0")
     if connect_timeout_ms is not None:
         cfg.insert_json5("connect/timeout_ms", json.dumps(connect_timeout_ms))
+    # Nothing on any key is larger than its bound (fathom.wire.keys.MAX_BYTES): a larger message
+    # is dropped by Zenoh's transport while reassembling it, routers included, before any of it
+    # reaches Python (the default would reassemble up to 1 GiB).
+    cfg.insert_json5("transport/link/rx/max_message_size", json.dumps(MAX_MESSAGE_BYTES))
     credentials = credentials or os.environ.get(access.ENV_CREDENTIALS) or None
     if credentials is not None:
         if mode == "router":

@@ -7,7 +7,7 @@ import json
 import sys
 
 NAME = "bench"
-HELP = "run a benchmark and print its figures: core, link, arm, engine, registry, telemetry, sim"
+HELP = "run a benchmark and print its figures: core, link, arm, engine, registry, telemetry, sim, security, chaos"
 
 # area -> (module, function)
 AREAS = {
@@ -18,12 +18,15 @@ AREAS = {
     "registry": ("fathom.services.registry.bench", "bench_registry"),
     "telemetry": ("fathom.telemetry.bench", "bench_telemetry"),
     "sim": ("fathom.runner.bench", "bench_sim"),
+    "security": ("fathom.runner.attack", "bench_security"),  # forged/replayed/oversized/flood/rogue router
+    "chaos": ("fathom.runner.chaos", "bench_chaos"),  # kill -9 each service mid-task (real processes)
 }
 
 
 def add_arguments(p):
     p.add_argument("area", choices=sorted(AREAS), help="what to benchmark")
     p.add_argument("--json", action="store_true", help="print one JSON object only")
+    p.add_argument("--n", type=int, default=None, help="security: forged messages (10 000); chaos: kills per service (20)")
 
 
 def run(args) -> int:
@@ -34,6 +37,8 @@ def run(args) -> int:
         print(f"fathom bench {args.area}: not available ({exc})", file=sys.stderr)
         return 2
     kwargs = {}
+    if args.n is not None and "n" in func.__code__.co_varnames:
+        kwargs["n"] = args.n
     if "progress" in func.__code__.co_varnames:
         kwargs["progress"] = lambda msg: print(f"[bench {args.area}] {msg} ...", file=sys.stderr, flush=True)
     result = func(**kwargs)

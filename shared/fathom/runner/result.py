@@ -27,6 +27,7 @@ class ScenarioResult:
     bandwidth: dict = field(default_factory=dict)  # per direction: bytes, messages, kbit/s mean
     bandwidth_by_mode: dict = field(default_factory=dict)  # per engine mode: seconds, kbit/s per direction
     restarts: list = field(default_factory=list)  # fathom up's supervision: {service, exited_at, exit_code, restarted_at, attempt}
+    hold_speed_max_m_s: float | None = None  # the tool's fastest speed while a service was down
     wall_s: float = 0.0
     sim_s: float = 0.0
     seed: int = 0

@@ -60,6 +60,10 @@ class _Watch:
         self.modes: list[tuple[float, str, str]] = []
         self.operator_start: float | None = None
         self.done_at: float | None = None
+        # while a service is down (from its exit + 0.5 s to 1 s after its restart): the tool's
+        # fastest speed, which should be a hold's (<= 5 cm/s)
+        self.hold_from, self.hold_until = float("inf"), float("-inf")
+        self.hold_speed_max: float | None = None
 
     def _authentic(self, sample) -> bytes | None:
         """The payload of an authentic sample within its key's size bound, else None."""
@@ -79,6 +83,9 @@ class _Watch:
         now = time.monotonic()
         with self.lock:
             self.arm = msg
+            if self.hold_from <= now <= self.hold_until:  # a service is down: the arm should hold
+                speed = float(np.linalg.norm(msg.tool_twist[:3]))
+                self.hold_speed_max = max(self.hold_speed_max or 0.0, speed)
             if msg.grasped and self.grasp is None:
                 self.grasp = (now, np.asarray(msg.tool_pose))
 
@@ -171,6 +178,8 @@ class Supervisor:
                 if due is None:
                     break
                 self.progress(f"[up] {name} exited (code {code}): restarting in {due - now:.1f} s")
+                with watch.lock:
+                    watch.hold_from, watch.hold_until = now + 0.5, float("inf")
                 self._tel.text("supervisor/restarts", f"{name} exited with code {code}; restart in {due - now:.1f} s", level="WARN")
             if policy.gave_up:
                 reason = f"service kept failing: {', '.join(policy.gave_up)} (exited {policy.max_restarts} times)"
@@ -179,6 +188,8 @@ class Supervisor:
                 try:
                     restart(name)
                     self.progress(f"[up] {name} restarted")
+                    with watch.lock:
+                        watch.hold_until = now + 1.0
                     self._tel.text("supervisor/restarts", f"{name} restarted", level="WARN")
                 except Exception as exc:  # could not even start: counts as another exit
                     self.progress(f"[up] {name} restart failed: {exc}")
@@ -236,6 +247,7 @@ class Supervisor:
         result.runner = runner
         t0 = self.watch.operator_start or 0.0
         result.restarts = [r.as_dict(t0) for r in self.restarts]
+        result.hold_speed_max_m_s = self.watch.hold_speed_max
         result.write(Path(out_dir) / "result.json")
         if stats_file is not None and stats_file.exists():
             from fathom.services.link.report import bandwidth_report
