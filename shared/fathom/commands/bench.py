@@ -7,7 +7,7 @@ import json
 import sys
 
 NAME = "bench"
-HELP = "run a benchmark and print its figures: core, link, arm, engine, registry, telemetry, sim, security, chaos"
+HELP = "run a benchmark and print its figures: core, link, arm, engine, registry, telemetry, sim, security, chaos, memory"
 
 # area -> (module, function)
 AREAS = {
@@ -20,6 +20,7 @@ AREAS = {
     "sim": ("fathom.runner.bench", "bench_sim"),
     "security": ("fathom.runner.attack", "bench_security"),  # forged/replayed/oversized/flood/rogue router
     "chaos": ("fathom.runner.chaos", "bench_chaos"),  # kill -9 each service mid-task (real processes)
+    "memory": ("fathom.runner.memory", "bench_memory"),  # every service's RSS over a 10-minute run
 }
 
 

@@ -1,0 +1,60 @@
+"""``fathom bench memory``: every service's resident memory over a long real run.
+
+One ``fathom up`` deployment of mixed-geo whose judge never calls it done (the valve's
+success angle set out of reach), so after the task the system runs on in its steady state for
+``duration_s``: the operator streaming at 50 Hz, the link forwarding and shaping, the engine
+holding with the task done (where its unlocated samples used to pile up), the arm's 1 kHz
+loop, both routers and the registry. Each process's RSS is sampled every 10 s; the figure is
+its growth from the first sample after ``warmup_s`` to the last.
+"""
+
+from __future__ import annotations
+
+import tempfile
+import threading
+import time
+from pathlib import Path
+
+import psutil
+
+
+def _sample(runs: Path, stop: threading.Event, samples: dict, period_s: float) -> None:
+    t0 = time.monotonic()
+    while not stop.wait(period_s):
+        for p in psutil.process_iter(["cmdline", "memory_info"]):
+            cmd = p.info["cmdline"] or []
+            if "fathom" not in cmd or not any(str(runs) in a for a in cmd):
+                continue
+            name = cmd[cmd.index("fathom") + 1]
+            if name == "router":
+                name = "router-" + cmd[cmd.index("--island") + 1]
+            samples.setdefault(name, []).append((time.monotonic() - t0, p.info["memory_info"].rss))
+
+
+def bench_memory(duration_s: float = 600.0, warmup_s: float = 60.0, progress=None) -> dict:
+    from fathom.runner.up import run_up
+    from fathom.scenario import load_scenario
+
+    sc = load_scenario("mixed-geo")
+    sc = sc.model_copy(update={"time_limit_s": duration_s, "success": sc.success.model_copy(update={"turn_deg": 1e6})})
+    samples: dict = {}
+    stop = threading.Event()
+    with tempfile.TemporaryDirectory(prefix="fathom-memory-") as tmp:
+        runs = Path(tmp) / "runs"
+        sampler = threading.Thread(target=_sample, args=(runs, stop, samples, 10.0), daemon=True)
+        sampler.start()
+        if progress:
+            progress(f"mixed-geo held for {duration_s:g} s")
+        try:
+            run_up(sc, runs_dir=runs, registry_dir=Path(tmp) / "registry", progress=lambda *_: None)
+        finally:
+            stop.set()
+            sampler.join(15)
+    out = {}
+    for name, rows in sorted(samples.items()):
+        steady = [rss for t, rss in rows if t >= warmup_s]
+        if len(steady) >= 2:
+            out[f"{name}_growth_kB"] = round((steady[-1] - steady[0]) / 1024)
+            out[f"{name}_rss_MB"] = round(steady[-1] / 2**20, 1)
+    out["duration_s"], out["warmup_s"] = duration_s, warmup_s
+    return out
