@@ -42,7 +42,7 @@ class RegistryClient:
         self.timeout = float(timeout)
         self.clock = clock
         self.signer = Signer(key)
-        self.verifier = Verifier(key, max_age_s=max_age_s)
+        self.verifier = Verifier(key, max_age_s=max_age_s, not_before=clock())  # no replies from before this client
         self._auth_lock = threading.Lock()  # Signer/Verifier keep counters: one thread at a time
 
     def _query(self, key: str, request: wire.RegistryMessage, timeout: float | None) -> bytes:

@@ -108,6 +108,10 @@ class _Watch:
             self.operator_start = time.monotonic()
 
 
+# the services whose death leaves the arm holding (the others' leave the engine driving it)
+HOLDS_WHILE_DOWN = ("engine", "arm")
+
+
 class Supervisor:
     """Watches a running deployment through both islands and judges the scenario.
 
@@ -169,7 +173,7 @@ class Supervisor:
             now = time.monotonic()
             gone = dead()
             if gone and restart is None:
-                reason = f"service exited: {', '.join(gone)}"
+                reason = f"service exited: {', '.join(g[0] if isinstance(g, tuple) else g for g in gone)}"
                 break
             for name, code in gone:
                 if name in policy._pending:
@@ -178,8 +182,9 @@ class Supervisor:
                 if due is None:
                     break
                 self.progress(f"[up] {name} exited (code {code}): restarting in {due - now:.1f} s")
-                with watch.lock:
-                    watch.hold_from, watch.hold_until = now + 0.5, float("inf")
+                if name in HOLDS_WHILE_DOWN:
+                    with watch.lock:
+                        watch.hold_from, watch.hold_until = now + 0.5, float("inf")
                 self._tel.text("supervisor/restarts", f"{name} exited with code {code}; restart in {due - now:.1f} s", level="WARN")
             if policy.gave_up:
                 reason = f"service kept failing: {', '.join(policy.gave_up)} (exited {policy.max_restarts} times)"
@@ -188,8 +193,9 @@ class Supervisor:
                 try:
                     restart(name)
                     self.progress(f"[up] {name} restarted")
-                    with watch.lock:
-                        watch.hold_until = now + 1.0
+                    if name in HOLDS_WHILE_DOWN:
+                        with watch.lock:
+                            watch.hold_until = now + 1.0
                     self._tel.text("supervisor/restarts", f"{name} restarted", level="WARN")
                 except Exception as exc:  # could not even start: counts as another exit
                     self.progress(f"[up] {name} restart failed: {exc}")
