@@ -112,6 +112,11 @@ def open_session(
     raise ConnectionError(f"cannot open Zenoh {mode} session ({', '.join(endpoints)}): {error}")
 
 
+def blocking_publisher(session: zenoh.Session, key_expr: str):
+    """A publisher whose puts wait for room instead of being dropped (tests, benchmarks)."""
+    return session.declare_publisher(key_expr, congestion_control=zenoh.CongestionControl.BLOCK)
+
+
 def free_port(host: str = "127.0.0.1") -> int:
     """A TCP port that was free a moment ago (for tests and ``fathom up`` on loopback)."""
     with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:

@@ -26,7 +26,8 @@ from pathlib import Path
 import numpy as np
 
 from fathom.bus import free_port, open_session, subscribe
-from fathom.bus.access import ENV_CREDENTIALS, ENV_USER, write_credentials
+from fathom.bus.session import blocking_publisher
+from fathom.bus.access import ENV_CREDENTIALS, write_credentials
 from fathom.wire import keys
 from fathom.wire.auth import Signer, write_key_file
 from fathom.wire.codec import decode, encode
@@ -129,10 +130,8 @@ def forged_targets(work: Path, n: int = 10_000, seed: int = 0, progress=None) ->
                          env, work / "arm.log")
 
         history: list = []
-        import zenoh
-
-        # BLOCK: every attack message reaches the arm (a dropped one would count as refused by nobody)
-        pub = s.declare_publisher(keys.ARM_TARGET, congestion_control=zenoh.CongestionControl.BLOCK)
+        # blocking: every attack message reaches the arm (a dropped one would be refused by nobody)
+        pub = blocking_publisher(s, keys.ARM_TARGET)
         with arm(work / "arm1.json") as p:
             if not _wait(lambda: states.queue.qsize() > 0, 60):
                 raise RuntimeError("the arm never published its state")
