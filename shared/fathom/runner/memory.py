@@ -18,20 +18,30 @@ from pathlib import Path
 import psutil
 
 
-def _sample(runs: Path, stop: threading.Event, samples: dict, period_s: float) -> None:
+def _sample(stop: threading.Event, samples: dict, period_s: float) -> None:
     t0 = time.monotonic()
+    me = psutil.Process()
     while not stop.wait(period_s):
-        for p in psutil.process_iter(["cmdline", "memory_info"]):
-            cmd = p.info["cmdline"] or []
-            if "fathom" not in cmd or not any(str(runs) in a for a in cmd):
+        for p in me.children(recursive=True):  # the deployment's processes
+            try:
+                cmd, rss = p.cmdline(), p.memory_info().rss
+            except psutil.Error:
+                continue
+            if "fathom" not in cmd:
                 continue
             name = cmd[cmd.index("fathom") + 1]
-            if name == "router":
+            if name == "router" and "--island" in cmd:
                 name = "router-" + cmd[cmd.index("--island") + 1]
-            samples.setdefault(name, []).append((time.monotonic() - t0, p.info["memory_info"].rss))
+            samples.setdefault(name, []).append((time.monotonic() - t0, rss))
 
 
-def bench_memory(duration_s: float = 600.0, warmup_s: float = 60.0, progress=None) -> dict:
+def bench_memory(duration_s: float = 600.0, warmup_s: float = 60.0, progress=None, telemetry: bool = True) -> dict:
+    """``telemetry=False``: the services record nothing (env FATHOM_TELEMETRY=off), to tell the
+    recording's share of the growth from the services' own."""
+    import os
+
+    if not telemetry:
+        os.environ["FATHOM_TELEMETRY"] = "off"
     from fathom.runner.up import run_up
     from fathom.scenario import load_scenario
 
@@ -41,7 +51,7 @@ def bench_memory(duration_s: float = 600.0, warmup_s: float = 60.0, progress=Non
     stop = threading.Event()
     with tempfile.TemporaryDirectory(prefix="fathom-memory-") as tmp:
         runs = Path(tmp) / "runs"
-        sampler = threading.Thread(target=_sample, args=(runs, stop, samples, 10.0), daemon=True)
+        sampler = threading.Thread(target=_sample, args=(stop, samples, 10.0), daemon=True)
         sampler.start()
         if progress:
             progress(f"mixed-geo held for {duration_s:g} s")

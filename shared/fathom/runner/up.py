@@ -128,6 +128,7 @@ class Supervisor:
         self.link_stats: dict = {}
         self.restarts: list = []
         self._tel = NullTelemetry()  # the supervisor's part of the run's recording (restarts)
+        self._open_tel = None  # opens it, at the first restart
         self._stack = contextlib.ExitStack()
         self.onshore = self.offshore = None
 
@@ -182,6 +183,8 @@ class Supervisor:
                 if due is None:
                     break
                 self.progress(f"[up] {name} exited (code {code}): restarting in {due - now:.1f} s")
+                if self._open_tel is not None and not self._tel.enabled:
+                    self._tel, self._open_tel = self._open_tel(), None
                 if name in HOLDS_WHILE_DOWN:
                     with watch.lock:
                         watch.hold_from, watch.hold_until = now + 0.5, float("inf")
@@ -324,7 +327,8 @@ def run_up(scenario: Scenario, *, runs_dir: Path = ROOT / "runs", registry_dir: 
     for spec in specs:  # each service logs in to its router as itself
         spec.env[ENV_USER] = spec.name.split("-")[0] if spec.name.startswith("router") else spec.name
     sup = Supervisor(sc, on, off, key, progress, auth={"credentials": credentials, "user": "watch"})
-    sup._tel = Telemetry.open("supervisor", run, env["FATHOM_RECORDING_ID"], start_time=float(env["FATHOM_RUN_START"]))
+    # the supervisor's part of the recording opens at the first restart (none in a calm run)
+    sup._open_tel = lambda: Telemetry.open("supervisor", run, env["FATHOM_RECORDING_ID"], start_time=float(env["FATHOM_RUN_START"]))
     by_name = {spec.name: spec for spec in specs}
     try:
         with Deployment(run, env) as dep, sup:
