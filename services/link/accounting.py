@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 PARTS = ("payload", "attachment", "key", "overhead")
-_SAMPLES = 20_000  # recent delay samples kept per key for quantiles
+_SAMPLES = 4096  # recent delay samples kept per key for quantiles (~80 s of the 50 Hz stream: a long run's memory stays flat)
 
 
 @dataclass

@@ -26,9 +26,9 @@ def test_unauthenticated_flood_does_not_displace_the_operator_stream(tmp_path):
 
 
 def test_ten_megabyte_messages_do_not_reach_the_loop(tmp_path):
-    """Zenoh's transport drops them (max_message_size), so nothing of them reaches the arm's
-    process, and the arm's session stays up: genuine targets after them are taken. (Loop
-    lateness with and without them is a timing figure: ``fathom bench security`` prints it.)"""
+    """Refused by length before any copy (in Zenoh's reassembly or the arm's callback): none is
+    decoded or verified, and the arm's session stays up: genuine targets after them are taken.
+    (Loop lateness with and without them is a timing figure: ``fathom bench security``.)"""
     f = attack.oversized_targets(tmp_path, n=6, duration_s=5.0, genuine_after=50)
     seen = f["attack_targets_seen"]
     assert f["attack_steps"] == 5000

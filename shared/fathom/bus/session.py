@@ -61,9 +61,9 @@ def session_config(
     cfg.insert_json5("scouting/delay", "0")
     if connect_timeout_ms is not None:
         cfg.insert_json5("connect/timeout_ms", json.dumps(connect_timeout_ms))
-    # Nothing on any key is larger than its bound (fathom.wire.keys.MAX_BYTES): a larger message
-    # is dropped by Zenoh's transport while reassembling it, routers included, before any of it
-    # reaches Python (the default would reassemble up to 1 GiB).
+    # Nothing on any key is larger than its bound (fathom.wire.keys.MAX_BYTES): Zenoh's
+    # reassembly bound just above the largest (the default is 1 GiB). Measured, some larger
+    # messages still reach the callbacks, which refuse them by length (fathom.bus.subscribe).
     cfg.insert_json5("transport/link/rx/max_message_size", json.dumps(MAX_MESSAGE_BYTES))
     credentials = credentials or os.environ.get(access.ENV_CREDENTIALS) or None
     if credentials is not None:
