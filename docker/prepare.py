@@ -5,6 +5,8 @@ service; at the stop, the run's recording put together from the services' parts.
 
 - Key: kept if the key volume has one, else a new random one (fathom.wire.auth.write_key_file,
   owner-only). It lives in a volume, never in the checkout.
+- Zenoh users (``zenoh-users.txt`` beside the key): kept, else new random passwords for every
+  service (fathom.bus.access.write_credentials); the routers admit only these users.
 - Run folder: the services write this run into ``<runs>/current`` (FATHOM_RUN_DIR). What an
   earlier ``up`` left there moves to ``<runs>/previous-<UTC stamp>`` first, so this run's
   recording is not merged with the last one's; only the newest ``--keep`` of those are kept.
@@ -39,6 +41,15 @@ def ensure_key(folder: Path) -> str:
         load_key(path)  # an existing key must still be a valid one: fail here, clearly, not later
         return f"kept the existing key in {path}"
     return f"new key in {write_key_file(path)}"
+
+
+def ensure_credentials(folder: Path) -> str:
+    from fathom.bus.access import write_credentials
+
+    path = folder / "zenoh-users.txt"
+    existed = path.exists()
+    write_credentials(path)  # an existing file must still be valid: fails clearly otherwise
+    return f"{'kept the existing' if existed else 'new'} Zenoh users in {path}"
 
 
 def archive_run(runs: Path, now: datetime | None = None, keep: int = 5) -> tuple[Path | None, list[Path]]:
@@ -145,6 +156,7 @@ def main(argv: list[str] | None = None) -> int:
         parser.error("--keep must be 0 or more")
     try:
         print(f"fathom prepare: {ensure_key(args.keys)}", flush=True)
+        print(f"fathom prepare: {ensure_credentials(args.keys)}", flush=True)
         args.runs.mkdir(parents=True, exist_ok=True)
         moved, removed = archive_run(args.runs, keep=args.keep)
     except (ValueError, OSError) as exc:

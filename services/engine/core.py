@@ -105,6 +105,19 @@ class EngineCore:
         if model is not None:
             self.set_model(model)
 
+    # ------------------------------------------------------------------ restart
+    def resume(self, now: float, mode: str, reason: str) -> None:
+        """Take up the mode a previous process of this engine was in (its last recorded mode):
+        MIXED waits for the operator as before (a link loss then goes autonomous as usual);
+        AUTONOMOUS on a lost link resumes the autonomy, which first locates the robot in the
+        task from its observed motion (the forward variable) and plans from where it is."""
+        if mode == MIXED:
+            self.mode, self.reason = MIXED, "resumed after a restart"
+        elif mode == AUTONOMOUS:
+            self._auto = _Autonomy(reason="operator" if reason == "requested by the operator" else "link_lost")
+            self.mode, self.reason = HOLD, "resuming autonomy after a restart"
+        self.timeline.append((now, self.mode, self.reason))
+
     # ------------------------------------------------------------------ inputs
     def set_model(self, model: TPHSMM) -> None:
         if model.layout_ != "pose":
@@ -156,6 +169,11 @@ class EngineCore:
             self._history.append((msg.stamp, pose))
             if self._locator is not None:
                 self._unlocated.append(pose)
+                if len(self._unlocated) > self.config.history_s / dt + 1:
+                    # nobody asked where the robot is for a whole history_s (HOLD): the next
+                    # ask restarts the locator on the history anyway, so keep nothing here
+                    self._locator = None
+                    self._unlocated.clear()
         while self._history and msg.stamp - self._history[0][0] > self.config.history_s:
             self._history.popleft()
 

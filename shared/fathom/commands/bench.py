@@ -8,7 +8,7 @@ import sys
 from pathlib import Path
 
 NAME = "bench"
-HELP = "run a benchmark and print its figures: core, generalize, link, arm, engine, registry, telemetry, sim, console"
+HELP = "run a benchmark and print its figures: core, generalize, link, arm, engine, registry, telemetry, sim, console, security, chaos, memory"
 
 # area -> (module, function)
 AREAS = {
@@ -21,6 +21,9 @@ AREAS = {
     "telemetry": ("fathom.telemetry.bench", "bench_telemetry"),
     "sim": ("fathom.runner.bench", "bench_sim"),
     "console": ("fathom.services.console.bench", "bench_console"),
+    "security": ("fathom.runner.attack", "bench_security"),  # forged/replayed/oversized/flood/rogue router
+    "chaos": ("fathom.runner.chaos", "bench_chaos"),  # kill -9 each service mid-task (real processes)
+    "memory": ("fathom.runner.memory", "bench_memory"),  # every service's RSS over a 10-minute run
 }
 
 
@@ -29,6 +32,7 @@ def add_arguments(p):
     p.add_argument("--json", action="store_true", help="print one JSON object only")
     p.add_argument("--quick", action="store_true", help="a smaller run, where the benchmark has one (generalize)")
     p.add_argument("--out", type=Path, default=None, help="folder for the benchmark's plots, where it draws some (generalize)")
+    p.add_argument("--n", type=int, default=None, help="security: forged messages (10 000); chaos: kills per service (20)")
 
 
 def run(args) -> int:
@@ -39,6 +43,8 @@ def run(args) -> int:
         print(f"fathom bench {args.area}: not available ({exc})", file=sys.stderr)
         return 2
     kwargs = {}
+    if args.n is not None and "n" in func.__code__.co_varnames:
+        kwargs["n"] = args.n
     if "progress" in func.__code__.co_varnames:
         kwargs["progress"] = lambda msg: print(f"[bench {args.area}] {msg} ...", file=sys.stderr, flush=True)
     for name in ("quick", "out"):

@@ -29,6 +29,8 @@ class ScenarioResult:
     # the arm's 1 kHz loop (up/compose): steps, late_steps (ended after the next tick, skipped
     # ticks included), late_fraction, max_late_ms, step_us_p99, step_us_max, priority
     arm_loop: dict = field(default_factory=dict)
+    restarts: list = field(default_factory=list)  # fathom up's supervision: {service, exited_at, exit_code, restarted_at, attempt}
+    hold_speed_max_m_s: float | None = None  # the tool's fastest speed while a service was down
     wall_s: float = 0.0
     sim_s: float = 0.0
     seed: int = 0

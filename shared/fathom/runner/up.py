@@ -22,8 +22,12 @@ from pathlib import Path
 import numpy as np
 
 from fathom.bus import free_port, open_session
+from fathom.bus.access import ENV_CREDENTIALS, ENV_USER, write_credentials
+from fathom.bus.subscribe import sample_size
 from fathom.launch import Deployment, ServiceSpec
 from fathom.runner.result import ScenarioResult, bandwidth_by_mode, summarize_bandwidth
+from fathom.runner.supervise import RestartPolicy
+from fathom.telemetry import NullTelemetry, Telemetry
 from fathom.scenario import ROOT, Scenario
 from fathom.services.arm import scene
 from fathom.tphsmm import quaternion as quat
@@ -48,7 +52,7 @@ class _Watch:
     """What the supervisor sees: arm states offshore, engine status and operator start onshore."""
 
     def __init__(self, key: bytes):
-        self.verifier = Verifier(key)
+        self.verifier = Verifier(key, not_before=time.time())
         self.lock = threading.Lock()
         self.arm: ArmState | None = None
         self.grasp: tuple[float, np.ndarray] | None = None
@@ -56,27 +60,49 @@ class _Watch:
         self.modes: list[tuple[float, str, str]] = []
         self.operator_start: float | None = None
         self.done_at: float | None = None
+        # while a service is down (from its exit + 0.5 s to 1 s after its restart): the tool's
+        # fastest speed, which should be a hold's (<= 5 cm/s)
+        self.hold_from, self.hold_until = float("inf"), float("-inf")
+        self.hold_speed_max: float | None = None
         self.loop: ArmLoopTiming | None = None  # the arm loop's timing, latest (1 Hz)
         self.last_seen: dict[str, float] = {}  # service -> when its stream was last heard
 
+    def _authentic(self, sample) -> bytes | None:
+        """The payload of an authentic sample within its key's size bound, else None."""
+        if sample_size(sample) > keys.max_bytes(str(sample.key_expr)):
+            return None
+        att = sample.attachment
+        payload = sample.payload.to_bytes()
+        with self.lock:  # the Verifier's windows: one callback at a time
+            ok = self.verifier.verify(str(sample.key_expr), payload, None if att is None else att.to_bytes(), time.time())
+        return payload if ok else None
+
     def on_loop(self, sample) -> None:
-        msg = decode(sample.payload.to_bytes(), ArmLoopTiming)
+        payload = self._authentic(sample)
+        if payload is None:
+            return
+        msg = decode(payload, ArmLoopTiming)
         with self.lock:
             self.loop = msg
 
     def on_arm(self, sample) -> None:
-        msg = decode(sample.payload.to_bytes(), ArmState)
+        payload = self._authentic(sample)  # an unsigned ArmState must not end the task
+        if payload is None:
+            return
+        msg = decode(payload, ArmState)
         now = time.monotonic()
         with self.lock:
             self.last_seen["arm"] = now
             self.arm = msg
+            if self.hold_from <= now <= self.hold_until:  # a service is down: the arm should hold
+                speed = float(np.linalg.norm(msg.tool_twist[:3]))
+                self.hold_speed_max = max(self.hold_speed_max or 0.0, speed)
             if msg.grasped and self.grasp is None:
                 self.grasp = (now, np.asarray(msg.tool_pose))
 
     def on_status(self, sample) -> None:
-        att = sample.attachment
-        payload = sample.payload.to_bytes()
-        if not self.verifier.verify(str(sample.key_expr), payload, None if att is None else att.to_bytes(), time.time()):
+        payload = self._authentic(sample)
+        if payload is None:
             return
         msg = decode(payload, EngineStatus)
         with self.lock:
@@ -88,8 +114,15 @@ class _Watch:
     def on_operator(self, sample) -> None:
         self.last_seen["operator"] = time.monotonic()
         if self.operator_start is None:
-            decode(sample.payload.to_bytes(), OperatorState)
+            payload = self._authentic(sample)
+            if payload is None:
+                return
+            decode(payload, OperatorState)
             self.operator_start = time.monotonic()
+
+
+# the services whose death leaves the arm holding (the others' leave the engine driving it)
+HOLDS_WHILE_DOWN = ("engine", "arm")
 
 
 class Supervisor:
@@ -99,13 +132,18 @@ class Supervisor:
     one-shot judge). Cuts the link through its control API as the scenario schedules.
     """
 
-    def __init__(self, scenario: Scenario, onshore: str, offshore: str, key: bytes, progress=print, time_limit: bool = True):
+    def __init__(self, scenario: Scenario, onshore: str, offshore: str, key: bytes, progress=print, time_limit: bool = True,
+                 auth: dict | None = None):
+        self.auth = auth or {}  # Zenoh login (fathom.bus.access); env FATHOM_ZENOH_* when not given
         self.sc = scenario
         self.time_limit = time_limit  # False with a person at the console: no deadline
         self.on, self.off, self.key = onshore, offshore, key
         self.progress = progress
         self.watch = _Watch(key)
         self.link_stats: dict = {}
+        self.restarts: list = []
+        self._tel = NullTelemetry()  # the supervisor's part of the run's recording (restarts)
+        self._open_tel = None  # opens it, at the first restart
         self._stack = contextlib.ExitStack()
         self.onshore = self.offshore = None
 
@@ -113,8 +151,8 @@ class Supervisor:
         deadline = time.monotonic() + timeout_s
         while True:
             try:
-                self.onshore = self._stack.enter_context(open_session(self.on))
-                self.offshore = self._stack.enter_context(open_session(self.off))
+                self.onshore = self._stack.enter_context(open_session(self.on, **self.auth))
+                self.offshore = self._stack.enter_context(open_session(self.off, **self.auth))
                 break
             except ConnectionError:
                 if time.monotonic() > deadline:
@@ -149,20 +187,52 @@ class Supervisor:
         return [f"{name} (silent for {now - seen[name]:.1f} s)" for name, limit in self.SILENCE_S.items()
                 if name in seen and now - seen[name] > limit]
 
-    def run(self, stop: threading.Event, dead=lambda: []) -> str:
-        """Until success, the time limit, a dead service or ``stop``: the reason it ended."""
+    def run(self, stop: threading.Event, dead=lambda: [], restart=None, policy: RestartPolicy | None = None) -> str:
+        """Until success, the time limit, ``stop``, or a dead service: the reason it ended.
+
+        With ``restart`` (a function starting a service again by name) a service that exits is
+        restarted under ``policy``'s back-off and the run goes on: the task decides success,
+        not whether every process lived. A service given up on ends the run."""
         sc, watch = self.sc, self.watch
         cuts = None
         next_print = 0.0
         start_wait = time.monotonic()
         late_said = 0
         reason = "interrupted"
+        policy = policy or RestartPolicy()
         while not stop.is_set():
             now = time.monotonic()
             gone = dead()
-            if gone:
-                reason = f"service exited: {', '.join(gone)}"
+            if gone and restart is None:
+                reason = f"service exited: {', '.join(g[0] if isinstance(g, tuple) else g for g in gone)}"
                 break
+            for name, code in gone:
+                if name in policy._pending:
+                    continue
+                due = policy.exited(name, now, code)
+                if due is None:
+                    break
+                self.progress(f"[up] {name} exited (code {code}): restarting in {due - now:.1f} s")
+                if self._open_tel is not None and not self._tel.enabled:
+                    self._tel, self._open_tel = self._open_tel(), None
+                if name in HOLDS_WHILE_DOWN:
+                    with watch.lock:
+                        watch.hold_from, watch.hold_until = now + 0.5, float("inf")
+                self._tel.text("supervisor/restarts", f"{name} exited with code {code}; restart in {due - now:.1f} s", level="WARN")
+            if policy.gave_up:
+                reason = f"service kept failing: {', '.join(policy.gave_up)} (exited {policy.max_restarts} times)"
+                break
+            for name in policy.due(now):
+                try:
+                    restart(name)
+                    self.progress(f"[up] {name} restarted")
+                    if name in HOLDS_WHILE_DOWN:
+                        with watch.lock:
+                            watch.hold_until = now + 1.0
+                    self._tel.text("supervisor/restarts", f"{name} restarted", level="WARN")
+                except Exception as exc:  # could not even start: counts as another exit
+                    self.progress(f"[up] {name} restart failed: {exc}")
+            self.restarts = policy.history
             t0 = watch.operator_start
             if self.time_limit and t0 is None and now - start_wait > 120.0:
                 reason = "the operator never started"
@@ -244,6 +314,9 @@ class Supervisor:
         result = _result(self.sc, self.watch, reason, stats, wall)
         result.runner = runner
         result.arm_loop = _loop_timing(self.watch.loop, arm_stats_file)
+        t0 = self.watch.operator_start or 0.0
+        result.restarts = [r.as_dict(t0) for r in self.restarts]
+        result.hold_speed_max_m_s = self.watch.hold_speed_max
         result.write(Path(out_dir) / "result.json")
         if stats_file is not None and stats_file.exists():
             from fathom.services.link.report import bandwidth_report
@@ -255,29 +328,52 @@ class Supervisor:
         return result
 
 
+def _kill_at(dep: Deployment, sup: "Supervisor", plan: list[tuple[float, str]], stop: threading.Event, progress) -> None:
+    """Chaos: SIGKILL each named service ``t`` seconds after the operator's first state."""
+    import os
+
+    while sup.watch.operator_start is None and not stop.wait(0.05):
+        pass
+    for t, name in sorted(plan):
+        if stop.wait(max(0.0, sup.watch.operator_start + t - time.monotonic())):
+            return
+        try:
+            run = dep.get(name)
+            os.killpg(run.proc.pid, signal.SIGKILL)
+            progress(f"[up] chaos: killed {name} (SIGKILL) at t={t:.2f} s")
+        except (KeyError, ProcessLookupError) as exc:
+            progress(f"[up] chaos: could not kill {name}: {exc}")
+
+
 def run_up(scenario: Scenario, *, runs_dir: Path = ROOT / "runs", registry_dir: Path = ROOT / "var" / "registry",
            progress=print, ready_timeout_s: float = 60.0, operator: str = "script",
-           console_port: int | None = None) -> tuple[ScenarioResult, Path]:
+           console_port: int | None = None,
+           kill_plan: list[tuple[float, str]] | None = None) -> tuple[ScenarioResult, Path]:
+    """``kill_plan``: (seconds after the operator's start, service) to SIGKILL (chaos tests)."""
     sc = scenario
     t_wall = time.perf_counter()
     run = new_run_dir(sc, runs_dir)
     key_file = write_key_file(run / "link.key")
     key = key_file.read_text().strip().encode()
+    # Zenoh users of this deployment: the routers admit only them (fathom.bus.access)
+    credentials = write_credentials(run / "zenoh-users.txt")
     ports = {"onshore": free_port(), "offshore": free_port()}
     on, off = (f"tcp/127.0.0.1:{ports[i]}" for i in ("onshore", "offshore"))
     env = {"FATHOM_AUTH_KEY_FILE": str(key_file), "FATHOM_RUN_DIR": str(run), "MUJOCO_GL": "egl",
+           ENV_CREDENTIALS: str(credentials),
            # one Rerun recording for the run: every service's part shares id and start (fathom.telemetry)
            "FATHOM_RECORDING_ID": str(uuid.uuid4()), "FATHOM_RUN_START": repr(time.time())}
     direct = sc.operator.mode == "direct"
     specs = [
-        ServiceSpec("router-onshore", ["router", "--listen", on], ready_port=ports["onshore"]),
-        ServiceSpec("router-offshore", ["router", "--listen", off], ready_port=ports["offshore"]),
+        ServiceSpec("router-onshore", ["router", "--listen", on, "--island", "onshore"], ready_port=ports["onshore"]),
+        ServiceSpec("router-offshore", ["router", "--listen", off, "--island", "offshore"], ready_port=ports["offshore"]),
         ServiceSpec("registry", ["registry", "--router", on, "--store", str(registry_dir), "--seed-from", str(sc.path(sc.model))],
                     ready_line="fathom registry ready"),
         ServiceSpec("link", ["link", "--onshore", on, "--offshore", off, "--profile", str(sc.path(sc.link.profile)),
                              "--seed", str(sc.link.seed), "--run-dir", str(run), "--stats-file", str(run / "link_stats.json")],
                     ready_line="fathom link:", settle_s=0.5),
         ServiceSpec("arm", ["arm", "--router", off, "--valve-pose", " ".join(map(str, sc.scene.robot_valve)),
+                            "--state-file", str(run / "arm_world.npz"),  # a restarted arm finds the world where it was
                             "--frame-noise", str(sc.scene.perception_noise_m), "--camera-rate", "25" if direct else "0",
                             "--stats-file", str(run / "arm_stats.json")], settle_s=0.5),
         ServiceSpec("engine", ["engine", "--router", off, "--cache-dir", str(run / "engine-cache"),
@@ -294,7 +390,13 @@ def run_up(scenario: Scenario, *, runs_dir: Path = ROOT / "runs", registry_dir: 
     stop = threading.Event()
     previous = {s: signal.signal(s, lambda *_: stop.set()) for s in (signal.SIGINT, signal.SIGTERM)}
     reason = "interrupted"
-    sup = Supervisor(sc, on, off, key, progress, time_limit=operator != "console")
+    for spec in specs:  # each service logs in to its router as itself
+        # (the console publishes what the operator would: it logs in as the operator)
+        spec.env[ENV_USER] = "router" if spec.name.startswith("router") else "operator" if spec.name == "console" else spec.name
+    sup = Supervisor(sc, on, off, key, progress, time_limit=operator != "console", auth={"credentials": credentials, "user": "watch"})
+    # the supervisor's part of the recording opens at the first restart (none in a calm run)
+    sup._open_tel = lambda: Telemetry.open("supervisor", run, env["FATHOM_RECORDING_ID"], start_time=float(env["FATHOM_RUN_START"]))
+    by_name = {spec.name: spec for spec in specs}
     try:
         with Deployment(run, env) as dep, sup:
             for spec in specs:
@@ -304,9 +406,16 @@ def run_up(scenario: Scenario, *, runs_dir: Path = ROOT / "runs", registry_dir: 
                 dep.start(spec, timeout=ready_timeout_s)
                 if spec.name == "router-offshore":  # both islands up: the supervisor watches them
                     sup.attach()
+            if kill_plan and not stop.is_set():
+                threading.Thread(target=_kill_at, args=(dep, sup, kill_plan, stop, progress), daemon=True).start()
             if not stop.is_set():
-                reason = sup.run(stop, dead=lambda: [r.spec.name for r in dep.running if not r.alive and r.spec.name != "operator"])
+                # supervision: a service that exits is restarted (with back-off), the operator
+                # aside: it exits by itself when its script is over
+                reason = sup.run(stop, dead=lambda: [(r.spec.name, r.proc.returncode) for r in dep.running
+                                                     if not r.alive and r.spec.name != "operator"],
+                                 restart=lambda name: dep.start(by_name[name], wait_ready=False))
     finally:
+        sup._tel.close()
         for s, h in previous.items():
             signal.signal(s, h)
     try:  # the services' parts (run/rerun/*.rrd) -> run/recording.rrd, for `fathom view RUN`
