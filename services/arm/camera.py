@@ -122,7 +122,8 @@ class CameraProcess:
     def failed(self) -> bool:
         return bool(self.state.buf[_FAILED]) or self.proc.poll() not in (None, 0)
 
-    def close(self, timeout_s: float = 3.0) -> None:
+    def stop(self, timeout_s: float = 3.0) -> None:
+        """End the camera process (``published`` is final from then on)."""
         if self.proc.poll() is None:
             self.proc.terminate()
             try:
@@ -130,6 +131,9 @@ class CameraProcess:
             except subprocess.TimeoutExpired:
                 self.proc.kill()
                 self.proc.wait()
+
+    def close(self, timeout_s: float = 3.0) -> None:
+        self.stop(timeout_s)
         self.state.close()
 
     def __del__(self):  # pragma: no cover - best effort for an unclosed camera

@@ -286,7 +286,8 @@ class ArmService:
                     elapsed, st["steps"], st["late_steps"], st["skipped"], st["max_late_ms"], st["step_us_median"], st["step_us_p99"],
                     self.counts["targets"], self.counts["targets_rejected"], out.holding, out.grasped, out.valve_angle * 57.29578,
                 )
-        if self._camera is not None:
+        if self._camera is not None:  # stopped first: a frame rendered after the count would be missed
+            self._camera.stop()
             self.counts["camera"] = self._camera.published
         self._publish_loop(time.time())
         return {**self.stats.summary(), **self.counts, "targets_oversize": self._inbox.oversize,
