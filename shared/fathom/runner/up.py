@@ -133,7 +133,7 @@ class Supervisor:
     """
 
     def __init__(self, scenario: Scenario, onshore: str, offshore: str, key: bytes, progress=print, time_limit: bool = True,
-                 auth: dict | None = None):
+                 auth: dict | None = None, open_recording=None):
         self.auth = auth or {}  # Zenoh login (fathom.bus.access); env FATHOM_ZENOH_* when not given
         self.sc = scenario
         self.time_limit = time_limit  # False with a person at the console: no deadline
@@ -143,7 +143,7 @@ class Supervisor:
         self.link_stats: dict = {}
         self.restarts: list = []
         self._tel = NullTelemetry()  # the supervisor's part of the run's recording (restarts)
-        self._open_tel = None  # opens it, at the first restart
+        self._open_tel = open_recording  # opens it, at the first restart (None: never)
         self._stack = contextlib.ExitStack()
         self.onshore = self.offshore = None
 
@@ -167,6 +167,7 @@ class Supervisor:
 
     def close(self) -> None:
         self._stack.close()
+        self._tel.close()
 
     def __enter__(self) -> "Supervisor":
         return self
@@ -393,9 +394,10 @@ def run_up(scenario: Scenario, *, runs_dir: Path = ROOT / "runs", registry_dir: 
     for spec in specs:  # each service logs in to its router as itself
         # (the console publishes what the operator would: it logs in as the operator)
         spec.env[ENV_USER] = "router" if spec.name.startswith("router") else "operator" if spec.name == "console" else spec.name
-    sup = Supervisor(sc, on, off, key, progress, time_limit=operator != "console", auth={"credentials": credentials, "user": "watch"})
     # the supervisor's part of the recording opens at the first restart (none in a calm run)
-    sup._open_tel = lambda: Telemetry.open("supervisor", run, env["FATHOM_RECORDING_ID"], start_time=float(env["FATHOM_RUN_START"]))
+    sup = Supervisor(sc, on, off, key, progress, time_limit=operator != "console", auth={"credentials": credentials, "user": "watch"},
+                     open_recording=lambda: Telemetry.open("supervisor", run, env["FATHOM_RECORDING_ID"],
+                                                           start_time=float(env["FATHOM_RUN_START"])))
     by_name = {spec.name: spec for spec in specs}
     try:
         with Deployment(run, env) as dep, sup:
@@ -415,7 +417,6 @@ def run_up(scenario: Scenario, *, runs_dir: Path = ROOT / "runs", registry_dir: 
                                                      if not r.alive and r.spec.name != "operator"],
                                  restart=lambda name: dep.start(by_name[name], wait_ready=False))
     finally:
-        sup._tel.close()
         for s, h in previous.items():
             signal.signal(s, h)
     try:  # the services' parts (run/rerun/*.rrd) -> run/recording.rrd, for `fathom view RUN`
