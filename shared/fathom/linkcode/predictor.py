@@ -1,0 +1,120 @@
+"""The receiver's predictor, which the sender runs too: deterministic, from received samples only.
+
+Both ends hold the last ``order`` samples the receiver has (the sender: the ones it sent, each
+packet repeating them) and evaluate the same function of them, in the same float arithmetic:
+
+- ``hold`` (zero-order, the perceptual deadband of Hinterseer et al.): the last sample.
+- ``linear`` (first-order): position and orientation extrapolated at the velocity between the
+  last two samples, for at most ``HORIZON_S`` past the last (then held).
+
+h_t is held at the last received value, or, given ``weights`` (the shared TP-HSMM's Eqs. 11-12
+on the operator's frames), computed from the predicted pose: the model predicts h_t from the
+pose, so a sample is sent for h_t only where the operator's own h_t departs from it.
+
+Which predicts best was measured on the scripted operator (held-out seeds): see docs/link.md.
+"""
+
+from __future__ import annotations
+
+import math
+
+from fathom.linkcode.packet import Sample
+
+PREDICTORS = ("hold", "linear")
+HORIZON_S = 0.3  # the linear predictor extrapolates at most this far past its last sample
+MAX_GAP_S = 1.0  # two samples further apart than this give no velocity
+
+
+def _qmul(a, b):
+    aw, ax, ay, az = a
+    bw, bx, by, bz = b
+    return (aw * bw - ax * bx - ay * by - az * bz, aw * bx + ax * bw + ay * bz - az * by,
+            aw * by - ax * bz + ay * bw + az * bx, aw * bz + ax * by - ay * bx + az * bw)
+
+
+def _qlog_rate(q0, q1, dt):
+    """Angular velocity vector (rad/s, world frame) that turns q0 into q1 in dt."""
+    w, x, y, z = _qmul(q1, (q0[0], -q0[1], -q0[2], -q0[3]))
+    if w < 0:
+        w, x, y, z = -w, -x, -y, -z
+    s = math.sqrt(x * x + y * y + z * z)
+    if s < 1e-12:
+        return 0.0, 0.0, 0.0
+    angle = 2.0 * math.atan2(s, w)
+    k = angle / (s * dt)
+    return x * k, y * k, z * k
+
+
+def _qexp_apply(omega, dt, q):
+    wx, wy, wz = omega[0] * dt, omega[1] * dt, omega[2] * dt
+    angle = math.sqrt(wx * wx + wy * wy + wz * wz)
+    if angle < 1e-12:
+        return q
+    s = math.sin(angle / 2.0) / angle
+    r = _qmul((math.cos(angle / 2.0), wx * s, wy * s, wz * s), q)
+    n = math.sqrt(sum(c * c for c in r))
+    return r[0] / n, r[1] / n, r[2] / n, r[3] / n
+
+
+def angle_deg(a, b) -> float:
+    """Rotation angle between two unit quaternions (degrees; q and -q alike)."""
+    d = abs(a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3])
+    return math.degrees(2.0 * math.acos(min(1.0, d)))
+
+
+class Predictor:
+    def __init__(self, kind: str = "linear", weights=None):
+        if kind not in PREDICTORS:
+            raise ValueError(f"predictor must be one of {PREDICTORS}, got {kind!r}")
+        self.kind = kind
+        self.order = 1 if kind == "hold" else 2
+        self.history: list[Sample] = []  # oldest first, at most ``order``
+        # h_t of a predicted pose from the shared model (Eqs. 11-12), the same on both ends;
+        # None (or a callable that returns None: no frames yet): h_t is held at the last received
+        self.weights = weights
+
+    def reset(self) -> None:
+        self.history = []
+
+    def add(self, sample: Sample) -> bool:
+        """Take a received sample; False if it is not newer than what is held."""
+        if self.history and sample.seq <= self.history[-1].seq:
+            if any(s.seq == sample.seq for s in self.history):
+                return False
+            if len(self.history) < self.order:  # an older one that fills the window
+                self.history.insert(0, sample)
+                self.history.sort(key=lambda s: s.seq)
+                return True
+            if sample.seq > self.history[0].seq:
+                self.history[0] = sample
+                self.history.sort(key=lambda s: s.seq)
+                return True
+            return False
+        self.history.append(sample)
+        del self.history[:-self.order]
+        return True
+
+    def predict(self, t: float):
+        """(position, quaternion, h) the receiver assumes at sender time ``t``; None before any."""
+        if not self.history:
+            return None
+        p, q, h = self._pose(t)
+        if self.weights is not None and len(h):
+            w = self.weights((*p, *q))
+            if w is not None and len(w) == len(h):
+                h = tuple(float(v) for v in w)
+        return p, q, h
+
+    def _pose(self, t: float):
+        s1 = self.history[-1]
+        if self.kind == "hold" or len(self.history) < 2:
+            return s1.position, s1.quaternion, s1.h
+        s0 = self.history[-2]
+        gap = s1.stamp - s0.stamp
+        if not 1e-6 < gap <= MAX_GAP_S:
+            return s1.position, s1.quaternion, s1.h
+        dt = min(max(t - s1.stamp, 0.0), HORIZON_S)
+        k = dt / gap
+        p = tuple(b + (b - a) * k for a, b in zip(s0.position, s1.position))
+        q = _qexp_apply(_qlog_rate(s0.quaternion, s1.quaternion, gap), dt, s1.quaternion)
+        return p, q, s1.h
