@@ -20,6 +20,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from fathom.linkcode import StreamDecoder
 from fathom.tphsmm import TPHSMM, Frame
 from fathom.tphsmm import quaternion as quat
 from fathom.tphsmm.mapping import compile_kernels
@@ -80,6 +81,11 @@ class EngineCore:
         self._last_prediction = -1e9
         self._op: OperatorState | None = None
         self._op_arrival = -1e9
+        # a coded operator stream (fathom.linkcode): decoded here, reconstructed at each step
+        self._decoder: StreamDecoder | None = None
+        self._op_recon_seq = 0
+        self._weights_mapper = None
+        self.last_reconstruction: tuple[float, np.ndarray] | None = None  # (sender time, pose)
         self._op_frames: list[Frame] | None = None
         self._op_poses: dict[str, np.ndarray] = {}
         self._robot_frames: list[Frame] | None = None
@@ -111,6 +117,7 @@ class EngineCore:
             raise ValueError("the engine drives a pose model ([p, q] states)")
         self.model = model
         self._mapper = None
+        self._weights_mapper = None
         self._planner = None
         # frames that arrived before the model can be ordered now
         if self._robot_poses:
@@ -124,6 +131,39 @@ class EngineCore:
         self._op = msg
         self._op_arrival = now
 
+    def on_operator_packet(self, now: float, payload: bytes) -> bool:
+        """A coded operator-stream packet (already authenticated); False if malformed."""
+        if self._decoder is None:
+            self._decoder = StreamDecoder(weights=self._operator_weights)
+        return self._decoder.receive(now, payload)
+
+    def _operator_weights(self, pose):
+        """h_t of a reconstructed pose from the shared model on the operator's frames (Eqs.
+        11-12), as the operator computes it; None until the operator's frames are in."""
+        if self.model is None or self._op_frames is None:
+            return None
+        if self._weights_mapper is None:
+            self._weights_mapper = self.model.mapper(self._op_frames)
+        return self._weights_mapper.importance(np.asarray(pose, dtype=float))
+
+    def _reconstruct(self, now: float) -> None:
+        """The operator state the coded stream gives at ``now``; its freshness stays the time
+        the last packet arrived, so a stale stream holds as a stale raw one does."""
+        est = self._decoder.estimate(now)
+        if est is None or self._decoder.stream_id is None:
+            return
+        ts, p, q, h = est
+        self._op_recon_seq += 1
+        pose = np.array((*p, *q))
+        self._op = OperatorState(seq=self._op_recon_seq, stamp=max(ts, 0.0), model_id=self._decoder.stream_id.hex(),
+                                 pose=pose, h=h, direct=self._decoder.direct)
+        self._op_arrival = self._decoder.last_arrival
+        self.last_reconstruction = (ts, pose)
+
+    @property
+    def stream_stats(self):
+        return None if self._decoder is None else self._decoder.stats
+
     def on_operator_frames(self, now: float, msg: OperatorFrames) -> None:
         poses = {n: np.asarray(p, dtype=float) for n, p in zip(msg.names, msg.poses)}
         if self._op_poses and poses.keys() == self._op_poses.keys() and all(np.array_equal(p, self._op_poses[n]) for n, p in poses.items()):
@@ -133,6 +173,7 @@ class EngineCore:
         if frames is not None:
             self._op_frames = frames
             self._mapper = None
+            self._weights_mapper = None
 
     def on_perceived_frames(self, now: float, msg: PerceivedFrames) -> None:
         poses = {self.config.frame_map.get(n, n): np.asarray(p, dtype=float) for n, p in zip(msg.names, msg.poses)}
@@ -336,6 +377,8 @@ class EngineCore:
     # ------------------------------------------------------------------ the step
     def step(self, now: float) -> EngineOutputs:
         out = EngineOutputs()
+        if self._decoder is not None and self._decoder.last_arrival is not None:
+            self._reconstruct(now)
         commands, self._commands = self._commands, []
         for cmd in commands:
             if cmd == "abort":

@@ -11,6 +11,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from fathom.linkcode import CodecConfig, StreamEncoder
 from fathom.scenario import OperatorPlan
 from fathom.services.arm.scene import BASE_POSE
 from fathom.tphsmm import TPHSMM, Frame
@@ -28,12 +29,13 @@ class OperatorOutputs:
     state: OperatorState | None = None
     frames: OperatorFrames | None = None
     command: OperatorCommand | None = None
+    packet: bytes | None = None  # with a codec: what goes on the state key instead of ``state``
     events: list[str] = field(default_factory=list)
 
 
 class OperatorCore:
     def __init__(self, plan: OperatorPlan, model: TPHSMM, operator_valve, *, robot_valve=None,
-                 start_time: float = 0.0, base_pose=BASE_POSE):
+                 start_time: float = 0.0, base_pose=BASE_POSE, codec: CodecConfig | None = None):
         self.plan = plan
         self.model = model
         self.valve = np.asarray(operator_valve, dtype=float)
@@ -61,6 +63,11 @@ class OperatorCore:
         self.prediction: EnginePrediction | None = None
         self.pose_log: list[tuple[float, np.ndarray, np.ndarray]] = []  # (t, pose, h)
         self._ahead: dict[float, tuple[np.ndarray, np.ndarray]] = {}  # tick time -> (pose, h)
+        # the coded stream: the receiver's predictor beside the truth; h_t of a predicted pose
+        # from the model on this side's frames, as the engine computes it on the frames it got
+        self.encoder = None
+        if codec is not None:
+            self.encoder = StreamEncoder(codec, bytes.fromhex(model.short_id), weights=self.mapper.importance)
 
     def prefetch(self, ticks) -> None:
         """Evaluate the scripted performance and its h_t (Eqs. 11-12) for these future tick
@@ -139,4 +146,6 @@ class OperatorCore:
         self.pose_log.append((now, pose, h))
         out.state = OperatorState(seq=self._seq, stamp=now, model_id=self.model.short_id, pose=pose.tolist(),
                                   h=np.asarray(h, dtype=float).tolist(), direct=self.direct is not None)
+        if self.encoder is not None:
+            out.packet = self.encoder.offer(now, self._seq, out.state.pose, out.state.h, direct=out.state.direct)
         return out

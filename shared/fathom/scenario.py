@@ -53,11 +53,35 @@ class Outage(_Strict):
     duration_s: float = Field(gt=0.0)
 
 
+class CodecPlan(_Strict):
+    """Tolerances of a coded operator stream (fathom.linkcode): a sample goes when the shared
+    prediction is off by more than one of them, and a packet at least every ``keyframe_s``."""
+
+    pos_tol_m: float = Field(default=0.003, gt=0.0, le=0.05, description="position tolerance (m)")
+    rot_tol_deg: float = Field(default=1.0, gt=0.0, le=20.0, description="orientation tolerance (degrees)")
+    h_tol: float = Field(default=0.05, gt=0.0, le=1.0, description="tolerance on each importance weight h_t")
+    keyframe_s: float = Field(default=0.5, gt=0.0, le=1.0, description="longest time without a packet (below the engine's operator timeout)")
+    hedge_factor: float = Field(default=3.0, ge=0.0, le=20.0, description="send again when a receiver that lost the last packet would be off by this many tolerances (0: off)")
+
+
 class LinkPlan(_Strict):
     profile: str = Field(default="netem/lab.yaml", description="link profile file, relative to the project")
     outages: list[Outage] = Field(default_factory=list, description="cuts through the control API")
     cut_at_fraction: float | None = Field(default=None, gt=0.0, lt=1.0, description="cut (for good) at this fraction of the operator's nominal task time")
     seed: int = 0
+    codec: Literal["raw", "deadband", "predictive"] = Field(default="raw", description="coding of the operator stream: raw 50 Hz states, a deadband (hold) or the shared linear predictor")
+    tolerances: CodecPlan = Field(default_factory=CodecPlan)
+
+    def codec_config(self, codec: str | None = None):
+        """The operator encoder's configuration (None for raw)."""
+        from fathom.linkcode import CodecConfig
+
+        codec = codec or self.codec
+        if codec == "raw":
+            return None
+        t = self.tolerances
+        return CodecConfig(codec=codec, pos_tol_m=t.pos_tol_m, rot_tol_deg=t.rot_tol_deg, h_tol=t.h_tol, keyframe_s=t.keyframe_s,
+                           hedge_factor=t.hedge_factor)
 
 
 class ScenePlan(_Strict):

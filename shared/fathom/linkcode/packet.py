@@ -1,14 +1,17 @@
 """The compact packet of a coded pose stream: several quantised samples, one signed message.
 
-    [schema version 1][type id] | uint8 flags (bit 7 direct, bit 3 linear predictor, bit 2 keyframe,
-    bits 0-1 P)
+    [schema version 1][type id] | uint8 flags (bit 7 direct, bits 3-4 predictor: 0 hold,
+    1 linear, 2 kinematic, bit 2 keyframe, bits 0-1 P)
     | uint8 n samples | 8 B stream id (the operator's model id) | uint16 packet seq
     | uint32 seq of the newest sample | float64 stamp of the newest sample
-    | n x ( uint16 seq back | uint16 ms back | 9 B position | 6 B quaternion | P B h )
+    | n x ( uint16 seq back | uint16 ms back | 9 B position | 6 B quaternion | P B h
+            [| 18 B velocity, acceleration, angular velocity: kinematic predictor only] )
 
-Samples run newest first. The packet seq counts packets (wrapping at 2^16), so the receiver
+Samples run newest first; stamps are on the millisecond grid (the newest as float64 ms / 1000,
+the others whole milliseconds behind it), so both ends hold the same floats. The packet seq counts packets (wrapping at 2^16), so the receiver
 knows how many it missed; sample seqs are the sender's tick numbers. 26 B + (19 + P) B a
-sample: 47 B for one sample at P = 2 (the raw OperatorState is 59 B). Decoding checks every
+sample (+ 18 B with the kinematic predictor's derivatives): 47 B for one sample at P = 2 (the raw
+OperatorState is 59 B), 65 B with derivatives. Decoding checks every
 length and range first and raises only :class:`PacketError`.
 """
 
@@ -19,9 +22,12 @@ import struct
 from dataclasses import dataclass
 
 from fathom.linkcode.quantize import (
+    MOTION_BYTES,
     POSITION_BYTES,
     QUATERNION_BYTES,
     QuantizeError,
+    motion_from_bytes,
+    motion_to_bytes,
     position_from_bytes,
     position_to_bytes,
     quaternion_from_bytes,
@@ -38,8 +44,10 @@ MAX_SAMPLES = 8
 MAX_P = 3
 _HEAD = struct.Struct("<BBBB8sHId")
 _SAMPLE_HEAD = struct.Struct("<HH")
-_DIRECT, _LINEAR, _KEYFRAME = 0x80, 0x08, 0x04
-MAX_PACKET_BYTES = _HEAD.size + MAX_SAMPLES * (_SAMPLE_HEAD.size + POSITION_BYTES + QUATERNION_BYTES + MAX_P)
+_DIRECT, _KEYFRAME = 0x80, 0x04
+PREDICTOR_CODES = {"hold": 0, "linear": 1, "kinematic": 2}
+_PREDICTOR_NAMES = {v: k for k, v in PREDICTOR_CODES.items()}
+MAX_PACKET_BYTES = _HEAD.size + MAX_SAMPLES * (_SAMPLE_HEAD.size + POSITION_BYTES + QUATERNION_BYTES + MAX_P + MOTION_BYTES)
 
 
 class PacketError(WireError):
@@ -55,6 +63,7 @@ class Sample:
     position: tuple[float, float, float]
     quaternion: tuple[float, float, float, float]  # w, x, y, z
     h: tuple[float, ...] = ()
+    motion: tuple[float, ...] = ()  # kinematic predictor: velocity (3), acceleration (3), angular velocity (3)
 
 
 @dataclass(frozen=True, slots=True)
@@ -73,41 +82,48 @@ def is_stream_packet(payload: bytes) -> bool:
     return len(payload) >= 2 and payload[0] == SCHEMA_VERSION and payload[1] in STREAM_TYPES
 
 
-def quantized(seq: int, stamp: float, pose, h=(), *, newest_stamp: float | None = None) -> Sample:
+def quantized(seq: int, stamp: float, pose, h=(), motion=()) -> Sample:
     """The sample the receiver will decode: positions on the 0.1 mm grid, the quaternion as
-    smallest three, h in 1/255, and the stamp to the millisecond behind ``newest_stamp``."""
+    smallest three, h in 1/255, the stamp on the millisecond grid, the derivatives (if any) on
+    theirs."""
     p = position_from_bytes(position_to_bytes(pose[:3]))
     q = quaternion_from_bytes(quaternion_to_bytes(pose[3:7]))
     hq = weights_from_bytes(weights_to_bytes(h)) if len(h) else ()
-    if newest_stamp is not None:
-        stamp = newest_stamp - round((newest_stamp - stamp) * 1000.0) / 1000.0
-    return Sample(int(seq), float(stamp), p, q, hq)
+    stamp = round(float(stamp) * 1000.0) / 1000.0  # the millisecond grid of the packet
+    mq = motion_from_bytes(motion_to_bytes(motion)) if len(motion) else ()
+    return Sample(int(seq), float(stamp), p, q, hq, mq)
 
 
 def encode_packet(type_id: int, packet_seq: int, stream_id: bytes, samples, *, keyframe: bool = False,
                   direct: bool = False, predictor: str = "hold") -> bytes:
-    """``samples``: newest first, (seq, stamp, pose (7), h) tuples or :class:`Sample`."""
+    """``samples``: newest first, (seq, stamp, pose (7), h, motion) tuples or :class:`Sample`
+    (motion: 9 derivatives with the kinematic predictor, else empty)."""
     if type_id not in STREAM_TYPES:
         raise PacketError(f"unknown stream type id {type_id}")
     if not 1 <= len(samples) <= MAX_SAMPLES:
         raise PacketError(f"a packet holds 1 to {MAX_SAMPLES} samples, got {len(samples)}")
     if len(stream_id) != 8:
         raise PacketError("stream id must be 8 bytes")
-    rows = [(s.seq, s.stamp, (*s.position, *s.quaternion), s.h) if isinstance(s, Sample) else s for s in samples]
+    rows = [(s.seq, s.stamp, (*s.position, *s.quaternion), s.h, s.motion) if isinstance(s, Sample) else (*s, ())[:5]
+            for s in samples]
     seq0, stamp0 = int(rows[0][0]), float(rows[0][1])
     p = len(rows[0][3])
     if p > MAX_P or not math.isfinite(stamp0) or stamp0 < 0 or not 0 <= seq0 <= 0xFFFFFFFF:
         raise PacketError("bad newest sample (P > 3, stamp not finite and >= 0, or seq out of range)")
-    if predictor not in ("hold", "linear"):
+    if predictor not in PREDICTOR_CODES:
         raise PacketError(f"unknown predictor {predictor!r}")
-    flags = p | (_DIRECT if direct else 0) | (_KEYFRAME if keyframe else 0) | (_LINEAR if predictor == "linear" else 0)
+    kinematic = predictor == "kinematic"
+    flags = p | (_DIRECT if direct else 0) | (_KEYFRAME if keyframe else 0) | PREDICTOR_CODES[predictor] << 3
     out = [_HEAD.pack(SCHEMA_VERSION, type_id, flags, len(rows), stream_id, packet_seq & 0xFFFF, seq0, stamp0)]
-    for seq, stamp, pose, h in rows:
+    for seq, stamp, pose, h, motion in rows:
         back, ms = seq0 - int(seq), round((stamp0 - float(stamp)) * 1000.0)
         if len(h) != p or not 0 <= back <= 0xFFFF or not 0 <= ms <= 0xFFFF:
             raise PacketError("samples must share P and lie within 65535 ticks and 65.5 s behind the newest")
+        if bool(len(motion)) != kinematic:
+            raise PacketError("samples carry derivatives exactly when the predictor is kinematic")
         try:
-            out.append(_SAMPLE_HEAD.pack(back, ms) + position_to_bytes(pose[:3]) + quaternion_to_bytes(pose[3:7]) + weights_to_bytes(h))
+            out.append(_SAMPLE_HEAD.pack(back, ms) + position_to_bytes(pose[:3]) + quaternion_to_bytes(pose[3:7])
+                       + weights_to_bytes(h) + (motion_to_bytes(motion) if kinematic else b""))
         except QuantizeError as exc:
             raise PacketError(str(exc)) from None
     return b"".join(out)
@@ -122,14 +138,17 @@ def decode_packet(data) -> Packet:
     version, type_id, flags, n, stream_id, packet_seq, seq0, stamp0 = _HEAD.unpack_from(data)
     if version != SCHEMA_VERSION or type_id not in STREAM_TYPES:
         raise PacketError(f"not a stream packet (version {version}, type {type_id})")
-    if flags & 0x70 or (flags & 0x03) > MAX_P:
+    if flags & 0x60 or (flags >> 3 & 0x03) not in _PREDICTOR_NAMES:
         raise PacketError(f"stream packet: bad flags byte 0x{flags:02x}")
     p = flags & 0x03
+    predictor = _PREDICTOR_NAMES[flags >> 3 & 0x03]
+    n_motion = MOTION_BYTES if predictor == "kinematic" else 0
     if not 1 <= n <= MAX_SAMPLES:
         raise PacketError(f"stream packet: {n} samples (1 to {MAX_SAMPLES})")
     if not (math.isfinite(stamp0) and stamp0 >= 0.0):
         raise PacketError("stream packet: stamp is not a finite time >= 0")
-    size = _SAMPLE_HEAD.size + POSITION_BYTES + QUATERNION_BYTES + p
+    ms0 = round(stamp0 * 1000.0)  # stamps live on the millisecond grid: exact on both ends
+    size = _SAMPLE_HEAD.size + POSITION_BYTES + QUATERNION_BYTES + p + n_motion
     if len(data) != _HEAD.size + n * size:
         raise PacketError(f"stream packet: {len(data)} B, expected {_HEAD.size + n * size} B for {n} samples at P={p}")
     samples = []
@@ -139,14 +158,15 @@ def decode_packet(data) -> Packet:
             back, ms = _SAMPLE_HEAD.unpack_from(data, off)
             pos = position_from_bytes(data, off + 4)
             q = quaternion_from_bytes(data, off + 4 + POSITION_BYTES)
-            h = weights_from_bytes(data[off + 4 + POSITION_BYTES + QUATERNION_BYTES: off + size])
+            h_at = off + 4 + POSITION_BYTES + QUATERNION_BYTES
+            h = weights_from_bytes(data[h_at: h_at + p])
+            motion = motion_from_bytes(data, h_at + p) if n_motion else ()
             if back > seq0:
                 raise PacketError("stream packet: a sample seq before 0")
-            samples.append(Sample(seq0 - back, stamp0 - ms / 1000.0, pos, q, h))
+            samples.append(Sample(seq0 - back, (ms0 - ms) / 1000.0, pos, q, h, motion))
             off += size
     except QuantizeError as exc:
         raise PacketError(f"stream packet: {exc}") from None
     if any(b.seq >= a.seq for a, b in zip(samples, samples[1:])):
         raise PacketError("stream packet: samples must run newest first with distinct seqs")
-    return Packet(type_id, packet_seq, stream_id, tuple(samples), bool(flags & _KEYFRAME), bool(flags & _DIRECT),
-                  "linear" if flags & _LINEAR else "hold")
+    return Packet(type_id, packet_seq, stream_id, tuple(samples), bool(flags & _KEYFRAME), bool(flags & _DIRECT), predictor)

@@ -6,6 +6,9 @@ packet repeating them) and evaluate the same function of them, in the same float
 - ``hold`` (zero-order, the perceptual deadband of Hinterseer et al.): the last sample.
 - ``linear`` (first-order): position and orientation extrapolated at the velocity between the
   last two samples, for at most ``HORIZON_S`` past the last (then held).
+- ``kinematic`` (second-order, velocity and acceleration sent with the sample): the sender
+  measures them on its own 50 Hz stream, so the extrapolation starts from the operator's
+  current motion rather than from the chord between two sent samples; one sample is enough.
 
 h_t is held at the last received value, or, given ``weights`` (the shared TP-HSMM's Eqs. 11-12
 on the operator's frames), computed from the predicted pose: the model predicts h_t from the
@@ -20,7 +23,7 @@ import math
 
 from fathom.linkcode.packet import Sample
 
-PREDICTORS = ("hold", "linear")
+PREDICTORS = ("hold", "linear", "kinematic")
 HORIZON_S = 0.3  # the linear predictor extrapolates at most this far past its last sample
 MAX_GAP_S = 1.0  # two samples further apart than this give no velocity
 
@@ -32,7 +35,7 @@ def _qmul(a, b):
             aw * by - ax * bz + ay * bw + az * bx, aw * bz + ax * by - ay * bx + az * bw)
 
 
-def _qlog_rate(q0, q1, dt):
+def angular_velocity(q0, q1, dt):
     """Angular velocity vector (rad/s, world frame) that turns q0 into q1 in dt."""
     w, x, y, z = _qmul(q1, (q0[0], -q0[1], -q0[2], -q0[3]))
     if w < 0:
@@ -67,7 +70,7 @@ class Predictor:
         if kind not in PREDICTORS:
             raise ValueError(f"predictor must be one of {PREDICTORS}, got {kind!r}")
         self.kind = kind
-        self.order = 1 if kind == "hold" else 2
+        self.order = 2 if kind == "linear" else 1
         self.history: list[Sample] = []  # oldest first, at most ``order``
         # h_t of a predicted pose from the shared model (Eqs. 11-12), the same on both ends;
         # None (or a callable that returns None: no frames yet): h_t is held at the last received
@@ -107,7 +110,12 @@ class Predictor:
 
     def _pose(self, t: float):
         s1 = self.history[-1]
-        if self.kind == "hold" or len(self.history) < 2:
+        if self.kind == "kinematic" and s1.motion:
+            dt = min(max(t - s1.stamp, 0.0), HORIZON_S)
+            m = s1.motion
+            p = tuple(x + v * dt + 0.5 * a * dt * dt for x, v, a in zip(s1.position, m[0:3], m[3:6]))
+            return p, _qexp_apply(m[6:9], dt, s1.quaternion), s1.h
+        if self.kind != "linear" or len(self.history) < 2:
             return s1.position, s1.quaternion, s1.h
         s0 = self.history[-2]
         gap = s1.stamp - s0.stamp
@@ -116,5 +124,5 @@ class Predictor:
         dt = min(max(t - s1.stamp, 0.0), HORIZON_S)
         k = dt / gap
         p = tuple(b + (b - a) * k for a, b in zip(s0.position, s1.position))
-        q = _qexp_apply(_qlog_rate(s0.quaternion, s1.quaternion, gap), dt, s1.quaternion)
+        q = _qexp_apply(angular_velocity(s0.quaternion, s1.quaternion, gap), dt, s1.quaternion)
         return p, q, s1.h

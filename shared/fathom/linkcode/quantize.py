@@ -97,3 +97,26 @@ def weights_from_bytes(b: bytes) -> tuple[float, ...]:
     vals = [k / 255.0 for k in b]
     s = sum(vals)
     return tuple(v / s for v in vals) if s > 0 else tuple(vals)
+
+
+# The kinematic predictor's derivatives: velocity in 0.1 mm/s, acceleration in 1 mm/s^2,
+# angular velocity in 1 mrad/s, each a signed 16-bit integer (18 B); clamped to the range
+# (+-3.3 m/s, +-33 m/s^2, +-33 rad/s), which both ends then use alike.
+MOTION_STEPS = (1e-4,) * 3 + (1e-3,) * 3 + (1e-3,) * 3
+MOTION_BYTES = 18
+
+
+def motion_to_bytes(m) -> bytes:
+    if len(m) != 9:
+        raise QuantizeError(f"motion is 9 values (velocity, acceleration, angular velocity), got {len(m)}")
+    out = bytearray()
+    for v, step in zip(m, MOTION_STEPS):
+        if not math.isfinite(v):
+            raise QuantizeError(f"motion value {v!r} is not finite")
+        out += min(32767, max(-32767, int(round(v / step)))).to_bytes(2, "little", signed=True)
+    return bytes(out)
+
+
+def motion_from_bytes(b: bytes, offset: int = 0) -> tuple[float, ...]:
+    return tuple(int.from_bytes(b[offset + 2 * i: offset + 2 * i + 2], "little", signed=True) * step
+                 for i, step in enumerate(MOTION_STEPS))

@@ -24,9 +24,10 @@ from fathom.linkcode.packet import (
     encode_packet,
     quantized,
 )
-from fathom.linkcode.predictor import Predictor, angle_deg
+from fathom.linkcode.predictor import Predictor, angle_deg, angular_velocity
 
 CODECS = ("raw", "deadband", "predictive")
+PREDICTOR_OF = {"deadband": "hold", "predictive": "kinematic"}  # "linear" is kept for comparison
 
 
 @dataclass(frozen=True)
@@ -38,6 +39,11 @@ class CodecConfig:
     rot_tol_deg: float = 1.0
     h_tol: float = 0.05
     keyframe_s: float = 0.5
+    predictor: str | None = None  # default: the codec's (PREDICTOR_OF); "linear" to compare
+    # Loss hedge (after Kammerl et al., without acknowledgements): the sender also runs the
+    # receiver that lost the last packet, and sends again once that one is off by this many
+    # tolerances; 0 turns it off
+    hedge_factor: float = 3.0
 
     def __post_init__(self):
         if self.codec not in CODECS:
@@ -46,10 +52,12 @@ class CodecConfig:
             v = getattr(self, name)
             if not (math.isfinite(v) and v > 0):
                 raise ValueError(f"codec {name} must be a finite number > 0, got {v!r}")
+        if not (math.isfinite(self.hedge_factor) and self.hedge_factor >= 0):
+            raise ValueError(f"codec hedge_factor must be a finite number >= 0, got {self.hedge_factor!r}")
 
     @property
     def predictor_kind(self) -> str:
-        return "hold" if self.codec == "deadband" else "linear"
+        return self.predictor or PREDICTOR_OF[self.codec]
 
 
 @dataclass
@@ -57,6 +65,7 @@ class EncoderStats:
     samples: int = 0
     packets: int = 0
     keyframes: int = 0
+    hedges: int = 0  # packets sent because a receiver that lost the last one would be off
     bytes: int = 0
 
 
@@ -71,13 +80,38 @@ class StreamEncoder:
         self.sent: list[Sample] = []  # the last ``order`` sent, oldest first
         self._packet_seq = 0
         self._last_packet_t = -math.inf
+        self._recent: list[tuple[float, list[float]]] = []  # the last true samples (derivatives)
+        self._unhedged: Predictor | None = None
         self.stats = EncoderStats()
 
-    def _off(self, t: float, pose, h) -> bool:
-        guess = self.predictor.predict(t)
+    def _motion(self, t: float, pose) -> tuple[float, ...]:
+        """Velocity and acceleration (finite differences of the last three true samples) and
+        angular velocity (of the last two), for the kinematic predictor."""
+        r = self._recent
+        if not r:
+            return (0.0,) * 9
+        t1, x1 = r[-1]
+        dt1 = t - t1
+        if dt1 <= 1e-9:
+            return (0.0,) * 9
+        v = [(a - b) / dt1 for a, b in zip(pose[:3], x1[:3])]
+        w = angular_velocity(x1[3:7], pose[3:7], dt1)
+        acc = [0.0, 0.0, 0.0]
+        if len(r) > 1:
+            t0, x0 = r[-2]
+            v0 = [(a - b) / (t1 - t0) for a, b in zip(x1[:3], x0[:3])]
+            if t1 - t0 > 1e-9:
+                acc = [(a - b) / (0.5 * (t - t0)) for a, b in zip(v, v0)]
+                v = [a + b * 0.5 * dt1 for a, b in zip(v, acc)]  # the chord's slope is at t - dt1/2
+        return (*v, *acc, *w)
+
+    def _off(self, t: float, pose, h, predictor=None, factor: float = 1.0) -> bool:
+        guess = (predictor or self.predictor).predict(t)
         if guess is None:
             return True
         c = self.config
+        if factor != 1.0:
+            c = CodecConfig(c.codec, c.pos_tol_m * factor, c.rot_tol_deg * factor, c.h_tol * factor, c.keyframe_s)
         p, q, hp = guess
         if (pose[0] - p[0]) ** 2 + (pose[1] - p[1]) ** 2 + (pose[2] - p[2]) ** 2 > c.pos_tol_m * c.pos_tol_m:
             return True
@@ -90,11 +124,22 @@ class StreamEncoder:
         self.stats.samples += 1
         pose = [float(v) for v in pose]
         h = [float(v) for v in h]
-        keyframe = t - self._last_packet_t >= self.config.keyframe_s
-        if not keyframe and not self._off(t, pose, h):
+        kinematic = self.predictor.kind == "kinematic"
+        motion = self._motion(t, pose) if kinematic else ()
+        if kinematic:
+            self._recent = [*self._recent[-1:], (t, pose)]
+        keyframe = bool(t - self._last_packet_t >= self.config.keyframe_s)
+        hedge = self._unhedged is not None and self._off(t, pose, h, self._unhedged, self.config.hedge_factor)
+        if not keyframe and not hedge and not self._off(t, pose, h):
             return None
-        stamp = round(t * 1000.0) / 1000.0  # on the millisecond grid both ends share
-        sample = quantized(seq, stamp, pose, h)
+        if hedge:
+            self.stats.hedges += 1
+        # the receiver that misses this packet: the predictor as it is now (once per packet)
+        self._unhedged = None
+        if self.config.hedge_factor > 0 and self.predictor.history:
+            self._unhedged = Predictor(self.predictor.kind, self.predictor.weights)
+            self._unhedged.history = list(self.predictor.history)
+        sample = quantized(seq, t, pose, h, motion)  # exactly what the receiver will decode
         self.predictor.add(sample)
         self.sent = [*self.sent, sample][-min(MAX_SAMPLES, self.predictor.order):]
         self._packet_seq = (self._packet_seq + 1) & 0xFFFF
@@ -121,11 +166,12 @@ class StreamDecoder:
     the predictor the packets name (no configuration to get wrong on this end).
 
     ``estimate(now)`` is the stream at the sender time that corresponds to ``now``: now minus
-    the median delay (arrival minus stamp) of the recent packets, as late as the newest raw
-    sample would be; a clock offset between the ends is taken out with it."""
+    the 90th percentile of the recent packets' delays (arrival minus stamp): late enough that
+    the packets sent by then have mostly arrived, so the receiver evaluates what the sender
+    assumed; a clock offset between the ends is taken out with it."""
 
     DELAY_WINDOW = 32
-    DELAY_QUANTILE = 0.5  # of the recent delays: the median, as late as the raw stream's newest sample
+    DELAY_QUANTILE = 0.9  # of the recent delays: late enough that most packets are in (measured: 0.5 gave larger errors)
 
     def __init__(self, type_id: int = OPERATOR_STREAM_TYPE, weights=None):
         self.type_id = type_id

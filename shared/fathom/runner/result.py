@@ -26,6 +26,7 @@ class ScenarioResult:
     tool_direction_change_rad: float | None = None  # the same for the robot's tool
     bandwidth: dict = field(default_factory=dict)  # per direction: bytes, messages, kbit/s mean
     bandwidth_by_mode: dict = field(default_factory=dict)  # per engine mode: seconds, kbit/s per direction
+    link_coding: dict = field(default_factory=dict)  # the operator stream's codec, packets, reconstruction error
     wall_s: float = 0.0
     sim_s: float = 0.0
     seed: int = 0
@@ -41,7 +42,8 @@ class ScenarioResult:
 
 
 def summarize_bandwidth(stats: dict) -> dict:
-    """Per direction and key: bytes and messages delivered, from the link's accounting."""
+    """Per direction and key: bytes and messages delivered (totals and per second over the run),
+    from the link's accounting."""
     out = {}
     elapsed = max(float(stats.get("elapsed_s", 0.0)), 1e-9)
     for direction, body in stats.get("directions", {}).items():
@@ -50,7 +52,8 @@ def summarize_bandwidth(stats: dict) -> dict:
         for key, k in body.get("keys", {}).items():
             delivered = k.get("delivered", {})
             b = int(delivered.get("bytes", 0))
-            keys[key] = {"bytes": b, "messages": int(delivered.get("messages", 0))}
+            n = int(delivered.get("messages", 0))
+            keys[key] = {"bytes": b, "messages": n, "messages_s": n / elapsed, "kbit_s": 8 * b / elapsed / 1000.0}
             total_bytes += b
         out[direction] = {"bytes": total_bytes, "kbit_s_mean": 8 * total_bytes / elapsed / 1000.0, "keys": keys}
     return out
@@ -88,3 +91,16 @@ def bandwidth_by_mode(stats: dict, mode_changes: list[tuple[float, str]]) -> dic
         for m, s in seconds.items():
             out[m][f"{direction}_kbit_s"] = 8.0 * sent[m] / s / 1000.0 if s > 0 else 0.0
     return out
+
+
+def reconstruction_error(pairs) -> dict:
+    """RMS and max of the receiver's reconstruction against the sender's true stream, from
+    (position error m, orientation error deg) pairs; empty if there are none."""
+    import numpy as np
+
+    if not len(pairs):
+        return {}
+    a = np.asarray(pairs, dtype=float)
+    return {"samples": int(len(a)), "pos_rms_mm": float(np.sqrt(np.mean(a[:, 0] ** 2)) * 1e3),
+            "pos_max_mm": float(a[:, 0].max() * 1e3), "rot_rms_deg": float(np.sqrt(np.mean(a[:, 1] ** 2))),
+            "rot_max_deg": float(a[:, 1].max())}

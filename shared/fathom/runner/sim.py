@@ -9,13 +9,15 @@ counted), and model synchronisation through the registry (the engine starts with
 
 from __future__ import annotations
 
+import bisect
 import math
 import time
 from collections.abc import Callable
 
 import numpy as np
 
-from fathom.runner.result import ScenarioResult, bandwidth_by_mode, summarize_bandwidth
+from fathom.linkcode import angle_deg
+from fathom.runner.result import ScenarioResult, bandwidth_by_mode, reconstruction_error, summarize_bandwidth
 from fathom.scenario import Scenario
 from fathom.services.arm import scene
 from fathom.services.arm.core import ArmCore, Target
@@ -86,9 +88,10 @@ class _Camera:
 
 def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None = None,
             progress: Callable[[str], None] | None = None, video: bool | None = None,
-            arm_dt: float = ARM_DT) -> ScenarioResult:
+            arm_dt: float = ARM_DT, codec: str | None = None) -> ScenarioResult:
     """One scenario on the virtual clock. ``arm_dt``: the arm's torque-loop and physics step
-    (s); the engine's, operator's and downlink's periods must be whole multiples of it."""
+    (s); the engine's, operator's and downlink's periods must be whole multiples of it.
+    ``codec`` overrides the scenario's ``link.codec`` (raw, deadband, predictive)."""
     t_wall = time.perf_counter()
     seed = scenario.operator.seed if seed is None else seed
     model = model or TPHSMM.load(scenario.path(scenario.model))
@@ -98,7 +101,10 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
                   frame_bias_pos=sc.scene.perception_bias_m, seed=seed)
     engine = EngineCore(EngineConfig(restore_policy=sc.engine.restore_policy, operator_timeout_s=sc.engine.operator_timeout_s), model)
     op_plan = sc.operator.model_copy(update={"seed": seed})
-    operator = OperatorCore(op_plan, model, sc.scene.operator_valve, robot_valve=robot_valve)
+    codec = codec or sc.link.codec
+    operator = OperatorCore(op_plan, model, sc.scene.operator_valve, robot_valve=robot_valve, codec=sc.link.codec_config(codec))
+    true_t: list[float] = []  # the operator's true stream, for the reconstruction error
+    recon_err: list[tuple[float, float]] = []
     profile = load_profile(sc.path(sc.link.profile))
     link = LinkCore(profile, 0.0, seed=sc.link.seed + seed, bin_s=0.1)  # 0.1 s bins: traffic per engine mode
     direct = sc.operator.mode == "direct"
@@ -141,9 +147,31 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
     def heartbeat_up(t, msg):
         engine.last_heartbeat = t
 
+    def operator_state(t, msg):
+        if isinstance(msg, bytes):
+            engine.on_operator_packet(t, msg)  # a coded packet (fathom.linkcode)
+        else:
+            engine.on_operator_state(t, msg)
+
+    def reconstruction(now):
+        """The engine's operator pose against the true stream at the same sender time."""
+        if codec == "raw" or engine.last_reconstruction is None or engine.mode != "mixed":
+            return
+        ts, pose = engine.last_reconstruction
+        j = bisect.bisect_right(true_t, ts) - 1
+        if j < 0 or j + 1 >= len(true_t):
+            return
+        # the true stream at the sender time ts, between its two samples (position linear,
+        # quaternion normalised-linear: 20 ms apart)
+        (t0, x0, _), (t1, x1, _) = operator.pose_log[j], operator.pose_log[j + 1]
+        s = (ts - t0) / (t1 - t0)
+        q1 = x1[3:] if np.dot(x0[3:], x1[3:]) >= 0 else -x1[3:]
+        x = (1 - s) * x0 + s * np.concatenate([x1[:3], q1])
+        recon_err.append((float(np.linalg.norm(pose[:3] - x[:3])), angle_deg(pose[3:], x[3:] / np.linalg.norm(x[3:]))))
+
     # (direction, key) -> the receiving core's input, called with the delivery time
     receivers = {
-        ("uplink", keys.OPERATOR_STATE): engine.on_operator_state,
+        ("uplink", keys.OPERATOR_STATE): operator_state,
         ("uplink", keys.OPERATOR_FRAMES): engine.on_operator_frames,
         ("uplink", keys.OPERATOR_COMMAND): engine.on_command,
         ("uplink", keys.LINK_HEARTBEAT_UP): heartbeat_up,
@@ -179,7 +207,10 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
                 ahead_until = i + 63 * n_op
                 operator.prefetch([j * arm_dt for j in range(i, min(steps, ahead_until + 1), n_op)])
             o_out = operator.step(now)
-            for key, msg in ((keys.OPERATOR_FRAMES, o_out.frames), (keys.OPERATOR_STATE, o_out.state), (keys.OPERATOR_COMMAND, o_out.command)):
+            if o_out.state is not None:
+                true_t.append(now)
+            state = o_out.state if operator.encoder is None else o_out.packet
+            for key, msg in ((keys.OPERATOR_FRAMES, o_out.frames), (keys.OPERATOR_STATE, state), (keys.OPERATOR_COMMAND, o_out.command)):
                 if msg is not None:
                     send(now, "uplink", key, msg)
         # what the link delivered by now, to whoever receives it on the far side
@@ -201,6 +232,7 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
             hb_age = now - getattr(engine, "last_heartbeat", -1e9)
             engine.on_link_health(now, "up" if hb_age <= 1.5 else "outage")
             e_out = engine.step(now)
+            reconstruction(now)
             if e_out.target is not None:
                 target = _core_target(e_out.target)
             if e_out.status is not None:
@@ -259,8 +291,26 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
         direction_change_rad=direction_changes([p[:3] for _, p, _ in operator.pose_log]),
         tool_direction_change_rad=direction_changes(tool_path),
         bandwidth=summarize_bandwidth(stats), bandwidth_by_mode=bandwidth_by_mode(stats, [(t, m) for t, m, _ in engine.timeline]),
+        link_coding=_coding(codec, operator, engine, recon_err, stats),
         wall_s=time.perf_counter() - t_wall, sim_s=sim_s, seed=seed,
     )
+
+
+def _coding(codec, operator, engine, recon_err, stats) -> dict:
+    """The operator stream's coding: packets sent, samples coded, what the receiver missed,
+    and the reconstruction error while mixed (against the sender's true stream)."""
+    out = {"codec": codec, "samples": len(operator.pose_log)}
+    enc = operator.encoder
+    if enc is not None:
+        out.update(packets=enc.stats.packets, keyframes=int(enc.stats.keyframes), payload_bytes=enc.stats.bytes,
+                   packet_ratio=enc.stats.packets / max(1, enc.stats.samples))
+        dec = engine.stream_stats
+        if dec is not None:
+            out.update(received=dec.packets, missed=dec.missed, rejected=dec.rejected)
+    else:
+        out.update(packets=len(operator.pose_log), packet_ratio=1.0)
+    out["reconstruction"] = reconstruction_error(recon_err)
+    return out
 
 
 def _core_target(msg) -> Target:

@@ -1,0 +1,11 @@
+# mixed-geo with 5 % burst loss on the uplink: the coded operator stream's loss test.
+description: mixed teleop over GEO with 5 % Gilbert-Elliott loss on the uplink
+link:
+  profile: netem/geo-lossy.yaml
+  codec: predictive
+scene:
+  operator_valve: [1.5, 0.0, -0.2, 0.7071067811865476, 0.0, -0.7071067811865476, 0.0]
+  robot_valve: [1.53, -0.05, -0.17, 0.6875694, -0.0185099, -0.7068645, 0.1650708]
+operator:
+  mode: mixed
+time_limit_s: 40
