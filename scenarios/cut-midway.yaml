@@ -2,6 +2,7 @@
 description: GEO link cut at 40 % of the reach; autonomous completion from the model
 link:
   profile: netem/geo-vsat.yaml
+  codec: predictive       # the coded operator stream (docs/link.md); raw: 50 Hz states
   cut_at_fraction: 0.4
 scene:
   operator_valve: [1.5, 0.0, -0.2, 0.7071067811865476, 0.0, -0.7071067811865476, 0.0]

@@ -3,6 +3,7 @@
 description: LEO link with handovers and two short outages; resume mixed on restore
 link:
   profile: netem/leo.yaml
+  codec: predictive       # the coded operator stream (docs/link.md); raw: 50 Hz states
   outages:
     - {start_s: 1.5, duration_s: 2.0}
     - {start_s: 5.0, duration_s: 1.5}

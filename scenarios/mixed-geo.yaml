@@ -2,6 +2,7 @@
 description: mixed teleop over GEO; robot-side valve moved 6.5 cm, yawed 12 and rolled 15 degrees
 link:
   profile: netem/geo-vsat.yaml
+  codec: predictive       # the coded operator stream (docs/link.md); raw: 50 Hz states
 scene:
   operator_valve: [1.5, 0.0, -0.2, 0.7071067811865476, 0.0, -0.7071067811865476, 0.0]
   robot_valve: [1.53, -0.05, -0.17, 0.6875694, -0.0185099, -0.7068645, 0.1650708]

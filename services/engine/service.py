@@ -9,6 +9,7 @@ across the link, are checked (sha256 by the client, full validation by the loade
 
 from __future__ import annotations
 
+import json
 import logging
 import signal
 import threading
@@ -17,6 +18,7 @@ import time
 from fathom.bus import open_session
 from fathom.bus.health import LinkMonitor
 from fathom.bus.subscribe import Inbox, subscribe
+from fathom.linkcode import is_stream_packet
 from fathom.telemetry import NullTelemetry, Telemetry
 from fathom.telemetry import entities as te
 from fathom.tphsmm import TPHSMM
@@ -45,6 +47,7 @@ class EngineService:
         self.verifier = Verifier(self.key)
         self.signer = Signer(self.key)
         self.decode_errors = 0
+        self.reconstruction: list[list[float]] = []  # (sender time, pose) while mixed, for the run's error
         self._fetching = threading.Lock()
         self._wanted: str | None = None
         self._last_fetch = -1e9
@@ -104,6 +107,11 @@ class EngineService:
                 if cls is not None:
                     if not self.verifier.verify(item.key, item.payload, item.attachment, self.wall()):
                         continue
+                    if cls is OperatorState and is_stream_packet(item.payload):
+                        # a coded packet (fathom.linkcode), authenticated as one message
+                        if not self.core.on_operator_packet(item.t_recv, item.payload):
+                            self.decode_errors += 1
+                        continue
                     msg = decode(item.payload, cls)
                     if cls is OperatorState:
                         self.core.on_operator_state(item.t_recv, msg)
@@ -157,6 +165,13 @@ class EngineService:
                     if out.prediction is not None:
                         self._put_signed(session, keys.ENGINE_PREDICTION, encode(out.prediction))
                         te.engine_prediction(tel, out.prediction)
+                    rec = self.core.last_reconstruction
+                    if rec is not None and self.core.mode == "mixed" and (not self.reconstruction or rec[0] != self.reconstruction[-1][0]):
+                        self.reconstruction.append([rec[0], *rec[1].tolist()])
+                        if tel.due("engine/operator", 25.0):
+                            tel.pose("engine/operator_reconstructed", rec[1])
+                            st = self.core.stream_stats
+                            tel.scalar("engine/stream/missed_packets", float(st.missed))
                     self._scene_view.model(self.core.model)
                     self._maybe_fetch(session, out.want_model)
                     next_t += period
@@ -168,11 +183,25 @@ class EngineService:
             finally:
                 tel.close()
                 monitor.close()
+                self._write_stream()
                 for sub in subs:
                     sub.undeclare()
 
     def stop(self) -> None:
         self._stop.set()
+
+    def _write_stream(self) -> None:
+        """The reconstructed operator stream and the decoder's counts (``engine_stream.json``),
+        for the run's reconstruction error (``fathom up``); nothing for a raw stream."""
+        st = self.core.stream_stats
+        if st is None:
+            return
+        doc = {"received": st.packets, "missed": st.missed, "rejected": st.rejected, "stream": self.reconstruction}
+        try:
+            self.settings.run_dir.mkdir(parents=True, exist_ok=True)
+            (self.settings.run_dir / "engine_stream.json").write_text(json.dumps(doc))
+        except OSError as exc:
+            log.warning("cannot write the reconstructed stream: %s", exc)
 
 
 def main(settings: EngineSettings) -> int:

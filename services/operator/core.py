@@ -69,6 +69,12 @@ class OperatorCore:
         if codec is not None:
             self.encoder = StreamEncoder(codec, bytes.fromhex(model.short_id), weights=self.mapper.importance)
 
+    def start_at(self, start_time: float) -> None:
+        """Start the performance's clock at ``start_time`` (a shell that built the core
+        before it was ready to run)."""
+        self.t_start = start_time + self.plan.start_delay_s
+        self._next = self.t_start
+
     def prefetch(self, ticks) -> None:
         """Evaluate the scripted performance and its h_t (Eqs. 11-12) for these future tick
         times in one batch; step() at exactly such a time uses them. For callers that know

@@ -8,6 +8,7 @@ would show, Sect. 5.6), and in direct mode the arm state and camera frames it cl
 
 from __future__ import annotations
 
+import json
 import logging
 import signal
 import threading
@@ -71,9 +72,15 @@ def main(settings: OperatorSettings) -> int:
         inbox = Inbox()
         subs = [subscribe(session, k, inbox)[0] for k in _DOWN]
         clock = time.monotonic
-        core = OperatorCore(scenario.operator, model, scenario.scene.operator_valve,
-                            robot_valve=scenario.scene.robot_valve, start_time=clock())
+        codec = settings.codec or scenario.link.codec
         tel = Telemetry.open("operator", settings.run_dir, settings.recording_id)  # no-op outside a recorded run
+        core = OperatorCore(scenario.operator, model, scenario.scene.operator_valve,
+                            robot_valve=scenario.scene.robot_valve, codec=scenario.link.codec_config(codec))
+        # the performance's clock starts once the recording is open and the core built (each can
+        # take seconds on a busy machine: a core timed from before had its task half over)
+        core.start_at(clock())
+        log.info("operator stream codec: %s", codec)
+        true_stream: list[list[float]] = []  # (stamp, pose): what the engine's reconstruction is measured against
         frame_names = model.metadata["frame_names"]
         print(READY_LINE, flush=True)
         end = clock() + (settings.run_for_s or scenario.time_limit_s + scenario.operator.start_delay_s)
@@ -107,12 +114,15 @@ def main(settings: OperatorSettings) -> int:
                 out = core.step(clock())
                 for event in out.events:
                     log.info("%s", event)
-                for k, msg in ((keys.OPERATOR_FRAMES, out.frames), (keys.OPERATOR_STATE, out.state), (keys.OPERATOR_COMMAND, out.command)):
-                    if msg is not None:
-                        payload = encode(msg)
+                state = encode(out.state) if out.state is not None and core.encoder is None else out.packet
+                for k, payload in ((keys.OPERATOR_FRAMES, out.frames and encode(out.frames)), (keys.OPERATOR_STATE, state),
+                                   (keys.OPERATOR_COMMAND, out.command and encode(out.command))):
+                    if payload is not None:  # a coded packet is signed like a message: one tag per packet
                         session.put(k, payload, attachment=signer.sign(k, payload, time.time()))
                 if out.state is not None:
                     te.operator_state(tel, out.state, frame_names)
+                    if core.encoder is not None:
+                        true_stream.append([out.state.stamp, *out.state.pose])
                 if out.frames is not None:
                     te.frames(tel, "operator", out.frames.names, out.frames.poses)
                 if out.command is not None:
@@ -122,6 +132,23 @@ def main(settings: OperatorSettings) -> int:
             tel.close()
             for sub in subs:
                 sub.undeclare()
+            if core.encoder is not None:
+                counts.update(codec=codec, samples=core.encoder.stats.samples, packets=core.encoder.stats.packets,
+                              hedges=core.encoder.stats.hedges)
+                _write_stream(settings.run_dir, codec, core, true_stream)
     log.info("stopped: %s", counts)
     print(f"fathom operator: stopped {counts}", flush=True)
     return 0
+
+
+def _write_stream(run_dir, codec: str, core: OperatorCore, true_stream) -> None:
+    """The true stream and the encoder's counts (``operator_stream.json``), for the run's
+    reconstruction error (``fathom up``)."""
+    st = core.encoder.stats
+    doc = {"codec": codec, "samples": st.samples, "packets": st.packets, "keyframes": st.keyframes, "hedges": st.hedges,
+           "payload_bytes": st.bytes, "stream": true_stream}
+    try:
+        run_dir.mkdir(parents=True, exist_ok=True)
+        (run_dir / "operator_stream.json").write_text(json.dumps(doc))
+    except OSError as exc:
+        log.warning("cannot write the operator stream: %s", exc)

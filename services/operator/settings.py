@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Literal
 
 from pydantic import Field
 
@@ -19,3 +20,5 @@ class OperatorSettings(ServiceSettings):
     model_file: Path | None = Field(default=None, description="use this model instead of the registry's")
     loop_hz: float = Field(default=500.0, gt=0.0)
     run_for_s: float | None = Field(default=None, gt=0.0, description="stop after this long (default: the scenario's time limit)")
+    codec: Literal["raw", "deadband", "predictive"] | None = Field(
+        default=None, description="coding of the operator stream (default: the scenario's link.codec)")

@@ -104,3 +104,28 @@ def reconstruction_error(pairs) -> dict:
     return {"samples": int(len(a)), "pos_rms_mm": float(np.sqrt(np.mean(a[:, 0] ** 2)) * 1e3),
             "pos_max_mm": float(a[:, 0].max() * 1e3), "rot_rms_deg": float(np.sqrt(np.mean(a[:, 1] ** 2))),
             "rot_max_deg": float(a[:, 1].max())}
+
+
+def stream_errors(true_stream, reconstructed) -> list[tuple[float, float]]:
+    """(position error m, orientation error deg) of each reconstructed (sender time, pose)
+    against the true stream (rows of stamp and pose, in time order) at the same time, between
+    its two samples (position linear, quaternion normalised-linear)."""
+    import numpy as np
+
+    from fathom.linkcode import angle_deg
+
+    truth = np.asarray(true_stream, dtype=float).reshape(-1, 8)
+    out = []
+    for row in reconstructed:
+        ts, pose = float(row[0]), np.asarray(row[1:8], dtype=float)
+        j = int(np.searchsorted(truth[:, 0], ts, side="right")) - 1
+        if j < 0 or j + 1 >= len(truth):
+            continue
+        (t0, *x0), (t1, *x1) = truth[j], truth[j + 1]
+        x0, x1 = np.asarray(x0), np.asarray(x1)
+        if np.dot(x0[3:], x1[3:]) < 0:
+            x1[3:] = -x1[3:]
+        s = (ts - t0) / (t1 - t0) if t1 > t0 else 0.0
+        x = (1 - s) * x0 + s * x1
+        out.append((float(np.linalg.norm(pose[:3] - x[:3])), angle_deg(pose[3:], x[3:] / np.linalg.norm(x[3:]))))
+    return out

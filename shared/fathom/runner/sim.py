@@ -16,8 +16,7 @@ from collections.abc import Callable
 
 import numpy as np
 
-from fathom.linkcode import angle_deg
-from fathom.runner.result import ScenarioResult, bandwidth_by_mode, reconstruction_error, summarize_bandwidth
+from fathom.runner.result import ScenarioResult, bandwidth_by_mode, reconstruction_error, stream_errors, summarize_bandwidth
 from fathom.scenario import Scenario
 from fathom.services.arm import scene
 from fathom.services.arm.core import ArmCore, Target
@@ -159,15 +158,9 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
             return
         ts, pose = engine.last_reconstruction
         j = bisect.bisect_right(true_t, ts) - 1
-        if j < 0 or j + 1 >= len(true_t):
-            return
-        # the true stream at the sender time ts, between its two samples (position linear,
-        # quaternion normalised-linear: 20 ms apart)
-        (t0, x0, _), (t1, x1, _) = operator.pose_log[j], operator.pose_log[j + 1]
-        s = (ts - t0) / (t1 - t0)
-        q1 = x1[3:] if np.dot(x0[3:], x1[3:]) >= 0 else -x1[3:]
-        x = (1 - s) * x0 + s * np.concatenate([x1[:3], q1])
-        recon_err.append((float(np.linalg.norm(pose[:3] - x[:3])), angle_deg(pose[3:], x[3:] / np.linalg.norm(x[3:]))))
+        if 0 <= j and j + 1 < len(true_t):
+            rows = [[t, *x] for t, x, _ in operator.pose_log[j:j + 2]]
+            recon_err.extend(stream_errors(rows, [[ts, *pose]]))
 
     # (direction, key) -> the receiving core's input, called with the delivery time
     receivers = {

@@ -23,6 +23,8 @@ import numpy as np
 
 from fathom.bus import free_port, open_session
 from fathom.launch import Deployment, ServiceSpec
+from fathom.linkcode import decode_packet, is_stream_packet
+from fathom.linkcode import decode_packet, is_stream_packet
 from fathom.runner.result import ScenarioResult, bandwidth_by_mode, summarize_bandwidth
 from fathom.scenario import ROOT, Scenario
 from fathom.services.arm import scene
@@ -78,7 +80,11 @@ class _Watch:
 
     def on_operator(self, sample) -> None:
         if self.operator_start is None:
-            decode(sample.payload.to_bytes(), OperatorState)
+            payload = sample.payload.to_bytes()
+            if is_stream_packet(payload):
+                decode_packet(payload)  # the coded stream's first packet (fathom.linkcode)
+            else:
+                decode(payload, OperatorState)
             self.operator_start = time.monotonic()
 
 
@@ -187,6 +193,7 @@ class Supervisor:
             stats_file = Path(out_dir) / "link_stats.json"
             stats_file.write_text(json.dumps(stats, indent=1))
         result = _result(self.sc, self.watch, reason, stats, wall)
+        result.link_coding = link_coding(Path(out_dir), self.sc.link.codec)
         result.runner = runner
         result.write(Path(out_dir) / "result.json")
         if stats_file is not None and stats_file.exists():
@@ -255,6 +262,24 @@ def run_up(scenario: Scenario, *, runs_dir: Path = ROOT / "runs", registry_dir: 
         progress(f"[up] recording merge failed: {exc}")
     result = sup.finish(reason, run, time.perf_counter() - t_wall, stats_file=run / "link_stats.json")
     return result, run
+
+
+def link_coding(run: Path, codec: str) -> dict:
+    """The operator stream's coding in a run, from what the operator sent (its true stream) and
+    what the engine reconstructed (``operator_stream.json``, ``engine_stream.json``)."""
+    from fathom.runner.result import reconstruction_error, stream_errors
+
+    out: dict = {"codec": codec}
+    try:
+        sent = json.loads((run / "operator_stream.json").read_text())
+        got = json.loads((run / "engine_stream.json").read_text())
+    except (OSError, ValueError):
+        return out
+    out.update(samples=sent["samples"], packets=sent["packets"], keyframes=sent["keyframes"], hedges=sent["hedges"],
+               payload_bytes=sent["payload_bytes"], packet_ratio=sent["packets"] / max(1, sent["samples"]),
+               received=got["received"], missed=got["missed"], rejected=got["rejected"])
+    out["reconstruction"] = reconstruction_error(stream_errors(sent["stream"], got["stream"]))
+    return out
 
 
 def _scenario_file(sc: Scenario, run: Path) -> Path:
