@@ -12,6 +12,8 @@ subscriber on the offshore island live in this process.
   the first to the last arrival (measured last, so its backlog cannot load the CPU figure).
 - ``cpu_percent_at_1khz``: CPU of the link process (percent of one core) while forwarding
   1000 messages/s.
+- ``encode_us_per_sample`` / ``decode_us_per_sample`` (and mean, max): what coding the operator
+  stream costs each side per sample (``fathom.linkcode.bench``).
 """
 
 from __future__ import annotations
@@ -29,6 +31,7 @@ import psutil
 import yaml
 
 from fathom.bus import free_endpoint, open_session
+from fathom.linkcode.bench import bench_coding
 
 KEY = "fathom/operator/state"
 PAYLOAD = bytes(64)
@@ -128,6 +131,8 @@ def bench_link(n_latency: int = 1000, burst_s: float = 2.0, cpu_s: float = 3.0) 
         "cpu_percent_at_1khz": float(cpu),
         "rate_hz_for_cpu": float(rate_1k),
         "cpu_count": psutil.cpu_count(),
+        # the coded operator stream's cost per sample on each side (fathom.linkcode, no transport)
+        **bench_coding(),
     }
 
 

@@ -106,18 +106,20 @@ class StreamEncoder:
         return (*v, *acc, *w)
 
     def _off(self, t: float, pose, h, predictor=None, factor: float = 1.0) -> bool:
+        """Whether the receiver's prediction at ``t`` is off by more than the tolerances (times
+        ``factor``)."""
         guess = (predictor or self.predictor).predict(t)
         if guess is None:
             return True
         c = self.config
-        if factor != 1.0:
-            c = CodecConfig(c.codec, c.pos_tol_m * factor, c.rot_tol_deg * factor, c.h_tol * factor, c.keyframe_s)
         p, q, hp = guess
-        if (pose[0] - p[0]) ** 2 + (pose[1] - p[1]) ** 2 + (pose[2] - p[2]) ** 2 > c.pos_tol_m * c.pos_tol_m:
+        tol = c.pos_tol_m * factor
+        if (pose[0] - p[0]) ** 2 + (pose[1] - p[1]) ** 2 + (pose[2] - p[2]) ** 2 > tol * tol:
             return True
-        if angle_deg(q, pose[3:7]) > c.rot_tol_deg:
+        if angle_deg(q, pose[3:7]) > c.rot_tol_deg * factor:
             return True
-        return len(h) != len(hp) or any(abs(a - b) > c.h_tol for a, b in zip(h, hp))
+        h_tol = c.h_tol * factor
+        return len(h) != len(hp) or any(abs(a - b) > h_tol for a, b in zip(h, hp))
 
     def offer(self, t: float, seq: int, pose, h=(), *, direct: bool = False) -> bytes | None:
         """One sample of the true stream at sender time ``t``: the packet to send, or None."""

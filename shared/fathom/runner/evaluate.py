@@ -35,6 +35,9 @@ TARGETS = {
     "discrepancy_success": 1.0,
     "cut_completion": 0.99,
     "mixed_speedup_vs_direct": 5.0,
+    "coded_uplink_kbps": 3.0,  # issue 12: mixed over GEO, all of the uplink
+    "coded_downlink_kbps": 8.0,
+    "coded_packet_cut": 0.95,  # fewer operator packets than the 50 Hz stream
 }
 
 
@@ -287,6 +290,65 @@ def bandwidth_by_profile(workers: int, progress, seed: int = 0, quick: bool = Fa
     return out
 
 
+CODEC_PROFILES = ("lab", "geo-vsat", "leo", "l-band", "degraded", "geo-lossy")
+
+
+def codec_comparison(workers: int, progress, seed: int = 0, quick: bool = False) -> dict:
+    """Issue 12: every codec of the operator stream (raw, deadband, predictive) on every link
+    profile, the mixed-geo task on the same seeds: task result, operator packets against the
+    50 Hz stream, traffic while mixed (the operator state's own share of the uplink), and the
+    engine's reconstruction error against the operator's true stream. The seeds (100 + i) are
+    not the ones the tolerances were chosen on (0-4)."""
+    from fathom.linkcode import CODECS
+    from fathom.services.link.profile import load_profile
+
+    profiles = ("geo-vsat", "degraded", "geo-lossy") if quick else CODEC_PROFILES
+    seeds = [seed + 100 + i for i in range(1 if quick else 3)]
+    base = load_scenario("mixed-geo")
+    scs = [(base.model_copy(update={"link": base.link.model_copy(update={"profile": f"netem/{p}.yaml", "codec": c}),
+                                    "name": f"codec-{c}-{p}"}), s)
+           for p in profiles for c in CODECS for s in seeds]
+    res = iter(_run_cases(scs, workers, progress))
+    out = {}
+    for p in profiles:
+        prof = load_profile(ROOT / "netem" / f"{p}.yaml")
+        cap = prof.direction("uplink").bandwidth_kbps
+        row = {"uplink_capacity_kbps": cap}
+        for c in CODECS:
+            runs = [next(res) for _ in seeds]
+            mixed = [r["bandwidth_by_mode"].get("mixed", {}) for r in runs]
+            state = [r["bandwidth"]["uplink"]["keys"].get("fathom/operator/state", {}) for r in runs]
+            rec = [r["link_coding"].get("reconstruction") or {} for r in runs]
+            packets_s = [k.get("messages_s", 0.0) for k in state]
+            row[c] = {
+                "success_rate": float(np.mean([r["success"] for r in runs])),
+                "time_s_mean": _mean([r["time_to_complete_s"] for r in runs if r["success"]]),
+                "packet_ratio": _mean([r["link_coding"].get("packet_ratio", 1.0) for r in runs]),
+                "operator_packets_s": _mean(packets_s),
+                "operator_kbit_s": _mean([k.get("kbit_s", 0.0) for k in state]),
+                "mixed_uplink_kbit_s": _mean([m.get("uplink_kbit_s", 0.0) for m in mixed]),
+                "mixed_downlink_kbit_s": _mean([m.get("downlink_kbit_s", 0.0) for m in mixed]),
+                "missed": int(sum(r["link_coding"].get("missed", 0) for r in runs)),
+                "pos_rms_mm": float(np.sqrt(np.mean([x["pos_rms_mm"] ** 2 for x in rec]))) if all(rec) else None,
+                "pos_max_mm": max(x["pos_max_mm"] for x in rec) if all(rec) else None,
+                "rot_rms_deg": float(np.sqrt(np.mean([x["rot_rms_deg"] ** 2 for x in rec]))) if all(rec) else None,
+                "rot_max_deg": max(x["rot_max_deg"] for x in rec) if all(rec) else None,
+            }
+            if cap:
+                # the operator state's share of the uplink while mixed (its kbit/s over the run is
+                # diluted by the hold before the operator starts, so take it per mixed second)
+                secs = [m.get("seconds", 0.0) for m in mixed]
+                byt = [k.get("bytes", 0) for k in state]
+                per_s = [8 * b / s_ / 1000.0 for b, s_ in zip(byt, secs) if s_ > 0]
+                row[c]["operator_share_of_uplink"] = _mean(per_s) / cap if per_s else None
+        raw_t = row["raw"]["time_s_mean"]
+        for c in CODECS:
+            t = row[c]["time_s_mean"]
+            row[c]["time_vs_raw"] = t / raw_t - 1.0 if t and raw_t else None
+        out[p] = row
+    return {"seeds": seeds, "profiles": out}
+
+
 # ---------------------------------------------------------------- report
 def run_eval(quick: bool = False, out_base: Path = ROOT / "eval", workers: int = 2, progress=print, seed: int = 0) -> tuple[dict, Path]:
     os.environ.setdefault("MUJOCO_GL", "egl")
@@ -299,20 +361,22 @@ def run_eval(quick: bool = False, out_base: Path = ROOT / "eval", workers: int =
     out = Path(out_base) / f"{stamp}{'-quick' if quick else ''}"
     out.mkdir(parents=True, exist_ok=True)
     results: dict = {"quick": quick, "sizes": n, "targets": TARGETS, "simulated_operators": True}
-    progress("[eval] 1/7 reproduction RMSE (Sect. 5.3)")
+    progress("[eval] 1/8 reproduction RMSE (Sect. 5.3)")
     results["rmse"] = reproduction_rmse(ROOT / "models" / "valve_demos.npz", ROOT / "models" / "valve.tphsmm", n_train=6)
-    progress("[eval] 2/7 planar examples (Sect. 4)")
+    progress("[eval] 2/8 planar examples (Sect. 4)")
     results["planar"] = planar_success(n["planar_cases"], seed)
-    progress(f"[eval] 3/7 discrepancy sweep, {n['discrepancy_cases']} cases (Sect. 3.5)")
+    progress(f"[eval] 3/8 discrepancy sweep, {n['discrepancy_cases']} cases (Sect. 3.5)")
     results["discrepancy"] = discrepancy_sweep(n["discrepancy_cases"], workers, progress, seed)
-    progress(f"[eval] 4/7 link cut at a random moment, {n['cut_cases']} cases (Sect. 5.6)")
+    progress(f"[eval] 4/8 link cut at a random moment, {n['cut_cases']} cases (Sect. 5.6)")
     results["cut"] = cut_sweep(n["cut_cases"], workers, progress, seed)
-    progress(f"[eval] 5/7 direct vs mixed over GEO, {n['teleop_trials']} trials each (Sects. 5.4-5.5)")
+    progress(f"[eval] 5/8 direct vs mixed over GEO, {n['teleop_trials']} trials each (Sects. 5.4-5.5)")
     results["teleop"] = teleop_comparison(n["teleop_trials"], workers, progress, seed, reactions=() if quick else (0.5, 1.0, 2.0))
-    progress("[eval] 6/7 bandwidth per link profile")
+    progress("[eval] 6/8 bandwidth per link profile")
     results["bandwidth"] = bandwidth_by_profile(workers, progress, seed, quick)
-    progress("[eval] 7/7 fitting and replanning times")
+    progress("[eval] 7/8 fitting and replanning times")
     results["bench_core"] = bench_core(repeats=5 if quick else 20)
+    progress("[eval] 8/8 the operator stream's codecs on every link profile (issue 12)")
+    results["codecs"] = codec_comparison(workers, progress, seed, quick)
     results["wall_s"] = time.perf_counter() - t0
     results["checks"] = checks(results)
     (out / "results.json").write_text(json.dumps(_strip(results), indent=1))
@@ -330,7 +394,29 @@ def checks(r: dict) -> dict:
         "discrepancy": r["discrepancy"]["success_rate"] >= TARGETS["discrepancy_success"],
         "cut": r["cut"]["completion_rate"] >= TARGETS["cut_completion"],
         "speedup": (tele.get("speedup") or 0.0) >= TARGETS["mixed_speedup_vs_direct"],
+        **codec_checks(r["codecs"]),
     }
+
+
+def codec_checks(c: dict) -> dict:
+    """Issue 12's targets on the predictive codec (those its profiles allow to judge)."""
+    rows = c["profiles"]
+    out = {}
+    geo = rows.get("geo-vsat", {}).get("predictive")
+    if geo:
+        out["coded_geo_uplink_3kbps"] = geo["mixed_uplink_kbit_s"] <= TARGETS["coded_uplink_kbps"]
+        out["coded_geo_downlink_8kbps"] = geo["mixed_downlink_kbit_s"] <= TARGETS["coded_downlink_kbps"]
+        out["coded_packets_95pct_fewer"] = geo["packet_ratio"] <= 1.0 - TARGETS["coded_packet_cut"]
+        out["coded_reconstruction"] = (geo["pos_rms_mm"] is not None and geo["pos_rms_mm"] <= 2.0 and geo["rot_rms_deg"] <= 1.0
+                                       and geo["pos_max_mm"] <= 10.0)
+    for p in ("geo-vsat", "geo-lossy"):
+        v = rows.get(p, {}).get("predictive")
+        if v:
+            out[f"coded_time_within_5pct_{p}"] = v["success_rate"] == 1.0 and v["time_vs_raw"] is not None and abs(v["time_vs_raw"]) <= 0.05
+    deg = rows.get("degraded", {}).get("predictive")
+    if deg and deg.get("operator_share_of_uplink") is not None:
+        out["coded_degraded_share_10pct"] = deg["operator_share_of_uplink"] <= 0.10
+    return out
 
 
 def _strip(r: dict) -> dict:
@@ -533,4 +619,34 @@ def report_md(r: dict) -> str:
         "The paper: ~3 s to fit, sampling below 1 ms.",
         "",
     ]
+    lines += codec_md(r["codecs"])
     return "\n".join(lines)
+
+
+def codec_md(c: dict) -> list[str]:
+    lines = [
+        "## 8. Coding the operator stream (issue 12)",
+        "",
+        f"The mixed-geo task on every link profile with each codec of the operator stream (seeds {c['seeds']}): raw",
+        "50 Hz states, a deadband (the receiver holds the last sample) and the predictive codec (both",
+        "ends extrapolate the last sample with the velocity, acceleration and turn rate it carries, h_t",
+        "from the shared model). Packets: the share of the 50 Hz samples sent. Uplink / downlink: kbit/s",
+        "while mixed, everything on the link (the link's heartbeats, the operator's frames). Operator",
+        "share: the operator state's kbit/s while mixed over the uplink's capacity. Error: the engine's",
+        "reconstruction against the operator's true stream, RMS / max. Time: to complete, against raw.",
+        "",
+        "| profile | codec | success | time (s) | vs raw | packets | up / down kbit/s | operator share | error mm | error deg | missed |",
+        "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
+    ]
+    for p, row in c["profiles"].items():
+        for name in ("raw", "deadband", "predictive"):
+            v = row[name]
+            share = v.get("operator_share_of_uplink")
+            err_mm = "-" if v["pos_rms_mm"] is None else f"{v['pos_rms_mm']:.2f} / {v['pos_max_mm']:.1f}"
+            err_deg = "-" if v["rot_rms_deg"] is None else f"{v['rot_rms_deg']:.2f} / {v['rot_max_deg']:.1f}"
+            vs = "-" if v["time_vs_raw"] is None else f"{100 * v['time_vs_raw']:+.1f} %"
+            lines.append(f"| {p} | {name} | {100 * v['success_rate']:.0f} % | {_fmt(v['time_s_mean'], '.2f')} | {vs} | "
+                         f"{100 * v['packet_ratio']:.1f} % | {v['mixed_uplink_kbit_s']:.1f} / {v['mixed_downlink_kbit_s']:.1f} | "
+                         f"{'-' if share is None else f'{100 * share:.1f} %'} | {err_mm} | {err_deg} | {v['missed']} |")
+    lines.append("")
+    return lines
