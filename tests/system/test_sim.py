@@ -56,3 +56,24 @@ def test_sim_reports_tool_and_hand_smoothness():
     # both paths move (tens of cm) and change direction smoothly: well below a right angle per cm
     assert 0.0 < r.direction_change_rad < 0.6
     assert 0.0 < r.tool_direction_change_rad < 0.6
+
+
+def test_predictive_codec_cuts_the_uplink_and_keeps_the_task():
+    """mixed-geo with the raw 50 Hz stream and with the predictive codec, same seed: the same
+    verdict and time within 5 %, a fraction of the operator's packets, the reconstruction
+    within the issue's error bounds; the accounting per key has messages/s and kbit/s."""
+    sc = load_scenario("mixed-geo")
+    raw = run_sim(sc, seed=21, codec="raw")
+    coded = run_sim(sc, seed=21, codec="predictive")
+    assert raw.success and coded.success
+    assert abs(coded.time_to_complete_s / raw.time_to_complete_s - 1.0) < 0.05
+    assert coded.link_coding["codec"] == "predictive" and raw.link_coding["codec"] == "raw"
+    assert coded.link_coding["packet_ratio"] < 0.25
+    up = {r.link_coding["codec"]: r.bandwidth_by_mode["mixed"]["uplink_kbit_s"] for r in (raw, coded)}
+    assert up["predictive"] < 0.3 * up["raw"]
+    rec = coded.link_coding["reconstruction"]
+    assert rec["samples"] > 100
+    assert rec["pos_rms_mm"] < 2.0 and rec["pos_max_mm"] < 10.0 and rec["rot_rms_deg"] < 1.0
+    key = coded.bandwidth["uplink"]["keys"]["fathom/operator/state"]
+    assert 0 < key["messages_s"] < 0.3 * raw.bandwidth["uplink"]["keys"]["fathom/operator/state"]["messages_s"]
+    assert key["kbit_s"] > 0

@@ -59,6 +59,15 @@ def test_up_mixed_geo_succeeds(mixed, runs):
     for name in ("link_stats.json", "link_stats-bandwidth.md", "link_stats-bandwidth.png", "result.json"):
         assert (run_dir / name).exists(), name
     assert "mode=" in out and "to-handle=" in out  # progress was shown
+    # the shipped scenario codes the operator stream (issue 12): real packets, signed, decoded
+    # by the engine, measured against the operator's true stream
+    coding = result["link_coding"]
+    assert coding["codec"] == "predictive"
+    assert 0 < coding["packets"] < 0.3 * coding["samples"] and coding["rejected"] == 0
+    assert coding["received"] + coding["missed"] <= coding["packets"]
+    rec = coding["reconstruction"]
+    assert rec["samples"] > 100 and rec["pos_rms_mm"] < 3.0 and rec["rot_rms_deg"] < 1.5
+    assert result["bandwidth"]["uplink"]["keys"]["fathom/operator/state"]["messages_s"] < 0.3 * 50
     assert not _leftovers(runs)
 
 
@@ -88,10 +97,10 @@ def direct(runs):
 def test_bandwidth_mixed_uplink_vs_direct_video(mixed, direct, runs):
     """The comparison table of issue 5: mixed-mode uplink vs the direct baseline's video.
 
-    Issue 5 asks for <= 1/100. Measured here: about 1/15. At 50 Hz the operator state alone
-    is 50 x (~50 B payload + 37 B auth envelope + key + 40 B link overhead) ~ 50 kbit/s,
-    while 25 fps 320x240 JPEGs are ~500 kbit/s, so 1/100 would need a 5 Mbit/s video (more
-    than the GEO downlink carries). Asserted: the video dwarfs the mixed uplink >= 8x.
+    Issue 5 asks for <= 1/100. With the raw 50 Hz operator state it was about 1/15 (50 x
+    (~50 B payload + 37 B auth envelope + key + 40 B link overhead) ~ 50 kbit/s against
+    ~500 kbit/s of 25 fps 320x240 JPEGs); the predictive codec (issue 12) sends ~15 % of the
+    samples. Asserted: the video dwarfs the mixed uplink >= 8x.
     """
     from fathom.runner.compare import _kbps, compare_markdown
 
@@ -107,7 +116,8 @@ def test_bandwidth_mixed_uplink_vs_direct_video(mixed, direct, runs):
     # per engine mode, from the link's timeline: the video while direct, the operator's stream while mixed
     assert result["bandwidth_by_mode"]["direct"]["downlink_kbit_s"] > 200.0
     by_mode = mixed[1]["bandwidth_by_mode"]["mixed"]
-    assert by_mode["seconds"] > 2.0 and 20.0 < by_mode["uplink_kbit_s"] < 150.0
+    # the coded operator stream (issue 12): ~13 kbit/s while mixed, the 50 Hz raw one ~66
+    assert by_mode["seconds"] > 2.0 and 3.0 < by_mode["uplink_kbit_s"] < 25.0
     assert not _leftovers(runs)
 
 
