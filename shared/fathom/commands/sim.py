@@ -13,6 +13,8 @@ def add_arguments(parser) -> None:
     parser.add_argument("--seed", type=int, default=None, help="override the scenario's operator seed")
     parser.add_argument("--out", type=Path, default=None, help="write the result JSON here")
     parser.add_argument("--quiet", action="store_true")
+    parser.add_argument("--codec", choices=("raw", "deadband", "predictive"), default=None,
+                        help="coding of the operator stream (default: the scenario's link.codec)")
 
 
 def run(args) -> int:
@@ -24,11 +26,15 @@ def run(args) -> int:
 
     scenario = load_scenario(args.scenario)
     progress = None if args.quiet else (lambda msg: print(f"[sim] {msg}", flush=True))
-    result = run_sim(scenario, seed=args.seed, progress=progress)
+    result = run_sim(scenario, seed=args.seed, progress=progress, codec=args.codec)
     if args.out:
         result.write(args.out)
     verdict = "SUCCESS" if result.success else "FAILED"
     t = "-" if result.time_to_complete_s is None else f"{result.time_to_complete_s:.2f} s"
     print(f"[sim] {scenario.name}: {verdict} ({result.reason}); time to complete {t}; "
           f"{result.sim_s:.1f} s simulated in {result.wall_s:.1f} s ({result.sim_s / max(result.wall_s, 1e-9):.1f}x real time)")
+    from fathom.runner.result import coding_line
+
+    if coding_line(result):
+        print(f"[sim] {coding_line(result)}")
     return 0 if result.success else 1

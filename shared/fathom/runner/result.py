@@ -129,3 +129,20 @@ def stream_errors(true_stream, reconstructed) -> list[tuple[float, float]]:
         x = (1 - s) * x0 + s * x1
         out.append((float(np.linalg.norm(pose[:3] - x[:3])), angle_deg(pose[3:], x[3:] / np.linalg.norm(x[3:]))))
     return out
+
+
+def coding_line(result: ScenarioResult) -> str | None:
+    """One line on the operator stream's coding, for the runners' summaries (None for raw)."""
+    c = result.link_coding
+    if not c or c.get("codec", "raw") == "raw" or "packets" not in c:
+        return None
+    line = (f"operator stream {c['codec']}: {c['packets']} packets for {c['samples']} samples "
+            f"({100 * c.get('packet_ratio', 0.0):.1f} %), {c.get('missed', 0)} missed")
+    rec = c.get("reconstruction") or {}
+    if rec:
+        line += (f"; reconstruction {rec['pos_rms_mm']:.2f} mm RMS ({rec['pos_max_mm']:.1f} max), "
+                 f"{rec['rot_rms_deg']:.2f} deg RMS ({rec['rot_max_deg']:.1f} max)")
+    up = result.bandwidth_by_mode.get("mixed", {}).get("uplink_kbit_s")
+    if up is not None:
+        line += f"; uplink {up:.1f} kbit/s while mixed"
+    return line
