@@ -61,7 +61,8 @@ class CodecPlan(_Strict):
     rot_tol_deg: float = Field(default=1.0, gt=0.0, le=20.0, description="orientation tolerance (degrees)")
     h_tol: float = Field(default=0.05, gt=0.0, le=1.0, description="tolerance on each importance weight h_t")
     keyframe_s: float = Field(default=0.5, gt=0.0, le=1.0, description="longest time without a packet (below the engine's operator timeout)")
-    hedge_factor: float = Field(default=3.0, ge=0.0, le=20.0, description="send again when a receiver that lost the last packet would be off by this many tolerances (0: off)")
+    hedge_factor: float = Field(default=3.0, ge=0.0, le=20.0, description="send again when a receiver that lost the last packets would be off by this many tolerances (0: off)")
+    hedge_depth: int = Field(default=1, ge=1, le=16, description="how many of the last packets that receiver lost (a burst)")
 
 
 class LinkPlan(_Strict):
@@ -81,7 +82,7 @@ class LinkPlan(_Strict):
             return None
         t = self.tolerances
         return CodecConfig(codec=codec, pos_tol_m=t.pos_tol_m, rot_tol_deg=t.rot_tol_deg, h_tol=t.h_tol, keyframe_s=t.keyframe_s,
-                           hedge_factor=t.hedge_factor)
+                           hedge_factor=t.hedge_factor, hedge_depth=t.hedge_depth)
 
 
 class ScenePlan(_Strict):

@@ -26,6 +26,10 @@ from fathom.linkcode.packet import Sample
 PREDICTORS = ("hold", "linear", "kinematic")
 HORIZON_S = 0.3  # the linear predictor extrapolates at most this far past its last sample
 MAX_GAP_S = 1.0  # two samples further apart than this give no velocity
+# The kinematic predictor's acceleration term acts for at most ACC_HORIZON_S (then the
+# extrapolation goes on at the sample's velocity): a finite-difference acceleration is noisy, and
+# a lost packet after a sudden stop must not fling the receiver's estimate away
+ACC_HORIZON_S = 0.1
 
 
 def _qmul(a, b):
@@ -112,8 +116,9 @@ class Predictor:
         s1 = self.history[-1]
         if self.kind == "kinematic" and s1.motion:
             dt = min(max(t - s1.stamp, 0.0), HORIZON_S)
+            da = min(dt, ACC_HORIZON_S)
             m = s1.motion
-            p = tuple(x + v * dt + 0.5 * a * dt * dt for x, v, a in zip(s1.position, m[0:3], m[3:6]))
+            p = tuple(x + v * dt + 0.5 * a * da * da for x, v, a in zip(s1.position, m[0:3], m[3:6]))
             return p, _qexp_apply(m[6:9], dt, s1.quaternion), s1.h
         if self.kind != "linear" or len(self.history) < 2:
             return s1.position, s1.quaternion, s1.h

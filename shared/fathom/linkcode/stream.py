@@ -27,6 +27,7 @@ from fathom.linkcode.packet import (
 from fathom.linkcode.predictor import Predictor, angle_deg, angular_velocity
 
 CODECS = ("raw", "deadband", "predictive")
+MAX_ACCELERATION = 3.0  # m/s^2 sent at most (a hand's reach peaks near 1.5): a kink is not an acceleration
 PREDICTOR_OF = {"deadband": "hold", "predictive": "kinematic"}  # "linear" is kept for comparison
 
 
@@ -44,6 +45,7 @@ class CodecConfig:
     # receiver that lost the last packet, and sends again once that one is off by this many
     # tolerances; 0 turns it off
     hedge_factor: float = 3.0
+    hedge_depth: int = 1  # ... that lost the last this many packets (a burst)
 
     def __post_init__(self):
         if self.codec not in CODECS:
@@ -52,6 +54,8 @@ class CodecConfig:
             v = getattr(self, name)
             if not (math.isfinite(v) and v > 0):
                 raise ValueError(f"codec {name} must be a finite number > 0, got {v!r}")
+        if not 1 <= self.hedge_depth <= 16:
+            raise ValueError(f"codec hedge_depth must be 1 to 16, got {self.hedge_depth!r}")
         if not (math.isfinite(self.hedge_factor) and self.hedge_factor >= 0):
             raise ValueError(f"codec hedge_factor must be a finite number >= 0, got {self.hedge_factor!r}")
 
@@ -81,7 +85,7 @@ class StreamEncoder:
         self._packet_seq = 0
         self._last_packet_t = -math.inf
         self._recent: list[tuple[float, list[float]]] = []  # the last true samples (derivatives)
-        self._unhedged: Predictor | None = None
+        self._unhedged: list[Predictor] = []  # the receivers that lost the last 1..depth packets, oldest first
         self.stats = EncoderStats()
 
     def _motion(self, t: float, pose) -> tuple[float, ...]:
@@ -102,6 +106,9 @@ class StreamEncoder:
             v0 = [(a - b) / (t1 - t0) for a, b in zip(x1[:3], x0[:3])]
             if t1 - t0 > 1e-9:
                 acc = [(a - b) / (0.5 * (t - t0)) for a, b in zip(v, v0)]
+                norm = math.sqrt(sum(a * a for a in acc))
+                if norm > MAX_ACCELERATION:
+                    acc = [a * MAX_ACCELERATION / norm for a in acc]
                 v = [a + b * 0.5 * dt1 for a, b in zip(v, acc)]  # the chord's slope is at t - dt1/2
         return (*v, *acc, *w)
 
@@ -131,16 +138,16 @@ class StreamEncoder:
         if kinematic:
             self._recent = [*self._recent[-1:], (t, pose)]
         keyframe = bool(t - self._last_packet_t >= self.config.keyframe_s)
-        hedge = self._unhedged is not None and self._off(t, pose, h, self._unhedged, self.config.hedge_factor)
+        hedge = bool(self._unhedged) and self._off(t, pose, h, self._unhedged[0], self.config.hedge_factor)
         if not keyframe and not hedge and not self._off(t, pose, h):
             return None
         if hedge:
             self.stats.hedges += 1
         # the receiver that misses this packet: the predictor as it is now (once per packet)
-        self._unhedged = None
         if self.config.hedge_factor > 0 and self.predictor.history:
-            self._unhedged = Predictor(self.predictor.kind, self.predictor.weights)
-            self._unhedged.history = list(self.predictor.history)
+            missed = Predictor(self.predictor.kind, self.predictor.weights)
+            missed.history = list(self.predictor.history)
+            self._unhedged = [*self._unhedged, missed][-self.config.hedge_depth:]
         sample = quantized(seq, t, pose, h, motion)  # exactly what the receiver will decode
         self.predictor.add(sample)
         self.sent = [*self.sent, sample][-min(MAX_SAMPLES, self.predictor.order):]

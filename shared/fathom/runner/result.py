@@ -119,8 +119,13 @@ def stream_errors(true_stream, reconstructed) -> list[tuple[float, float]]:
     for row in reconstructed:
         ts, pose = float(row[0]), np.asarray(row[1:8], dtype=float)
         j = int(np.searchsorted(truth[:, 0], ts, side="right")) - 1
-        if j < 0 or j + 1 >= len(truth):
+        if j < 0:
             continue
+        if j + 1 >= len(truth):  # at the newest true sample (no latency): that sample itself
+            if ts - truth[j, 0] > 1e-6:
+                continue
+            j -= 1
+            ts = truth[j + 1, 0]
         (t0, *x0), (t1, *x1) = truth[j], truth[j + 1]
         x0, x1 = np.asarray(x0), np.asarray(x1)
         if np.dot(x0[3:], x1[3:]) < 0:

@@ -157,8 +157,8 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
         if codec == "raw" or engine.last_reconstruction is None or engine.mode != "mixed":
             return
         ts, pose = engine.last_reconstruction
-        j = bisect.bisect_right(true_t, ts) - 1
-        if 0 <= j and j + 1 < len(true_t):
+        j = min(bisect.bisect_right(true_t, ts) - 1, len(true_t) - 2)
+        if 0 <= j:
             rows = [[t, *x] for t, x, _ in operator.pose_log[j:j + 2]]
             recon_err.extend(stream_errors(rows, [[ts, *pose]]))
 
