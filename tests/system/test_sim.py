@@ -31,8 +31,11 @@ def test_scenarios_succeed_in_sim(name):
     assert r.valve_angle_deg >= 89.0
     if name == "cut-midway":
         assert r.autonomous and [m for _, m, _ in r.modes][-2:] == ["autonomous", "hold"]
-    # the operator's uplink: pose + h_t at 50 Hz, a few tens of kbit/s at most
-    assert r.bandwidth["uplink"]["keys"]["fathom/operator/state"]["messages"] > 100
+    # the operator's uplink, coded (issue 12): a packet at least every 0.5 s while the link is
+    # up, a fraction of the 50 Hz samples
+    coding = r.link_coding
+    assert coding["codec"] == "predictive" and r.bandwidth["uplink"]["keys"]["fathom/operator/state"]["messages"] > 20
+    assert coding["packets"] < 0.3 * coding["samples"]
     assert r.bandwidth["uplink"]["kbit_s_mean"] < 100.0
     assert r.sim_s / r.wall_s > 1.0  # faster than real time even on a loaded 2-core machine
 
