@@ -31,6 +31,7 @@ class ScenarioResult:
     arm_loop: dict = field(default_factory=dict)
     restarts: list = field(default_factory=list)  # fathom up's supervision: {service, exited_at, exit_code, restarted_at, attempt}
     hold_speed_max_m_s: float | None = None  # the tool's fastest speed while a service was down
+    link_coding: dict = field(default_factory=dict)  # the operator stream's codec, packets, reconstruction error
     wall_s: float = 0.0
     sim_s: float = 0.0
     seed: int = 0
@@ -46,7 +47,8 @@ class ScenarioResult:
 
 
 def summarize_bandwidth(stats: dict) -> dict:
-    """Per direction and key: bytes and messages delivered, from the link's accounting."""
+    """Per direction and key: bytes and messages delivered (totals and per second over the run),
+    from the link's accounting."""
     out = {}
     elapsed = max(float(stats.get("elapsed_s", 0.0)), 1e-9)
     for direction, body in stats.get("directions", {}).items():
@@ -55,7 +57,8 @@ def summarize_bandwidth(stats: dict) -> dict:
         for key, k in body.get("keys", {}).items():
             delivered = k.get("delivered", {})
             b = int(delivered.get("bytes", 0))
-            keys[key] = {"bytes": b, "messages": int(delivered.get("messages", 0))}
+            n = int(delivered.get("messages", 0))
+            keys[key] = {"bytes": b, "messages": n, "messages_s": n / elapsed, "kbit_s": 8 * b / elapsed / 1000.0}
             total_bytes += b
         out[direction] = {"bytes": total_bytes, "kbit_s_mean": 8 * total_bytes / elapsed / 1000.0, "keys": keys}
     return out
@@ -93,3 +96,63 @@ def bandwidth_by_mode(stats: dict, mode_changes: list[tuple[float, str]]) -> dic
         for m, s in seconds.items():
             out[m][f"{direction}_kbit_s"] = 8.0 * sent[m] / s / 1000.0 if s > 0 else 0.0
     return out
+
+
+def reconstruction_error(pairs) -> dict:
+    """RMS and max of the receiver's reconstruction against the sender's true stream, from
+    (position error m, orientation error deg) pairs; empty if there are none."""
+    import numpy as np
+
+    if not len(pairs):
+        return {}
+    a = np.asarray(pairs, dtype=float)
+    return {"samples": int(len(a)), "pos_rms_mm": float(np.sqrt(np.mean(a[:, 0] ** 2)) * 1e3),
+            "pos_max_mm": float(a[:, 0].max() * 1e3), "rot_rms_deg": float(np.sqrt(np.mean(a[:, 1] ** 2))),
+            "rot_max_deg": float(a[:, 1].max())}
+
+
+def stream_errors(true_stream, reconstructed) -> list[tuple[float, float]]:
+    """(position error m, orientation error deg) of each reconstructed (sender time, pose)
+    against the true stream (rows of stamp and pose, in time order) at the same time, between
+    its two samples (position linear, quaternion normalised-linear)."""
+    import numpy as np
+
+    from fathom.linkcode import angle_deg
+
+    truth = np.asarray(true_stream, dtype=float).reshape(-1, 8)
+    out = []
+    for row in reconstructed:
+        ts, pose = float(row[0]), np.asarray(row[1:8], dtype=float)
+        j = int(np.searchsorted(truth[:, 0], ts, side="right")) - 1
+        if j < 0:
+            continue
+        if j + 1 >= len(truth):  # at the newest true sample (no latency): that sample itself
+            if ts - truth[j, 0] > 1e-6:
+                continue
+            j -= 1
+            ts = truth[j + 1, 0]
+        (t0, *x0), (t1, *x1) = truth[j], truth[j + 1]
+        x0, x1 = np.asarray(x0), np.asarray(x1)
+        if np.dot(x0[3:], x1[3:]) < 0:
+            x1[3:] = -x1[3:]
+        s = (ts - t0) / (t1 - t0) if t1 > t0 else 0.0
+        x = (1 - s) * x0 + s * x1
+        out.append((float(np.linalg.norm(pose[:3] - x[:3])), angle_deg(pose[3:], x[3:] / np.linalg.norm(x[3:]))))
+    return out
+
+
+def coding_line(result: ScenarioResult) -> str | None:
+    """One line on the operator stream's coding, for the runners' summaries (None for raw)."""
+    c = result.link_coding
+    if not c or c.get("codec", "raw") == "raw" or "packets" not in c:
+        return None
+    line = (f"operator stream {c['codec']}: {c['packets']} packets for {c['samples']} samples "
+            f"({100 * c.get('packet_ratio', 0.0):.1f} %), {c.get('missed', 0)} missed")
+    rec = c.get("reconstruction") or {}
+    if rec:
+        line += (f"; reconstruction {rec['pos_rms_mm']:.2f} mm RMS ({rec['pos_max_mm']:.1f} max), "
+                 f"{rec['rot_rms_deg']:.2f} deg RMS ({rec['rot_max_deg']:.1f} max)")
+    up = result.bandwidth_by_mode.get("mixed", {}).get("uplink_kbit_s")
+    if up is not None:
+        line += f"; uplink {up:.1f} kbit/s while mixed"
+    return line

@@ -25,6 +25,7 @@ from fathom.bus import free_port, open_session
 from fathom.bus.access import ENV_CREDENTIALS, ENV_USER, write_credentials
 from fathom.bus.subscribe import sample_size
 from fathom.launch import Deployment, ServiceSpec
+from fathom.linkcode import decode_packet, is_stream_packet
 from fathom.runner.result import ScenarioResult, bandwidth_by_mode, summarize_bandwidth
 from fathom.runner.supervise import RestartPolicy
 from fathom.telemetry import NullTelemetry, Telemetry
@@ -117,7 +118,10 @@ class _Watch:
             payload = self._authentic(sample)
             if payload is None:
                 return
-            decode(payload, OperatorState)
+            if is_stream_packet(payload):
+                decode_packet(payload)  # the coded stream's first packet (fathom.linkcode)
+            else:
+                decode(payload, OperatorState)
             self.operator_start = time.monotonic()
 
 
@@ -313,6 +317,7 @@ class Supervisor:
             stats_file = Path(out_dir) / "link_stats.json"
             stats_file.write_text(json.dumps(stats, indent=1))
         result = _result(self.sc, self.watch, reason, stats, wall)
+        result.link_coding = link_coding(Path(out_dir), self.sc.link.codec)
         result.runner = runner
         result.arm_loop = _loop_timing(self.watch.loop, arm_stats_file)
         t0 = self.watch.operator_start or 0.0
@@ -446,6 +451,24 @@ def _loop_timing(latest: ArmLoopTiming | None, arm_stats_file: Path | None) -> d
     if out:
         ticks = max(1, int(out.get("steps", 0)) + int(out.get("skipped", 0)))
         out["late_fraction"] = int(out.get("late_steps", 0)) / ticks
+    return out
+
+
+def link_coding(run: Path, codec: str) -> dict:
+    """The operator stream's coding in a run, from what the operator sent (its true stream) and
+    what the engine reconstructed (``operator_stream.json``, ``engine_stream.json``)."""
+    from fathom.runner.result import reconstruction_error, stream_errors
+
+    out: dict = {"codec": codec}
+    try:
+        sent = json.loads((run / "operator_stream.json").read_text())
+        got = json.loads((run / "engine_stream.json").read_text())
+    except (OSError, ValueError):
+        return out
+    out.update(samples=sent["samples"], packets=sent["packets"], keyframes=sent["keyframes"], hedges=sent["hedges"],
+               payload_bytes=sent["payload_bytes"], packet_ratio=sent["packets"] / max(1, sent["samples"]),
+               received=got["received"], missed=got["missed"], rejected=got["rejected"])
+    out["reconstruction"] = reconstruction_error(stream_errors(sent["stream"], got["stream"]))
     return out
 
 

@@ -285,7 +285,7 @@ def report_lines(r: dict) -> list[str]:
     names = {"tphsmm": "TP-HSMM (EM)", "tphsmm_paper": "TP-HSMM (paper)", "oracle": "per-step product (oracle)",
              "gmr": "time-driven TP-GMR"}
     syn = r["synthetic"]
-    lines = ["## 8. Generalization of the learning core (fathom bench generalize)", "",
+    lines = ["## 9. Generalization of the learning core (fathom bench generalize)", "",
              f"(a) Synthetic pose task, held-out frames, median over seeds {syn['seeds']} "
              f"({syn['n_test_per_seed']} test frame pairs each; hyper-parameters chosen on seeds {list(TUNING_SEEDS)}).",
              "Position RMSE / final position error (m) / orientation RMSE (rad); training demos in their own frames: RMSE.", "",

@@ -1,0 +1,236 @@
+"""Predictive coding of a pose stream (pure, clock-injected): the sender's encoder and the
+receiver's decoder around one shared :class:`Predictor`.
+
+The encoder sees every sample of the true stream; it runs the receiver's predictor on what it
+has sent and sends a sample only when the prediction is off by more than a tolerance
+(position, orientation, h_t), or when ``keyframe_s`` passed since its last packet. Each packet
+repeats the last ``order`` sent samples, so any packet that arrives leaves the receiver with the
+predictor state the sender assumes (loss resilience without acknowledgements: a lost packet
+costs accuracy until the next one, never a lasting divergence). ``codec = raw`` is not coded
+here: the plain wire message goes as before.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+from fathom.linkcode.packet import (
+    MAX_SAMPLES,
+    OPERATOR_STREAM_TYPE,
+    PacketError,
+    Sample,
+    decode_packet,
+    encode_packet,
+    quantized,
+)
+from fathom.linkcode.predictor import Predictor, angle_deg, angular_velocity
+
+CODECS = ("raw", "deadband", "predictive")
+MAX_ACCELERATION = 3.0  # m/s^2 sent at most (a hand's reach peaks near 1.5): a kink is not an acceleration
+PREDICTOR_OF = {"deadband": "hold", "predictive": "kinematic"}  # "linear" is kept for comparison
+
+
+@dataclass(frozen=True)
+class CodecConfig:
+    """Tolerances and cadence of a coded stream (scenario ``link.codec`` / service settings)."""
+
+    codec: str = "predictive"
+    pos_tol_m: float = 0.002
+    rot_tol_deg: float = 1.0
+    h_tol: float = 0.05
+    keyframe_s: float = 0.5
+    predictor: str | None = None  # default: the codec's (PREDICTOR_OF); "linear" to compare
+    # Loss hedge (after Kammerl et al., without acknowledgements): the sender also runs the
+    # receiver that lost the last packet, and sends again once that one is off by this many
+    # tolerances; 0 turns it off
+    hedge_factor: float = 3.0
+    hedge_depth: int = 1  # ... that lost the last this many packets (a burst)
+
+    def __post_init__(self):
+        if self.codec not in CODECS:
+            raise ValueError(f"codec must be one of {CODECS}, got {self.codec!r}")
+        for name in ("pos_tol_m", "rot_tol_deg", "h_tol", "keyframe_s"):
+            v = getattr(self, name)
+            if not (math.isfinite(v) and v > 0):
+                raise ValueError(f"codec {name} must be a finite number > 0, got {v!r}")
+        if not 1 <= self.hedge_depth <= 16:
+            raise ValueError(f"codec hedge_depth must be 1 to 16, got {self.hedge_depth!r}")
+        if not (math.isfinite(self.hedge_factor) and self.hedge_factor >= 0):
+            raise ValueError(f"codec hedge_factor must be a finite number >= 0, got {self.hedge_factor!r}")
+
+    @property
+    def predictor_kind(self) -> str:
+        return self.predictor or PREDICTOR_OF[self.codec]
+
+
+@dataclass
+class EncoderStats:
+    samples: int = 0
+    packets: int = 0
+    keyframes: int = 0
+    hedges: int = 0  # packets sent because a receiver that lost the last one would be off
+    bytes: int = 0
+
+
+class StreamEncoder:
+    def __init__(self, config: CodecConfig, stream_id: bytes = bytes(8), type_id: int = OPERATOR_STREAM_TYPE, weights=None):
+        if config.codec == "raw":
+            raise ValueError("the raw codec sends plain wire messages: no stream encoder")
+        self.config = config
+        self.stream_id = stream_id
+        self.type_id = type_id
+        self.predictor = Predictor(config.predictor_kind, weights)
+        self.sent: list[Sample] = []  # the last ``order`` sent, oldest first
+        self._packet_seq = 0
+        self._last_packet_t = -math.inf
+        self._recent: list[tuple[float, list[float]]] = []  # the last true samples (derivatives)
+        self._unhedged: list[Predictor] = []  # the receivers that lost the last 1..depth packets, oldest first
+        self.stats = EncoderStats()
+
+    def _motion(self, t: float, pose) -> tuple[float, ...]:
+        """Velocity and acceleration (finite differences of the last three true samples) and
+        angular velocity (of the last two), for the kinematic predictor."""
+        r = self._recent
+        if not r:
+            return (0.0,) * 9
+        t1, x1 = r[-1]
+        dt1 = t - t1
+        if dt1 <= 1e-9:
+            return (0.0,) * 9
+        v = [(a - b) / dt1 for a, b in zip(pose[:3], x1[:3])]
+        w = angular_velocity(x1[3:7], pose[3:7], dt1)
+        acc = [0.0, 0.0, 0.0]
+        if len(r) > 1:
+            t0, x0 = r[-2]
+            v0 = [(a - b) / (t1 - t0) for a, b in zip(x1[:3], x0[:3])]
+            if t1 - t0 > 1e-9:
+                acc = [(a - b) / (0.5 * (t - t0)) for a, b in zip(v, v0)]
+                norm = math.sqrt(sum(a * a for a in acc))
+                if norm > MAX_ACCELERATION:
+                    acc = [a * MAX_ACCELERATION / norm for a in acc]
+                v = [a + b * 0.5 * dt1 for a, b in zip(v, acc)]  # the chord's slope is at t - dt1/2
+        return (*v, *acc, *w)
+
+    def _off(self, t: float, pose, h, predictor=None, factor: float = 1.0) -> bool:
+        """Whether the receiver's prediction at ``t`` is off by more than the tolerances (times
+        ``factor``)."""
+        guess = (predictor or self.predictor).predict(t)
+        if guess is None:
+            return True
+        c = self.config
+        p, q, hp = guess
+        tol = c.pos_tol_m * factor
+        if (pose[0] - p[0]) ** 2 + (pose[1] - p[1]) ** 2 + (pose[2] - p[2]) ** 2 > tol * tol:
+            return True
+        if angle_deg(q, pose[3:7]) > c.rot_tol_deg * factor:
+            return True
+        h_tol = c.h_tol * factor
+        return len(h) != len(hp) or any(abs(a - b) > h_tol for a, b in zip(h, hp))
+
+    def offer(self, t: float, seq: int, pose, h=(), *, direct: bool = False) -> bytes | None:
+        """One sample of the true stream at sender time ``t``: the packet to send, or None."""
+        self.stats.samples += 1
+        pose = [float(v) for v in pose]
+        h = [float(v) for v in h]
+        kinematic = self.predictor.kind == "kinematic"
+        motion = self._motion(t, pose) if kinematic else ()
+        if kinematic:
+            self._recent = [*self._recent[-1:], (t, pose)]
+        keyframe = bool(t - self._last_packet_t >= self.config.keyframe_s)
+        hedge = bool(self._unhedged) and self._off(t, pose, h, self._unhedged[0], self.config.hedge_factor)
+        if not keyframe and not hedge and not self._off(t, pose, h):
+            return None
+        if hedge:
+            self.stats.hedges += 1
+        # the receiver that misses this packet: the predictor as it is now (once per packet)
+        if self.config.hedge_factor > 0 and self.predictor.history:
+            missed = Predictor(self.predictor.kind, self.predictor.weights)
+            missed.history = list(self.predictor.history)
+            self._unhedged = [*self._unhedged, missed][-self.config.hedge_depth:]
+        sample = quantized(seq, t, pose, h, motion)  # exactly what the receiver will decode
+        self.predictor.add(sample)
+        self.sent = [*self.sent, sample][-min(MAX_SAMPLES, self.predictor.order):]
+        self._packet_seq = (self._packet_seq + 1) & 0xFFFF
+        self._last_packet_t = t
+        data = encode_packet(self.type_id, self._packet_seq, self.stream_id, list(reversed(self.sent)),
+                             keyframe=keyframe, direct=direct, predictor=self.predictor.kind)
+        self.stats.packets += 1
+        self.stats.keyframes += keyframe
+        self.stats.bytes += len(data)
+        return data
+
+
+@dataclass
+class DecoderStats:
+    packets: int = 0
+    missed: int = 0  # packets the seq numbers show were lost (or still late)
+    rejected: int = 0
+    samples: int = 0
+    errors: dict = field(default_factory=dict)
+
+
+class StreamDecoder:
+    """Receives packets (arrival time in the receiver's clock) and reconstructs the stream with
+    the predictor the packets name (no configuration to get wrong on this end).
+
+    ``estimate(now)`` is the stream at the sender time that corresponds to ``now``: now minus
+    the 90th percentile of the recent packets' delays (arrival minus stamp): late enough that
+    the packets sent by then have mostly arrived, so the receiver evaluates what the sender
+    assumed; a clock offset between the ends is taken out with it."""
+
+    DELAY_WINDOW = 32
+    DELAY_QUANTILE = 0.9  # of the recent delays: late enough that most packets are in (measured: 0.5 gave larger errors)
+
+    def __init__(self, type_id: int = OPERATOR_STREAM_TYPE, weights=None):
+        self.type_id = type_id
+        self.weights = weights
+        self.predictor: Predictor | None = None  # the kind the packets name
+        self.last_arrival: float | None = None
+        self.stream_id: bytes | None = None
+        self.direct = False
+        self._delays: list[float] = []
+        self._last_packet_seq: int | None = None
+        self.stats = DecoderStats()
+
+    def receive(self, now: float, payload) -> bool:
+        """A packet arrived at ``now``; False (and counted) if it is malformed."""
+        try:
+            pkt = decode_packet(payload)
+        except PacketError as exc:
+            self.stats.rejected += 1
+            self.stats.errors[str(exc)[:60]] = self.stats.errors.get(str(exc)[:60], 0) + 1
+            return False
+        if pkt.type_id != self.type_id:
+            self.stats.rejected += 1
+            return False
+        self.stats.packets += 1
+        if self._last_packet_seq is not None:
+            gap = (pkt.packet_seq - self._last_packet_seq) & 0xFFFF
+            if gap == 0 or gap > 0x8000:
+                return True  # a duplicate or a late one: nothing newer in it
+            self.stats.missed += gap - 1
+        self._last_packet_seq = pkt.packet_seq
+        if self.predictor is None or self.predictor.kind != pkt.predictor:
+            self.predictor = Predictor(pkt.predictor, self.weights)
+        self.stream_id, self.direct = pkt.stream_id, pkt.direct
+        for s in reversed(pkt.samples):  # oldest first
+            self.stats.samples += self.predictor.add(s)
+        self._delays.append(now - pkt.samples[0].stamp)
+        del self._delays[:-self.DELAY_WINDOW]
+        self.last_arrival = now
+        return True
+
+    def sender_time(self, now: float) -> float | None:
+        if not self._delays:
+            return None
+        d = sorted(self._delays)
+        return now - d[int(self.DELAY_QUANTILE * (len(d) - 1))]
+
+    def estimate(self, now: float):
+        """(sender time, position, quaternion, h) of the reconstructed stream; None before any."""
+        ts = self.sender_time(now)
+        if ts is None or self.predictor is None:
+            return None
+        p, q, h = self.predictor.predict(ts)
+        return ts, p, q, h
