@@ -86,9 +86,11 @@ class _Camera:
 
 def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None = None,
             progress: Callable[[str], None] | None = None, video: bool | None = None,
-            arm_dt: float = ARM_DT) -> ScenarioResult:
+            arm_dt: float = ARM_DT, observer: Callable | None = None) -> ScenarioResult:
     """One scenario on the virtual clock. ``arm_dt``: the arm's torque-loop and physics step
-    (s); the engine's, operator's and downlink's periods must be whole multiples of it."""
+    (s); the engine's, operator's and downlink's periods must be whole multiples of it.
+    ``observer(now, arm_out, engine, link, operator)``: called at each engine tick after the
+    arm's step (a recording of the run; it must not change what it sees)."""
     t_wall = time.perf_counter()
     seed = scenario.operator.seed if seed is None else seed
     model = model or TPHSMM.load(scenario.path(scenario.model))
@@ -225,6 +227,8 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
         # the arm, every step
         out = arm.step(now, target)
         target = None
+        if observer is not None and i % n_engine == 0:
+            observer(now, out, engine, link, operator)
         if out.grasped and grasp is None:
             handle = scene.grasp_pose(robot_valve)
             grasp = (now, float(np.linalg.norm(out.tool_pose[:3] - handle[:3])), float(np.degrees(quat.angle_between(out.tool_pose[3:], handle[3:]))))
