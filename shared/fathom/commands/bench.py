@@ -7,7 +7,7 @@ import json
 import sys
 
 NAME = "bench"
-HELP = "run a benchmark and print its figures: core, link, arm, engine, registry, telemetry, sim"
+HELP = "run a benchmark and print its figures: core, link, arm, engine, registry, telemetry, sim, sweep"
 
 # area -> (module, function)
 AREAS = {
@@ -18,6 +18,7 @@ AREAS = {
     "registry": ("fathom.services.registry.bench", "bench_registry"),
     "telemetry": ("fathom.telemetry.bench", "bench_telemetry"),
     "sim": ("fathom.runner.bench", "bench_sim"),
+    "sweep": ("fathom.runner.sweep.bench", "bench_sweep"),
 }
 
 

@@ -32,6 +32,13 @@ class CaseRunner:
             self._models[path] = TPHSMM.load(path)
         return self._models[path]
 
+    def warm(self) -> None:
+        """Pay the imports, the base scenario and its model before the first case is timed."""
+        import fathom.runner.sim  # noqa: F401
+
+        self._base = self.spec.base_scenario()
+        self._model(self._base)
+
     def run(self, index: int, record_dir: str | None = None) -> dict:
         from fathom.runner.sim import run_sim
 

@@ -52,6 +52,10 @@ def _actor_class():
     class SweepWorker:
         def __init__(self, spec_json: str):
             self.runner = CaseRunner(SweepSpec.model_validate_json(spec_json), ray.get_runtime_context().get_node_id())
+            try:
+                self.runner.warm()
+            except Exception:  # a base that cannot load: each case records the error itself
+                pass
 
         def node(self) -> str:
             return self.runner.node_id
@@ -73,6 +77,7 @@ class SweepOutcome:
     wall_s: float
     startup_s: float  # Ray start and the workers' first import
     workers: int
+    loop_s: float = 0.0  # from the workers being ready to the last case stored
     nodes: list[str] = field(default_factory=list)
     results: Path | None = None
 
@@ -145,6 +150,7 @@ def run_sweep(spec: SweepSpec, run_dir: str | Path, *, address: str | None = Non
             outcome.workers = n_workers
             outcome.startup_s = time.perf_counter() - t_start
             prog = Progress(spec.cases, len(done), progress)
+            t_loop = time.perf_counter()
             queue = list(reversed(todo_run))
             pending: dict = {}  # ObjectRef -> (actor slot, case)
 
@@ -179,6 +185,7 @@ def run_sweep(spec: SweepSpec, run_dir: str | Path, *, address: str | None = Non
                 outcome.errors += row.get("status") != "ok"
                 outcome.failed += row.get("status") == "ok" and not row.get("success")
                 submit(slot)
+            outcome.loop_s = time.perf_counter() - t_loop
             if record_failures and stop_after is None:
                 _record_failures(store, actors, record_failures, progress)
         if stop_after is None or len(todo_run) == len(todo):

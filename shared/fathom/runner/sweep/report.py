@@ -166,12 +166,13 @@ def build_report(run_dir: str | Path, spec: SweepSpec | None = None, wall_s: flo
     if not failed and not errors:
         lines += ["None.", ""]
     else:
-        lines += [f"{len(failed)} failed, {len(errors)} crashed. Each replays alone, with a Rerun recording of it, by "
-                  "the command beside it (`fathom view` on the folder it names opens the recording).", "",
+        lines += [f"{len(failed)} failed, {len(errors)} crashed. Each replays alone by the command beside it, which "
+                  f"records it with Rerun into `runs/sim-{spec.name}-case-N/recording.rrd` (`fathom view` on that folder opens it); "
+                  "the sweep itself recorded the first few (`recordings/case-N/` in the run folder).", "",
                   "| case | " + " | ".join(names) + " | what happened | replay |", "|---" * (len(names) + 3) + "|"]
         for r in (errors + failed)[:MAX_LISTED]:
             rec = run_dir / "recordings" / f"case-{r['case']}" / "recording.rrd"
-            where = f"; recorded: `{rec.relative_to(run_dir)}`" if rec.exists() else ""
+            where = f" (recorded: `{rec.relative_to(run_dir)}`)" if rec.exists() else ""
             vals = " | ".join(_fmt(r.get(param_column(k))) for k in names)
             what = ("error: " if r["status"] != "ok" else "") + str(r["reason"]).replace("|", "/")
             lines.append(f"| {r['case']} | {vals} | {what} | `{spec.replay_command(r['case'])}`{where} |")

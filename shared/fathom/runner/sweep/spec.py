@@ -19,7 +19,7 @@ Parameters (each ``{grid: [...]}``, ``{choice: [...]}``, ``{uniform: [lo, hi]}``
   case runs with its own case seed
 - ``operator_speed``: the operator's pace; ``restore_policy``: the engine's policy on restore
 - ``codec``: the scenario's link ``codec`` field, once the scenario model has one
-- any dotted scenario field, e.g. ``operator.hesitations`` or ``scene.perception_noise_m``
+- any scenario field, dotted: ``operator.hesitations``, ``scene.perception_noise_m``, ``model``
 """
 
 from __future__ import annotations
@@ -129,8 +129,8 @@ class SweepSpec(_Strict):
         if n_grid > MAX_CASES:
             raise ValueError(f"the grid has {n_grid} points, more than {MAX_CASES}")
         for name in self.parameters:
-            if name not in KNOWN and "." not in name:
-                raise ValueError(f"unknown parameter {name!r}: known are {', '.join(KNOWN)}, or a dotted scenario field")
+            if name not in KNOWN and "." not in name and name not in Scenario.model_fields:
+                raise ValueError(f"unknown parameter {name!r}: known are {', '.join(KNOWN)}, or a (dotted) scenario field")
         return self
 
     # ------------------------------------------------------------------ grid
