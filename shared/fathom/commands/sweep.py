@@ -10,7 +10,7 @@ def add_arguments(parser) -> None:
     parser.add_argument("args", nargs="+", metavar="SPEC | query RUN SQL | report RUN",
                         help="a sweep spec (sweeps/<name>.yaml or a path); or 'query RUN \"SQL\"' (table: cases); or 'report RUN'")
     parser.add_argument("--out", default=None, help="run folder (default runs/sweep-<spec>); an existing one of the same spec resumes")
-    parser.add_argument("--address", default=None, help="an existing Ray cluster (ray start --head ...); default: local in-process Ray")
+    parser.add_argument("--address", default=None, help="an existing Ray cluster (HOST:PORT of `ray start --head`, or auto); default: a local in-process Ray")
     parser.add_argument("--workers", type=int, default=None, help="worker processes (default: the cluster's CPUs)")
     parser.add_argument("--fresh", action="store_true", help="start over: delete the run folder's stored cases first")
     parser.add_argument("--record-failures", type=int, default=5, help="replay this many failed cases with a Rerun recording (default 5)")

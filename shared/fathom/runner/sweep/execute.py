@@ -40,7 +40,8 @@ def ray_init(address: str | None = None, num_cpus: int | None = None):
     if address:
         ray.init(address=address, **{k: v for k, v in common.items() if k != "include_dashboard"})
     else:
-        ray.init(num_cpus=num_cpus or os.cpu_count() or 1, object_store_memory=OBJECT_STORE_BYTES,
+        # "local": a new in-process cluster even where RAY_ADDRESS names a running one
+        ray.init(address="local", num_cpus=num_cpus or os.cpu_count() or 1, object_store_memory=OBJECT_STORE_BYTES,
                  **common)
     return True
 

@@ -40,10 +40,11 @@ def _bins(spec: SweepSpec, name: str, values: np.ndarray):
     return [f"{_fmt(a)}-{_fmt(b)}" for a, b in zip(edges[:-1], edges[1:])], idx
 
 
-def _fmt(v) -> str:
+def _fmt(v, width: int = 24) -> str:
     if isinstance(v, float):
         return f"{v:.3g}"
-    return str(v)
+    s = str(v)
+    return s if len(s) <= width else "..." + s[-(width - 3):]  # the end of a long path says most
 
 
 def _rate(ok: np.ndarray, idx: np.ndarray, n: int):
