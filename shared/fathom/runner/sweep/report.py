@@ -92,9 +92,11 @@ def build_report(run_dir: str | Path, spec: SweepSpec | None = None, wall_s: flo
     lines.append("")
     lines.append("Parameters: " + "; ".join(f"`{k}` {_describe(d)}" for k, d in spec.parameters.items()))
     if spec.overrides:
-        lines.append(f"; fixed: {', '.join(f'`{k}` = {v}' for k, v in spec.overrides.items())}")
+        lines[-1] += f"; fixed: {', '.join(f'`{k}` = {v}' for k, v in spec.overrides.items())}"
     lines.append("")
 
+    done_t = np.array([np.nan if r["time_to_complete_s"] is None else r["time_to_complete_s"] for r in rows], dtype=float)
+    done_ok = ok & np.isfinite(done_t)
     binned = {}
     for name in names:
         col = param_column(name)
@@ -114,6 +116,9 @@ def build_report(run_dir: str | Path, spec: SweepSpec | None = None, wall_s: flo
             ax.set_ylabel("success %")
             ax.set_title(name, fontsize=10)
             lines += [f"`{name}`: " + ", ".join(f"{lab}: {'-' if c == 0 else f'{100 * r:.0f} %'} ({c})" for lab, r, c in zip(labels, rate, counts)), ""]
+            med = [np.median(done_t[(idx == k) & done_ok]) if np.any((idx == k) & done_ok) else None for k in range(len(labels))]
+            if any(m is not None for m in med):
+                lines += ["median time to complete: " + ", ".join(f"{lab}: {'-' if m is None else f'{m:.2f} s'}" for lab, m in zip(labels, med)), ""]
         fig.tight_layout()
         fig.savefig(run_dir / "success_by_parameter.png", dpi=110)
         plt.close(fig)
@@ -168,8 +173,8 @@ def build_report(run_dir: str | Path, spec: SweepSpec | None = None, wall_s: flo
         lines += ["None.", ""]
     else:
         lines += [f"{len(failed)} failed, {len(errors)} crashed. Each replays alone by the command beside it, which "
-                  f"records it with Rerun into `runs/sim-{spec.name}-case-N/recording.rrd` (`fathom view` on that folder opens it); "
-                  "the sweep itself recorded the first few (`recordings/case-N/` in the run folder).", "",
+                  f"records it with Rerun into `runs/sim-{spec.name}-case-N/recording.rrd` (`fathom view` on that folder opens it)"
+                  + ("; the sweep itself recorded the first few (`recordings/case-N/` in the run folder)." if (run_dir / "recordings").is_dir() else "."), "",
                   "| case | " + " | ".join(names) + " | what happened | replay |", "|---" * (len(names) + 3) + "|"]
         for r in (errors + failed)[:MAX_LISTED]:
             rec = run_dir / "recordings" / f"case-{r['case']}" / "recording.rrd"
