@@ -104,3 +104,24 @@ def test_query_with_duckdb_and_the_report(ci_sweep):
     for r in rows:
         if not r["success"]:
             assert f"`fathom sim {spec.path} --case {r['case']}`" in text
+
+
+def test_failed_cases_are_recorded_and_listed_with_their_replay(write_spec, fresh_ray):
+    # 3 s is too short for any case to turn the valve: every case fails, deterministically
+    path = write_spec("short", "base: mixed-geo\noverrides: {time_limit_s: 3.0}\ncases: 3\n"
+                               "parameters:\n  link_profile: {grid: [lab]}\n  valve_offset_m: {uniform: [0, 0.1]}\n")
+    spec = load_spec(path)
+    run = path.parent / "run"
+    out = run_sweep(spec, run, workers=1, record_failures=2)
+    assert out.failed == 3 and out.errors == 0
+    from fathom.telemetry.readback import summarize
+
+    rows = {r["case"]: r for r in read_results(run).to_pylist()}
+    for i in (0, 1):
+        rec = run / "recordings" / f"case-{i}" / "recording.rrd"
+        assert summarize(rec)["arm/valve_angle"].t_max == pytest.approx(rows[i]["sim_s"], abs=0.05)
+        assert rows[i]["sim_s"] == pytest.approx(4.0, abs=0.01)  # operator starts at 1 s, then the 3 s limit
+    assert not (run / "recordings" / "case-2").exists()
+    text = build_report(run, spec).read_text()
+    assert "(recorded: `recordings/case-0/recording.rrd`)" in text
+    assert f"`fathom sim {spec.path} --case 2`" in text and "valve at" in text

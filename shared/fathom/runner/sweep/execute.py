@@ -188,7 +188,8 @@ def run_sweep(spec: SweepSpec, run_dir: str | Path, *, address: str | None = Non
                 submit(slot)
             outcome.loop_s = time.perf_counter() - t_loop
             if record_failures and stop_after is None:
-                _record_failures(store, actors, record_failures, progress)
+                # on a cluster the workers' disks are not the run folder's: replay here instead
+                _record_failures(store, None if address else actors, record_failures, progress)
         if stop_after is None or len(todo_run) == len(todo):
             outcome.results = store.compact()
     finally:
@@ -199,7 +200,8 @@ def run_sweep(spec: SweepSpec, run_dir: str | Path, *, address: str | None = Non
 
 
 def _record_failures(store: Store, actors, n: int, progress) -> None:
-    """Replay the first ``n`` failed or crashed cases with a Rerun recording each."""
+    """Replay the first ``n`` failed or crashed cases with a Rerun recording each, on the
+    workers (``actors``) or in this process (None)."""
     import pyarrow.compute as pc
     import ray
 
@@ -212,5 +214,10 @@ def _record_failures(store: Store, actors, n: int, progress) -> None:
         return
     if progress:
         progress(f"recording {len(cases)} failed case(s) into {store.dir / 'recordings'}")
-    refs = [actors[k % len(actors)].run.remote(i, str((store.dir / "recordings" / f"case-{i}").resolve())) for k, i in enumerate(cases)]
-    ray.get(refs)
+    folders = [str((store.dir / "recordings" / f"case-{i}").resolve()) for i in cases]
+    if actors:
+        ray.get([actors[k % len(actors)].run.remote(i, f) for k, (i, f) in enumerate(zip(cases, folders))])
+    else:
+        runner = CaseRunner(store.spec)
+        for i, f in zip(cases, folders):
+            runner.run(i, f)
