@@ -25,6 +25,7 @@ from fathom.runner.sweep.store import Store
 # Ray's smallest object store; the cases return a few hundred bytes each
 OBJECT_STORE_BYTES = 80 * 1024 * 1024
 QUEUED_PER_WORKER = 2
+START_ATTEMPTS = 3
 
 
 def ray_init(address: str | None = None, num_cpus: int | None = None):
@@ -39,10 +40,18 @@ def ray_init(address: str | None = None, num_cpus: int | None = None):
                   configure_logging=True)
     if address:
         ray.init(address=address, **{k: v for k, v in common.items() if k != "include_dashboard"})
-    else:
-        # "local": a new in-process cluster even where RAY_ADDRESS names a running one
-        ray.init(address="local", num_cpus=num_cpus or os.cpu_count() or 1, object_store_memory=OBJECT_STORE_BYTES,
-                 **common)
+        return True
+    # "local": a new in-process cluster even where RAY_ADDRESS names a running one. Ray gives
+    # its raylet 30 s to register; on a heavily loaded machine that can pass: try again.
+    for attempt in range(START_ATTEMPTS):
+        try:
+            ray.init(address="local", num_cpus=num_cpus or os.cpu_count() or 1, object_store_memory=OBJECT_STORE_BYTES,
+                     **common)
+            return True
+        except Exception as exc:
+            if "timed out during startup" not in str(exc) or attempt == START_ATTEMPTS - 1:
+                raise
+            ray.shutdown()
     return True
 
 
