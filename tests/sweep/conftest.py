@@ -45,15 +45,24 @@ def two_node_cluster(fresh_ray):
     a head node and a second node, each with its own raylet), shut down even on failure."""
     from ray.cluster_utils import Cluster
 
-    cluster = Cluster(initialize_head=True, head_node_args={"num_cpus": 1, "object_store_memory": OBJECT_STORE,
-                                                             "include_dashboard": False})
+    import ray
+
+    cluster = Cluster()
     try:
-        cluster.add_node(num_cpus=1, object_store_memory=OBJECT_STORE)
+        for attempt in range(3):  # a raylet may miss Ray's 30 s registration window on a loaded machine
+            try:
+                if cluster.head_node is None:
+                    cluster.add_node(num_cpus=1, object_store_memory=OBJECT_STORE, include_dashboard=False)
+                cluster.add_node(num_cpus=1, object_store_memory=OBJECT_STORE)
+                break
+            except Exception as exc:
+                if "timed out during startup" not in str(exc) or attempt == 2:
+                    raise
+                cluster.shutdown()
+                cluster = Cluster()
         cluster.wait_for_nodes()
         yield cluster
     finally:
-        import ray
-
         if ray.is_initialized():
             ray.shutdown()
         cluster.shutdown()
