@@ -42,7 +42,9 @@ def test_an_interrupted_sweep_resumes_without_redoing_or_double_counting(write_s
     run = tmp_path / "run"
     env = dict(os.environ, PYTHONUNBUFFERED="1")
     proc = subprocess.Popen([sys.executable, "-m", "fathom", "sweep", str(path), "--out", str(run), "--workers", "1"],
-                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env)
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env,
+                            # a job started in the background inherits SIGINT ignored: Ctrl-C as in a terminal
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     parts = run / "parts"
     deadline = time.monotonic() + 240
     try:
