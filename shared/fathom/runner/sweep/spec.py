@@ -153,7 +153,7 @@ class SweepSpec(_Strict):
 
     # ------------------------------------------------------------------ cases
     def base_scenario(self) -> Scenario:
-        base = load_scenario(_resolve(self.base, self.path, "scenarios"))
+        base = load_scenario(_resolve(self.base, self.path))
         return _apply_fields(base, self.overrides, "overrides") if self.overrides else base
 
     def case(self, index: int, base: Scenario | None = None) -> Case:
@@ -182,7 +182,8 @@ class SweepSpec(_Strict):
         return f"fathom sim {self.path or self.name + '.yaml'} --case {index}"
 
 
-def _resolve(ref: str, spec_path: str | None, folder: str) -> str:
+def _resolve(ref: str, spec_path: str | None) -> str:
+    """A path in a spec: beside the spec, else in the project; a bare name is left as is."""
     p = Path(ref)
     if p.suffix and not p.is_absolute():
         for root in ([Path(spec_path).parent] if spec_path else []) + [ROOT]:
