@@ -126,3 +126,29 @@ cases: 4
 def test_cli_errors_are_one_clear_line(argv, message):
     proc = subprocess.run([sys.executable, "-m", "fathom", *argv], capture_output=True, text=True, timeout=60)
     assert proc.returncode == 2 and message in proc.stderr and "Traceback" not in proc.stderr
+
+
+def test_a_worker_process_that_dies_costs_its_case_only(write_spec, tmp_path, fresh_ray):
+    import threading
+
+    import pyarrow.parquet as pq
+
+    spec = load_spec(write_spec("die", SPEC.replace("cases: 8", "cases: 10").replace("lab]", "geo-vsat]")))
+    run = tmp_path / "run"
+    result = {}
+    sweep = threading.Thread(target=lambda: result.update(out=run_sweep(spec, run, workers=1)))
+    sweep.start()
+    deadline = time.monotonic() + 240
+    while not list((run / "parts").glob("case-*.parquet")):
+        assert time.monotonic() < deadline and sweep.is_alive()
+        time.sleep(0.02)
+    pid = pq.read_table(sorted((run / "parts").glob("case-*.parquet"))[0]).column("worker_pid")[0].as_py()
+    os.kill(pid, signal.SIGKILL)  # the worker dies in the middle of a case
+    sweep.join(timeout=240)
+    out = result["out"]
+    rows = sorted(read_results(run).to_pylist(), key=lambda r: r["case"])
+    assert [r["case"] for r in rows] == list(range(10)) and out.ran == 10
+    died = [r for r in rows if r["status"] == "error"]
+    assert 1 <= len(died) <= 2 and all("worker died" in r["reason"] for r in died)
+    assert all(r["success"] for r in rows if r["status"] == "ok")
+    assert len({r["worker_pid"] for r in rows if r["status"] == "ok"}) == 2  # a new worker took over
