@@ -135,7 +135,7 @@ def build_report(run_dir: str | Path, spec: SweepSpec | None = None, wall_s: flo
             cell = ia * len(lb) + ib
             rate, counts = _rate(ok, cell, len(la) * len(lb))
             rate, counts = rate.reshape(len(la), len(lb)), counts.reshape(len(la), len(lb))
-            fig, ax = plt.subplots(figsize=(1.0 + 0.75 * len(lb), 1.0 + 0.55 * len(la)))
+            fig, ax = plt.subplots(figsize=(max(4.5, 1.5 + 0.75 * len(lb)), max(3.0, 1.0 + 0.55 * len(la))))
             im = ax.imshow(rate * 100, origin="lower", cmap="RdYlGn", vmin=0, vmax=100, aspect="auto")
             for y in range(len(la)):
                 for x in range(len(lb)):
