@@ -8,7 +8,7 @@ import sys
 from pathlib import Path
 
 NAME = "bench"
-HELP = "run a benchmark and print its figures: core, generalize, link, arm, engine, registry, telemetry, sim, console, security, chaos, memory"
+HELP = "run a benchmark and print its figures: core, generalize, link, arm, engine, registry, telemetry, sim, console, security, chaos, memory, sweep"
 
 # area -> (module, function)
 AREAS = {
@@ -24,6 +24,7 @@ AREAS = {
     "security": ("fathom.runner.attack", "bench_security"),  # forged/replayed/oversized/flood/rogue router
     "chaos": ("fathom.runner.chaos", "bench_chaos"),  # kill -9 each service mid-task (real processes)
     "memory": ("fathom.runner.memory", "bench_memory"),  # every service's RSS over a 10-minute run
+    "sweep": ("fathom.runner.sweep.bench", "bench_sweep"),
 }
 
 

@@ -87,10 +87,12 @@ class _Camera:
 
 def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None = None,
             progress: Callable[[str], None] | None = None, video: bool | None = None,
-            arm_dt: float = ARM_DT, codec: str | None = None) -> ScenarioResult:
+            arm_dt: float = ARM_DT, codec: str | None = None, observer: Callable | None = None) -> ScenarioResult:
     """One scenario on the virtual clock. ``arm_dt``: the arm's torque-loop and physics step
     (s); the engine's, operator's and downlink's periods must be whole multiples of it.
-    ``codec`` overrides the scenario's ``link.codec`` (raw, deadband, predictive)."""
+    ``codec`` overrides the scenario's ``link.codec`` (raw, deadband, predictive).
+    ``observer(now, arm_out, engine, link, operator)``: called at each engine tick after the
+    arm's step (a recording of the run; it must not change what it sees)."""
     t_wall = time.perf_counter()
     seed = scenario.operator.seed if seed is None else seed
     model = model or TPHSMM.load(scenario.path(scenario.model))
@@ -251,6 +253,8 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
         # the arm, every step
         out = arm.step(now, target)
         target = None
+        if observer is not None and i % n_engine == 0:
+            observer(now, out, engine, link, operator)
         if out.grasped and grasp is None:
             handle = scene.grasp_pose(robot_valve)
             grasp = (now, float(np.linalg.norm(out.tool_pose[:3] - handle[:3])), float(np.degrees(quat.angle_between(out.tool_pose[3:], handle[3:]))))
