@@ -91,3 +91,16 @@ def test_every_field_mutated_gives_only_model_file_errors():
 
 def test_the_example_model_still_loads():
     assert TPHSMM.from_bytes(GOOD).model_id == TPHSMM.load(ROOT / "models" / "valve.tphsmm").model_id
+
+
+def test_a_fitted_models_list_hyperparameter_passes_and_a_long_one_is_refused(tmp_path):
+    """states_range (issue 11's n_states="auto") is a list: bounded per entry and in length."""
+    from fathom.tphsmm.model_file import ModelFileError, _check_hyperparameters
+
+    _check_hyperparameters({"states_range": [2, 8], "n_states": "auto"})
+    with pytest.raises(ModelFileError, match="states_range"):
+        _check_hyperparameters({"states_range": [2, 10 ** 9]})
+    with pytest.raises(ModelFileError, match="at most"):
+        _check_hyperparameters({"states_range": list(range(100))})
+    with pytest.raises(ModelFileError, match="wrong type"):
+        _check_hyperparameters({"states_range": ["a", 3]})

@@ -49,8 +49,9 @@ _HYPER_RANGES = {
     "n_states": (1, MAX_STATES), "variance_floor": (1e-12, 1e3), "dt": (1e-4, 10.0),
     "control_cost": (1e-12, 1e6), "d_max": (1, MAX_D_MAX), "duration_floor": (1e-6, MAX_D_MAX ** 2),
     "max_iter": (0, MAX_ITER), "tol": (0.0, 1e6), "n_init": (1, 1000), "min_segment": (1, MAX_D_MAX),
-    "seed": (0, 2 ** 63 - 1),
+    "seed": (0, 2 ** 63 - 1), "states_range": (1, MAX_STATES), "shrinkage": (0.0, 1.0),
 }
+MAX_HYPER_LIST = 8  # a hyperparameter may be a short list of numbers (states_range: lowest, highest)
 
 
 def _check_hyperparameters(hyper: dict) -> None:
@@ -67,14 +68,18 @@ def _check_hyperparameters(hyper: dict) -> None:
             continue
         if isinstance(value, bool):
             continue
-        if not isinstance(value, (int, float)):
-            raise ModelFileError(f"hyperparameter '{name}' has the wrong type ({type(value).__name__})")
-        if name in _HYPER_RANGES:
-            lo, hi = _HYPER_RANGES[name]
-            if not (lo <= value <= hi):  # also refuses NaN
-                raise ModelFileError(f"hyperparameter '{name}' = {value!r} is outside [{lo:g}, {hi:g}]")
-        elif not (abs(value) <= MAX_ABS_VALUE):
-            raise ModelFileError(f"hyperparameter '{name}' = {value!r} is out of range")
+        values = value if isinstance(value, (list, tuple)) else [value]
+        if isinstance(value, (list, tuple)) and len(value) > MAX_HYPER_LIST:
+            raise ModelFileError(f"hyperparameter '{name}' is a list of {len(value)} entries, at most {MAX_HYPER_LIST}")
+        for v in values:
+            if isinstance(v, bool) or not isinstance(v, (int, float)):
+                raise ModelFileError(f"hyperparameter '{name}' has the wrong type ({type(v).__name__})")
+            if name in _HYPER_RANGES:
+                lo, hi = _HYPER_RANGES[name]
+                if not (lo <= v <= hi):  # also refuses NaN
+                    raise ModelFileError(f"hyperparameter '{name}' = {value!r} is outside [{lo:g}, {hi:g}]")
+            elif not (abs(v) <= MAX_ABS_VALUE):
+                raise ModelFileError(f"hyperparameter '{name}' = {value!r} is out of range")
 
 
 def _check_durations(got: dict, d_max: int) -> None:
