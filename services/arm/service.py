@@ -34,18 +34,20 @@ def _every(rate_hz: float, dt: float) -> int:
 
 
 class ArmService:
-    def __init__(self, settings: ArmSettings, session=None):
+    def __init__(self, settings: ArmSettings, session=None, stop: threading.Event | None = None):
         self.settings = settings
+        # the key first: a bad key file is an error before any wait for the router
+        key = load_key(settings.auth_key_file)
         core_fields = set(ArmConfig.model_fields)
         self.core = ArmCore(ArmConfig(**{k: v for k, v in settings.model_dump().items() if k in core_fields}))
         self._own_session = session is None
-        self.session = session if session is not None else open_session(connect=[settings.router], retry_s=settings.connect_wait_s)
+        self.session = session if session is not None else open_session(
+            connect=[settings.router], retry_s=settings.connect_wait_s, stop=stop, announce=log.info)
         self._sub, self._inbox = subscribe(self.session, keys.ARM_TARGET)
         self._pub_state = self.session.declare_publisher(keys.ARM_STATE)
         self._pub_frames = self.session.declare_publisher(keys.ARM_FRAMES)
         self._pub_down = self.session.declare_publisher(keys.ARM_STATE_DOWN)
         # what goes down through the link is signed (with the link's key, when one is configured)
-        key = load_key(settings.auth_key_file)
         self._signer = Signer(key)
         dt = self.core.dt
         self._n_state = _every(settings.state_rate_hz, dt)
@@ -169,7 +171,7 @@ def _raise_priority(priority: int) -> None:
 
 
 def serve(settings: ArmSettings, stop: threading.Event) -> dict:
-    with ArmService(settings) as arm:
+    with ArmService(settings, stop=stop) as arm:
         mode = "headless (virtual clock)" if settings.headless else "real time 1 kHz"
         print(f"fathom arm ready: {mode}, router {settings.router}, valve at {[round(v, 3) for v in settings.valve_pose]}", flush=True)
         return arm.run(stop)

@@ -108,6 +108,7 @@ class LinkService:
                  clock=time.monotonic, wall=time.time):
         _check_no_loop(settings)
         self.settings = settings
+        self.stop_requested: threading.Event | None = None  # set by serve(): a signal ends the wait for a router
         self.key = key
         self.clock, self.wall = clock, wall
         self.core = LinkCore(profile, clock(), seed=settings.seed, keep_dropped=True)
@@ -137,7 +138,8 @@ class LinkService:
         s = self.settings
         try:
             for island, endpoint in (("onshore", s.onshore), ("offshore", s.offshore)):
-                self._sessions[island] = open_session(connect=[endpoint], retry_s=s.connect_wait_s)
+                self._sessions[island] = open_session(connect=[endpoint], retry_s=s.connect_wait_s, stop=self.stop_requested,
+                                                      announce=lambda m, i=island: log.info("%s: %s", i, m))
             for direction, key_list in (("uplink", s.uplink_keys), ("downlink", s.downlink_keys)):
                 session = self._sessions[SOURCE[direction]]
                 for key in key_list:
@@ -486,7 +488,9 @@ def _check_no_loop(settings: LinkSettings) -> None:
 
 def serve(settings: LinkSettings, profile: Profile, key: bytes | None, stop: threading.Event) -> dict:
     """Run until ``stop`` is set; returns the final accounting."""
-    with LinkService(settings, profile, key) as link:
+    service = LinkService(settings, profile, key)
+    service.stop_requested = stop
+    with service as link:
         print(f"fathom link: onshore {settings.onshore} <-> offshore {settings.offshore}, "
               f"profile {profile.name}", flush=True)
         while not stop.wait(0.2):

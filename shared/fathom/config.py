@@ -22,6 +22,21 @@ from fathom.yamlio import read_mapping
 S = TypeVar("S", bound="ServiceSettings")
 
 
+# The sections a config file may hold: ``common`` plus one per service's settings class.
+SECTIONS = ("common", "registry", "link", "arm", "engine", "operator")
+
+
+def _reject_unknown(path: Path, section: str, part: dict, fields: list[str]) -> None:
+    """A misspelt key would otherwise be ignored silently (and its default used)."""
+    import difflib
+
+    for key in part:
+        if key not in fields:
+            close = difflib.get_close_matches(str(key), fields, n=1)
+            hint = f"; did you mean '{close[0]}'?" if close else f" (known: {', '.join(sorted(fields))})"
+            raise ValueError(f"config file {path}: unknown key '{key}' in section '{section}'{hint}")
+
+
 class _YamlSection(PydanticBaseSettingsSource):
     """Settings source: ``common:`` merged with one named section of a YAML file."""
 
@@ -34,10 +49,16 @@ class _YamlSection(PydanticBaseSettingsSource):
             doc = read_mapping(path, "config file", expected="a mapping of sections", empty_ok=True)
         except FileNotFoundError:
             raise ValueError(f"config file not found: {path}") from None
+        unknown = sorted(set(doc) - set(SECTIONS))
+        if unknown:
+            raise ValueError(f"config file {path}: unknown section(s) {', '.join(map(repr, unknown))} "
+                             f"(known: {', '.join(SECTIONS)})")
         for name in ("common", section):
             part = doc.get(name) or {}
             if not isinstance(part, dict):
                 raise ValueError(f"config file {path}: section '{name}' must be a mapping")
+            fields = ServiceSettings.model_fields if name == "common" else settings_cls.model_fields
+            _reject_unknown(path, name, part, [f for f in fields if f != "section"])
             self._data.update(part)
 
     def get_field_value(self, field, field_name):  # pragma: no cover - unused by pydantic here

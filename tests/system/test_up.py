@@ -68,6 +68,16 @@ def test_up_cut_midway_finishes_autonomously(cut, runs):
     modes = [m for _, m, _ in result["modes"]]
     assert "autonomous" in modes and modes[-1] == "hold"
     assert result["valve_angle_deg"] >= 89.0
+    # one clock: run time (seconds since the run started) in result.json, the progress lines and the report
+    assert result["time_origin"]["timeline"] == "run_time"
+    times = [t for t, _, _ in result["modes"]]
+    assert 0.0 < times[0] <= result["wall_s"] and times == sorted(times)  # not a raw monotonic clock value
+    assert 0.0 < result["link_start_s"] < result["operator_start_s"] < times[-1]
+    t_cut, state = result["link_states"][0]
+    assert state == "cut" and result["operator_start_s"] < t_cut
+    assert f"t={t_cut:5.1f}s link=cut" in out or f"t={t_cut - 0.1:5.1f}s link=cut" in out  # printed when it happened
+    assert "link=outage" not in out  # the link's word, the same as `fathom sim` prints
+    assert "run time" in (run_dir / "link_stats-bandwidth.md").read_text()
     assert not _leftovers(runs)
 
 
@@ -129,7 +139,7 @@ def test_ctrl_c_stops_everything(tmp_path):
             break
     proc.send_signal(signal.SIGINT)
     out, _ = proc.communicate(timeout=60)
-    assert proc.returncode == 1, "".join(lines) + out
+    assert proc.returncode == 130, "".join(lines) + out  # the shell's code for Ctrl-C, not a failed task's 1
     assert "interrupted" in out
     run_dir = sorted(p for p in runs.iterdir() if p.is_dir())[-1]
     assert json.loads((run_dir / "result.json").read_text())["reason"] == "interrupted"

@@ -67,3 +67,27 @@ def test_client_waits_for_a_late_router():
         starter.join()
         for r in routers:
             r.close()
+
+
+def test_waiting_for_a_router_announces_itself_and_ends_on_stop():
+    import threading
+
+    from fathom.bus import StopRequested
+
+    stop, said = threading.Event(), []
+    threading.Timer(0.5, stop.set).start()
+    t0 = time.monotonic()
+    with pytest.raises(StopRequested, match="stopped while waiting"):
+        open_session(free_endpoint(), retry_s=30.0, stop=stop, announce=said.append)
+    assert time.monotonic() - t0 < 2.0  # not the 30 s
+    assert len(said) == 1 and "waiting up to 30 s for the Zenoh router" in said[0]
+
+
+def test_zenoh_errors_lose_their_rust_source_path():
+    from fathom.bus import zenoh_error_text
+
+    text = "Unable to connect to any of [Single(tcp/127.0.0.1:1)]!  at /root/.cargo/git/x/zenoh/src/net/orchestrator.rs:447."
+    assert zenoh_error_text(Exception(text)) == "Unable to connect to any of [Single(tcp/127.0.0.1:1)]!"
+    with pytest.raises(ConnectionError) as info:
+        open_session(free_endpoint(), connect_timeout_ms=300)
+    assert ".rs:" not in str(info.value)

@@ -9,7 +9,9 @@ and every connection is an explicit endpoint.
 from __future__ import annotations
 
 import json
+import re
 import socket
+import threading
 import time
 from collections.abc import Iterable
 from typing import Literal
@@ -17,6 +19,18 @@ from typing import Literal
 import zenoh
 
 Mode = Literal["client", "router", "peer"]
+
+# Zenoh's errors end with the Rust source location that raised them: noise for a user.
+_RUST_LOCATION = re.compile(r"\s+at \S+\.rs:\d+\.?")
+
+
+class StopRequested(Exception):
+    """A stop (SIGINT/SIGTERM) arrived while waiting for a router: the caller exits at once."""
+
+
+def zenoh_error_text(exc: BaseException) -> str:
+    """A Zenoh error as one plain sentence (its Rust source path cut off)."""
+    return _RUST_LOCATION.sub("", str(exc)).strip()
 
 
 def session_config(
@@ -56,6 +70,8 @@ def open_session(
     mode: Mode = "client",
     *,
     retry_s: float = 0.0,
+    stop: threading.Event | None = None,
+    announce=None,
     **kwargs,
 ) -> zenoh.Session:
     """Open a session (usable as ``with open_session(...) as s:``, which closes it).
@@ -64,19 +80,29 @@ def open_session(
     (services started before their island's router). A callback subscriber keeps a non-daemon
     thread alive, so always close the session (the ``with`` form does); an unclosed one hangs
     process exit.
+
+    While it waits, ``stop`` (an event a signal handler sets) ends the wait at once with
+    :class:`StopRequested`, and ``announce`` (e.g. ``print``) is told once what it waits for.
     """
+    endpoints = [connect] if isinstance(connect, str) else list(connect or [])
+    endpoints += [listen] if isinstance(listen, str) else list(listen or [])
     deadline = time.monotonic() + retry_s
+    announced = False
     while True:
         cfg = session_config(connect, listen, mode, **kwargs)  # zenoh.open consumes its config
         try:
             return zenoh.open(cfg)
         except zenoh.ZError as exc:
+            error = zenoh_error_text(exc)
             if time.monotonic() >= deadline:
-                error = str(exc)
                 break
-        time.sleep(0.2)
-    endpoints = [connect] if isinstance(connect, str) else list(connect or [])
-    endpoints += [listen] if isinstance(listen, str) else list(listen or [])
+        if announce is not None and not announced:
+            announced = True
+            announce(f"waiting up to {retry_s:g} s for the Zenoh router at {', '.join(endpoints)} ({error})")
+        if stop is None:
+            time.sleep(0.2)
+        elif stop.wait(0.2):
+            raise StopRequested(f"stopped while waiting for the Zenoh router at {', '.join(endpoints)}")
     raise ConnectionError(f"cannot open Zenoh {mode} session ({', '.join(endpoints)}): {error}")
 
 

@@ -37,13 +37,13 @@ def run(args) -> int:
     import json
     import logging
     import os
-    import signal
     import sys
-    import threading
 
     # the camera renders offscreen; the GL backend is chosen when mujoco is first imported
     os.environ.setdefault("MUJOCO_GL", "egl")
 
+    from fathom.bus.session import StopRequested
+    from fathom.commands._service import StopOnSignal
     from fathom.config import load_settings
     from fathom.services.arm.service import serve
     from fathom.services.arm.settings import ArmSettings
@@ -57,11 +57,12 @@ def run(args) -> int:
         connect_wait_s=args.connect_wait_s, rt_priority=args.rt_priority,
     )
     logging.basicConfig(level=settings.log_level, format="%(asctime)s %(name)s %(levelname)s %(message)s")
-    stop = threading.Event()
-    for sig in (signal.SIGINT, signal.SIGTERM):
-        signal.signal(sig, lambda *_: stop.set())
+    stopper = StopOnSignal()
     try:
-        stats = serve(settings, stop)
+        stats = serve(settings, stopper.event)
+    except StopRequested as exc:  # a signal while waiting for the router: stop at once
+        print(f"fathom arm: {exc}", file=sys.stderr)
+        return stopper.exit_code
     except ConnectionError as exc:  # no router within connect_wait_s: one line, not a traceback
         print(f"fathom arm: error: {exc}", file=sys.stderr)
         return 1

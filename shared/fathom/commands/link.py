@@ -27,10 +27,10 @@ def add_arguments(parser) -> None:
 
 def run(args) -> int:
     import logging
-    import signal
     import sys
-    import threading
 
+    from fathom.bus.session import StopRequested
+    from fathom.commands._service import StopOnSignal
     from fathom.config import load_settings
     from fathom.services.link.profile import load_profile
     from fathom.services.link.service import LinkSettings, serve
@@ -46,11 +46,12 @@ def run(args) -> int:
     if args.control:
         return _control(args, settings, key)
     profile = load_profile(settings.profile)
-    stop = threading.Event()
-    for sig in (signal.SIGINT, signal.SIGTERM):
-        signal.signal(sig, lambda *_: stop.set())
+    stopper = StopOnSignal()
     try:
-        stats = serve(settings, profile, key, stop)
+        stats = serve(settings, profile, key, stopper.event)
+    except StopRequested as exc:  # a signal while waiting for a router: stop at once
+        print(f"fathom link: {exc}", file=sys.stderr)
+        return stopper.exit_code
     except ConnectionError as exc:
         print(f"fathom link: error: {exc}", file=sys.stderr)
         return 1

@@ -1,4 +1,4 @@
-"""``fathom report bandwidth FILE``: the link's accounting as markdown and a PNG plot."""
+"""``fathom report bandwidth RUN|FILE``: the link's accounting as markdown and a PNG plot."""
 
 NAME = "report"
 HELP = "render reports from run outputs: bandwidth (the link's accounting JSON), compare (runs side by side)"
@@ -6,9 +6,11 @@ HELP = "render reports from run outputs: bandwidth (the link's accounting JSON),
 
 def add_arguments(parser) -> None:
     sub = parser.add_subparsers(dest="report", metavar="<report>", required=True)
-    bw = sub.add_parser("bandwidth", help="link accounting JSON -> markdown table + PNG plot")
-    bw.add_argument("file", help="the link's stats JSON (written when fathom link stops)")
-    bw.add_argument("--out", help="output folder (default: beside FILE)")
+    bw = sub.add_parser("bandwidth", help="a run's link accounting -> markdown table + PNG plot")
+    bw.add_argument("file", metavar="RUN|FILE",
+                    help="a run folder (runs/<id>: its link_stats.json, with its mode changes and cuts marked) "
+                         "or the link's stats JSON (written when fathom link stops)")
+    bw.add_argument("--out", help="output folder (default: beside the stats file)")
     cmp_ = sub.add_parser("compare", help="runs side by side: bandwidth per mode (e.g. mixed vs direct)")
     cmp_.add_argument("runs", nargs="+", help="run folders (runs/<id>) or result.json files")
     cmp_.add_argument("--out", help="also write the table to this markdown file")

@@ -12,7 +12,7 @@ def add_arguments(parser) -> None:
     parser.add_argument("scenario", nargs="?", default="mixed-geo", help="scenario name or file (default mixed-geo)")
     parser.add_argument("--seed", type=int, default=None, help="override the scenario's operator seed")
     parser.add_argument("--out", type=Path, default=None, help="write the result JSON here")
-    parser.add_argument("--quiet", action="store_true")
+    parser.add_argument("--quiet", action="store_true", help="no progress lines, only the verdict")
 
 
 def run(args) -> int:

@@ -10,15 +10,20 @@ HELP = "start routers, registry, link, engine, arm and operator locally and run 
 
 def add_arguments(parser) -> None:
     parser.add_argument("scenario", nargs="?", default="mixed-geo", help="scenario name or file (default mixed-geo)")
-    parser.add_argument("--runs", type=Path, default=None, help="where runs/<id>/ go (default ./runs)")
+    parser.add_argument("--runs", type=Path, default=Path("runs"),
+                        help="where <id>/ run folders go, relative to the current directory (default ./runs)")
+    parser.add_argument("--registry-store", type=Path, default=Path("var/registry"),
+                        help="the registry's store, relative to the current directory (default ./var/registry, "
+                             "where `fathom model list` looks)")
 
 
 def run(args) -> int:
+    """0: success; 1: the scenario failed; 2: bad input (before anything starts); 130: Ctrl-C."""
     from fathom.runner.up import run_up
-    from fathom.scenario import ROOT, load_scenario
+    from fathom.scenario import load_scenario
 
     scenario = load_scenario(args.scenario)
-    result, run_dir = run_up(scenario, runs_dir=args.runs or ROOT / "runs")
+    result, run_dir = run_up(scenario, runs_dir=args.runs, registry_dir=args.registry_store)
     verdict = "SUCCESS" if result.success else "FAILED"
     t = "-" if result.time_to_complete_s is None else f"{result.time_to_complete_s:.1f} s"
     print(f"[up] {scenario.name}: {verdict} ({result.reason}); time to complete {t}; modes: "
@@ -26,4 +31,6 @@ def run(args) -> int:
     print(f"[up] run folder: {run_dir}")
     if (run_dir / "recording.rrd").exists():
         print(f"[up] recording: fathom view {run_dir}")
+    if result.reason == "interrupted":
+        return 130
     return 0 if result.success else 1

@@ -1,6 +1,7 @@
 """``fathom view RUN``: a run's merged Rerun recording in the Rerun viewer.
 
-RUN is a run folder (``runs/<id>``), a run id under ``runs/``, ``latest``, or an .rrd file. A
+RUN is a run folder (``runs/<id>``), a run id under ``./runs`` (the current directory's, where
+``fathom up`` writes them), ``latest``, or an .rrd file. A
 folder whose parts were never merged (a run cut short) is merged first. ``--summary`` prints
 the entities, their row counts and time spans instead (no display needed); ``--check`` also
 fails (exit 1) when an entity every run should hold is missing.
@@ -15,19 +16,19 @@ EXPECTED = ("operator/pose", "robot/tool", "robot/target", "engine/mode", "engin
 
 
 def add_arguments(parser) -> None:
-    parser.add_argument("run", help="run folder, run id under runs/, 'latest', or an .rrd file")
+    parser.add_argument("run", help="run folder, run id under ./runs, 'latest', or an .rrd file")
     parser.add_argument("--summary", action="store_true", help="print entities and row counts (headless)")
     parser.add_argument("--check", action="store_true", help="like --summary, and fail if expected entities are missing")
 
 
-def resolve(run: str):
-    """The .rrd file for RUN (merging the run's parts when there is no merged file yet)."""
+def resolve(run: str, runs=None):
+    """The .rrd file for RUN (merging the run's parts when there is no merged file yet); run
+    ids and ``latest`` are looked up in ``runs`` (default ./runs)."""
     from pathlib import Path
 
-    from fathom.scenario import ROOT
     from fathom.telemetry import MERGED_NAME, merge_run
 
-    runs = ROOT / "runs"
+    runs = Path("runs") if runs is None else Path(runs)
     path = Path(run)
     if run == "latest":
         done = sorted(p for p in runs.glob("*") if (p / MERGED_NAME).exists() or (p / "rerun").is_dir()) if runs.is_dir() else []

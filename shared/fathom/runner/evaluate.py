@@ -321,16 +321,28 @@ def run_eval(quick: bool = False, out_base: Path = ROOT / "eval", workers: int =
     return results, out
 
 
-def checks(r: dict) -> dict:
+def verdicts(r: dict) -> list[tuple[str, float | None, str, float, bool]]:
+    """One row per stated target (TARGETS): (check, measured value, "<=" or ">=", target, met).
+    Only these get a verdict; the planar examples have no target (the paper's Fig. 5 is
+    qualitative) and are reported without one."""
     tele = r["teleop"]
-    return {
-        "test_rmse_pos": r["rmse"]["test_pos_m"] <= TARGETS["test_rmse_pos_m"],
-        "test_rmse_rot": r["rmse"]["test_rot_rad"] <= TARGETS["test_rmse_rot_rad"],
-        "planar": all(v["autonomous_success"] == 1.0 and v["mapped_success"] == 1.0 for v in r["planar"].values()),
-        "discrepancy": r["discrepancy"]["success_rate"] >= TARGETS["discrepancy_success"],
-        "cut": r["cut"]["completion_rate"] >= TARGETS["cut_completion"],
-        "speedup": (tele.get("speedup") or 0.0) >= TARGETS["mixed_speedup_vs_direct"],
-    }
+    rows = [
+        ("test_rmse_pos", r["rmse"]["test_pos_m"], "<=", TARGETS["test_rmse_pos_m"]),
+        ("test_rmse_rot", r["rmse"]["test_rot_rad"], "<=", TARGETS["test_rmse_rot_rad"]),
+        ("discrepancy", r["discrepancy"]["success_rate"], ">=", TARGETS["discrepancy_success"]),
+        ("cut", r["cut"]["completion_rate"], ">=", TARGETS["cut_completion"]),
+        ("speedup", tele.get("speedup"), ">=", TARGETS["mixed_speedup_vs_direct"]),
+    ]
+    out = []
+    for name, value, op, target in rows:
+        met = value is not None and (value <= target if op == "<=" else value >= target)
+        out.append((name, None if value is None else float(value), op, float(target), bool(met)))
+    return out
+
+
+def checks(r: dict) -> dict:
+    """Met or not, per stated target (results.json's ``checks``)."""
+    return {name: met for name, _, _, _, met in verdicts(r)}
 
 
 def _strip(r: dict) -> dict:

@@ -8,18 +8,24 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
 
+# Every time in a result is "run time": seconds since the run started (`fathom up`: when it
+# began, the recording's run_time timeline; `fathom sim`: the virtual clock's zero). The
+# operator starts at operator_start_s on that clock; the *_s durations below count from it.
+TIME_ORIGIN_DOC = "run_time: seconds since the run started (the recording's run_time timeline)"
+
+
 @dataclass
 class ScenarioResult:
     scenario: str
     runner: str  # "sim" | "up" | "compose"
     success: bool
     reason: str
-    time_to_complete_s: float | None  # operator start -> valve turned
-    grasp_time_s: float | None  # operator start -> grasp
+    time_to_complete_s: float | None  # duration: operator start -> valve turned
+    grasp_time_s: float | None  # duration: operator start -> grasp
     grasp_pos_error_m: float | None
     grasp_rot_error_deg: float | None
     valve_angle_deg: float
-    modes: list[tuple[float, str, str]] = field(default_factory=list)  # (t from operator start, mode, reason)
+    modes: list[tuple[float, str, str]] = field(default_factory=list)  # (run time the engine entered it, mode, reason)
     autonomous: bool = False
     operator_moves: int | None = None  # direct mode: moves made
     direction_change_rad: float | None = None  # operator's hand: mean change of direction per 1 cm (Fig. 11)
@@ -29,6 +35,10 @@ class ScenarioResult:
     wall_s: float = 0.0
     sim_s: float = 0.0
     seed: int = 0
+    operator_start_s: float | None = None  # run time of the operator's first state
+    link_states: list[tuple[float, str]] = field(default_factory=list)  # (run time, the link's state word) on each change
+    link_start_s: float | None = None  # run time the link's accounting (and its bandwidth timeline) starts
+    time_origin: dict = field(default_factory=lambda: {"timeline": "run_time"})  # what t = 0 is, see TIME_ORIGIN_DOC
 
     def to_json(self) -> str:
         return json.dumps(asdict(self), indent=2)

@@ -130,6 +130,7 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
     limit = t0_op + sc.time_limit_s
     steps = int(np.ceil(limit / arm_dt))
     next_progress = 5.0
+    link_state, link_states = "up", []  # the link's state word on each change (printed with progress)
     ahead_until = -1  # the step up to which the operator's ticks are evaluated ahead
 
     tool_path: list[np.ndarray] = []  # the robot's tool position at the engine's ticks
@@ -232,6 +233,11 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
             done_at = now
         if done_at is not None and now >= done_at + 0.5:
             break
+        if i % n_engine == 0 and link.state(now) != link_state:  # the moment it changes
+            link_state = link.state(now)
+            link_states.append((now, link_state))
+            if progress:
+                progress(f"t={now:5.1f}s link={link_state}")
         if progress and now >= next_progress:
             next_progress += 5.0
             progress(f"t={now:5.1f}s mode={engine.mode:<10} link={link.state(now):<6} to-handle={out.handle_pos_error:.3f} m valve={np.degrees(out.valve_angle):5.1f} deg")
@@ -239,7 +245,7 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
         camera.close()
     sim_s = now
     stats = link.stats(now, timeline=True)
-    modes = [(t - t0_op, m, r) for t, m, r in engine.timeline]
+    modes = [(t, m, r) for t, m, r in engine.timeline]  # run time: the virtual clock's zero is the run's start
     autonomous = any(m == "autonomous" for _, m, _ in modes)
     success = done_at is not None
     reason = "valve turned" if success else f"valve at {np.degrees(out.valve_angle):.1f} deg after {sc.time_limit_s:.0f} s"
@@ -260,6 +266,8 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
         tool_direction_change_rad=direction_changes(tool_path),
         bandwidth=summarize_bandwidth(stats), bandwidth_by_mode=bandwidth_by_mode(stats, [(t, m) for t, m, _ in engine.timeline]),
         wall_s=time.perf_counter() - t_wall, sim_s=sim_s, seed=seed,
+        operator_start_s=t0_op, link_states=link_states, link_start_s=link.t_start,
+        time_origin={"timeline": "run_time", "clock": "virtual (fathom sim)"},
     )
 
 
