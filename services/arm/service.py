@@ -15,10 +15,12 @@ import time
 from fathom.bus import open_session, subscribe
 from fathom.telemetry import Telemetry
 from fathom.telemetry import entities as te
+from fathom.telemetry.robot import RobotView
 from fathom.wire import codec, keys
 from fathom.wire.auth import Signer, load_key
 from fathom.wire.messages import ArmTarget
 
+from . import scene
 from .config import ArmConfig
 from .core import ArmCore
 from .loop import LoopStats, RealtimeSchedule, VirtualSchedule
@@ -65,6 +67,9 @@ class ArmService:
         self._seq = {"state": 0, "frames": 0, "state_down": 0}
         self._last_reject_log = -1e9
         self._tel = Telemetry.open("arm", settings.run_dir, settings.recording_id)  # no-op outside a recorded run
+        # the arm and valve drawn from the MJCF, joints measured vs commanded (no-op without telemetry)
+        self._robot_view = RobotView(self._tel, self.core.mj_model, scene.ARM_JOINTS, scene.TOOL_SITE, scene.VALVE_JOINT)
+        self._target_pose = None  # the newest commanded tool pose, for the recording
 
     # -- context management: close what we opened
     def close(self) -> None:
@@ -105,6 +110,7 @@ class ArmService:
             msg = state_to_wire(out, self._seq["state"], stamp)
             self._pub_state.put(codec.encode(msg))
             te.arm_state(self._tel, msg)  # <= 50 Hz, buffered: a few µs
+            self._robot_view.update(msg, self._target_pose)  # <= 25 Hz body poses, <= 5 Hz commanded joints
             self.counts["state"] += 1
         if k % self._n_frames == 0:
             self._seq["frames"] += 1
@@ -141,7 +147,10 @@ class ArmService:
             elapsed = now - t_first
             if n_max is not None and k >= n_max:
                 break
-            out = self.core.step(now, self._newest_target(now))
+            target = self._newest_target(now)
+            if target is not None:
+                self._target_pose = target.pose
+            out = self.core.step(now, target)
             self._publish(k, out, wall0 + elapsed)  # stamps: epoch seconds on the loop's timeline
             sched.done(t_started)
             k += 1

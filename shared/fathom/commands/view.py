@@ -5,6 +5,11 @@ RUN is a run folder (``runs/<id>``), a run id under ``./runs`` (the current dire
 folder whose parts were never merged (a run cut short) is merged first. ``--summary`` prints
 the entities, their row counts and time spans instead (no display needed); ``--check`` also
 fails (exit 1) when an entity every run should hold is missing.
+
+Which viewer: the native one (default) needs a display and a GPU adapter that can draw to
+R32Float textures; where it cannot (a server, a VM, a software renderer), ``--web`` serves
+Rerun's web viewer on 127.0.0.1 (open the printed URL; over ssh, forward both ports).
+``--screenshot PNG`` renders the recording in headless Chromium and saves what it shows.
 """
 
 NAME = "view"
@@ -19,6 +24,11 @@ def add_arguments(parser) -> None:
     parser.add_argument("run", help="run folder, run id under ./runs, 'latest', or an .rrd file")
     parser.add_argument("--summary", action="store_true", help="print entities and row counts (headless)")
     parser.add_argument("--check", action="store_true", help="like --summary, and fail if expected entities are missing")
+    parser.add_argument("--web", action="store_true",
+                        help="serve Rerun's web viewer on 127.0.0.1 instead (no display or GPU needed here); Ctrl-C stops it")
+    parser.add_argument("--web-port", type=int, default=None, help="--web: the viewer page's port (default: a free one)")
+    parser.add_argument("--screenshot", metavar="PNG", help="render the recording in headless Chromium and save it as PNG")
+    parser.add_argument("--wait", type=float, default=40.0, help="--screenshot: seconds to let the viewer load and draw")
 
 
 def resolve(run: str, runs=None):
@@ -77,9 +87,23 @@ def run(args) -> int:
                 return 1
             print("check: all expected entities present")
         return 0
+    if args.screenshot:
+        from fathom.telemetry.web import screenshot
+
+        print(f"wrote {screenshot(path, args.screenshot, wait_s=args.wait)}")
+        return 0
+    if args.web:
+        import time
+
+        from fathom.telemetry.web import serve
+
+        with serve(path, web_port=args.web_port) as url:
+            print(f"Rerun web viewer for {path}: {url}  (Ctrl-C stops it)", flush=True)
+            while True:
+                time.sleep(3600)
     if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")) and sys.platform.startswith("linux"):
-        print(f"no display here: copy {path} to a machine with one and run `rerun {path.name}` "
-              f"(or `fathom view {path}`), or use --summary", file=sys.stderr)
+        print(f"no display here: use `fathom view {path} --web` (the web viewer, served on 127.0.0.1), "
+              f"or copy {path} to a machine with one and run `fathom view` there, or use --summary", file=sys.stderr)
         return 1
     # The viewer that rerun-sdk installs, from this interpreter's environment; with the layout
     # (recording.rbl) that merge_run writes beside the recording.

@@ -8,7 +8,12 @@ env ``FATHOM_RECORDING_ID``, set by ``fathom up``). Without a recording id, or w
 are merged into ``<run_dir>/recording.rrd`` (:func:`merge_run`); ``fathom view RUN`` opens it.
 
 Timeline: ``run_time`` (duration, seconds since the run started, each process's wall clock
-against the run's start instant ``FATHOM_RUN_START``). Rerun adds ``log_time`` to row logs.
+against the run's start instant ``FATHOM_RUN_START``): the run's one clock, the same as the
+progress lines, result.json and the bandwidth report. Rerun adds ``log_time`` to row logs.
+
+Plotted series carry their legend name, with units and, for coded states, what each number
+means (``mode: 0 hold, 1 mixed, 2 autonomous, 3 direct``; ``link: 0 up, 1 outage, 2 cut``),
+and states are drawn as steps. Poses are drawn as labelled axes.
 
 Entities (stable names; poses are Transform3D with axes, scalars are Scalars):
 
@@ -22,6 +27,12 @@ operator/command                operator   TextLog: request_autonomous / confirm
 robot/frames/<name>             engine     frames the robot perceives (<= 2 Hz)
 robot/target                    engine     pose the engine commands (<= 50 Hz)
 robot/tool                      arm        measured tool pose (<= 50 Hz)
+robot/scene/<body>              arm        the MJCF's bodies (arm links, ROV, valve): pose (<= 25 Hz);
+                                           their geoms (primitives) logged once under each, static
+operator/frames/valve/model/..  arm        the valve's geometry in the operator's valve frame (static)
+arm/q/j<i>/measured             arm        joint position, rad (<= 25 Hz)
+arm/q/j<i>/commanded            arm        joint positions that put the tool on the commanded pose
+                                           (damped least squares, <= 5 Hz): the impedance law's pull
 engine/mode                     engine     TextLog: mode on every change ("autonomous" as WARN)
 engine/mode_code                engine     0 hold, 1 mixed, 2 autonomous, 3 direct
 engine/phase                    engine     task progress 0..1
@@ -37,7 +48,8 @@ model/product/state<i>          engine     Ellipsoids3D: product of Gaussians in
 arm/tau/j<i>                    arm        joint torque command, N m (<= 50 Hz)
 arm/valve_angle                 arm        rad
 arm/grasped                     arm        1 while the handle is held
-link/state                      link       0 up, 1 outage, 2 cut (1 Hz)
+link/state                      link       the link's own state: 0 up, 1 outage (a profile's scheduled
+                                           or random outage), 2 cut (through its control API) (1 Hz)
 link/<uplink|downlink>/kbps     link       delivered throughput over the last second
 link/<dir>/latency_s            link       mean one-way delay of what was delivered in that second
 link/<dir>/queued               link       messages waiting in the shaper

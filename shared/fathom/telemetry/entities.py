@@ -25,6 +25,28 @@ LINK_STATE_CODES = {"up": 0, "outage": 1, "cut": 2}
 SIGMA_SCALE = 1.0  # ellipsoid half axes in standard deviations
 
 
+MODE_LEGEND = "mode: " + ", ".join(f"{v} {k}" for k, v in MODE_CODES.items())
+LINK_LEGEND = "link: " + ", ".join(f"{v} {k}" for k, v in LINK_STATE_CODES.items())
+JOINT_COLOURS = [[228, 26, 28], [55, 126, 184], [77, 175, 74], [152, 78, 163], [255, 127, 0], [166, 86, 40]]
+
+
+def style(tel: NullTelemetry, entity: str, name: str, colour=None, step: bool = False, width: float | None = None) -> None:
+    """How a plotted series looks (static, once per process): its legend name (units and, for
+    coded states, what each number means), colour, and steps for states (no ramps between)."""
+    if not tel.once(f"style:{entity}"):
+        return
+    import rerun as rr
+
+    kw = {"names": name}
+    if colour is not None:
+        kw["colors"] = [colour]
+    if step:
+        kw["interpolation_mode"] = "StepAfter"
+    if width is not None:
+        kw["widths"] = width
+    tel.log(entity, rr.SeriesLines(**kw), static=True)
+
+
 def mode_code(mode: str) -> int:
     """Engine mode as a number for plots (-1 for a mode this table does not know)."""
     return MODE_CODES.get(mode, -1)
@@ -36,9 +58,11 @@ def operator_state(tel: NullTelemetry, msg, frame_names) -> None:
     if not tel.due("operator/state", OPERATOR_HZ):
         return
     t = tel.now()
-    tel.pose("operator/pose", msg.pose, t=t)
+    tel.pose("operator/pose", msg.pose, t=t, label="operator hand")
     if msg.h:
         names = list(frame_names) if frame_names is not None else [f"f{j}" for j in range(len(msg.h))]
+        for name in names:
+            style(tel, f"operator/h/{name}", f"h {name}")
         tel.scalars("operator/h", names, msg.h, t=t)
 
 
@@ -50,7 +74,7 @@ def frames(tel: NullTelemetry, side: str, names, poses, t: float | None = None) 
         return
     t = tel.now() if t is None else t
     for name, pose in zip(names, poses):
-        tel.pose(f"{side}/frames/{name}", pose, t=t, axis_length=0.15)
+        tel.pose(f"{side}/frames/{name}", pose, t=t, axis_length=0.15, label=f"{name} frame ({side})")
 
 
 # ---------------------------------------------------------------------- engine
@@ -60,6 +84,10 @@ def engine_status(tel: NullTelemetry, msg, last_mode: str | None) -> str:
     if not tel.enabled:
         return msg.mode
     t = tel.now()
+    style(tel, "engine/mode_code", MODE_LEGEND, [120, 60, 200], step=True, width=2.5)
+    style(tel, "engine/link_up", "engine hears the operator (1 yes)", [120, 120, 120], step=True)
+    style(tel, "engine/phase", "task phase (0..1)", [31, 119, 180])
+    style(tel, "engine/distance_to_goal", "tool to goal (m)", [255, 127, 14])
     if msg.mode != last_mode:
         level = "WARN" if msg.mode == "autonomous" else "INFO"
         tel.text("engine/mode", f"{msg.mode} (link {msg.link_health})", level=level, t=t)
@@ -94,7 +122,7 @@ def camera_frame(tel: NullTelemetry, msg, entity: str = "operator/camera") -> No
 def arm_target(tel: NullTelemetry, msg) -> None:
     """``robot/target``: the pose the engine asks of the arm (<= TARGET_HZ)."""
     if tel.due("robot/target", TARGET_HZ):
-        tel.pose("robot/target", msg.pose, axis_length=0.06)
+        tel.pose("robot/target", msg.pose, axis_length=0.06, label="target (commanded)")
 
 
 # ---------------------------------------------------------------------- arm
@@ -103,7 +131,15 @@ def arm_state(tel: NullTelemetry, msg) -> None:
     if not tel.due("arm/state", ARM_HZ):
         return
     t = tel.now()
-    tel.pose("robot/tool", msg.tool_pose, t=t, axis_length=0.08)
+    if tel.once("style:arm"):
+        style(tel, "arm/valve_angle", "valve angle (rad)", [200, 30, 30], width=2.0)
+        style(tel, "arm/grasped", "grasped (1 yes)", [30, 160, 30], step=True)
+        for i in range(len(msg.tau)):
+            c = JOINT_COLOURS[i % len(JOINT_COLOURS)]
+            style(tel, f"arm/tau/j{i}", f"j{i} torque (N m)", c)
+            style(tel, f"arm/q/j{i}/measured", f"j{i} measured (rad)", c, width=2.0)
+            style(tel, f"arm/q/j{i}/commanded", f"j{i} commanded (rad)", [min(255, v + 90) for v in c], step=True)
+    tel.pose("robot/tool", msg.tool_pose, t=t, axis_length=0.08, label="tool (measured)")
     tel.scalars("arm/tau", [f"j{i}" for i in range(len(msg.tau))], msg.tau, t=t)
     tel.scalar("arm/valve_angle", msg.valve_angle, t=t)
     tel.scalar("arm/grasped", 1.0 if msg.grasped else 0.0, t=t)
@@ -152,7 +188,7 @@ def model_gaussians(tel: NullTelemetry, model, names=None, poses=None, t: float 
         for k in range(K):
             tel.log(f"model/{fname}/state{k}", rr.Ellipsoids3D(
                 centers=[model.means_[k, j, :3]], half_sizes=[half[k]], quaternions=[quats[k]],
-                class_ids=[k], labels=[f"{fname} s{k}"]), t=t)
+                class_ids=[k], labels=[f"{fname} s{k}"], show_labels=False), t=t)
     if all(n in lookup for n in frame_names):
         fs = [Frame.from_pose(np.asarray(lookup[n], dtype=float)) for n in frame_names]
         mu, sigma = model.gaussians_in(fs)
@@ -223,6 +259,13 @@ class LinkView:
         if not tel.enabled:
             return
         t = tel.now()
+        if tel.once("style:link"):
+            style(tel, "link/state", LINK_LEGEND, [214, 39, 40], step=True, width=2.5)
+            for direction, c in (("uplink", [31, 119, 180]), ("downlink", [255, 127, 14])):
+                style(tel, f"link/{direction}/kbps", f"{direction} kbit/s", c)
+                style(tel, f"link/{direction}/latency_s", f"{direction} one-way delay (s)", c)
+                style(tel, f"link/{direction}/dropped", f"{direction} dropped (messages, cumulative)", c, step=True)
+                style(tel, f"link/{direction}/queued", f"{direction} queued (messages)", [min(255, v + 80) for v in c], step=True)
         tel.scalar("link/state", LINK_STATE_CODES.get(body.get("state", "up"), -1), t=t)
         elapsed = float(body.get("elapsed_s", 0.0))
         for direction, d in (body.get("directions") or {}).items():

@@ -42,13 +42,17 @@ class NullTelemetry:
     def due(self, key: str, hz: float) -> bool:
         return False
 
+    def once(self, key: str) -> bool:
+        return False
+
     def scalar(self, entity: str, value: float, t: float | None = None) -> None:
         pass
 
     def scalars(self, prefix: str, names, values, t: float | None = None) -> None:
         pass
 
-    def pose(self, entity: str, pose, t: float | None = None, axis_length: float = 0.1) -> None:
+    def pose(self, entity: str, pose, t: float | None = None, axis_length: float = 0.1, label: str | None = None,
+             axes: bool = True) -> None:
         pass
 
     def log(self, entity: str, *archetypes, t: float | None = None, static: bool = False) -> None:
@@ -145,6 +149,14 @@ class Telemetry(NullTelemetry):
         self._next_due[key] = t + 1.0 / hz
         return True
 
+    def once(self, key: str) -> bool:
+        """True the first time it is asked for ``key`` (static things: styles, geometry)."""
+        done = self.__dict__.setdefault("_once", set())
+        if key in done:
+            return False
+        done.add(key)
+        return True
+
     def _append(self, entity: str, kind: str, t: float | None, row) -> None:
         t = self.now() if t is None else t
         with self._lock:
@@ -167,17 +179,23 @@ class Telemetry(NullTelemetry):
         for name, value in zip(names, values):
             self._append(f"{prefix}/{name}", "scalar", t, float(value))
 
-    def pose(self, entity: str, pose, t: float | None = None, axis_length: float = 0.1) -> None:
-        """A pose [x, y, z, qw, qx, qy, qz] as the entity's transform (buffered); axes drawn."""
+    def pose(self, entity: str, pose, t: float | None = None, axis_length: float = 0.1, label: str | None = None,
+             axes: bool = True) -> None:
+        """A pose [x, y, z, qw, qx, qy, qz] as the entity's transform (buffered). With ``axes``
+        its axes are drawn, with a label at the origin (``label``, default the entity's last
+        part), so tool, target and frames can be told apart."""
         try:  # plain floats: a numpy round trip per sample costs more than the rest of this call
             p = tuple(map(float, pose))
         except (TypeError, ValueError):
             p = ()
         if len(p) != 7 or not all(map(math.isfinite, p)):
             raise ValueError(f"telemetry pose for {entity!r} must be 7 finite numbers [x y z qw qx qy qz], got {pose!r}")
-        if entity not in self._axes_sent:
+        if axes and entity not in self._axes_sent:
             self._axes_sent.add(entity)
-            self.log(entity, self._rr.TransformAxes3D(axis_length), static=True)
+            name = label or entity.rsplit("/", 1)[-1]
+            self.log(entity, self._rr.TransformAxes3D(axis_length),
+                     self._rr.Points3D([[0.0, 0.0, 0.0]], radii=0.004 + 0.05 * axis_length, labels=[name], show_labels=True),
+                     static=True)
         self._append(entity, "pose", t, p)
 
     def log(self, entity: str, *archetypes, t: float | None = None, static: bool = False) -> None:
