@@ -3,13 +3,18 @@
 # a fresh `fathom up cut-midway`, its recording rendered in Rerun's web viewer (served on
 # 127.0.0.1) by headless Chromium with software WebGL, and the page saved as a PNG.
 # Needs Chromium (Debian: apt-get install chromium) and the websockets package (pip install -e ".[docs]").
-# WAIT: seconds the viewer gets to load and draw (default 60; more on a slow or busy machine).
+# WAIT: seconds the viewer gets to load and draw (default 120; software WebGL on a busy machine needs them).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 command -v chromium >/dev/null || command -v chromium-browser >/dev/null || {
   echo "no chromium here (Debian: apt-get install chromium)" >&2; exit 2; }
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fathom up cut-midway --runs "$tmp/runs" --registry-store "$tmp/registry"
-run=$(ls -d "$tmp"/runs/*/ | tail -1)
-fathom view "$run" --screenshot docs/recording.png --wait "${WAIT:-60}"
+# With a run folder as argument, that run's recording is rendered instead of a fresh one.
+if [ $# -ge 1 ]; then
+  run=$1
+else
+  tmp=$(mktemp -d)
+  trap 'rm -rf "$tmp"' EXIT
+  fathom up cut-midway --runs "$tmp/runs" --registry-store "$tmp/registry"
+  run=$(ls -d "$tmp"/runs/*/ | tail -1)
+fi
+fathom view "$run" --screenshot docs/recording.png --wait "${WAIT:-120}"

@@ -82,3 +82,33 @@ def test_values_are_sane(cut_midway_run):
     assert angle.max() > np.radians(result.valve_angle_deg) - 0.2
     _, tau = scalars(f, "arm/tau/j1")
     assert np.all(np.isfinite(tau)) and np.abs(tau).max() < 500.0
+
+
+def test_every_view_of_the_layout_shows_what_the_run_logged(cut_midway_run):
+    """The layout's views (recording.rbl) match entities this real run logged; the arm is
+    drawn from the MJCF and moves; the recording's clock is result.json's."""
+    import sys
+    from pathlib import Path
+
+    sys.path.insert(0, str(Path(__file__).parent))
+    from test_blueprint import views_without_entities
+
+    result, run = cut_midway_run
+    f = run / "recording.rrd"
+    s = summarize(f)
+    assert views_without_entities([e for e, v in s.items() if v.rows > 0]) == []
+    kinds = {c.split(":")[0] for e, v in s.items() if e.startswith("robot/scene/") for c in v.components}
+    assert {"Capsules3D", "Cylinders3D", "Boxes3D"} <= kinds
+    t_link, link6 = translations(f, "robot/scene/link6")
+    _, tool = translations(f, "robot/tool")
+    assert len(link6) > 50 and np.ptp(link6, axis=0).max() > 0.05  # the wrist moved
+    t_q, q = scalars(f, "arm/q/j1/measured")
+    t_c, qc = scalars(f, "arm/q/j1/commanded")
+    assert len(q) > 50 and len(qc) > 10 and np.all(np.isfinite(qc))
+    # once the tool rests on the handle, commanded and measured agree (the impedance law converged)
+    assert abs(qc[-1] - np.interp(t_c[-1], t_q, q)) < 0.1
+    # one clock: the engine's mode changes in the recording are result.json's mode times
+    t_modes, modes = texts(f, "engine/mode")
+    for t, mode, _ in result.modes:
+        near = [tm for tm, m in zip(t_modes, modes) if m.split()[0] == mode]
+        assert near and min(abs(tm - t) for tm in near) < 0.5, (mode, t, list(zip(t_modes, modes)))

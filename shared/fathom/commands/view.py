@@ -90,7 +90,14 @@ def run(args) -> int:
     if args.screenshot:
         from fathom.telemetry.web import screenshot
 
-        print(f"wrote {screenshot(path, args.screenshot, wait_s=args.wait)}")
+        console: list[str] = []
+        try:
+            print(f"wrote {screenshot(path, args.screenshot, wait_s=args.wait, console=console)}")
+        except (RuntimeError, TimeoutError, OSError) as exc:  # no browser, or it gave up: one line
+            print(f"fathom view: screenshot failed: {exc}", file=sys.stderr)
+            return 1
+        for line in console[:20]:  # what the viewer complained of, if anything
+            print(f"  viewer console: {line[:300]}")
         return 0
     if args.web:
         import time

@@ -80,8 +80,9 @@ def find_chromium() -> str:
     raise FileNotFoundError("no Chromium found (Debian: apt-get install chromium)")
 
 
-def screenshot(rrd: Path, png: Path, wait_s: float = 40.0, size: tuple[int, int] = (1600, 1000)) -> Path:
-    """Render the run's recording in headless Chromium and save it as ``png``."""
+def screenshot(rrd: Path, png: Path, wait_s: float = 40.0, size: tuple[int, int] = (1600, 1000), console=None) -> Path:
+    """Render the run's recording in headless Chromium and save it as ``png``. ``console``: a
+    list that receives the page's console warnings and errors (what the viewer complained of)."""
     import asyncio
 
     browser = find_chromium()
@@ -96,7 +97,9 @@ def screenshot(rrd: Path, png: Path, wait_s: float = 40.0, size: tuple[int, int]
                                 stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         try:
             _wait_port(cdp_port, 60.0, proc)
-            data = asyncio.run(_capture(cdp_port, wait_s, size))
+            data, messages = asyncio.run(_capture(cdp_port, wait_s, size))
+            if console is not None:
+                console.extend(messages)
         finally:
             proc.terminate()
             try:
@@ -107,7 +110,7 @@ def screenshot(rrd: Path, png: Path, wait_s: float = 40.0, size: tuple[int, int]
     return png
 
 
-async def _capture(cdp_port: int, wait_s: float, size: tuple[int, int]) -> bytes:
+async def _capture(cdp_port: int, wait_s: float, size: tuple[int, int]) -> tuple[bytes, list[str]]:
     import asyncio
 
     import websockets
@@ -124,20 +127,35 @@ async def _capture(cdp_port: int, wait_s: float, size: tuple[int, int]) -> bytes
         if time.monotonic() > deadline:
             raise TimeoutError("headless Chromium shows no page")
         await asyncio.sleep(0.5)
-    async with websockets.connect(pages[0]["webSocketDebuggerUrl"], max_size=64 * 1024 * 1024) as ws:
+    # no keepalive pings: a browser busy drawing in software may not answer them for a while
+    async with websockets.connect(pages[0]["webSocketDebuggerUrl"], max_size=64 * 1024 * 1024, ping_interval=None,
+                                  max_queue=None) as ws:
         ids = iter(range(1, 1_000_000))
+        messages: list[str] = []
+
+        def note(msg: dict) -> None:
+            p = msg.get("params", {})
+            if msg.get("method") == "Runtime.consoleAPICalled" and p.get("type") in ("error", "warning"):
+                messages.append(f"{p['type']}: " + " ".join(str(a.get("value", a.get("description", ""))) for a in p.get("args", [])))
+            elif msg.get("method") == "Log.entryAdded" and p.get("entry", {}).get("level") in ("error", "warning"):
+                messages.append(f"{p['entry']['level']}: {p['entry'].get('text', '')}")
+            elif msg.get("method") == "Runtime.exceptionThrown":
+                messages.append("exception: " + str(p.get("exceptionDetails", {}).get("text", "")))
 
         async def call(method: str, **params):
             i = next(ids)
             await ws.send(json.dumps({"id": i, "method": method, "params": params}))
             while True:
                 msg = json.loads(await ws.recv())
+                note(msg)
                 if msg.get("id") == i:
                     if "error" in msg:
                         raise RuntimeError(f"{method}: {msg['error']}")
                     return msg.get("result", {})
 
+        await call("Runtime.enable")
+        await call("Log.enable")
         await call("Emulation.setDeviceMetricsOverride", width=size[0], height=size[1], deviceScaleFactor=1, mobile=False)
         await asyncio.sleep(wait_s)  # the viewer's WebAssembly loads, fetches the recording and draws (software GL: slow)
         shot = await call("Page.captureScreenshot", format="png")
-    return base64.b64decode(shot["data"])
+    return base64.b64decode(shot["data"]), messages
