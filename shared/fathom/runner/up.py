@@ -24,7 +24,7 @@ import numpy as np
 from fathom.bus import free_port, open_session
 from fathom.launch import Deployment, ServiceSpec
 from fathom.runner.result import ScenarioResult, bandwidth_by_mode, summarize_bandwidth
-from fathom.scenario import ROOT, Scenario
+from fathom.scenario import Scenario
 from fathom.services.arm import scene
 from fathom.tphsmm import quaternion as quat
 from fathom.wire import keys
