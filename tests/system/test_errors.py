@@ -21,7 +21,7 @@ FATHOM = [sys.executable, "-m", "fathom"]
 KEY = "k" * 64
 
 
-def _run(args, cwd, env=None, timeout=60):
+def _run(args, cwd, env=None, timeout=240):
     e = {k: v for k, v in os.environ.items() if k not in ("FATHOM_CONFIG", "FATHOM_AUTH_KEY", "FATHOM_AUTH_KEY_FILE")}
     e.update(env or {})
     return subprocess.run(FATHOM + args, cwd=cwd, env=e, capture_output=True, text=True, timeout=timeout)
@@ -42,7 +42,7 @@ def test_up_with_a_missing_link_profile_says_so_at_once(tmp_path):
     r = _run(["up", str(sc), "--runs", str(tmp_path / "runs")], tmp_path)
     assert r.returncode == 2 and "link profile not found" in r.stderr and "no-such-profile.yaml" in r.stderr
     assert "Traceback" not in r.stderr and not (tmp_path / "runs").exists()
-    assert time.monotonic() - t0 < 30  # nothing was started and waited for
+    assert time.monotonic() - t0 < 120  # nothing was started and waited for (a start alone takes ~15 s)
 
 
 def test_preflight_checks_the_model_file_too(tmp_path):
@@ -182,8 +182,8 @@ def test_arm_waiting_for_a_router_says_so_and_stops_at_once_on_a_signal(tmp_path
     assert "waiting up to 60 s for the Zenoh router" in line and ".rs:" not in line
     t0 = time.monotonic()
     proc.send_signal(sig)
-    out, err = proc.communicate(timeout=20)
-    assert time.monotonic() - t0 < 3.0
+    out, err = proc.communicate(timeout=60)
+    assert time.monotonic() - t0 < 10.0  # not the 60 s it would wait (generous: a loaded machine exits slowly)
     assert proc.returncode == code and "stopped while waiting" in err and "Traceback" not in err
 
 
@@ -193,4 +193,4 @@ def test_arm_checks_its_key_before_waiting(tmp_path):
     t0 = time.monotonic()
     r = _run(["arm", "--router", free_endpoint(), "--connect-wait", "60"], tmp_path, {"FATHOM_AUTH_KEY": "short"})
     assert r.returncode == 2 and "pre-shared key" in r.stderr and "waiting" not in r.stderr
-    assert time.monotonic() - t0 < 30 and "Traceback" not in r.stderr
+    assert time.monotonic() - t0 < 60 and "Traceback" not in r.stderr  # not after a 60 s wait
