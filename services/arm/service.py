@@ -31,10 +31,12 @@ import numpy as np
 from fathom.bus import open_session, subscribe
 from fathom.telemetry import Telemetry
 from fathom.telemetry import entities as te
+from fathom.telemetry.robot import RobotView
 from fathom.wire import codec, keys
 from fathom.wire.auth import Signer, Verifier, require_key
 from fathom.wire.messages import ArmLoopTiming, ArmTarget
 
+from . import scene
 from .config import ArmConfig
 from .core import ArmCore
 from .loop import LoopStats, RealtimeSchedule, VirtualSchedule
@@ -50,12 +52,17 @@ def _every(rate_hz: float, dt: float) -> int:
 
 
 class ArmService:
-    def __init__(self, settings: ArmSettings, session=None):
+    def __init__(self, settings: ArmSettings, session=None, stop: threading.Event | None = None):
         self.settings = settings
+        # the key first: a missing or bad key is an error before any wait for the router;
+        # everything is signed, and targets are verified (not_before: nothing sent before this
+        # process started can be replayed into it)
+        key = require_key(settings)
         core_fields = set(ArmConfig.model_fields)
         self.core = ArmCore(ArmConfig(**{k: v for k, v in settings.model_dump().items() if k in core_fields}))
         self._own_session = session is None
-        self.session = session if session is not None else open_session(connect=[settings.router], retry_s=settings.connect_wait_s)
+        self.session = session if session is not None else open_session(
+            connect=[settings.router], retry_s=settings.connect_wait_s, stop=stop, announce=log.info)
         self._sub, self._inbox = subscribe(self.session, keys.ARM_TARGET)
         self._latest_lock = threading.Lock()
         self._latest = None  # the newest valid target, left by the reader thread
@@ -65,9 +72,6 @@ class ArmService:
         self._pub_frames = self.session.declare_publisher(keys.ARM_FRAMES)
         self._pub_down = self.session.declare_publisher(keys.ARM_STATE_DOWN)
         self._pub_loop = self.session.declare_publisher(keys.ARM_LOOP)
-        # everything is signed; targets are verified (not_before: nothing sent before this
-        # process started can be replayed into it)
-        key = require_key(settings)
         self._signer = Signer(key)
         self._verifier = Verifier(key, not_before=time.time())
         dt = self.core.dt
@@ -99,6 +103,9 @@ class ArmService:
         self._late_reported = 0
         self._last_reject_log = -1e9
         self._tel = Telemetry.open("arm", settings.run_dir, settings.recording_id)  # no-op outside a recorded run
+        # the arm and valve drawn from the MJCF, joints measured vs commanded (no-op without telemetry)
+        self._robot_view = RobotView(self._tel, self.core.mj_model, scene.ARM_JOINTS, scene.TOOL_SITE, scene.VALVE_JOINT)
+        self._target_pose = None  # the newest commanded tool pose, for the recording
 
     # -- context management: close what we opened
     def close(self) -> None:
@@ -194,6 +201,7 @@ class ArmService:
             msg = state_to_wire(out, self._seq["state"], stamp)
             self._put_signed(self._pub_state, keys.ARM_STATE, codec.encode(msg), stamp)
             te.arm_state(self._tel, msg)  # <= 50 Hz, buffered: a few µs
+            self._robot_view.update(msg, self._target_pose)  # <= 25 Hz body poses, <= 5 Hz commanded joints
             self.counts["state"] += 1
         if k % self._n_frames == 0:
             self._seq["frames"] += 1
@@ -274,7 +282,10 @@ class ArmService:
             elapsed = now - t_first
             if n_max is not None and k >= n_max:
                 break
-            out = self.core.step(now, self._newest_target(now))
+            target = self._newest_target(now)
+            if target is not None:
+                self._target_pose = target.pose
+            out = self.core.step(now, target)
             self._publish(k, out, wall0 + elapsed)  # stamps: epoch seconds on the loop's timeline
             sched.done(t_started)
             k += 1
@@ -369,7 +380,7 @@ def _undo_nice(undo) -> None:
 
 
 def serve(settings: ArmSettings, stop: threading.Event) -> dict:
-    with ArmService(settings) as arm:
+    with ArmService(settings, stop=stop) as arm:
         mode = "headless (virtual clock)" if settings.headless else "real time 1 kHz"
         print(f"fathom arm ready: {mode}, router {settings.router}, valve at {[round(v, 3) for v in settings.valve_pose]}", flush=True)
         return arm.run(stop)

@@ -36,6 +36,8 @@ def test_eval_quick_meets_the_targets_it_covers(tmp_path):
     codecs = saved["codecs"]["profiles"]
     assert all(codecs[p][c]["success_rate"] == 1.0 for p in codecs for c in ("raw", "deadband", "predictive"))
     assert codecs["geo-vsat"]["predictive"]["packet_ratio"] < 0.25
-    assert saved["checks"]["coded_reconstruction"] is True
-    assert saved["checks"]["coded_time_within_5pct_geo-vsat"] is True
+    assert saved["checks"]["coded_reconstruction_rms_mm"] is True
+    assert saved["checks"]["coded_reconstruction_rms_deg"] is True
+    assert saved["checks"]["coded_reconstruction_max_mm"] is True
+    assert saved["checks"]["coded_time_vs_raw_geo-vsat"] is True
     assert results["wall_s"] < 600

@@ -18,7 +18,7 @@ def add_arguments(parser) -> None:
     parser.add_argument("--case", type=int, default=None, help="with a sweep spec: run its case N alone, recorded with Rerun")
     parser.add_argument("--record", type=Path, default=None, help="with --case: the run folder for the recording (default runs/sim-<spec>-case-N)")
     parser.add_argument("--out", type=Path, default=None, help="write the result JSON here")
-    parser.add_argument("--quiet", action="store_true")
+    parser.add_argument("--quiet", action="store_true", help="no progress lines, only the verdict")
     parser.add_argument("--codec", choices=("raw", "deadband", "predictive"), default=None,
                         help="coding of the operator stream (default: the scenario's link.codec)")
 
@@ -42,7 +42,7 @@ def run(args) -> int:
         from fathom.runner.sweep.spec import load_spec
 
         spec = load_spec(args.scenario)
-        run_dir = args.record or ROOT / "runs" / f"sim-{spec.name}-case-{args.case}"
+        run_dir = args.record or Path("runs") / f"sim-{spec.name}-case-{args.case}"
         case, result, recording = replay_case(spec, args.case, run_dir, progress=progress)
         scenario = case.scenario
         if not args.quiet:

@@ -389,37 +389,54 @@ def run_eval(quick: bool = False, out_base: Path = ROOT / "eval", workers: int =
     return results, out
 
 
-def checks(r: dict) -> dict:
+def verdicts(r: dict) -> list[tuple[str, float | None, str, float, bool]]:
+    """One row per stated target (TARGETS): (check, measured value, "<=" or ">=", target, met).
+    Only these get a verdict; the planar examples have no target (the paper's Fig. 5 is
+    qualitative) and are reported without one."""
     tele = r["teleop"]
-    return {
-        "test_rmse_pos": r["rmse"]["test_pos_m"] <= TARGETS["test_rmse_pos_m"],
-        "test_rmse_rot": r["rmse"]["test_rot_rad"] <= TARGETS["test_rmse_rot_rad"],
-        "planar": all(v["autonomous_success"] == 1.0 and v["mapped_success"] == 1.0 for v in r["planar"].values()),
-        "discrepancy": r["discrepancy"]["success_rate"] >= TARGETS["discrepancy_success"],
-        "cut": r["cut"]["completion_rate"] >= TARGETS["cut_completion"],
-        "speedup": (tele.get("speedup") or 0.0) >= TARGETS["mixed_speedup_vs_direct"],
-        **codec_checks(r["codecs"]),
-    }
+    rows = [
+        ("test_rmse_pos", r["rmse"]["test_pos_m"], "<=", TARGETS["test_rmse_pos_m"]),
+        ("test_rmse_rot", r["rmse"]["test_rot_rad"], "<=", TARGETS["test_rmse_rot_rad"]),
+        ("discrepancy", r["discrepancy"]["success_rate"], ">=", TARGETS["discrepancy_success"]),
+        ("cut", r["cut"]["completion_rate"], ">=", TARGETS["cut_completion"]),
+        ("speedup", tele.get("speedup"), ">=", TARGETS["mixed_speedup_vs_direct"]),
+        *codec_checks(r["codecs"]),
+    ]
+    out = []
+    for name, value, op, target in rows:
+        met = value is not None and (value <= target if op == "<=" else value >= target)
+        out.append((name, None if value is None else float(value), op, float(target), bool(met)))
+    return out
 
 
-def codec_checks(c: dict) -> dict:
-    """Issue 12's targets on the predictive codec (those its profiles allow to judge)."""
+def checks(r: dict) -> dict:
+    """Met or not, per stated target (results.json's ``checks``)."""
+    return {name: met for name, _, _, _, met in verdicts(r)}
+
+
+def codec_checks(c: dict) -> list[tuple[str, float | None, str, float]]:
+    """Issue 12's targets on the predictive codec (those its profiles allow to judge), as
+    (check, measured value, "<=" or ">=", target) rows for :func:`verdicts`."""
     rows = c["profiles"]
-    out = {}
+    out = []
     geo = rows.get("geo-vsat", {}).get("predictive")
     if geo:
-        out["coded_geo_uplink_3kbps"] = geo["mixed_uplink_kbit_s"] <= TARGETS["coded_uplink_kbps"]
-        out["coded_geo_downlink_8kbps"] = geo["mixed_downlink_kbit_s"] <= TARGETS["coded_downlink_kbps"]
-        out["coded_packets_95pct_fewer"] = geo["packet_ratio"] <= 1.0 - TARGETS["coded_packet_cut"]
-        out["coded_reconstruction"] = (geo["pos_rms_mm"] is not None and geo["pos_rms_mm"] <= 2.0 and geo["rot_rms_deg"] <= 1.0
-                                       and geo["pos_max_mm"] <= 10.0)
+        out += [
+            ("coded_geo_uplink_kbps", geo["mixed_uplink_kbit_s"], "<=", TARGETS["coded_uplink_kbps"]),
+            ("coded_geo_downlink_kbps", geo["mixed_downlink_kbit_s"], "<=", TARGETS["coded_downlink_kbps"]),
+            ("coded_packet_ratio", geo["packet_ratio"], "<=", 1.0 - TARGETS["coded_packet_cut"]),
+            ("coded_reconstruction_rms_mm", geo["pos_rms_mm"], "<=", 2.0),
+            ("coded_reconstruction_rms_deg", geo["rot_rms_deg"], "<=", 1.0),
+            ("coded_reconstruction_max_mm", geo["pos_max_mm"], "<=", 10.0),
+        ]
     for p in ("geo-vsat", "geo-lossy"):
         v = rows.get(p, {}).get("predictive")
         if v:
-            out[f"coded_time_within_5pct_{p}"] = v["success_rate"] == 1.0 and v["time_vs_raw"] is not None and abs(v["time_vs_raw"]) <= 0.05
+            out.append((f"coded_success_{p}", v["success_rate"], ">=", 1.0))
+            out.append((f"coded_time_vs_raw_{p}", None if v["time_vs_raw"] is None else abs(v["time_vs_raw"]), "<=", 0.05))
     deg = rows.get("degraded", {}).get("predictive")
     if deg and deg.get("operator_share_of_uplink") is not None:
-        out["coded_degraded_share_10pct"] = deg["operator_share_of_uplink"] <= 0.10
+        out.append(("coded_degraded_operator_share", deg["operator_share_of_uplink"], "<=", 0.10))
     return out
 
 

@@ -28,8 +28,8 @@ from fathom.launch import Deployment, ServiceSpec
 from fathom.linkcode import decode_packet, is_stream_packet
 from fathom.runner.result import ScenarioResult, bandwidth_by_mode, summarize_bandwidth
 from fathom.runner.supervise import RestartPolicy
+from fathom.scenario import Scenario
 from fathom.telemetry import NullTelemetry, Telemetry
-from fathom.scenario import ROOT, Scenario
 from fathom.services.arm import scene
 from fathom.tphsmm import quaternion as quat
 from fathom.wire import keys
@@ -137,10 +137,14 @@ class Supervisor:
     """
 
     def __init__(self, scenario: Scenario, onshore: str, offshore: str, key: bytes, progress=print, time_limit: bool = True,
-                 auth: dict | None = None, open_recording=None):
+                 auth: dict | None = None, open_recording=None, run_start: float | None = None):
         self.auth = auth or {}  # Zenoh login (fathom.bus.access); env FATHOM_ZENOH_* when not given
         self.sc = scenario
         self.time_limit = time_limit  # False with a person at the console: no deadline
+        # The run's one clock ("run time", the recording's run_time timeline): seconds since
+        # run_start (epoch s; env FATHOM_RUN_START, else now), kept here as a monotonic instant.
+        self.run_start_epoch = run_start_epoch(run_start)
+        self.origin = time.monotonic() - (time.time() - self.run_start_epoch)
         self.on, self.off, self.key = onshore, offshore, key
         self.progress = progress
         self.watch = _Watch(key)
@@ -148,6 +152,8 @@ class Supervisor:
         self.restarts: list = []
         self._tel = NullTelemetry()  # the supervisor's part of the run's recording (restarts)
         self._open_tel = open_recording  # opens it, at the first restart (None: never)
+        self.link_state = "up"  # the link's own word for its state (its control API), as `fathom sim` prints it
+        self.link_changes: list[tuple[float, str]] = []  # (monotonic, state) on each change
         self._stack = contextlib.ExitStack()
         self.onshore = self.offshore = None
 
@@ -201,6 +207,7 @@ class Supervisor:
         sc, watch = self.sc, self.watch
         cuts = None
         next_print = 0.0
+        next_link_poll = 0.0
         start_wait = time.monotonic()
         late_said = 0
         reason = "interrupted"
@@ -247,10 +254,17 @@ class Supervisor:
             while cuts and now >= cuts[0][0]:
                 _, duration = cuts.pop(0)
                 try:
-                    _control(self.onshore, self.key, "cut", duration_s=duration)
-                    self.progress(f"[up] link cut{'' if duration is None else f' for {duration:g} s'}")
+                    reply = _control(self.onshore, self.key, "cut", duration_s=duration)
+                    self._link_state(reply.get("state", "cut"), time.monotonic(),
+                                     "" if duration is None else f" for {duration:g} s")
                 except Exception as exc:
-                    self.progress(f"[up] link cut refused: {exc}")
+                    self.progress(f"[up] t={now - self.origin:5.1f}s link cut refused: {exc}")
+            if now >= next_link_poll:  # the link's own state (a profile's outages too), as it changes
+                next_link_poll = now + 0.25
+                try:
+                    self._link_state(_control(self.onshore, self.key, "state", timeout_s=0.5).get("state", "?"), now)
+                except Exception:
+                    pass  # the link not answering is seen as a dead service
             with watch.lock:
                 arm, status = watch.arm, watch.status
             if arm is not None and np.degrees(arm.valve_angle) >= sc.success.turn_deg and watch.done_at is None:
@@ -264,10 +278,8 @@ class Supervisor:
             if now >= next_print and arm is not None:
                 next_print = now + 1.0
                 dist = np.linalg.norm(np.asarray(arm.tool_pose[:3]) - scene.grasp_pose(sc.scene.robot_valve)[:3])
-                t_rel = 0.0 if t0 is None else now - t0
                 mode = status.mode if status else "?"
-                link = status.link_health if status else "?"
-                self.progress(f"[up] t={t_rel:5.1f}s mode={mode:<10} link={link:<7} to-handle={dist:.3f} m valve={np.degrees(arm.valve_angle):5.1f} deg")
+                self.progress(f"[up] t={now - self.origin:5.1f}s mode={mode:<10} link={self.link_state:<6} to-handle={dist:.3f} m valve={np.degrees(arm.valve_angle):5.1f} deg")
                 loop = watch.loop
                 if loop is not None and loop.late_steps > late_said:
                     self.progress(f"[up] WARNING arm loop missed deadlines: {loop.late_steps - late_said} more late step(s), "
@@ -304,6 +316,14 @@ class Supervisor:
                 said = True
             time.sleep(0.5)
 
+    def _link_state(self, state: str, now: float, detail: str = "") -> None:
+        """Print the link's state the moment it changes (run time, the link's own word)."""
+        if state == self.link_state:
+            return
+        self.link_state = state
+        self.link_changes.append((now, state))
+        self.progress(f"[up] t={now - self.origin:5.1f}s link={state}{detail}")
+
     def finish(self, reason: str, out_dir: Path, wall: float, stats_file: Path | None = None, runner: str = "up",
                arm_stats_file: Path | None = None) -> ScenarioResult:
         stats = self.link_stats
@@ -316,7 +336,7 @@ class Supervisor:
         elif stats and "directions" in stats:
             stats_file = Path(out_dir) / "link_stats.json"
             stats_file.write_text(json.dumps(stats, indent=1))
-        result = _result(self.sc, self.watch, reason, stats, wall)
+        result = _result(self.sc, self.watch, reason, stats, wall, self.origin, self.run_start_epoch, self.link_changes)
         result.link_coding = link_coding(Path(out_dir), self.sc.link.codec)
         result.runner = runner
         result.arm_loop = _loop_timing(self.watch.loop, arm_stats_file)
@@ -351,13 +371,36 @@ def _kill_at(dep: Deployment, sup: "Supervisor", plan: list[tuple[float, str]], 
             progress(f"[up] chaos: could not kill {name}: {exc}")
 
 
-def run_up(scenario: Scenario, *, runs_dir: Path = ROOT / "runs", registry_dir: Path = ROOT / "var" / "registry",
+def preflight(sc: Scenario) -> None:
+    """What would otherwise fail only once the services run, checked before anything starts:
+    the config file (FATHOM_CONFIG) and environment for every service's settings, the link
+    profile and the model file the scenario names. Raises ValueError / FileNotFoundError with
+    one line that says what is wrong (the CLI prints it and exits 2; no run folder is made)."""
+    from fathom.config import load_settings
+    from fathom.services.arm.settings import ArmSettings
+    from fathom.services.engine.settings import EngineSettings
+    from fathom.services.link.profile import load_profile
+    from fathom.services.link.service import LinkSettings
+    from fathom.services.operator.settings import OperatorSettings
+    from fathom.services.registry.settings import RegistrySettings
+
+    for cls in (RegistrySettings, LinkSettings, ArmSettings, EngineSettings, OperatorSettings):
+        load_settings(cls)
+    load_profile(sc.path(sc.link.profile))
+    model = sc.path(sc.model)
+    if not model.is_file():
+        raise FileNotFoundError(f"scenario {sc.name}: model file not found: {model}")
+
+
+def run_up(scenario: Scenario, *, runs_dir: Path = Path("runs"), registry_dir: Path = Path("var") / "registry",
            progress=print, ready_timeout_s: float = 60.0, operator: str = "script",
            console_port: int | None = None,
            kill_plan: list[tuple[float, str]] | None = None) -> tuple[ScenarioResult, Path]:
     """``kill_plan``: (seconds after the operator's start, service) to SIGKILL (chaos tests)."""
     sc = scenario
+    preflight(sc)
     t_wall = time.perf_counter()
+    run_start = time.time()  # the run clock's zero: progress, result.json, recording, bandwidth report
     run = new_run_dir(sc, runs_dir)
     key_file = write_key_file(run / "link.key")
     key = key_file.read_text().strip().encode()
@@ -368,7 +411,7 @@ def run_up(scenario: Scenario, *, runs_dir: Path = ROOT / "runs", registry_dir: 
     env = {"FATHOM_AUTH_KEY_FILE": str(key_file), "FATHOM_RUN_DIR": str(run), "MUJOCO_GL": "egl",
            ENV_CREDENTIALS: str(credentials),
            # one Rerun recording for the run: every service's part shares id and start (fathom.telemetry)
-           "FATHOM_RECORDING_ID": str(uuid.uuid4()), "FATHOM_RUN_START": repr(time.time())}
+           "FATHOM_RECORDING_ID": str(uuid.uuid4()), "FATHOM_RUN_START": repr(run_start)}
     direct = sc.operator.mode == "direct"
     specs = [
         ServiceSpec("router-onshore", ["router", "--listen", on, "--island", "onshore"], ready_port=ports["onshore"]),
@@ -402,7 +445,8 @@ def run_up(scenario: Scenario, *, runs_dir: Path = ROOT / "runs", registry_dir: 
     # the supervisor's part of the recording opens at the first restart (none in a calm run)
     sup = Supervisor(sc, on, off, key, progress, time_limit=operator != "console", auth={"credentials": credentials, "user": "watch"},
                      open_recording=lambda: Telemetry.open("supervisor", run, env["FATHOM_RECORDING_ID"],
-                                                           start_time=float(env["FATHOM_RUN_START"])))
+                                                           start_time=float(env["FATHOM_RUN_START"])),
+                     run_start=run_start)
     by_name = {spec.name: spec for spec in specs}
     try:
         with Deployment(run, env) as dep, sup:
@@ -410,12 +454,17 @@ def run_up(scenario: Scenario, *, runs_dir: Path = ROOT / "runs", registry_dir: 
                 if stop.is_set():
                     break
                 progress(f"[up] starting {spec.name}")
-                dep.start(spec, timeout=ready_timeout_s)
+                try:
+                    dep.start(spec, timeout=ready_timeout_s)
+                except RuntimeError as exc:  # its log's tail says why: into the verdict, not a traceback
+                    reason = f"{spec.name} failed to start: {_last_error_line(str(exc))}"
+                    progress(f"[up] {reason} (log: {run / 'logs' / (spec.name + '.log')})")
+                    break
                 if spec.name == "router-offshore":  # both islands up: the supervisor watches them
                     sup.attach()
             if kill_plan and not stop.is_set():
                 threading.Thread(target=_kill_at, args=(dep, sup, kill_plan, stop, progress), daemon=True).start()
-            if not stop.is_set():
+            if not stop.is_set() and reason == "interrupted":  # every service started
                 # supervision: a service that exits is restarted (with back-off), the operator
                 # aside: it exits by itself when its script is over
                 reason = sup.run(stop, dead=lambda: [(r.spec.name, r.proc.returncode) for r in dep.running
@@ -472,6 +521,15 @@ def link_coding(run: Path, codec: str) -> dict:
     return out
 
 
+def _last_error_line(text: str) -> str:
+    """The most telling line of a failed start's log tail (its last error, else its last line)."""
+    lines = [ln.strip() for ln in text.splitlines()[1:] if ln.strip()]
+    for ln in reversed(lines):
+        if "error" in ln.lower():
+            return ln
+    return lines[-1] if lines else text.splitlines()[0]
+
+
 def _scenario_file(sc: Scenario, run: Path) -> Path:
     path = run / "scenario.json"
     path.write_text(sc.model_dump_json(indent=2))
@@ -496,8 +554,23 @@ def _control(session, key: bytes, op: str, timeout_s: float = 5.0, **args) -> di
     return request_link(session, op, key=key, timeout_s=timeout_s, **args)
 
 
-def _result(sc: Scenario, watch: _Watch, reason: str, link_stats: dict, wall: float) -> ScenarioResult:
-    t0 = watch.operator_start or 0.0
+def run_start_epoch(given: float | None = None) -> float:
+    """The run's start instant (epoch s): ``given``, else env FATHOM_RUN_START, else now."""
+    import os
+
+    if given is not None:
+        return float(given)
+    env = os.environ.get("FATHOM_RUN_START")
+    try:
+        return float(env) if env else time.time()
+    except ValueError:
+        raise ValueError(f"FATHOM_RUN_START must be seconds since the epoch, got {env!r}") from None
+
+
+def _result(sc: Scenario, watch: _Watch, reason: str, link_stats: dict, wall: float, origin: float,
+            origin_epoch: float, link_changes=()) -> ScenarioResult:
+    """The verdict, every time on the run clock (seconds since ``origin``, a monotonic instant)."""
+    t0 = watch.operator_start
     arm = watch.arm
     angle = float(np.degrees(arm.valve_angle)) if arm is not None else 0.0
     success = reason == "valve turned"
@@ -506,7 +579,7 @@ def _result(sc: Scenario, watch: _Watch, reason: str, link_stats: dict, wall: fl
         handle = scene.grasp_pose(sc.scene.robot_valve)
         pose = watch.grasp[1]
         grasp_err = (float(np.linalg.norm(pose[:3] - handle[:3])), float(np.degrees(quat.angle_between(pose[3:], handle[3:]))))
-    modes = [(t - t0, m, why) for t, m, why in watch.modes]
+    modes = [(t - origin, m, why) for t, m, why in watch.modes]
     autonomous = any(m == "autonomous" for _, m, _ in modes)
     if success and sc.success.require_autonomous and not autonomous:
         success, reason = False, "finished without the autonomous mode the scenario asks for"
@@ -514,12 +587,16 @@ def _result(sc: Scenario, watch: _Watch, reason: str, link_stats: dict, wall: fl
         success, reason = False, f"grasped {grasp_err[0]*100:.1f} cm / {grasp_err[1]:.1f} deg off the handle"
     return ScenarioResult(
         scenario=sc.name, runner="up", success=success, reason=reason,
-        time_to_complete_s=None if watch.done_at is None else watch.done_at - t0,
-        grasp_time_s=None if watch.grasp is None else watch.grasp[0] - t0,
+        time_to_complete_s=None if watch.done_at is None or t0 is None else watch.done_at - t0,
+        grasp_time_s=None if watch.grasp is None or t0 is None else watch.grasp[0] - t0,
         grasp_pos_error_m=grasp_err[0], grasp_rot_error_deg=grasp_err[1], valve_angle_deg=angle,
         modes=modes, autonomous=autonomous, bandwidth=summarize_bandwidth(link_stats) if link_stats else {},
         # the link's delivery timeline (1 s bins, its monotonic clock: the watcher's too) split
         # where the watcher saw the engine change mode
         bandwidth_by_mode=bandwidth_by_mode(link_stats, [(t, m) for t, m, _ in watch.modes]) if link_stats else {},
         wall_s=wall, sim_s=wall, seed=sc.operator.seed,
+        operator_start_s=None if t0 is None else t0 - origin,
+        link_states=[(t - origin, state) for t, state in link_changes],
+        link_start_s=float(link_stats["t_start"]) - origin if link_stats and "t_start" in link_stats else None,
+        time_origin={"timeline": "run_time", "epoch_s": origin_epoch, "monotonic_s": origin},
     )
