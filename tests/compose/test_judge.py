@@ -42,7 +42,7 @@ def test_final_accounting_comes_from_the_link_with_its_timeline(islands, tmp_pat
     assert json.loads((tmp_path / "link_stats.json").read_text()) == stats  # the link wrote what it answered
     assert set(result.bandwidth_by_mode) == {"hold"} and result.bandwidth_by_mode["hold"]["uplink_kbit_s"] > 0
     md = (tmp_path / "link_stats-bandwidth.md").read_text()
-    assert f"Run length {stats['elapsed_s']:.1f} s" in md and "| 64 |" in md  # made from that file, with the cap
+    assert f"{stats['elapsed_s']:.1f} s" in md and "| 64 |" in md  # made from that file (its length), with the cap
     assert (tmp_path / "link_stats-bandwidth.png").stat().st_size > 0
     assert not said  # no waiting, no complaint
 

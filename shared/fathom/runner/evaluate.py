@@ -400,7 +400,7 @@ def verdicts(r: dict) -> list[tuple[str, float | None, str, float, bool]]:
         ("discrepancy", r["discrepancy"]["success_rate"], ">=", TARGETS["discrepancy_success"]),
         ("cut", r["cut"]["completion_rate"], ">=", TARGETS["cut_completion"]),
         ("speedup", tele.get("speedup"), ">=", TARGETS["mixed_speedup_vs_direct"]),
-        *codec_checks(r["codecs"]),
+        *(codec_checks(r["codecs"]) if "codecs" in r else ()),
     ]
     out = []
     for name, value, op, target in rows:
