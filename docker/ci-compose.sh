@@ -128,9 +128,12 @@ if not res.get("bandwidth") or not res.get("bandwidth_by_mode"):
 if not all(body.get("timeline") for body in stats.get("directions", {}).values()) or "profile_config" not in stats:
     problems.append("link_stats.json: not the link's final accounting (no timeline or profile)")
 md = (run / "link_stats-bandwidth.md").read_text() if (run / "link_stats-bandwidth.md").exists() else ""
-m = re.search(r"Run length ([0-9.]+) s", md)
-if not m or abs(float(m.group(1)) - stats.get("elapsed_s", -1)) > 0.05:
-    problems.append(f"bandwidth report missing or not made from link_stats.json ({m and m.group(1)} s vs {stats.get('elapsed_s')})")
+# the report's length of the accounting: "covers t = a .. b s (X s; ..." (on the run clock) or
+# "Link accounting over X s" (without one)
+m = re.search(r"covers t = [-0-9.]+ \.\. [-0-9.]+ s \(([0-9.]+) s;|Link accounting over ([0-9.]+) s", md)
+length = m and float(m.group(1) or m.group(2))
+if not m or abs(length - stats.get("elapsed_s", -1)) > 0.05:
+    problems.append(f"bandwidth report missing or not made from link_stats.json ({length} s vs {stats.get('elapsed_s')})")
 if "unlimited" in md:
     problems.append("bandwidth report without the profile's caps")
 for name in ("link_stats-bandwidth.png", "recording.rrd", "arm_stats.json"):
