@@ -2,7 +2,7 @@
 # Regenerate docs/recording.png whenever what the recording holds, or its layout, changes:
 # a fresh `fathom up cut-midway`, its recording rendered in Rerun's web viewer (served on
 # 127.0.0.1) by headless Chromium with software WebGL, and the page saved as a PNG.
-# Needs Chromium (Debian: apt-get install chromium) and the websockets package (pip install -e ".[docs]").
+# Needs Chromium (Debian: apt-get install chromium); websockets, which drives it, is a dependency.
 # WAIT: seconds the viewer gets to load and draw (default 120; software WebGL on a busy machine needs them).
 set -euo pipefail
 cd "$(dirname "$0")/.."
