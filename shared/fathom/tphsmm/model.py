@@ -403,11 +403,9 @@ class TPHSMM:
         self.__dict__.pop("model_bytes", None)
         self.__dict__.pop("model_id", None)
 
-    def add_demo(self, demo: np.ndarray, frames: list[Frame]) -> "TPHSMM":
-        """A new model whose duration and transition statistics include one more demo.
-
-        The spatial part stays as learned; state labels come from it (Sect. 3.1, online).
-        """
+    def _one_demo(self, demo, frames):
+        """One new demonstration, checked against the fitted model: (x with continuous
+        quaternions, its frames, x seen in each frame (T, P, D) with the learned hemispheres)."""
         self._require_fitted()
         demos, fs = self._check_demos([demo], [frames])
         x = demos[0]
@@ -415,9 +413,17 @@ class TPHSMM:
             raise ValueError(f"the demo must be (T, {self.dim_}) with {self.n_frames_} frames")
         if self.layout_ == "pose":
             x = np.concatenate([x[:, :3], quat.make_continuous(quat.normalize(x[:, 3:]))], axis=1)
-        X = np.stack([f.project(x) for f in fs[0]], axis=1)[:, :, :]
+        X = np.stack([f.project(x) for f in fs[0]], axis=1)
         if self.quat_refs_ is not None:
             X, _ = _align_local_quaternions(X, self.quat_refs_)
+        return x, fs, X
+
+    def add_demo(self, demo: np.ndarray, frames: list[Frame]) -> "TPHSMM":
+        """A new model whose duration and transition statistics include one more demo.
+
+        The spatial part stays as learned; state labels come from it (Sect. 3.1, online).
+        """
+        x, fs, X = self._one_demo(demo, frames)
         from fathom.tphsmm.tpgmm import _log_component_densities
 
         logp = np.log(self.priors_)[None] + _log_component_densities(X, self.means_, self.covariances_)[0]
@@ -435,16 +441,7 @@ class TPHSMM:
     def decode(self, demo, frames) -> np.ndarray:
         """The state sequence (T,) of a demonstration seen in its frames: the argmax of the
         HSMM's smoothed state posteriors (forward-backward over the whole demo)."""
-        self._require_fitted()
-        demos, fs = self._check_demos([demo], [frames])
-        x = demos[0]
-        if x.shape[1] != self.dim_ or len(fs[0]) != self.n_frames_:
-            raise ValueError(f"the demo must be (T, {self.dim_}) with {self.n_frames_} frames")
-        if self.layout_ == "pose":
-            x = np.concatenate([x[:, :3], quat.make_continuous(quat.normalize(x[:, 3:]))], axis=1)
-        X = np.stack([f.project(x) for f in fs[0]], axis=1)
-        if self.quat_refs_ is not None:
-            X, _ = _align_local_quaternions(X, self.quat_refs_)
+        x, _, X = self._one_demo(demo, frames)
         from fathom.tphsmm.tpgmm import _log_component_densities
 
         obs, _ = hsmm_em._scaled_obs(_log_component_densities(X, self.means_, self.covariances_)[0])
