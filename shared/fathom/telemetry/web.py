@@ -64,12 +64,17 @@ def serve(rrd: Path, web_port: int | None = None, grpc_port: int | None = None, 
         _wait_port(grpc_port, 60.0, proc)
         yield viewer_url(web_port, grpc_port)
     finally:
-        proc.terminate()
-        try:
-            proc.wait(timeout=10)
-        except subprocess.TimeoutExpired:
-            proc.kill()
-            proc.wait()
+        _stop(proc)
+
+
+def _stop(proc: subprocess.Popen) -> None:
+    """SIGTERM, then SIGKILL after 10 s; reaped either way."""
+    proc.terminate()
+    try:
+        proc.wait(timeout=10)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        proc.wait()
 
 
 def find_chromium() -> str:
@@ -101,11 +106,7 @@ def screenshot(rrd: Path, png: Path, wait_s: float = 40.0, size: tuple[int, int]
             if console is not None:
                 console.extend(messages)
         finally:
-            proc.terminate()
-            try:
-                proc.wait(timeout=10)
-            except subprocess.TimeoutExpired:
-                proc.kill()
+            _stop(proc)
     png.write_bytes(data)
     return png
 
