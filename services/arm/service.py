@@ -10,6 +10,11 @@ for SCHED_FIFO (``rt_priority``), else a lower nice value (``loop_nice``), else 
 says so; the interpreter's thread switch interval is cut to 0.5 ms so another thread of this
 process (Zenoh callbacks, the telemetry flusher) hands the GIL back within a fraction of a step.
 
+The loop never encodes or publishes either (in real time): a step whose tick is due for a
+message leaves the step's outputs in a bounded queue, and a publisher thread (one priority below
+the loop) encodes, signs, puts and records them, so a slow put or a recording flush costs the
+publisher, never the loop's deadline. Headless runs publish inline, in step order, losing none.
+
 The loop never decodes: Zenoh callbacks refuse a sample over the key's size bound with a length
 check and copy the rest into a queue; a reader thread verifies each target's tag (an unsigned,
 forged or replayed target is counted and dropped), decodes it and leaves the newest valid one
@@ -18,6 +23,7 @@ in a slot the loop takes each step.
 
 from __future__ import annotations
 
+import collections
 import gc
 import logging
 import os
@@ -44,6 +50,9 @@ from .settings import ArmSettings
 from .wire_convert import frames_to_wire, state_to_wire, target_from_wire
 
 log = logging.getLogger("fathom.arm")
+
+
+PUBLISH_QUEUE = 64  # due publications waiting for the publisher thread (~0.3 s at 200 Hz)
 
 
 def _every(rate_hz: float, dt: float) -> int:
@@ -106,11 +115,19 @@ class ArmService:
         # the arm and valve drawn from the MJCF, joints measured vs commanded (no-op without telemetry)
         self._robot_view = RobotView(self._tel, self.core.mj_model, scene.ARM_JOINTS, scene.TOOL_SITE, scene.VALVE_JOINT)
         self._target_pose = None  # the newest commanded tool pose, for the recording
+        # real time: the loop hands due publications to this thread (see the module docstring)
+        self._outbox: collections.deque = collections.deque(maxlen=PUBLISH_QUEUE)
+        self._outbox_ready = threading.Event()
+        self._publisher = threading.Thread(target=self._publish_queued, name="arm-publisher", daemon=True)
+        self.counts["publish_dropped"] = 0
+        self._threaded_publish = False  # set by run(): real time only
+        self._send_lock = threading.Lock()  # one sender at a time (the publisher, or the loop's final figures)
 
     # -- context management: close what we opened
     def close(self) -> None:
         self._reader_stop.set()
-        for thread in (self._reader, self._writer):
+        self._outbox_ready.set()
+        for thread in (self._reader, self._writer, self._publisher):
             if thread.is_alive():
                 thread.join(timeout=1.0)
         self._tel.close()
@@ -195,31 +212,76 @@ class ArmService:
     def _put_signed(self, publisher, key: str, payload: bytes, stamp: float) -> None:
         publisher.put(payload, attachment=self._signer.sign(key, payload, stamp))
 
+    def _due(self, k: int, out, stamp: float):
+        """What step ``k`` must publish, taken from the core now (it moves on next step): None
+        when nothing is due. The world snapshot and the camera's joint positions are handed to
+        their own consumers here (copies of small arrays)."""
+        state = k % self._n_state == 0
+        frames = self.core.perceived_frames() if k % self._n_frames == 0 else None
+        down = bool(self._n_down) and k % self._n_down == 0
+        timing = k % self._n_loop == 0
+        if self._n_state_file and k % self._n_state_file == 0:
+            self._snapshot_slot[:] = [self.core.snapshot()]
+            self._snapshot_ready.set()
+        if self._camera is not None and k % self._n_camera == 0:
+            self._camera.submit(self.core.mj_data.qpos, stamp)
+        if state or frames is not None or down or timing:
+            return out, stamp, state, frames, down, timing, self._target_pose
+        return None
+
     def _publish(self, k: int, out, stamp: float) -> None:
-        if k % self._n_state == 0:
+        """Headless: publish what step ``k`` owes inline. Real time: queue it for the publisher."""
+        due = self._due(k, out, stamp)
+        if due is None:
+            return
+        if not self._threaded_publish:
+            self._send(*due)
+            return
+        if len(self._outbox) == self._outbox.maxlen:
+            self.counts["publish_dropped"] += 1  # the oldest goes: the newest state matters most
+        self._outbox.append(due)
+        self._outbox_ready.set()
+
+    def _drain_outbox(self, timeout_s: float = 1.0) -> None:
+        """At the loop's end: let the publisher send what is queued (the final figures follow it)."""
+        deadline = time.monotonic() + timeout_s
+        while self._outbox and self._publisher.is_alive() and time.monotonic() < deadline:
+            self._outbox_ready.set()
+            time.sleep(0.005)
+
+    def _publish_queued(self) -> None:
+        """Publisher thread: send what the loop queued, in step order."""
+        while not self._reader_stop.is_set():
+            if not self._outbox_ready.wait(0.2):
+                continue
+            self._outbox_ready.clear()
+            while self._outbox:
+                try:
+                    with self._send_lock:
+                        self._send(*self._outbox.popleft())
+                except Exception as exc:  # a closed session at shutdown; never kill the thread silently
+                    log.warning("arm publisher: %s", exc)
+
+    def _send(self, out, stamp: float, state: bool, frames, down: bool, timing: bool, target_pose) -> None:
+        if state:
             self._seq["state"] += 1
             msg = state_to_wire(out, self._seq["state"], stamp)
             self._put_signed(self._pub_state, keys.ARM_STATE, codec.encode(msg), stamp)
             te.arm_state(self._tel, msg)  # <= 50 Hz, buffered: a few µs
-            self._robot_view.update(msg, self._target_pose)  # <= 25 Hz body poses, <= 5 Hz commanded joints
+            self._robot_view.update(msg, target_pose)  # <= 25 Hz body poses, <= 5 Hz commanded joints
             self.counts["state"] += 1
-        if k % self._n_frames == 0:
+        if frames is not None:
             self._seq["frames"] += 1
-            names, poses = self.core.perceived_frames()
+            names, poses = frames
             self._put_signed(self._pub_frames, keys.ARM_FRAMES,
                              codec.encode(frames_to_wire(names, poses, self._seq["frames"], stamp)), stamp)
             self.counts["frames"] += 1
-        if self._n_down and k % self._n_down == 0:
+        if down:
             self._seq["state_down"] += 1
             payload = codec.encode(state_to_wire(out, self._seq["state_down"], stamp))
             self._put_signed(self._pub_down, keys.ARM_STATE_DOWN, payload, stamp)
             self.counts["state_down"] += 1
-        if self._n_state_file and k % self._n_state_file == 0:
-            self._snapshot_slot[:] = [self.core.snapshot()]  # a few copies of small arrays
-            self._snapshot_ready.set()
-        if self._camera is not None and k % self._n_camera == 0:
-            self._camera.submit(self.core.mj_data.qpos, stamp)
-        if k % self._n_loop == 0:
+        if timing:
             self._publish_loop(stamp)
 
     def _publish_loop(self, stamp: float) -> None:
@@ -246,6 +308,9 @@ class ArmService:
             self._reader.start()
         if self._n_state_file and not self._writer.is_alive():
             self._writer.start()
+        self._threaded_publish = not s.headless
+        if self._threaded_publish and not self._publisher.is_alive():
+            self._publisher.start()
         restore = None
         switch = sys.getswitchinterval()
         if not s.headless:
@@ -300,7 +365,9 @@ class ArmService:
         if self._camera is not None:  # stopped first: a frame rendered after the count would be missed
             self._camera.stop()
             self.counts["camera"] = self._camera.published
-        self._publish_loop(time.time())
+        self._drain_outbox()
+        with self._send_lock:
+            self._publish_loop(time.time())
         return {**self.stats.summary(), **self.counts, "targets_oversize": self._inbox.oversize,
                 "targets_overflow": self._inbox.overflow, "resumed": self.resumed, "sim_time_s": self.core.sim_time,
                 "priority": self.priority}
