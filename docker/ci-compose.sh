@@ -54,7 +54,11 @@ if ! "$docker" info >/dev/null 2>&1; then
         rm -f /var/run/docker.pid
     fi
     say "starting dockerd (log: /var/log/fathom-dockerd.log)"
-    setsid dockerd >/var/log/fathom-dockerd.log 2>&1 < /dev/null &
+    # Where the kernel has RT group scheduling, containers get no real-time time unless the
+    # daemon holds a budget to hand out (the arm's loop asks for SCHED_FIFO: docker/compose.rt.yaml)
+    rt_flag=()
+    [ -f /sys/fs/cgroup/cpu/cpu.rt_runtime_us ] && rt_flag=(--cpu-rt-runtime=950000)
+    setsid dockerd "${rt_flag[@]}" >/var/log/fathom-dockerd.log 2>&1 < /dev/null &
     started_dockerd=$!
     for _ in $(seq 1 60); do
         "$docker" info >/dev/null 2>&1 && break
@@ -65,6 +69,16 @@ if ! "$docker" info >/dev/null 2>&1; then
 fi
 
 if docker compose version >/dev/null 2>&1; then compose=(docker compose); else compose=(docker-compose); fi
+# The arm's loop under SCHED_FIFO where the daemon can give its container a real-time budget
+# (docker/compose.rt.yaml): a kernel without RT group scheduling needs none; with it, the
+# daemon's own cgroup must hold one (dockerd --cpu-rt-runtime). FATHOM_CI_RT=0 leaves it out.
+rt_budget="$(cat /sys/fs/cgroup/cpu/docker/cpu.rt_runtime_us 2>/dev/null || echo 0)"
+if [ "${FATHOM_CI_RT:-1}" = 1 ] && [ "$rt_budget" -ge 400000 ]; then
+    compose+=(-f compose.yaml -f docker/compose.rt.yaml)
+    say "arm loop: SCHED_FIFO overlay (the daemon's real-time budget: $rt_budget us/s)"
+else
+    say "arm loop: no real-time budget from the daemon ($rt_budget us/s): the loop runs at nice -10"
+fi
 say "engine $("$docker" version -f '{{.Server.Version}}'), compose: ${compose[*]} ($("${compose[@]}" version --short 2>/dev/null || echo ?))"
 
 cleanup() {

@@ -15,10 +15,17 @@ Priority (the arm's 1 kHz loop): started as root with CAP_SYS_NICE (compose.yaml
 to that, then drops to the image's service user ``fathom`` before the exec: the service runs
 unprivileged and every thread it starts inherits the nice value (a process may always raise its
 own nice again, as the arm's camera process does). Without the capability it says so and goes on.
+
+With ``FATHOM_EXEC_KEEP_SYS_NICE=1`` (docker/compose.rt.yaml) the service user also keeps
+CAP_SYS_NICE, and only it, as an ambient capability across the exec: the arm's loop can then ask
+for SCHED_FIFO itself, inside the real-time budget the overlay gives its container.
+(RLIMIT_RTPRIO would do without a capability, but raising it needs CAP_SYS_RESOURCE, which a
+daemon run without it cannot grant.)
 """
 
 from __future__ import annotations
 
+import ctypes
 import os
 import shlex
 import sys
@@ -78,10 +85,44 @@ def drop_root(nice: str | None) -> None:
     import pwd
 
     user = pwd.getpwnam(SERVICE_USER)
+    keep = os.environ.get("FATHOM_EXEC_KEEP_SYS_NICE") == "1"
+    libc = ctypes.CDLL(None, use_errno=True) if keep else None
+    if keep:
+        keep = libc.prctl(PR_SET_KEEPCAPS, 1, 0, 0, 0) == 0  # permitted caps survive the setuid
     os.setgroups([])
     os.setgid(user.pw_gid)
     os.setuid(user.pw_uid)
     os.environ["HOME"] = user.pw_dir
+    if keep:
+        try:
+            _ambient_sys_nice(libc)
+            print("scenario_exec: CAP_SYS_NICE kept for the service (SCHED_FIFO allowed)", flush=True)
+        except OSError as exc:
+            print(f"scenario_exec: cannot keep CAP_SYS_NICE ({exc}); no SCHED_FIFO for the service", flush=True)
+
+
+PR_SET_KEEPCAPS, PR_CAP_AMBIENT, PR_CAP_AMBIENT_RAISE = 8, 47, 2
+CAP_SYS_NICE = 23
+_LINUX_CAPABILITY_VERSION_3 = 0x20080522
+
+
+class _CapHeader(ctypes.Structure):
+    _fields_ = [("version", ctypes.c_uint32), ("pid", ctypes.c_int)]
+
+
+class _CapData(ctypes.Structure):
+    _fields_ = [("effective", ctypes.c_uint32), ("permitted", ctypes.c_uint32), ("inheritable", ctypes.c_uint32)]
+
+
+def _ambient_sys_nice(libc) -> None:
+    """After the setuid (with KEEPCAPS): CAP_SYS_NICE alone in the permitted, effective and
+    inheritable sets, then raised as ambient, so the exec'd unprivileged service holds it."""
+    bit = 1 << CAP_SYS_NICE
+    data = (_CapData * 2)(_CapData(bit, bit, bit), _CapData(0, 0, 0))
+    if libc.capset(ctypes.byref(_CapHeader(_LINUX_CAPABILITY_VERSION_3, 0)), data) != 0:
+        raise OSError(ctypes.get_errno(), "capset: " + os.strerror(ctypes.get_errno()))
+    if libc.prctl(PR_CAP_AMBIENT, PR_CAP_AMBIENT_RAISE, CAP_SYS_NICE, 0, 0) != 0:
+        raise OSError(ctypes.get_errno(), "prctl(PR_CAP_AMBIENT_RAISE): " + os.strerror(ctypes.get_errno()))
 
 
 def main(argv: list[str]) -> int:

@@ -1,6 +1,8 @@
 """compose.yaml keeps the deployment's shape, and every command it runs parses with the real CLI."""
 
+import os
 import re
+from pathlib import Path
 
 import pytest
 
@@ -139,3 +141,41 @@ def test_scenario_exec_rejects_bad_input(capsys, monkeypatch):
     assert exec_mod.main(["--print", "arm"]) == 2
     assert "scenario not found: no-such-scenario" in capsys.readouterr().err
     assert exec_mod.main([]) == 2
+
+
+def test_rt_overlay_gives_only_the_arm_a_budget_and_sys_nice():
+    import yaml
+
+    overlay = yaml.safe_load((ROOT / "docker" / "compose.rt.yaml").read_text())
+    assert set(overlay["services"]) == {"arm"}
+    arm = overlay["services"]["arm"]
+    # a budget well inside the daemon's (ci-compose starts dockerd with 950000 us/s)
+    assert 0 < arm["cpu_rt_runtime"] <= 950000 and arm["cpu_rt_period"] == 1000000
+    assert arm["environment"] == {"FATHOM_EXEC_KEEP_SYS_NICE": "1"}
+    assert "ulimits" not in arm  # raising RLIMIT_RTPRIO needs CAP_SYS_RESOURCE, which a daemon may lack
+    ci = (ROOT / "docker" / "ci-compose.sh").read_text()
+    assert "-f docker/compose.rt.yaml" in ci and "--cpu-rt-runtime=950000" in ci
+
+
+@pytest.mark.skipif(os.geteuid() != 0 or not Path("/usr/bin/python3").exists(), reason="needs root and a system python")
+def test_scenario_exec_keeps_only_sys_nice_for_the_service_user(tmp_path):
+    """As the container does it: root drops to an unprivileged user keeping CAP_SYS_NICE as its
+    one ambient capability, and the exec'd process may then take SCHED_FIFO (and nothing more)."""
+    import shutil
+    import subprocess
+
+    script = tmp_path / "scenario_exec.py"
+    shutil.copy(ROOT / "docker" / "scenario_exec.py", script)
+    tmp_path.chmod(0o755)
+    script.chmod(0o644)
+    child = ("import os; os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(10)); "
+             "st = open('/proc/self/status').read(); "
+             "print(os.getuid(), st.split('CapAmb:')[1].split()[0], st.split('CapEff:')[1].split()[0])")
+    code = (f"import os, sys; sys.path.insert(0, {str(tmp_path)!r}); import scenario_exec as se; "
+            "se.SERVICE_USER = 'nobody'; os.environ['FATHOM_EXEC_KEEP_SYS_NICE'] = '1'; se.drop_root(None); "
+            f"os.execv('/usr/bin/python3', ['/usr/bin/python3', '-c', {child!r}])")
+    out = subprocess.run(["/usr/bin/python3", "-c", code], capture_output=True, text=True, cwd=tmp_path, timeout=30)
+    assert out.returncode == 0, out.stderr
+    uid, ambient, effective = out.stdout.strip().splitlines()[-1].split()
+    assert int(uid) != 0
+    assert int(ambient, 16) == int(effective, 16) == 1 << 23  # CAP_SYS_NICE alone
