@@ -33,11 +33,13 @@ class CaseRunner:
         return self._models[path]
 
     def warm(self) -> None:
-        """Pay the imports, the base scenario and its model before the first case is timed."""
-        import fathom.runner.sim  # noqa: F401
+        """Pay the imports, the base scenario, its model and one unrecorded run of the base
+        scenario (lazy imports, compiled-code caches, the scene's first build: ~0.3-0.5 s that
+        the first case would otherwise carry) before the first case is timed."""
+        from fathom.runner.sim import run_sim
 
         self._base = self.spec.base_scenario()
-        self._model(self._base)
+        run_sim(self._base, seed=0, model=self._model(self._base))
 
     def run(self, index: int, record_dir: str | None = None) -> dict:
         from fathom.runner.sim import run_sim
