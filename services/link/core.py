@@ -157,6 +157,12 @@ class LinkCore:
         return body
 
 
+def heartbeat_carried(profile, last_delivery: float, now: float) -> bool:
+    """Whether the data delivered on a direction stands in for its heartbeat at ``now``: the
+    profile allows it and a message came out within the last heartbeat period."""
+    return bool(profile.heartbeat_idle_only) and now - last_delivery < 1.0 / profile.heartbeat_hz
+
+
 def wait_time(next_event: float | None, now: float, idle: float) -> float:
     """How long a shell may sleep before it must call :meth:`LinkCore.advance` again."""
     if next_event is None or not math.isfinite(next_event):

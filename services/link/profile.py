@@ -142,6 +142,11 @@ class Profile(_Strict):
     priorities: dict[str, Annotated[int, Field(ge=0, le=9)]] = {}
     default_priority: Annotated[int, Field(ge=0, le=9)] = 5
     heartbeat_hz: Pos = 2.0
+    # Liveness from the data itself (issue 12): a direction that delivered a message in the last
+    # heartbeat period sends no heartbeat over the link; the link's receiving end publishes it
+    # there, on its own island (0 B on the link). An idle direction sends it through the shaped
+    # path as before, so a cut still shows as missing heartbeats. False: always over the link.
+    heartbeat_idle_only: bool = True
     # Per-key budget: one key may hold at most this share of a direction's queue, so a burst on
     # one key (camera frames, registry replies) leaves room for the others (cause key_budget).
     key_queue_share: Annotated[float, Field(gt=0.0, le=1.0)] = 0.5

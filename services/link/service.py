@@ -18,6 +18,7 @@ replies, crosses back (shaped) before the original query is answered and finaliz
 from __future__ import annotations
 
 import itertools
+import math
 import queue
 import json
 import logging
@@ -34,7 +35,7 @@ from fathom.bus import declare_token, open_session
 from fathom.bus.subscribe import sample_size
 from fathom.config import ServiceSettings, settings_config
 from fathom.services.link.control import ControlError, parse_request
-from fathom.services.link.core import LinkCore, wait_time
+from fathom.services.link.core import LinkCore, heartbeat_carried, wait_time
 from fathom.services.link.profile import Profile, load_profile, parse_profile
 from fathom.telemetry import Telemetry
 from fathom.telemetry.entities import LinkView
@@ -137,6 +138,8 @@ class LinkService:
         self._verifiers = {d: Verifier(key, not_before=wall()) for d in SOURCE}
         self._verify_locks = {d: threading.Lock() for d in SOURCE}  # callbacks run on several threads
         self._hb_seq = {d: 0 for d in SOURCE}
+        self._last_delivery = {d: -math.inf for d in SOURCE}  # link clock: the last message out of each direction
+        self.heartbeats_local = {d: 0 for d in SOURCE}  # heartbeats the data stood in for (not on the link)
         self.final_stats: dict | None = None  # the run's accounting, set by "finish" or stop()
         self._stopped = False
         self._telemetry = LinkView(Telemetry.open("link", settings.run_dir, settings.recording_id))  # no-op outside a recorded run
@@ -400,6 +403,8 @@ class LinkService:
     def _deliver(self, deliveries) -> None:
         for d in deliveries:
             kind, obj = d.item
+            if kind != "heartbeat":
+                self._last_delivery[d.direction] = max(self._last_delivery[d.direction], d.t_deliver)
             if kind == "put":
                 session = self._sessions[TARGET[d.direction]]
                 qos = dict(congestion_control=obj.congestion_control, priority=obj.priority, express=obj.express)
@@ -456,16 +461,23 @@ class LinkService:
 
     def _send_heartbeats(self, now: float) -> None:
         stamp = self.wall()
+        profile = self.core.profile
         for direction, key in (("uplink", keys.LINK_HEARTBEAT_UP), ("downlink", keys.LINK_HEARTBEAT_DOWN)):
             self._hb_seq[direction] += 1
             payload = encode(Heartbeat(seq=self._hb_seq[direction] & 0xFFFFFFFF, stamp=stamp, direction=direction))
             attachment = self._signer.sign(key, payload, stamp)
+            if heartbeat_carried(profile, self._last_delivery[direction], now):
+                # the path delivered data within the period: the far end says so itself
+                self.heartbeats_local[direction] += 1
+                self._sessions[TARGET[direction]].put(key, payload, attachment=attachment)
+                continue
             self.core.offer(now, direction, key, len(payload), len(attachment),
                             item=("heartbeat", (key, payload, attachment)))
 
     def _stats_body(self, timeline: bool = False) -> dict:
         body = self.core.stats(self.clock(), timeline=timeline)
         body["pending_queries"] = len(self._pending)
+        body["heartbeats_local"] = dict(self.heartbeats_local)
         body["control_rejected"] = {k: v for k, v in self._control_verifier.counts.items() if k != "accepted"}
         body["wall_time"] = self.wall()
         return body

@@ -256,6 +256,35 @@ def test_heartbeat_and_liveliness_tell_outage_from_crash(islands, tmp_path):
             proc.wait()
 
 
+def test_data_stands_in_for_the_heartbeat_while_it_flows(islands, tmp_path):
+    """Issue 12: while the uplink carries data the link sends no heartbeat over it; its far end
+    publishes the heartbeat itself, so the engine's monitor stays up on 0 B of heartbeats. Once
+    the data stops, the heartbeats go through the shaped path again."""
+    profile = {"name": "hb-data", "heartbeat_hz": 10, "uplink": {"latency_ms": 20}}
+    with running_link(islands, tmp_path, profile):
+        with open_session(islands.onshore) as on, open_session(islands.offshore) as off:
+            with LinkMonitor(off, TEST_KEY, "uplink", timeout_s=0.35) as monitor:
+                time.sleep(0.3)
+                t_end = time.monotonic() + 1.5
+                while time.monotonic() < t_end:  # a 50 Hz stream
+                    put_stamped(on)
+                    time.sleep(0.02)
+                assert monitor.state() == "up"
+                beats = monitor.heartbeats
+                time.sleep(1.0)  # idle: heartbeats over the link again
+                assert monitor.state() == "up"
+                assert monitor.heartbeats - beats >= 7
+                assert monitor.verifier.rejected == 0
+    body = json.loads((tmp_path / "link_stats.json").read_text())
+    hb = body["directions"]["uplink"]["keys"][keys.LINK_HEARTBEAT_UP]["offered"]["messages"]
+    local = body["heartbeats_local"]["uplink"]
+    assert local >= 12  # ~15 ticks of the 1.5 s stream (the first may still go over the link)
+    # over the link: the 0.3 s before the stream, the idle second and the teardown (~17 ticks of
+    # 10 Hz), none of the stream's 15
+    assert hb <= 20
+    assert body["directions"]["uplink"]["keys"][keys.OPERATOR_STATE]["delivered"]["messages"] >= 60
+
+
 def test_accounting_totals_are_exact(islands, tmp_path):
     profile = {"name": "lossy", "overhead_bytes": 33, "uplink": {"latency_ms": 20, "loss": {"model": "bernoulli", "p": 0.3}},
                "downlink": {"loss": {"model": "gilbert_elliott", "loss_rate": 0.2, "mean_burst": 3}}}

@@ -23,7 +23,7 @@ from fathom.services.arm.core import ArmCore, Target
 from fathom.services.arm.wire_convert import frames_to_wire, state_to_wire
 from fathom.services.engine.config import EngineConfig
 from fathom.services.engine.core import EngineCore
-from fathom.services.link.core import LinkCore
+from fathom.services.link.core import LinkCore, heartbeat_carried
 from fathom.services.link.profile import load_profile
 from fathom.services.operator.core import OperatorCore
 from fathom.tphsmm import TPHSMM
@@ -125,6 +125,7 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
     hb_period = 1.0 / profile.heartbeat_hz
     last_hb_up = -hb_period  # the first heartbeat goes at t = 0
     hb_seq = 0
+    last_delivery = {"uplink": -math.inf, "downlink": -math.inf}  # the last data out of each direction
     target = None
     out = arm.step(0.0, None)
     n_engine = int(round(1.0 / (ENGINE_RATE_HZ * arm_dt)))
@@ -197,6 +198,11 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
                 last_hb_up = t_hb
                 hb_seq += 1
                 for direction, key in (("uplink", keys.LINK_HEARTBEAT_UP), ("downlink", keys.LINK_HEARTBEAT_DOWN)):
+                    if heartbeat_carried(profile, last_delivery[direction], t_hb):
+                        # data came out within the period: the far end publishes it (0 B on the link)
+                        if direction == "uplink":
+                            heartbeat_up(t_hb, None)
+                        continue
                     send(t_hb, direction, key, Heartbeat(seq=hb_seq, stamp=t_hb, direction=direction))
         # the onshore operator, at its own rate
         if i % n_op == 0:
@@ -213,6 +219,8 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
         # what the link delivered by now, to whoever receives it on the far side
         for d in link.advance(now):
             key, msg = d.item
+            if key not in (keys.LINK_HEARTBEAT_UP, keys.LINK_HEARTBEAT_DOWN):
+                last_delivery[d.direction] = max(last_delivery[d.direction], d.t_deliver)
             receive = receivers.get((d.direction, key))
             if receive is not None:
                 receive(d.t_deliver, msg)
