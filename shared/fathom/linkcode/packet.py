@@ -1,18 +1,20 @@
 """The compact packet of a coded pose stream: several quantised samples, one signed message.
 
-    [schema version 1][type id] | uint8 flags (bit 7 direct, bits 3-4 predictor: 0 hold,
-    1 linear, 2 kinematic, bit 2 keyframe, bits 0-1 P)
-    | uint8 n samples | 8 B stream id (the operator's model id) | uint16 packet seq
-    | uint32 seq of the newest sample | float64 stamp of the newest sample
+    [schema version 1][type id] | uint8 flags (bit 7 direct, bit 5 stream id present, bits 3-4
+    predictor: 0 hold, 1 linear, 2 kinematic, bit 2 keyframe, bits 0-1 P) | uint8 n samples
+    | uint16 packet seq | uint32 seq of the newest sample | uint48 stamp of the newest sample (ms)
+    | [8 B stream id (the operator's model id): keyframes only]
     | n x ( uint16 seq back | uint16 ms back | 9 B position | 6 B quaternion | P B h
             [| 18 B velocity, acceleration, angular velocity: kinematic predictor only] )
 
-Samples run newest first; stamps are on the millisecond grid (the newest as float64 ms / 1000,
-the others whole milliseconds behind it), so both ends hold the same floats. The packet seq counts packets (wrapping at 2^16), so the receiver
-knows how many it missed; sample seqs are the sender's tick numbers. 26 B + (19 + P) B a
-sample (+ 18 B with the kinematic predictor's derivatives): 47 B for one sample at P = 2 (the raw
-OperatorState is 59 B), 65 B with derivatives. Decoding checks every
-length and range first and raises only :class:`PacketError`.
+Samples run newest first; stamps are on the millisecond grid (the newest as whole milliseconds,
+the others whole milliseconds behind it), so both ends hold the same floats. The packet seq
+counts packets (wrapping at 2^16), so the receiver knows how many it missed; sample seqs are the
+sender's tick numbers. The stream id rides on keyframes (at least one every ``keyframe_s``, the
+first packet among them); the receiver keeps the last one it got. 16 B + (19 + P) B a sample
+(+ 18 B with the kinematic predictor's derivatives, + 8 B on a keyframe): 37 B for one sample at
+P = 2 (the raw OperatorState is 59 B), 55 B with derivatives. Decoding checks every length and
+range first and raises only :class:`PacketError`.
 """
 
 from __future__ import annotations
@@ -42,12 +44,14 @@ ARM_STREAM_TYPE = 13
 STREAM_TYPES = (OPERATOR_STREAM_TYPE, ARM_STREAM_TYPE)
 MAX_SAMPLES = 8
 MAX_P = 3
-_HEAD = struct.Struct("<BBBB8sHId")
+_HEAD = struct.Struct("<BBBBHIIH")  # ..., stamp ms as low uint32 + high uint16
+STREAM_ID_BYTES = 8
 _SAMPLE_HEAD = struct.Struct("<HH")
-_DIRECT, _KEYFRAME = 0x80, 0x04
+_DIRECT, _HAS_ID, _KEYFRAME = 0x80, 0x20, 0x04
+_MAX_MS = (1 << 48) - 1
 PREDICTOR_CODES = {"hold": 0, "linear": 1, "kinematic": 2}
 _PREDICTOR_NAMES = {v: k for k, v in PREDICTOR_CODES.items()}
-MAX_PACKET_BYTES = _HEAD.size + MAX_SAMPLES * (_SAMPLE_HEAD.size + POSITION_BYTES + QUATERNION_BYTES + MAX_P + MOTION_BYTES)
+MAX_PACKET_BYTES = _HEAD.size + STREAM_ID_BYTES + MAX_SAMPLES * (_SAMPLE_HEAD.size + POSITION_BYTES + QUATERNION_BYTES + MAX_P + MOTION_BYTES)
 
 
 class PacketError(WireError):
@@ -70,7 +74,7 @@ class Sample:
 class Packet:
     type_id: int
     packet_seq: int
-    stream_id: bytes
+    stream_id: bytes | None  # None: not in this packet (it rides on keyframes)
     samples: tuple[Sample, ...]  # newest first
     keyframe: bool = False
     direct: bool = False
@@ -94,15 +98,16 @@ def quantized(seq: int, stamp: float, pose, h=(), motion=()) -> Sample:
     return Sample(int(seq), float(stamp), p, q, hq, mq)
 
 
-def encode_packet(type_id: int, packet_seq: int, stream_id: bytes, samples, *, keyframe: bool = False,
+def encode_packet(type_id: int, packet_seq: int, stream_id: bytes | None, samples, *, keyframe: bool = False,
                   direct: bool = False, predictor: str = "hold") -> bytes:
     """``samples``: newest first, (seq, stamp, pose (7), h, motion) tuples or :class:`Sample`
-    (motion: 9 derivatives with the kinematic predictor, else empty)."""
+    (motion: 9 derivatives with the kinematic predictor, else empty). ``stream_id``: 8 B, or
+    None to leave it out."""
     if type_id not in STREAM_TYPES:
         raise PacketError(f"unknown stream type id {type_id}")
     if not 1 <= len(samples) <= MAX_SAMPLES:
         raise PacketError(f"a packet holds 1 to {MAX_SAMPLES} samples, got {len(samples)}")
-    if len(stream_id) != 8:
+    if stream_id is not None and len(stream_id) != STREAM_ID_BYTES:
         raise PacketError("stream id must be 8 bytes")
     rows = [(s.seq, s.stamp, (*s.position, *s.quaternion), s.h, s.motion) if isinstance(s, Sample) else (*s, ())[:5]
             for s in samples]
@@ -110,11 +115,16 @@ def encode_packet(type_id: int, packet_seq: int, stream_id: bytes, samples, *, k
     p = len(rows[0][3])
     if p > MAX_P or not math.isfinite(stamp0) or stamp0 < 0 or not 0 <= seq0 <= 0xFFFFFFFF:
         raise PacketError("bad newest sample (P > 3, stamp not finite and >= 0, or seq out of range)")
+    ms0 = round(stamp0 * 1000.0)
+    if ms0 > _MAX_MS:
+        raise PacketError("newest stamp beyond the 48-bit millisecond range")
     if predictor not in PREDICTOR_CODES:
         raise PacketError(f"unknown predictor {predictor!r}")
     kinematic = predictor == "kinematic"
-    flags = p | (_DIRECT if direct else 0) | (_KEYFRAME if keyframe else 0) | PREDICTOR_CODES[predictor] << 3
-    out = [_HEAD.pack(SCHEMA_VERSION, type_id, flags, len(rows), stream_id, packet_seq & 0xFFFF, seq0, stamp0)]
+    flags = (p | (_DIRECT if direct else 0) | (_KEYFRAME if keyframe else 0) | (_HAS_ID if stream_id is not None else 0)
+             | PREDICTOR_CODES[predictor] << 3)
+    out = [_HEAD.pack(SCHEMA_VERSION, type_id, flags, len(rows), packet_seq & 0xFFFF, seq0, ms0 & 0xFFFFFFFF, ms0 >> 32),
+           stream_id or b""]
     for seq, stamp, pose, h, motion in rows:
         back, ms = seq0 - int(seq), round((stamp0 - float(stamp)) * 1000.0)
         if len(h) != p or not 0 <= back <= 0xFFFF or not 0 <= ms <= 0xFFFF:
@@ -135,24 +145,24 @@ def decode_packet(data) -> Packet:
         raise PacketError(f"stream packet of {len(data)} B is longer than the largest possible {MAX_PACKET_BYTES} B")
     if len(data) < _HEAD.size:
         raise PacketError(f"stream packet of {len(data)} B is shorter than its {_HEAD.size} B head")
-    version, type_id, flags, n, stream_id, packet_seq, seq0, stamp0 = _HEAD.unpack_from(data)
+    version, type_id, flags, n, packet_seq, seq0, ms_lo, ms_hi = _HEAD.unpack_from(data)
     if version != SCHEMA_VERSION or type_id not in STREAM_TYPES:
         raise PacketError(f"not a stream packet (version {version}, type {type_id})")
-    if flags & 0x60 or (flags >> 3 & 0x03) not in _PREDICTOR_NAMES:
+    if flags & 0x40 or (flags >> 3 & 0x03) not in _PREDICTOR_NAMES:
         raise PacketError(f"stream packet: bad flags byte 0x{flags:02x}")
     p = flags & 0x03
     predictor = _PREDICTOR_NAMES[flags >> 3 & 0x03]
     n_motion = MOTION_BYTES if predictor == "kinematic" else 0
     if not 1 <= n <= MAX_SAMPLES:
         raise PacketError(f"stream packet: {n} samples (1 to {MAX_SAMPLES})")
-    if not (math.isfinite(stamp0) and stamp0 >= 0.0):
-        raise PacketError("stream packet: stamp is not a finite time >= 0")
-    ms0 = round(stamp0 * 1000.0)  # stamps live on the millisecond grid: exact on both ends
+    ms0 = ms_lo | ms_hi << 32  # stamps live on the millisecond grid: exact on both ends
+    head = _HEAD.size + (STREAM_ID_BYTES if flags & _HAS_ID else 0)
     size = _SAMPLE_HEAD.size + POSITION_BYTES + QUATERNION_BYTES + p + n_motion
-    if len(data) != _HEAD.size + n * size:
-        raise PacketError(f"stream packet: {len(data)} B, expected {_HEAD.size + n * size} B for {n} samples at P={p}")
+    if len(data) != head + n * size:
+        raise PacketError(f"stream packet: {len(data)} B, expected {head + n * size} B for {n} samples at P={p}")
+    stream_id = data[_HEAD.size:head] if flags & _HAS_ID else None
     samples = []
-    off = _HEAD.size
+    off = head
     try:
         for _ in range(n):
             back, ms = _SAMPLE_HEAD.unpack_from(data, off)

@@ -84,6 +84,7 @@ class StreamEncoder:
         self.sent: list[Sample] = []  # the last ``order`` sent, oldest first
         self._packet_seq = 0
         self._last_packet_t = -math.inf
+        self._last_id_t = -math.inf  # the stream id goes at least every keyframe_s (and on keyframes)
         self._recent: list[tuple[float, list[float]]] = []  # the last true samples (derivatives)
         self._unhedged: list[Predictor] = []  # the receivers that lost the last 1..depth packets, oldest first
         self.stats = EncoderStats()
@@ -153,7 +154,10 @@ class StreamEncoder:
         self.sent = [*self.sent, sample][-min(MAX_SAMPLES, self.predictor.order):]
         self._packet_seq = (self._packet_seq + 1) & 0xFFFF
         self._last_packet_t = t
-        data = encode_packet(self.type_id, self._packet_seq, self.stream_id, list(reversed(self.sent)),
+        with_id = keyframe or t - self._last_id_t >= self.config.keyframe_s
+        if with_id:
+            self._last_id_t = t
+        data = encode_packet(self.type_id, self._packet_seq, self.stream_id if with_id else None, list(reversed(self.sent)),
                              keyframe=keyframe, direct=direct, predictor=self.predictor.kind)
         self.stats.packets += 1
         self.stats.keyframes += keyframe
@@ -213,7 +217,9 @@ class StreamDecoder:
         self._last_packet_seq = pkt.packet_seq
         if self.predictor is None or self.predictor.kind != pkt.predictor:
             self.predictor = Predictor(pkt.predictor, self.weights)
-        self.stream_id, self.direct = pkt.stream_id, pkt.direct
+        self.direct = pkt.direct
+        if pkt.stream_id is not None:  # on keyframes; held in between
+            self.stream_id = pkt.stream_id
         for s in reversed(pkt.samples):  # oldest first
             self.stats.samples += self.predictor.add(s)
         self._delays.append(now - pkt.samples[0].stamp)
