@@ -77,3 +77,36 @@ def test_window_shift_is_bounded_even_without_a_key():
     assert v.verify("k", b"c", s.sign("k", b"c", now), now)
     assert time.perf_counter() - t < 0.01
     assert max(w.bits.bit_length() for w in v._senders.values()) <= v.window
+
+
+def test_the_compact_envelope_keeps_every_check():
+    """Issue 12's 27 B envelope for the coded stream: forged, tampered, re-keyed, replayed, stale
+    and pre-restart messages are refused as with the 37 B one, and its tag does not verify as
+    the other version's."""
+    from fathom.wire.auth import COMPACT_ENVELOPE_BYTES, ENVELOPE_BYTES
+
+    now = time.time()
+    signer, attacker = Signer(KEY), Signer(b"not-the-deployment-key-000000000")
+    key = keys.OPERATOR_STATE
+    v = Verifier(KEY, not_before=now - 5.0)
+    p = b"coded packet"
+    a = signer.sign(key, p, now, compact=True)
+    assert len(a) == COMPACT_ENVELOPE_BYTES == 27 < ENVELOPE_BYTES
+    assert v.check(key, p, a, now) is None
+    assert v.check(key, p, a, now) == "replay"
+    assert v.check(key, p + b"x", a, now) == "bad_tag"  # tampered payload
+    assert v.check(key, p, attacker.sign(key, p, now, compact=True), now) == "bad_tag"
+    assert v.check(keys.OPERATOR_COMMAND, p, signer.sign(key, p, now, compact=True), now) == "bad_tag"
+    b = bytearray(signer.sign(key, p, now, compact=True))
+    b[9] ^= 1  # the stamp
+    assert v.check(key, p, bytes(b), now) == "bad_tag"
+    b[0] = 1  # claims version 1 at the compact length
+    assert v.check(key, p, bytes(b), now) == "malformed"
+    assert v.check(key, p, signer.sign(key, p, now - 20.0, compact=True), now) == "stale"
+    assert v.check(key, p, signer.sign(key, p, now - 6.0, compact=True), now) == "stale"  # before not_before
+    assert v.check(key, p, a[:-1], now) == "malformed"
+    # both envelopes from one signer share its seq, so one window covers them
+    c = signer.sign(key, p, now)
+    assert v.check(key, p, c, now) is None and v.check(key, p, c, now) == "replay"
+    with pytest.raises(ValueError, match="out of range"):
+        signer.sign(key, p, -1.0, compact=True)

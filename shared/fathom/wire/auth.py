@@ -7,6 +7,12 @@ codec's bytes:
     envelope (37 B) = uint8 version | 4 B sender id | uint64 seq | float64 stamp | 16 B tag
     tag = HMAC-SHA256(key, domain | key expression | payload length | payload | envelope head)[:16]
 
+A compact envelope (27 B, version 2) signs the coded operator stream (issue 12), where the
+envelope was a third of each packet; it keeps every check of version 1:
+
+    compact (27 B) = uint8 version 2 | 4 B sender id | uint32 seq | uint48 stamp (ms, rounded down)
+                     | 12 B tag (HMAC-SHA256 over the same fields, truncated to 96 bits)
+
 The receiver rejects, and counts by cause: ``malformed`` (no or short envelope, unknown
 version), ``bad_tag`` (forged or tampered: key expression, payload, seq or stamp changed),
 ``stale`` (stamp older than ``max_age_s`` or further than ``max_future_s`` ahead of its clock)
@@ -38,6 +44,7 @@ from __future__ import annotations
 import hashlib
 import hmac
 import logging
+import math
 import os
 import secrets
 import struct
@@ -54,6 +61,10 @@ TAG_BYTES = 16
 ENVELOPE_VERSION = 1
 _HEAD = struct.Struct("<B4sQd")
 ENVELOPE_BYTES = _HEAD.size + TAG_BYTES
+COMPACT_VERSION = 2
+COMPACT_TAG_BYTES = 12
+_COMPACT_HEAD = struct.Struct("<B4sIIH")  # version, sender, seq, stamp ms low 32 bits, high 16 bits
+COMPACT_ENVELOPE_BYTES = _COMPACT_HEAD.size + COMPACT_TAG_BYTES
 _DOMAIN = b"fathom-auth-v1\x00"
 _NO_TAG = bytes(TAG_BYTES)
 
@@ -165,16 +176,16 @@ class _ScopedKeys:
 # ---------------------------------------------------------------- tags
 
 
-def _tag(keys_: "_ScopedKeys | None", key_expr: str, payload: bytes, head: bytes) -> bytes:
+def _tag(keys_: "_ScopedKeys | None", key_expr: str, payload: bytes, head: bytes, size: int = TAG_BYTES) -> bytes:
     if keys_ is None:
-        return _NO_TAG
+        return _NO_TAG[:size]
     mac = hmac.new(keys_.for_key(key_expr), _DOMAIN, hashlib.sha256)
     mac.update(key_expr.encode())
     mac.update(b"\x00")
     mac.update(struct.pack("<Q", len(payload)))
     mac.update(payload)
-    mac.update(head)
-    return mac.digest()[:TAG_BYTES]
+    mac.update(head)  # its version byte separates the two envelopes' tags
+    return mac.digest()[:size]
 
 
 class Signer:
@@ -188,9 +199,16 @@ class Signer:
             raise ValueError("sender_id must be 4 bytes")
         self.seq = 0
 
-    def sign(self, key_expr: str, payload: bytes, stamp: float) -> bytes:
-        """The attachment for ``payload`` put on ``key_expr`` at sender time ``stamp``."""
+    def sign(self, key_expr: str, payload: bytes, stamp: float, *, compact: bool = False) -> bytes:
+        """The attachment for ``payload`` put on ``key_expr`` at sender time ``stamp``;
+        ``compact``: the 27 B envelope (seq and stamp must fit its uint32 and uint48 ms)."""
         self.seq += 1
+        if compact:
+            ms = math.floor(float(stamp) * 1000.0)  # never later than it was sent (not_before holds)
+            if not (0 <= ms < 1 << 48 and self.seq <= 0xFFFFFFFF):
+                raise ValueError("compact envelope: stamp or seq out of range")
+            head = _COMPACT_HEAD.pack(COMPACT_VERSION, self.sender_id, self.seq, ms & 0xFFFFFFFF, ms >> 32)
+            return head + _tag(self._keys, key_expr, bytes(payload), head, COMPACT_TAG_BYTES)
         head = _HEAD.pack(ENVELOPE_VERSION, self.sender_id, self.seq, float(stamp))
         return head + _tag(self._keys, key_expr, bytes(payload), head)
 
@@ -266,13 +284,20 @@ class Verifier:
             return "malformed"
         if not isinstance(key_expr, str):
             key_expr = str(key_expr)  # a zenoh.KeyExpr
-        if len(envelope) != ENVELOPE_BYTES:
+        if len(envelope) == ENVELOPE_BYTES:
+            head, tag = envelope[: _HEAD.size], envelope[_HEAD.size :]
+            version, sender, seq, stamp = _HEAD.unpack(head)
+            if version != ENVELOPE_VERSION:
+                return "malformed"
+        elif len(envelope) == COMPACT_ENVELOPE_BYTES:
+            head, tag = envelope[: _COMPACT_HEAD.size], envelope[_COMPACT_HEAD.size :]
+            version, sender, seq, ms_lo, ms_hi = _COMPACT_HEAD.unpack(head)
+            if version != COMPACT_VERSION:
+                return "malformed"
+            stamp = (ms_lo | ms_hi << 32) / 1000.0
+        else:
             return "malformed"
-        head, tag = envelope[: _HEAD.size], envelope[_HEAD.size :]
-        version, sender, seq, stamp = _HEAD.unpack(head)
-        if version != ENVELOPE_VERSION:
-            return "malformed"
-        if self._keys is not None and not hmac.compare_digest(tag, _tag(self._keys, key_expr, payload, head)):
+        if self._keys is not None and not hmac.compare_digest(tag, _tag(self._keys, key_expr, payload, head, len(tag))):
             return "bad_tag"
         # NaN stamps fail both comparisons below, so test the accepted range positively.
         if not (now - self.max_age_s <= stamp <= now + self.max_future_s):
