@@ -4,7 +4,8 @@ The same cores as the services: operator, link shaper (LinkCore), engine and arm
 1 kHz). Messages are the real wire messages, encoded to count their bytes; the link delays,
 drops and cuts them as the service would, heartbeats included. Deterministic for a seed.
 Not exercised here (``fathom up`` does): Zenoh transport, authentication (its 37 B envelope is
-counted), and model synchronisation through the registry (the engine starts with the model).
+counted; 27 B for the coded stream's packets), and model synchronisation through the registry
+(the engine starts with the model).
 """
 
 from __future__ import annotations
@@ -29,7 +30,7 @@ from fathom.services.operator.core import OperatorCore
 from fathom.tphsmm import TPHSMM
 from fathom.tphsmm import quaternion as quat
 from fathom.wire import keys
-from fathom.wire.auth import ENVELOPE_BYTES
+from fathom.wire.auth import COMPACT_ENVELOPE_BYTES, ENVELOPE_BYTES
 from fathom.wire.codec import encode
 from fathom.wire.messages import CameraFrame, Heartbeat
 
@@ -146,7 +147,9 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
 
     def send(now, direction, key, msg, item=None):
         payload = encode(msg) if not isinstance(msg, bytes) else msg
-        link.offer(now, direction, key, len(payload), ENVELOPE_BYTES, item=(key, msg if item is None else item))
+        # a coded packet (bytes) goes under the compact envelope, as the operator service signs it
+        envelope = COMPACT_ENVELOPE_BYTES if isinstance(msg, bytes) else ENVELOPE_BYTES
+        link.offer(now, direction, key, len(payload), envelope, item=(key, msg if item is None else item))
 
     def heartbeat_up(t, msg):
         engine.last_heartbeat = t
