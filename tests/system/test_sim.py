@@ -80,3 +80,27 @@ def test_predictive_codec_cuts_the_uplink_and_keeps_the_task():
     key = coded.bandwidth["uplink"]["keys"]["fathom/operator/state"]
     assert 0 < key["messages_s"] < 0.3 * raw.bandwidth["uplink"]["keys"]["fathom/operator/state"]["messages_s"]
     assert key["kbit_s"] > 0
+
+
+def test_coded_run_carries_no_heartbeats_while_data_flows_and_a_thin_prediction():
+    """Issue 12's byte cuts, in the simulator's accounting: while the coded stream flows the
+    link's heartbeats do not cross (the engine still sees the link up throughout), a coded
+    packet costs its payload + the 27 B compact envelope + key + modem overhead, and the
+    predicted path is a display path of <= 24 poses."""
+    from fathom.wire import keys
+    from fathom.wire.auth import COMPACT_ENVELOPE_BYTES
+
+    sc = load_scenario("mixed-geo")
+    r = run_sim(sc, seed=21, codec="predictive")
+    assert r.success
+    up = r.bandwidth["uplink"]["keys"]
+    down = r.bandwidth["downlink"]["keys"]
+    assert up[keys.LINK_HEARTBEAT_UP]["messages"] <= 3  # the 2 Hz heartbeat over ~7 s would be ~14
+    assert down[keys.LINK_HEARTBEAT_DOWN]["messages"] <= 3
+    assert not any("link" in str(reason) for _, _, reason in r.modes)  # no outage from the missing heartbeats
+    state = up[keys.OPERATOR_STATE]
+    per_packet = state["bytes"] / state["messages"]
+    assert per_packet <= 63 + COMPACT_ENVELOPE_BYTES + len(keys.OPERATOR_STATE) + 40  # largest packet: keyframe
+    assert per_packet >= 37 + COMPACT_ENVELOPE_BYTES + len(keys.OPERATOR_STATE) + 40
+    pred = down[keys.ENGINE_PREDICTION]
+    assert pred["messages"] > 0 and pred["bytes"] / pred["messages"] < 1000  # 24 float32 poses + envelope
