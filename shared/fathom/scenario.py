@@ -30,6 +30,10 @@ def project_root() -> Path:
 
 ROOT = project_root()
 SCENARIO_DIR = ROOT / "scenarios"
+# The arm's low-rate state copy for the operator (ARM_STATE_DOWN), per operator mode: direct
+# teleoperation closes its loop on it; the scripted mixed-mode operator does not read it at all
+# (the engine maps its stream), so it goes at 1 Hz there, for the display (issue 12's downlink)
+ARM_STATE_DOWN_HZ = {"direct": 5.0, "mixed": 1.0}
 DEFAULT_VALVE = [1.5, 0.0, -0.2, 0.7071067811865476, 0.0, -0.7071067811865476, 0.0]
 
 

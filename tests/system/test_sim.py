@@ -86,7 +86,7 @@ def test_coded_run_carries_no_heartbeats_while_data_flows_and_a_thin_prediction(
     """Issue 12's byte cuts, in the simulator's accounting: while the coded stream flows the
     link's heartbeats do not cross (the engine still sees the link up throughout), a coded
     packet costs its payload + the 27 B compact envelope + key + modem overhead, and the
-    predicted path is a display path of <= 24 poses."""
+    predicted path is a display path of <= 16 poses."""
     from fathom.wire import keys
     from fathom.wire.auth import COMPACT_ENVELOPE_BYTES
 
@@ -103,4 +103,4 @@ def test_coded_run_carries_no_heartbeats_while_data_flows_and_a_thin_prediction(
     assert per_packet <= 63 + COMPACT_ENVELOPE_BYTES + len(keys.OPERATOR_STATE) + 40  # largest packet: keyframe
     assert per_packet >= 37 + COMPACT_ENVELOPE_BYTES + len(keys.OPERATOR_STATE) + 40
     pred = down[keys.ENGINE_PREDICTION]
-    assert pred["messages"] > 0 and pred["bytes"] / pred["messages"] < 1000  # 24 float32 poses + envelope
+    assert pred["messages"] > 0 and pred["bytes"] / pred["messages"] < 800  # 16 float32 poses + envelope

@@ -18,7 +18,7 @@ from collections.abc import Callable
 import numpy as np
 
 from fathom.runner.result import ScenarioResult, bandwidth_by_mode, reconstruction_error, stream_errors, summarize_bandwidth
-from fathom.scenario import Scenario
+from fathom.scenario import ARM_STATE_DOWN_HZ, Scenario
 from fathom.services.arm import scene
 from fathom.services.arm.core import ArmCore, Target
 from fathom.services.arm.wire_convert import frames_to_wire, state_to_wire
@@ -40,7 +40,6 @@ from fathom.wire.messages import CameraFrame, Heartbeat
 # explicit damping and speed braking chatter on the wrist joints in some poses.)
 ARM_DT = 0.002
 ENGINE_RATE_HZ = 50.0
-STATE_DOWN_HZ = 5.0
 FRAMES_HZ = 10.0
 CAMERA_HZ = 25.0
 
@@ -130,7 +129,7 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
     target = None
     out = arm.step(0.0, None)
     n_engine = int(round(1.0 / (ENGINE_RATE_HZ * arm_dt)))
-    n_down = int(round(1.0 / (STATE_DOWN_HZ * arm_dt)))
+    n_down = int(round(1.0 / (ARM_STATE_DOWN_HZ[sc.operator.mode] * arm_dt)))
     n_frames = int(round(1.0 / (FRAMES_HZ * arm_dt)))
     n_cam = int(round(1.0 / (CAMERA_HZ * arm_dt)))
     n_op = max(1, int(round(1.0 / (sc.operator.rate_hz * arm_dt))))

@@ -28,7 +28,7 @@ from fathom.launch import Deployment, ServiceSpec
 from fathom.linkcode import decode_packet, is_stream_packet
 from fathom.runner.result import ScenarioResult, bandwidth_by_mode, summarize_bandwidth
 from fathom.runner.supervise import RestartPolicy
-from fathom.scenario import Scenario
+from fathom.scenario import ARM_STATE_DOWN_HZ, Scenario
 from fathom.telemetry import NullTelemetry, Telemetry
 from fathom.services.arm import scene
 from fathom.tphsmm import quaternion as quat
@@ -424,7 +424,9 @@ def run_up(scenario: Scenario, *, runs_dir: Path = Path("runs"), registry_dir: P
         ServiceSpec("arm", ["arm", "--router", off, "--valve-pose", " ".join(map(str, sc.scene.robot_valve)),
                             "--state-file", str(run / "arm_world.npz"),  # a restarted arm finds the world where it was
                             "--frame-noise", str(sc.scene.perception_noise_m), "--camera-rate", "25" if direct else "0",
-                            "--stats-file", str(run / "arm_stats.json")], settle_s=0.5),
+                            "--stats-file", str(run / "arm_stats.json")], settle_s=0.5,
+                    # a person at the console watches the arm: the direct rate for them
+                    env={"FATHOM_ARM_STATE_DOWN_RATE_HZ": str(ARM_STATE_DOWN_HZ["direct" if direct or operator == "console" else "mixed"])}),
         ServiceSpec("engine", ["engine", "--router", off, "--cache-dir", str(run / "engine-cache"),
                                "--restore-policy", sc.engine.restore_policy], ready_line="fathom engine ready",
                     env={"FATHOM_ENGINE_OPERATOR_TIMEOUT_S": str(sc.engine.operator_timeout_s)}),
