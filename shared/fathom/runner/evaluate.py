@@ -656,7 +656,7 @@ def codec_md(c: dict) -> list[str]:
         "50 Hz states, a deadband (the receiver holds the last sample) and the predictive codec (both",
         "ends extrapolate the last sample with the velocity, acceleration and turn rate it carries, h_t",
         "from the shared model). Packets: the share of the 50 Hz samples sent. Uplink / downlink: kbit/s",
-        "while mixed, everything on the link (the link's heartbeats, the operator's frames). Operator",
+        "while mixed, everything on the link (the operator's frames; the link's heartbeats where a direction idles). Operator",
         "share: the operator state's kbit/s while mixed over the uplink's capacity. Error: the engine's",
         "reconstruction against the operator's true stream, RMS / max. Time: to complete, against raw.",
         "",
