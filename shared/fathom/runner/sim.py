@@ -4,7 +4,8 @@ The same cores as the services: operator, link shaper (LinkCore), engine and arm
 1 kHz). Messages are the real wire messages, encoded to count their bytes; the link delays,
 drops and cuts them as the service would, heartbeats included. Deterministic for a seed.
 Not exercised here (``fathom up`` does): Zenoh transport, authentication (its 37 B envelope is
-counted), and model synchronisation through the registry (the engine starts with the model).
+counted; 27 B for the coded stream's packets), and model synchronisation through the registry
+(the engine starts with the model).
 """
 
 from __future__ import annotations
@@ -17,19 +18,19 @@ from collections.abc import Callable
 import numpy as np
 
 from fathom.runner.result import ScenarioResult, bandwidth_by_mode, reconstruction_error, stream_errors, summarize_bandwidth
-from fathom.scenario import Scenario
+from fathom.scenario import ARM_STATE_DOWN_HZ, Scenario
 from fathom.services.arm import scene
 from fathom.services.arm.core import ArmCore, Target
 from fathom.services.arm.wire_convert import frames_to_wire, state_to_wire
 from fathom.services.engine.config import EngineConfig
 from fathom.services.engine.core import EngineCore
-from fathom.services.link.core import LinkCore
+from fathom.services.link.core import LinkCore, heartbeat_carried
 from fathom.services.link.profile import load_profile
 from fathom.services.operator.core import OperatorCore
 from fathom.tphsmm import TPHSMM
 from fathom.tphsmm import quaternion as quat
 from fathom.wire import keys
-from fathom.wire.auth import ENVELOPE_BYTES
+from fathom.wire.auth import COMPACT_ENVELOPE_BYTES, ENVELOPE_BYTES
 from fathom.wire.codec import encode
 from fathom.wire.messages import CameraFrame, Heartbeat
 
@@ -39,7 +40,6 @@ from fathom.wire.messages import CameraFrame, Heartbeat
 # explicit damping and speed braking chatter on the wrist joints in some poses.)
 ARM_DT = 0.002
 ENGINE_RATE_HZ = 50.0
-STATE_DOWN_HZ = 5.0
 FRAMES_HZ = 10.0
 CAMERA_HZ = 25.0
 
@@ -125,10 +125,11 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
     hb_period = 1.0 / profile.heartbeat_hz
     last_hb_up = -hb_period  # the first heartbeat goes at t = 0
     hb_seq = 0
+    last_delivery = {"uplink": -math.inf, "downlink": -math.inf}  # the last data out of each direction
     target = None
     out = arm.step(0.0, None)
     n_engine = int(round(1.0 / (ENGINE_RATE_HZ * arm_dt)))
-    n_down = int(round(1.0 / (STATE_DOWN_HZ * arm_dt)))
+    n_down = int(round(1.0 / (ARM_STATE_DOWN_HZ[sc.operator.mode] * arm_dt)))
     n_frames = int(round(1.0 / (FRAMES_HZ * arm_dt)))
     n_cam = int(round(1.0 / (CAMERA_HZ * arm_dt)))
     n_op = max(1, int(round(1.0 / (sc.operator.rate_hz * arm_dt))))
@@ -145,7 +146,9 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
 
     def send(now, direction, key, msg, item=None):
         payload = encode(msg) if not isinstance(msg, bytes) else msg
-        link.offer(now, direction, key, len(payload), ENVELOPE_BYTES, item=(key, msg if item is None else item))
+        # a coded packet (bytes) goes under the compact envelope, as the operator service signs it
+        envelope = COMPACT_ENVELOPE_BYTES if isinstance(msg, bytes) else ENVELOPE_BYTES
+        link.offer(now, direction, key, len(payload), envelope, item=(key, msg if item is None else item))
 
     def heartbeat_up(t, msg):
         engine.last_heartbeat = t
@@ -197,6 +200,11 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
                 last_hb_up = t_hb
                 hb_seq += 1
                 for direction, key in (("uplink", keys.LINK_HEARTBEAT_UP), ("downlink", keys.LINK_HEARTBEAT_DOWN)):
+                    if heartbeat_carried(profile, last_delivery[direction], t_hb):
+                        # data came out within the period: the far end publishes it (0 B on the link)
+                        if direction == "uplink":
+                            heartbeat_up(t_hb, None)
+                        continue
                     send(t_hb, direction, key, Heartbeat(seq=hb_seq, stamp=t_hb, direction=direction))
         # the onshore operator, at its own rate
         if i % n_op == 0:
@@ -213,6 +221,8 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
         # what the link delivered by now, to whoever receives it on the far side
         for d in link.advance(now):
             key, msg = d.item
+            if key not in (keys.LINK_HEARTBEAT_UP, keys.LINK_HEARTBEAT_DOWN):
+                last_delivery[d.direction] = max(last_delivery[d.direction], d.t_deliver)
             receive = receivers.get((d.direction, key))
             if receive is not None:
                 receive(d.t_deliver, msg)
