@@ -10,7 +10,9 @@ per-step product (an oracle that knows the time index) and time-driven TP-GMR.
     own). N = 4, 6, 10 training demos; the test frames are new draws no demo had.
     Hyper-parameters were chosen on the tuning seeds (0-2); the figures are on REPORT_SEEDS.
 (b) ``letters``: leave-one-out on the 2Dletters sets (frames at each letter's first and last
-    point); C was the tuning letter, S is reported (C is listed too, marked).
+    point); C was the tuning letter, S is reported (C is listed too, marked). The TP-HSMM has
+    LETTER_STATES states there (chosen on C); the references keep the benchmark's 5
+    components, and time-driven GMR is run with LETTER_STATES components too ("gmr_k").
 (c) ``valve``: leave-one-out on the recorded valve demos (models/valve_demos.npz).
 """
 
@@ -31,7 +33,12 @@ REPORT_SEEDS = (100, 101, 102, 103, 104)
 N_DEMOS = (4, 6, 10)
 N_TEST = 5  # held-out frame pairs per seed
 T = 200
-METHODS = ("tphsmm", "tphsmm_paper", "oracle", "gmr")
+METHODS = ("tphsmm", "tphsmm_expected", "tphsmm_paper", "oracle", "gmr")
+# the letters' number of states, chosen on the tuning letter C (LOO RMSE of the expected
+# motion at K = 5, 10, 12, 16, 20: 1.70, 1.61, 1.60, 1.59, 1.58; a letter's curves need many
+# short states, a pose task's phases few)
+LETTER_STATES = 20
+REFERENCE_STATES = 5
 
 
 # ---------------------------------------------------------------- (a) the synthetic pose task
@@ -113,7 +120,7 @@ def _errors(x: np.ndarray, y: np.ndarray) -> dict:
     return out
 
 
-def _fit_all(demos, frames, n_states: int, dt: float):
+def _fit_all(demos, frames, n_states: int, dt: float, reference_states: int | None = None):
     from fathom.tphsmm import TPHSMM
     from fathom.tphsmm.references import TimeGMR
 
@@ -123,7 +130,9 @@ def _fit_all(demos, frames, n_states: int, dt: float):
             "tphsmm": TPHSMM(n_states=n_states, dt=dt).fit(demos, frames),
             "tphsmm_paper": TPHSMM(n_states=n_states, dt=dt, method="paper").fit(demos, frames),
         }
-    models["gmr"] = TimeGMR(n_states=n_states).fit(demos, frames)
+    models["gmr"] = TimeGMR(n_states=reference_states or n_states).fit(demos, frames)
+    if reference_states is not None and reference_states != n_states:
+        models["gmr_k"] = TimeGMR(n_states=n_states).fit(demos, frames)  # GMR with the TP-HSMM's K
     return models
 
 
@@ -131,15 +140,18 @@ def _reproduce_all(models, demos, frames, x0, new_frames, n_steps: int) -> dict:
     from fathom.tphsmm.references import per_step_product
 
     out = {k: models[k].reproduce(new_frames, x0, n_steps=n_steps).x for k in ("tphsmm", "tphsmm_paper")}
+    out["tphsmm_expected"] = models["tphsmm"].expected(new_frames, x0, n_steps=n_steps)[0]
     out["oracle"] = per_step_product(demos, frames, new_frames)
-    out["gmr"] = models["gmr"].predict(new_frames, n_steps)
+    for k in ("gmr", "gmr_k"):
+        if k in models:
+            out[k] = models[k].predict(new_frames, n_steps)
     return out
 
 
 def _summary(rows: list[dict]) -> dict:
     """Median over the rows of each method's metrics."""
     out = {}
-    for m in METHODS:
+    for m in rows[0]:
         keys = rows[0][m].keys()
         out[m] = {k: float(np.median([r[m][k] for r in rows])) for k in keys}
     return out
@@ -157,14 +169,14 @@ def synthetic(seeds=REPORT_SEEDS, n_demos=N_DEMOS, n_states: int = 5, keep: list
             seed_rows = []
             for y, fs in zip(tests, test_frames):
                 plans = _reproduce_all(models, demos, frames, y[0], fs, len(y))
-                seed_rows.append({m: _errors(plans[m], y) for m in METHODS})
+                seed_rows.append({m: _errors(plans[m], y) for m in plans})
                 if keep is not None and N == n_demos[len(n_demos) // 2] and seed == seeds[0] and len(keep) < 3:
                     keep.append((y, plans))
             held.append(_summary(seed_rows))
             tr = []
             for y, fs in zip(demos, frames):
                 plans = _reproduce_all(models, demos, frames, y[0], fs, len(y))
-                tr.append({m: _errors(plans[m], y) for m in METHODS})
+                tr.append({m: _errors(plans[m], y) for m in plans})
             train.append(_summary(tr))
         results[f"N{N}"] = {"held_out": _summary(held), "train": _summary(train), "same_chain_all_seeds": bool(all(chains))}
     return {"seeds": list(seeds), "n_test_per_seed": N_TEST, "n_states": n_states, "by_n": results}
@@ -183,22 +195,25 @@ def data_dir() -> Path:
     return Path(env) if env else project_root().parent / "shared" / "data"
 
 
-def _leave_one_out(demos, frames, n_states: int, dt: float, keep: list | None = None) -> dict:
+def _leave_one_out(demos, frames, n_states: int, dt: float, keep: list | None = None,
+                   reference_states: int | None = None) -> dict:
     rows = []
     for k in range(len(demos)):
         tr = [i for i in range(len(demos)) if i != k]
         d, f = [demos[i] for i in tr], [frames[i] for i in tr]
-        models = _fit_all(d, f, n_states, dt)
+        models = _fit_all(d, f, n_states, dt, reference_states)
         plans = _reproduce_all(models, d, f, demos[k][0], frames[k], len(demos[k]))
-        rows.append({m: _errors(plans[m], demos[k]) for m in METHODS})
+        rows.append({m: _errors(plans[m], demos[k]) for m in plans})
         if keep is not None and len(keep) < 3:
             keep.append((demos[k], plans))
     return {"n_demos": len(demos), **_summary(rows)}
 
 
-def letters(n_states: int = 5, keep: dict | None = None, only: str | None = None) -> dict:
+def letters(n_states: int = LETTER_STATES, keep: dict | None = None, only: str | None = None,
+            reference_states: int = REFERENCE_STATES) -> dict:
     folder = data_dir()
-    out = {"data_dir": str(folder), "tuning_letter": "C", "reported_letter": "S"}
+    out = {"data_dir": str(folder), "tuning_letter": "C", "reported_letter": "S", "n_states": n_states,
+           "reference_states": reference_states}
     files = sorted(folder.glob("2Dletters_*.npz")) if folder.is_dir() else []
     if not files:
         return {**out, "skipped": f"no 2Dletters_*.npz in {folder} (set FATHOM_SHARED_DATA)"}
@@ -210,7 +225,7 @@ def letters(n_states: int = 5, keep: dict | None = None, only: str | None = None
         demos = [pos[m] for m in range(len(pos))]
         frames = [[Frame(np.eye(2), x[0]), Frame(np.eye(2), x[-1])] for x in demos]
         k = keep.setdefault(name, []) if keep is not None else None
-        out[name] = _leave_one_out(demos, frames, n_states, 0.01, k)
+        out[name] = _leave_one_out(demos, frames, n_states, 0.01, k, reference_states)
     return out
 
 
@@ -230,8 +245,10 @@ def plots(kept: dict, out: Path) -> list[str]:
     import matplotlib.pyplot as plt
 
     out.mkdir(parents=True, exist_ok=True)
-    style = {"tphsmm": ("C0", "-", "TP-HSMM (EM)"), "tphsmm_paper": ("C1", "--", "TP-HSMM (paper)"),
-             "oracle": ("C2", ":", "per-step product (oracle)"), "gmr": ("C3", "-.", "time-driven TP-GMR")}
+    style = {"tphsmm": ("C0", "-", "TP-HSMM (EM)"), "tphsmm_expected": ("C4", "-", "TP-HSMM expected over timings"),
+             "tphsmm_paper": ("C1", "--", "TP-HSMM (paper)"),
+             "oracle": ("C2", ":", "per-step product (oracle)"), "gmr": ("C3", "-.", "time-driven TP-GMR"),
+             "gmr_k": ("C5", "-.", "time-driven TP-GMR (same K)")}
     written = []
     for name, cases in kept.items():
         if not cases:
@@ -282,8 +299,8 @@ def bench_generalize(quick: bool = False, out: Path | None = None, progress=None
 
 def report_lines(r: dict) -> list[str]:
     """The ``fathom eval`` report's section: median errors beside the two references."""
-    names = {"tphsmm": "TP-HSMM (EM)", "tphsmm_paper": "TP-HSMM (paper)", "oracle": "per-step product (oracle)",
-             "gmr": "time-driven TP-GMR"}
+    names = {"tphsmm": "TP-HSMM (EM)", "tphsmm_expected": "TP-HSMM expected over timings", "tphsmm_paper": "TP-HSMM (paper)",
+             "oracle": "per-step product (oracle)", "gmr": "time-driven TP-GMR", "gmr_k": "time-driven TP-GMR, same K"}
     syn = r["synthetic"]
     lines = ["## 9. Generalization of the learning core (fathom bench generalize)", "",
              f"(a) Synthetic pose task, held-out frames, median over seeds {syn['seeds']} "
@@ -295,15 +312,17 @@ def report_lines(r: dict) -> list[str]:
         held = v["held_out"]
         cells = [f"{held[m]['rmse']:.3f} / {held[m]['final']:.3f} / {held[m]['rot_rmse']:.3f}" for m in METHODS]
         lines.append(f"| {key[1:]} | {' | '.join(cells)} | {v['train']['tphsmm']['rmse']:.3f} | {'yes' if v['same_chain_all_seeds'] else 'no'} |")
-    lines += ["", "(b) 2Dletters, leave-one-out, median RMSE (data units; C was the tuning letter):", ""]
     let = r["letters"]
+    lines += ["", f"(b) 2Dletters, leave-one-out, median RMSE (data units; C was the tuning letter; TP-HSMM "
+              f"K = {let.get('n_states')}, references {let.get('reference_states')} components unless 'same K'):", ""]
     if "skipped" in let:
         lines.append(f"skipped: {let['skipped']}")
     else:
-        lines += ["| letter | " + " | ".join(names[m] for m in METHODS) + " |", "|---|" + "---:|" * len(METHODS)]
+        cols = METHODS + ("gmr_k",)
+        lines += ["| letter | " + " | ".join(names[m] for m in cols) + " |", "|---|" + "---:|" * len(cols)]
         for name in sorted(k for k in let if isinstance(let[k], dict)):
             lines.append(f"| {name}{' (tuning)' if name == let['tuning_letter'] else ''} | "
-                         + " | ".join(f"{let[name][m]['rmse']:.3f}" for m in METHODS) + " |")
+                         + " | ".join(f"{let[name][m]['rmse']:.3f}" if m in let[name] else "-" for m in cols) + " |")
     v = r["valve"]
     lines += ["", f"(c) Valve demos, leave-one-out ({v['n_demos']} demos), position RMSE / final (m) / orientation RMSE (rad):", "",
               "| " + " | ".join(names[m] for m in METHODS) + " |", "|" + "---:|" * len(METHODS),

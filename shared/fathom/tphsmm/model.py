@@ -290,7 +290,7 @@ class TPHSMM:
             fitted = self._fit_paper(X, lengths, blocks, M)
         else:
             fitted = self._fit_em(X, lengths, blocks, M)
-        priors, means, covs, stats, ll, n_iter, converged = fitted
+        priors, means, covs, stats, ll, n_iter, converged, labels = fitted
         covs = _shrink(covs, blocks or (D,), self.shrinkage)
 
         self.layout_ = layout
@@ -308,6 +308,9 @@ class TPHSMM:
         self.converged_ = converged
         self.dataset_hash_ = _demo_hash(demos, frames)
         self.n_demos_ = M
+        # when each demo entered each state of the chain: the demonstrated timings that
+        # Planner.expected averages over (none for an ergodic model: it has no one chain)
+        self.entry_fractions_ = _readonly(_entry_fractions(labels, K)) if self.topology == "left-right" else None
         self._finish_temporal()
         self._fitted = True
         return self
@@ -358,7 +361,7 @@ class TPHSMM:
         stats = hsmm.TemporalStats.empty(K)
         for lab in labels:
             stats = stats.add_demo(lab, self.min_segment)
-        return res.priors[perm], res.means[perm], res.covariances[perm], stats, res.log_likelihood, res.n_iter, res.converged
+        return res.priors[perm], res.means[perm], res.covariances[perm], stats, res.log_likelihood, res.n_iter, res.converged, labels
 
     def _fit_em(self, X, lengths, blocks, M):
         """The full TP-HSMM EM (:mod:`fathom.tphsmm.hsmm_em`)."""
@@ -385,7 +388,8 @@ class TPHSMM:
         count = res.duration_count
         m2 = res.duration_var * np.maximum(count - 1.0, 0.0)  # so DurationStats.variance gives it back
         stats = hsmm.TemporalStats(res.transition_counts, res.initial_counts, hsmm.DurationStats(count, res.duration_mean, m2))
-        return res.priors, res.means, res.covariances, stats, res.log_likelihood, res.n_iter, res.converged
+        labels = _split(np.argmax(res.posteriors, axis=1), lengths)
+        return res.priors, res.means, res.covariances, stats, res.log_likelihood, res.n_iter, res.converged, labels
 
     def _finish_temporal(self) -> None:
         stats = self.temporal_stats_
@@ -431,6 +435,8 @@ class TPHSMM:
         new = TPHSMM.__new__(TPHSMM)
         new.__dict__.update({k: v for k, v in self.__dict__.items() if k not in ("duration_pmf_", "model_bytes", "model_id", "_gain_cache")})
         new.temporal_stats_ = self.temporal_stats_.add_demo(labels, self.min_segment)
+        if getattr(self, "entry_fractions_", None) is not None:
+            new.entry_fractions_ = _readonly(np.vstack([self.entry_fractions_, _entry_fractions([labels], self.n_states)]))
         new.n_demos_ = self.n_demos_ + 1
         h = hashlib.sha256(self.dataset_hash_.encode())
         h.update(_demo_hash([x], fs).encode())
@@ -531,6 +537,10 @@ class TPHSMM:
         on it (where in the task the robot is) and the plan continues from its last state.
         """
         return self.planner(new_frames).plan(x0, n_steps, dx0=dx0, observed=observed)
+
+    def expected(self, new_frames, x0, n_steps: int = 200, *, dx0=None) -> tuple[np.ndarray, np.ndarray]:
+        """:meth:`Planner.expected`: the mean motion over the demonstrated timings."""
+        return self.planner(new_frames).expected(x0, n_steps, dx0=dx0)
 
     def locate(self, observed, frames) -> hsmm.ForwardResult:
         """Forward variable conditioned on an observed (partial) trajectory in the given frames."""
@@ -717,6 +727,46 @@ class Planner:
         )
 
 
+    def expected(self, x0, n_steps: int = 200, *, dx0=None) -> tuple[np.ndarray, np.ndarray]:
+        """The model's expected motion over the demonstrated timings: (x (T, D), dx (T, D)).
+
+        :meth:`plan` follows the chain at the mean durations, one sharp motion at one pace. A
+        new demonstration has a pace of its own, which the frames do not tell; the motion that
+        is closest to it on average (in squared error at each step) is the mean over the paces
+        the demonstrations had. This is that mean: the LQT plan (same gains and states) along
+        each training demo's own state timing (``entry_fractions_``, stretched to ``n_steps``),
+        averaged. It is what a time-indexed error compares with time-driven GMR's regression
+        (which averages over the paces too); the arm executes :meth:`plan`.
+        """
+        m = self.model
+        fractions = getattr(m, "entry_fractions_", None)
+        if fractions is None:
+            raise ValueError("expected motion needs a left-right model fitted by this library (its demos' state timings)")
+        if not isinstance(n_steps, (int, np.integer)) or n_steps < 1:
+            raise ValueError(f"n_steps must be a positive integer, got {n_steps!r}")
+        x0 = m._check_state(x0, "x0")
+        if x0.ndim != 1:
+            raise ValueError(f"x0 must be one state ({m.dim_},), got shape {x0.shape}")
+        dx0 = np.zeros(m.dim_) if dx0 is None else m._check_state(dx0, "dx0")
+        xi0 = np.concatenate([self._align(x0[None])[0], dx0])
+        steps = np.arange(n_steps)
+        total = np.zeros((n_steps, 2 * m.dim_))
+        for row in fractions:
+            entries = np.round(row * n_steps)
+            states = np.clip(np.searchsorted(entries, steps, side="right") - 1, 0, m.n_states - 1)
+            if m.horizon == "finite":
+                xi = lqt.finite_horizon_rollout(states, self.mu, None, xi0, m.dt, self._R, self._precision)[0]
+            else:
+                xi = self._powers.rollout(states, xi0)
+            total += xi
+        xi = total / len(fractions)
+        D = m.dim_
+        x = xi[:, :D].copy()
+        if m.layout_ == "pose":
+            x[:, ORIENTATION] /= np.linalg.norm(x[:, ORIENTATION], axis=1, keepdims=True)
+        return x, xi[:, D:]
+
+
 class Locator:
     """Where in the task a robot is, filtered online from its observed states.
 
@@ -761,6 +811,18 @@ class Locator:
     def located(self) -> hsmm.ForwardResult | None:
         """What :meth:`Planner.plan` continues from (None before any observation)."""
         return None if self._filter.joint is None else self._filter.result()
+
+
+def _entry_fractions(labels: list[np.ndarray], K: int) -> np.ndarray:
+    """(M, K): for each demo, the fraction of its length at which it reached each state of the
+    chain (the first step labelled k or later; 0 for the first state, 1 for a state it skipped
+    at its end)."""
+    out = np.empty((len(labels), K))
+    for m, lab in enumerate(labels):
+        lab = np.maximum.accumulate(np.asarray(lab))  # a left-right chain only moves on
+        out[m] = np.searchsorted(lab, np.arange(K), side="left") / len(lab)
+    out[:, 0] = 0.0
+    return out
 
 
 def _shrink(covs: np.ndarray, blocks: tuple[int, ...], beta: float) -> np.ndarray:

@@ -17,11 +17,12 @@ from fathom.tphsmm import hsmm
 from fathom.tphsmm.gaussian import is_spd
 
 FORMAT = "fathom.tphsmm"
-FORMAT_VERSION = 2
-# Version 1 (before the full EM): no 'control_weights' (the control cost was absolute) and
+FORMAT_VERSION = 3
+# Version 2 (before the demonstrated timings): no 'entry_fractions'; read, planned as before,
+# without Planner.expected. Version 1 (before the full EM): no 'control_weights' (the control cost was absolute) and
 # hyper-parameters without 'method' / 'topology' / 'horizon' (always the paper's fit and
 # per-state infinite-horizon gains). Still read, and planned as before.
-READABLE_VERSIONS = (1, 2)
+READABLE_VERSIONS = (1, 2, 3)
 
 
 class ModelFileError(ValueError):
@@ -146,6 +147,8 @@ def encode(model) -> bytes:
     }
     if model.quat_refs_ is not None:
         arrays["quat_refs"] = model.quat_refs_
+    if getattr(model, "entry_fractions_", None) is not None:
+        arrays["entry_fractions"] = model.entry_fractions_
     doc = {
         "format": FORMAT,
         "version": FORMAT_VERSION,
@@ -296,6 +299,13 @@ def _decode(data: bytes):
     else:
         control_weights = np.ones(D)
 
+    entry_fractions = None
+    if version >= 3 and "entry_fractions" in arrays:
+        entry_fractions = _unpack_array("entry_fractions", arrays["entry_fractions"])
+        if (entry_fractions.ndim != 2 or entry_fractions.shape[1] != K or not 1 <= len(entry_fractions) <= MAX_DEMOS
+                or np.any(entry_fractions < 0) or np.any(entry_fractions > 1) or np.any(np.diff(entry_fractions, axis=1) < 0)):
+            raise ModelFileError(f"array 'entry_fractions' must be (demos, {K}) non-decreasing fractions in [0, 1]")
+
     model = TPHSMM.__new__(TPHSMM)
     params = dict(hyper)
     if version == 1:
@@ -322,6 +332,7 @@ def _decode(data: bytes):
     )
     model.log_likelihood_ = _readonly(ll)
     model.control_weights_ = _readonly(control_weights)
+    model.entry_fractions_ = None if entry_fractions is None else _readonly(entry_fractions)
     model.n_states = K
     curve = meta.get("n_states_curve")
     if curve is not None:
@@ -336,7 +347,7 @@ def _decode(data: bytes):
     model._finish_temporal()
     model.d_max_ = d_max
     model._fitted = True
-    if version == 1:
+    if version < FORMAT_VERSION:
         # an old file keeps its bytes, so its model_id (the file's hash) is unchanged
         model.__dict__["model_bytes"] = bytes(data)
     elif bytes(data) != model.model_bytes:
