@@ -1,0 +1,151 @@
+"""The expected motion over the demonstrated timings (Planner.expected) and the timings in the
+model file (version 3; version 2 files load as before)."""
+
+import hashlib
+import warnings
+
+import msgpack
+import numpy as np
+import pytest
+
+from fathom.tphsmm import TPHSMM, Frame, lqt
+from fathom.tphsmm.model_file import ModelFileError
+from fathom.tphsmm.references import TimeGMR, per_step_product
+
+
+def paced_arcs(n: int, seed: int, T: int = 150):
+    """2-D arcs from a start to an end frame, each demo at a pace of its own (a monotone warp
+    of its phase), so a held-out demo's timing is what the frames do not tell."""
+    rng = np.random.default_rng(seed)
+    demos = []
+    u = np.linspace(0.0, 1.0, T)
+    for _ in range(n):
+        a, c = rng.uniform(0.6, 1.6, 2)
+        s = u**a / (u**a + c * (1.0 - u) ** a)
+        ang = np.pi * (0.5 + 1.4 * s)
+        demos.append(np.c_[np.cos(ang), np.sin(ang)] * (1.0 + 0.05 * rng.normal(size=2)) + rng.normal(0, 0.005, (T, 2)))
+    frames = [[Frame(np.eye(2), x[0]), Frame(np.eye(2), x[-1])] for x in demos]
+    return demos, frames
+
+
+def _rmse(x, y):
+    return float(np.sqrt(np.mean(np.sum((x - y) ** 2, axis=1))))
+
+
+def test_entry_fractions_are_each_demos_chain_timing():
+    demos, frames = paced_arcs(6, seed=0)
+    m = TPHSMM(n_states=6).fit(demos, frames)
+    F = m.entry_fractions_
+    assert F.shape == (6, 6)
+    np.testing.assert_array_equal(F[:, 0], 0.0)
+    assert np.all(np.diff(F, axis=1) > 0) and np.all(F < 1)
+    # the entries are where decode's chain moves on, to a step or two (posteriors vs. argmax of
+    # the refit model)
+    for x, fs, row in zip(demos, frames, F):
+        s = m.decode(x, fs)
+        entries = np.searchsorted(s, np.arange(6)) / len(x)
+        assert np.max(np.abs(entries - row)) <= 3 / len(x)
+    # demos that start slowly enter the second half of the chain late
+    slow = np.argmax(F[:, 3])
+    assert F[slow, 3] - np.median(F[:, 3]) > 0.03
+    assert TPHSMM(n_states=3, topology="ergodic").fit(demos, frames).entry_fractions_ is None
+
+
+def test_expected_is_the_mean_of_the_plans_along_each_demonstrated_timing():
+    demos, frames = paced_arcs(6, seed=1)
+    m = TPHSMM(n_states=6).fit(demos, frames)
+    pl = m.planner(frames[0])
+    x0 = demos[0][0]
+    x, dx = pl.expected(x0, 120)
+    plans = []
+    for row in m.entry_fractions_:
+        entries = np.round(row * 120)
+        states = np.array([np.flatnonzero(entries <= t)[-1] for t in range(120)])
+        xi, *_ = lqt.finite_horizon_rollout(states, pl.mu, pl.sigma, np.r_[x0, 0, 0], m.dt, pl._R)
+        plans.append(xi)
+    np.testing.assert_allclose(x, np.mean(plans, axis=0)[:, :2], atol=1e-9)
+    np.testing.assert_allclose(dx, np.mean(plans, axis=0)[:, 2:], atol=1e-9)
+    np.testing.assert_allclose(x[0], x0)
+    np.testing.assert_allclose(m.expected(frames[0], x0, 120)[0], x)
+    with pytest.raises(ValueError, match="n_steps must be a positive integer"):
+        pl.expected(x0, 0)
+    with pytest.raises(ValueError, match="x0 must be"):
+        pl.expected(np.zeros(3), 10)
+
+
+def test_expected_motion_on_paced_arcs_held_out():
+    """Leave-one-out on ten paced arcs: the expected motion at most GMR's error and within 5 %
+    of the time-aligned oracle's (measured: 0.205 vs GMR 0.221, oracle 0.208, plan 0.195)."""
+    demos, frames = paced_arcs(10, seed=0)
+    rows = []
+    for k in range(len(demos)):
+        tr = [i for i in range(len(demos)) if i != k]
+        d, f = [demos[i] for i in tr], [frames[i] for i in tr]
+        m = TPHSMM(n_states=8).fit(d, f)
+        y = demos[k]
+        rows.append([_rmse(m.expected(frames[k], y[0], len(y))[0], y),
+                     _rmse(TimeGMR(5).fit(d, f).predict(frames[k], len(y)), y),
+                     _rmse(per_step_product(d, f, frames[k]), y)])
+    expected, gmr, oracle = np.median(rows, axis=0)
+    assert expected == pytest.approx(0.205, abs=0.01)
+    assert expected <= gmr and expected <= 1.05 * oracle
+
+
+def test_timings_survive_the_file_and_version_2_files_load_as_before():
+    demos, frames = paced_arcs(6, seed=2)
+    m = TPHSMM(n_states=5).fit(demos, frames)
+    back = TPHSMM.from_bytes(m.to_bytes())
+    np.testing.assert_array_equal(back.entry_fractions_, m.entry_fractions_)
+    assert back.model_id == m.model_id
+    np.testing.assert_array_equal(back.expected(frames[1], demos[1][0], 100)[0], m.expected(frames[1], demos[1][0], 100)[0])
+    doc = msgpack.unpackb(m.to_bytes(), raw=False)
+    assert doc["version"] == 3
+    doc["version"] = 2
+    del doc["arrays"]["entry_fractions"]
+    old = msgpack.packb(doc, use_bin_type=True)
+    v2 = TPHSMM.from_bytes(old)
+    assert v2.entry_fractions_ is None
+    assert v2.to_bytes() == old and v2.model_id == hashlib.sha256(old).hexdigest()
+    np.testing.assert_array_equal(v2.reproduce(frames[1], demos[1][0], 100).x, m.reproduce(frames[1], demos[1][0], 100).x)
+    with pytest.raises(ValueError, match="needs a left-right model"):
+        v2.expected(frames[1], demos[1][0], 100)
+    bad = msgpack.unpackb(m.to_bytes(), raw=False)
+    F = m.entry_fractions_[:, ::-1].copy()
+    bad["arrays"]["entry_fractions"]["data"] = np.ascontiguousarray(F, dtype="<f8").tobytes()
+    with pytest.raises(ModelFileError, match="entry_fractions"):
+        TPHSMM.from_bytes(msgpack.packb(bad, use_bin_type=True))
+
+
+def test_add_demo_adds_its_timing():
+    demos, frames = paced_arcs(6, seed=3)
+    m = TPHSMM(n_states=5).fit(demos[:5], frames[:5])
+    m2 = m.add_demo(demos[5], frames[5])
+    assert m2.entry_fractions_.shape == (6, 5)
+    np.testing.assert_array_equal(m2.entry_fractions_[:5], m.entry_fractions_)
+    assert m2.entry_fractions_[5, 0] == 0 and np.all(np.diff(m2.entry_fractions_[5]) >= 0)
+
+
+def test_letters_leave_one_out_no_worse_than_time_driven_gmr(shared_data):
+    """2Dletters S (held out from tuning; K = 20 was chosen on C): the plan's and the expected
+    motion's median leave-one-out RMSE no worse than time-driven GMR's with the benchmark's 5
+    components (measured 1.426, 1.450 vs 1.458; GMR given 20 components gets 1.380, which
+    neither reaches: see the README)."""
+    from fathom.tphsmm.generalize import LETTER_STATES, REFERENCE_STATES
+
+    pos = np.load(shared_data / "2Dletters_S.npz", allow_pickle=False)["pos"]
+    demos = [p for p in pos]
+    frames = [[Frame(np.eye(2), x[0]), Frame(np.eye(2), x[-1])] for x in demos]
+    rows = []
+    for k in range(len(demos)):
+        tr = [i for i in range(len(demos)) if i != k]
+        d, f = [demos[i] for i in tr], [frames[i] for i in tr]
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            m = TPHSMM(n_states=LETTER_STATES).fit(d, f)
+        y = demos[k]
+        rows.append([_rmse(m.reproduce(frames[k], y[0], len(y)).x, y), _rmse(m.expected(frames[k], y[0], len(y))[0], y),
+                     _rmse(TimeGMR(REFERENCE_STATES).fit(d, f).predict(frames[k], len(y)), y)])
+    plan, expected, gmr = np.median(rows, axis=0)
+    assert plan == pytest.approx(1.426, abs=0.02) and expected == pytest.approx(1.450, abs=0.02)
+    assert gmr == pytest.approx(1.458, abs=0.02)
+    assert plan <= gmr and expected <= gmr, (plan, expected, gmr)
