@@ -542,6 +542,10 @@ class TPHSMM:
         """:meth:`Planner.expected`: the mean motion over the demonstrated timings."""
         return self.planner(new_frames).expected(x0, n_steps, dx0=dx0)
 
+    def retrieve(self, new_frames, n_steps: int = 200, *, source: str = "timings", x0=None, dx0=None):
+        """:meth:`Planner.retrieve`: the per-step mixture of the states over their activations."""
+        return self.planner(new_frames).retrieve(n_steps, source=source, x0=x0, dx0=dx0)
+
     def locate(self, observed, frames) -> hsmm.ForwardResult:
         """Forward variable conditioned on an observed (partial) trajectory in the given frames."""
         return self.planner(frames).locate(observed)
@@ -765,6 +769,64 @@ class Planner:
         if m.layout_ == "pose":
             x[:, ORIENTATION] /= np.linalg.norm(x[:, ORIENTATION], axis=1, keepdims=True)
         return x, xi[:, D:]
+
+
+    def activations(self, n_steps: int = 200, *, source: str = "timings") -> np.ndarray:
+        """h (T, K): how likely each state is at each step of a new reproduction, from nothing
+        but the start.
+
+        ``source="durations"``: the HSMM's own generative forward variable from the initial
+        state with the learned duration Gaussians (Eq. 20 without observations).
+        ``source="timings"``: the fraction of the training demos that were in each state at
+        that step (their ``entry_fractions_`` stretched to ``n_steps``), which keeps how a
+        demo's pace carries through the whole task (a slow start, a slow end) where
+        independent duration Gaussians spread each later state's timing further.
+        """
+        m = self.model
+        if not isinstance(n_steps, (int, np.integer)) or n_steps < 1:
+            raise ValueError(f"n_steps must be a positive integer, got {n_steps!r}")
+        if source == "durations":
+            return hsmm.generative(m.transitions_, m.duration_pmf_, n_steps, initial=m.initial_, order=self._order).alpha
+        if source != "timings":
+            raise ValueError(f"source must be 'timings' or 'durations', got {source!r}")
+        fractions = getattr(m, "entry_fractions_", None)
+        if fractions is None:
+            raise ValueError("activations over the demonstrated timings need a left-right model fitted by this library")
+        steps = np.arange(n_steps)
+        h = np.zeros((n_steps, m.n_states))
+        for row in fractions:
+            states = np.clip(np.searchsorted(np.round(row * n_steps), steps, side="right") - 1, 0, m.n_states - 1)
+            h[steps, states] += 1.0
+        return h / len(fractions)
+
+    def retrieve(self, n_steps: int = 200, *, source: str = "timings", x0=None, dx0=None) -> tuple[np.ndarray, np.ndarray]:
+        """The model's prediction of a new reproduction at each step: (x (T, D), sigma (T, D, D)).
+
+        Per step, the mixture of the states' Gaussians in these frames weighted by
+        :meth:`activations` (its mean and covariance: the states' spread plus the spread of
+        their means). It is the time-indexed prediction for evaluation, what time-driven GMR's
+        regression is; the arm executes :meth:`plan`. With ``x0`` the mean is tracked by the
+        finite-horizon LQT from x0 (precision: the mixture's inverse covariance) instead of
+        returned as it is.
+        """
+        m = self.model
+        h = self.activations(n_steps, source=source)
+        mean = h @ self.mu
+        dev = self.mu[None] - mean[:, None]
+        sigma = np.einsum("tk,kij->tij", h, self.sigma) + np.einsum("tk,tki,tkj->tij", h, dev, dev)
+        D = m.dim_
+        if x0 is not None:
+            x0 = m._check_state(x0, "x0")
+            if x0.ndim != 1:
+                raise ValueError(f"x0 must be one state ({D},), got shape {x0.shape}")
+            dx0 = np.zeros(D) if dx0 is None else m._check_state(dx0, "dx0")
+            lam = np.linalg.inv(sigma)
+            lam = 0.5 * (lam + np.swapaxes(lam, -1, -2))
+            xi0 = np.concatenate([self._align(x0[None])[0], dx0])
+            mean = lqt.finite_horizon_rollout(np.arange(n_steps), mean, None, xi0, m.dt, self._R, lam)[0][:, :D].copy()
+        if m.layout_ == "pose":
+            mean[:, ORIENTATION] /= np.linalg.norm(mean[:, ORIENTATION], axis=1, keepdims=True)
+        return mean, sigma
 
 
 class Locator:
