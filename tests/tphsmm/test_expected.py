@@ -126,12 +126,13 @@ def test_add_demo_adds_its_timing():
 
 
 def test_letters_leave_one_out_no_worse_than_time_driven_gmr(shared_data):
-    """2Dletters S (held out from tuning; K = 20 was chosen on C): the plan's and the expected
-    motion's median leave-one-out RMSE no worse than time-driven GMR's with the benchmark's 5
-    components (measured 1.426, 1.450 vs 1.458; GMR given 20 components gets 1.380, which
-    neither reaches: see the README)."""
-    from fathom.tphsmm.generalize import LETTER_STATES, REFERENCE_STATES
+    """2Dletters S, held out from tuning: the TP-HSMM's per-step mixture over the demonstrated
+    timings (the retrieval and its K = 30 chosen on C) against time-driven GMR with its own
+    number of components chosen on C by the same rule (30), median leave-one-out RMSE
+    (measured 1.368 vs 1.386; the plan 1.446, GMR with the benchmark's 5 components 1.458)."""
+    from fathom.tphsmm.generalize import LETTER_K
 
+    assert LETTER_K["tphsmm_mix"] == 30 and LETTER_K["gmr"] == 30
     pos = np.load(shared_data / "2Dletters_S.npz", allow_pickle=False)["pos"]
     demos = [p for p in pos]
     frames = [[Frame(np.eye(2), x[0]), Frame(np.eye(2), x[-1])] for x in demos]
@@ -141,11 +142,10 @@ def test_letters_leave_one_out_no_worse_than_time_driven_gmr(shared_data):
         d, f = [demos[i] for i in tr], [frames[i] for i in tr]
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
-            m = TPHSMM(n_states=LETTER_STATES).fit(d, f)
+            m = TPHSMM(n_states=LETTER_K["tphsmm_mix"]).fit(d, f)
         y = demos[k]
-        rows.append([_rmse(m.reproduce(frames[k], y[0], len(y)).x, y), _rmse(m.expected(frames[k], y[0], len(y))[0], y),
-                     _rmse(TimeGMR(REFERENCE_STATES).fit(d, f).predict(frames[k], len(y)), y)])
-    plan, expected, gmr = np.median(rows, axis=0)
-    assert plan == pytest.approx(1.426, abs=0.02) and expected == pytest.approx(1.450, abs=0.02)
-    assert gmr == pytest.approx(1.458, abs=0.02)
-    assert plan <= gmr and expected <= gmr, (plan, expected, gmr)
+        rows.append([_rmse(m.retrieve(frames[k], len(y))[0], y),
+                     _rmse(TimeGMR(LETTER_K["gmr"]).fit(d, f).predict(frames[k], len(y)), y)])
+    mix, gmr = np.median(rows, axis=0)
+    assert mix == pytest.approx(1.368, abs=0.01) and gmr == pytest.approx(1.386, abs=0.01)
+    assert mix <= gmr, (mix, gmr)

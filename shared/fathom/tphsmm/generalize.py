@@ -10,9 +10,10 @@ per-step product (an oracle that knows the time index) and time-driven TP-GMR.
     own). N = 4, 6, 10 training demos; the test frames are new draws no demo had.
     Hyper-parameters were chosen on the tuning seeds (0-2); the figures are on REPORT_SEEDS.
 (b) ``letters``: leave-one-out on the 2Dletters sets (frames at each letter's first and last
-    point); C was the tuning letter, S is reported (C is listed too, marked). The TP-HSMM has
-    LETTER_STATES states there (chosen on C); the references keep the benchmark's 5
-    components, and time-driven GMR is run with LETTER_STATES components too ("gmr_k").
+    point); C was the tuning letter, S is reported (C is listed too, marked). Every method's
+    number of states or components (LETTER_K) was chosen by one rule on C: the lowest median
+    leave-one-out RMSE over K in LETTER_GRID (:func:`choose_letter_k` reruns it); time-driven
+    GMR with the benchmark's 5 components is kept beside it as "gmr_5".
 (c) ``valve``: leave-one-out on the recorded valve demos (models/valve_demos.npz).
 """
 
@@ -33,12 +34,17 @@ REPORT_SEEDS = (100, 101, 102, 103, 104)
 N_DEMOS = (4, 6, 10)
 N_TEST = 5  # held-out frame pairs per seed
 T = 200
-METHODS = ("tphsmm", "tphsmm_expected", "tphsmm_paper", "oracle", "gmr")
-# the letters' number of states, chosen on the tuning letter C (LOO RMSE of the expected
-# motion at K = 5, 10, 12, 16, 20: 1.70, 1.61, 1.60, 1.59, 1.58; a letter's curves need many
-# short states, a pose task's phases few)
-LETTER_STATES = 20
-REFERENCE_STATES = 5
+METHODS = ("tphsmm", "tphsmm_expected", "tphsmm_mix", "tphsmm_paper", "oracle", "gmr")
+# the letters: each method's K, chosen on the tuning letter C by the lowest median LOO RMSE over
+# LETTER_GRID (choose_letter_k; measured: see the README). A letter's curves need many short
+# states, a pose task's phases few (the synthetic and valve sets keep 5).
+LETTER_GRID = (5, 10, 15, 20, 25, 30)
+LETTER_K = {"tphsmm": 15, "tphsmm_expected": 30, "tphsmm_mix": 30, "tphsmm_mix_hsmm": 10, "tphsmm_mix_lqt": 20,
+            "tphsmm_paper": 10, "gmr": 30}
+LETTER_METHODS = ("tphsmm", "tphsmm_expected", "tphsmm_mix", "tphsmm_mix_hsmm", "tphsmm_mix_lqt", "tphsmm_paper",
+                  "oracle", "gmr", "gmr_5")
+LETTER_STATES = LETTER_K["tphsmm_mix"]  # the chosen TP-HSMM retrieval's K
+REFERENCE_STATES = 5  # the benchmark's GMR setting, kept as "gmr_5"
 
 
 # ---------------------------------------------------------------- (a) the synthetic pose task
@@ -120,7 +126,7 @@ def _errors(x: np.ndarray, y: np.ndarray) -> dict:
     return out
 
 
-def _fit_all(demos, frames, n_states: int, dt: float, reference_states: int | None = None):
+def _fit_all(demos, frames, n_states: int, dt: float):
     from fathom.tphsmm import TPHSMM
     from fathom.tphsmm.references import TimeGMR
 
@@ -130,9 +136,7 @@ def _fit_all(demos, frames, n_states: int, dt: float, reference_states: int | No
             "tphsmm": TPHSMM(n_states=n_states, dt=dt).fit(demos, frames),
             "tphsmm_paper": TPHSMM(n_states=n_states, dt=dt, method="paper").fit(demos, frames),
         }
-    models["gmr"] = TimeGMR(n_states=reference_states or n_states).fit(demos, frames)
-    if reference_states is not None and reference_states != n_states:
-        models["gmr_k"] = TimeGMR(n_states=n_states).fit(demos, frames)  # GMR with the TP-HSMM's K
+    models["gmr"] = TimeGMR(n_states=n_states).fit(demos, frames)
     return models
 
 
@@ -141,10 +145,39 @@ def _reproduce_all(models, demos, frames, x0, new_frames, n_steps: int) -> dict:
 
     out = {k: models[k].reproduce(new_frames, x0, n_steps=n_steps).x for k in ("tphsmm", "tphsmm_paper")}
     out["tphsmm_expected"] = models["tphsmm"].expected(new_frames, x0, n_steps=n_steps)[0]
+    out["tphsmm_mix"] = models["tphsmm"].retrieve(new_frames, n_steps)[0]
     out["oracle"] = per_step_product(demos, frames, new_frames)
-    for k in ("gmr", "gmr_k"):
-        if k in models:
-            out[k] = models[k].predict(new_frames, n_steps)
+    out["gmr"] = models["gmr"].predict(new_frames, n_steps)
+    return out
+
+
+def _letter_reproductions(demos, frames, x0, new_frames, n_steps: int, ks: dict, dt: float) -> dict:
+    """Every letter method at its own K (``ks``: method -> K; "gmr_5" is GMR with 5)."""
+    from fathom.tphsmm import TPHSMM
+    from fathom.tphsmm.references import TimeGMR, per_step_product
+
+    fitted: dict = {}
+
+    def tphsmm(K, method="em"):
+        if (K, method) not in fitted:
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")
+                fitted[K, method] = TPHSMM(n_states=K, dt=dt, method=method).fit(demos, frames)
+        return fitted[K, method]
+
+    runs = {
+        "tphsmm": lambda K: tphsmm(K).reproduce(new_frames, x0, n_steps=n_steps).x,
+        "tphsmm_expected": lambda K: tphsmm(K).expected(new_frames, x0, n_steps=n_steps)[0],
+        "tphsmm_mix": lambda K: tphsmm(K).retrieve(new_frames, n_steps)[0],
+        "tphsmm_mix_hsmm": lambda K: tphsmm(K).retrieve(new_frames, n_steps, source="durations")[0],
+        "tphsmm_mix_lqt": lambda K: tphsmm(K).retrieve(new_frames, n_steps, x0=x0)[0],
+        "tphsmm_paper": lambda K: tphsmm(K, "paper").reproduce(new_frames, x0, n_steps=n_steps).x,
+        "gmr": lambda K: TimeGMR(n_states=K).fit(demos, frames).predict(new_frames, n_steps),
+    }
+    out = {}
+    for name, K in ks.items():
+        out[name] = runs["gmr" if name == "gmr_5" else name](K)
+    out["oracle"] = per_step_product(demos, frames, new_frames)
     return out
 
 
@@ -195,25 +228,32 @@ def data_dir() -> Path:
     return Path(env) if env else project_root().parent / "shared" / "data"
 
 
-def _leave_one_out(demos, frames, n_states: int, dt: float, keep: list | None = None,
-                   reference_states: int | None = None) -> dict:
+def _leave_one_out(demos, frames, n_states: int, dt: float, keep: list | None = None, ks: dict | None = None) -> dict:
+    """Median errors with each demo held out in turn; ``ks``: the letters' per-method K."""
     rows = []
     for k in range(len(demos)):
         tr = [i for i in range(len(demos)) if i != k]
         d, f = [demos[i] for i in tr], [frames[i] for i in tr]
-        models = _fit_all(d, f, n_states, dt, reference_states)
-        plans = _reproduce_all(models, d, f, demos[k][0], frames[k], len(demos[k]))
+        if ks is None:
+            plans = _reproduce_all(_fit_all(d, f, n_states, dt), d, f, demos[k][0], frames[k], len(demos[k]))
+        else:
+            plans = _letter_reproductions(d, f, demos[k][0], frames[k], len(demos[k]), ks, dt)
         rows.append({m: _errors(plans[m], demos[k]) for m in plans})
         if keep is not None and len(keep) < 3:
             keep.append((demos[k], plans))
     return {"n_demos": len(demos), **_summary(rows)}
 
 
-def letters(n_states: int = LETTER_STATES, keep: dict | None = None, only: str | None = None,
-            reference_states: int = REFERENCE_STATES) -> dict:
+def _letter(name: str):
+    pos = np.load(data_dir() / f"2Dletters_{name}.npz", allow_pickle=False)["pos"]
+    demos = [pos[m] for m in range(len(pos))]
+    return demos, [[Frame(np.eye(2), x[0]), Frame(np.eye(2), x[-1])] for x in demos]
+
+
+def letters(ks: dict | None = None, keep: dict | None = None, only: str | None = None) -> dict:
+    ks = {**LETTER_K, "gmr_5": REFERENCE_STATES} if ks is None else ks
     folder = data_dir()
-    out = {"data_dir": str(folder), "tuning_letter": "C", "reported_letter": "S", "n_states": n_states,
-           "reference_states": reference_states}
+    out = {"data_dir": str(folder), "tuning_letter": "C", "reported_letter": "S", "k": dict(ks)}
     files = sorted(folder.glob("2Dletters_*.npz")) if folder.is_dir() else []
     if not files:
         return {**out, "skipped": f"no 2Dletters_*.npz in {folder} (set FATHOM_SHARED_DATA)"}
@@ -221,12 +261,24 @@ def letters(n_states: int = LETTER_STATES, keep: dict | None = None, only: str |
         name = path.stem.split("_", 1)[1]
         if only is not None and name != only:
             continue
-        pos = np.load(path, allow_pickle=False)["pos"]
-        demos = [pos[m] for m in range(len(pos))]
-        frames = [[Frame(np.eye(2), x[0]), Frame(np.eye(2), x[-1])] for x in demos]
+        demos, frames = _letter(name)
         k = keep.setdefault(name, []) if keep is not None else None
-        out[name] = _leave_one_out(demos, frames, n_states, 0.01, k, reference_states)
+        out[name] = _leave_one_out(demos, frames, 0, 0.01, k, ks)
     return out
+
+
+def choose_letter_k(grid=LETTER_GRID, letter: str = "C") -> dict:
+    """The rule LETTER_K came from, on the tuning letter only: for each method, the K in
+    ``grid`` with the lowest median leave-one-out RMSE. Returns {"k": method -> K,
+    "rmse": method -> {K: RMSE}} (minutes of CPU: not part of the benchmark run)."""
+    demos, frames = _letter(letter)
+    names = [m for m in LETTER_K]
+    table = {m: {} for m in names}
+    for K in grid:
+        r = _leave_one_out(demos, frames, 0, 0.01, None, {m: K for m in names})
+        for m in names:
+            table[m][K] = r[m]["rmse"]
+    return {"k": {m: min(grid, key=lambda K: (table[m][K], K)) for m in names}, "rmse": table}
 
 
 def valve(n_states: int = 5, keep: list | None = None) -> dict:
@@ -238,6 +290,10 @@ def valve(n_states: int = 5, keep: list | None = None) -> dict:
 
 
 # ---------------------------------------------------------------- plots and the command
+NAMES = {"tphsmm": "TP-HSMM (EM) plan", "tphsmm_expected": "TP-HSMM expected over timings",
+         "tphsmm_mix": "TP-HSMM mixture over timings", "tphsmm_mix_hsmm": "TP-HSMM mixture over forward variable",
+         "tphsmm_mix_lqt": "TP-HSMM mixture over timings, LQT-tracked", "tphsmm_paper": "TP-HSMM (paper)",
+         "oracle": "per-step product (oracle)", "gmr": "time-driven TP-GMR", "gmr_5": "time-driven TP-GMR, 5 components"}
 def plots(kept: dict, out: Path) -> list[str]:
     import matplotlib
 
@@ -245,10 +301,7 @@ def plots(kept: dict, out: Path) -> list[str]:
     import matplotlib.pyplot as plt
 
     out.mkdir(parents=True, exist_ok=True)
-    style = {"tphsmm": ("C0", "-", "TP-HSMM (EM)"), "tphsmm_expected": ("C4", "-", "TP-HSMM expected over timings"),
-             "tphsmm_paper": ("C1", "--", "TP-HSMM (paper)"),
-             "oracle": ("C2", ":", "per-step product (oracle)"), "gmr": ("C3", "-.", "time-driven TP-GMR"),
-             "gmr_k": ("C5", "-.", "time-driven TP-GMR (same K)")}
+    style = {m: (f"C{i}", ls, NAMES[m]) for i, (m, ls) in enumerate(zip(LETTER_METHODS, ["-", "-", "-", "--", "--", "--", ":", "-.", "-."]))}
     written = []
     for name, cases in kept.items():
         if not cases:
@@ -299,8 +352,7 @@ def bench_generalize(quick: bool = False, out: Path | None = None, progress=None
 
 def report_lines(r: dict) -> list[str]:
     """The ``fathom eval`` report's section: median errors beside the two references."""
-    names = {"tphsmm": "TP-HSMM (EM)", "tphsmm_expected": "TP-HSMM expected over timings", "tphsmm_paper": "TP-HSMM (paper)",
-             "oracle": "per-step product (oracle)", "gmr": "time-driven TP-GMR", "gmr_k": "time-driven TP-GMR, same K"}
+    names = NAMES
     syn = r["synthetic"]
     lines = ["## 9. Generalization of the learning core (fathom bench generalize)", "",
              f"(a) Synthetic pose task, held-out frames, median over seeds {syn['seeds']} "
@@ -313,14 +365,16 @@ def report_lines(r: dict) -> list[str]:
         cells = [f"{held[m]['rmse']:.3f} / {held[m]['final']:.3f} / {held[m]['rot_rmse']:.3f}" for m in METHODS]
         lines.append(f"| {key[1:]} | {' | '.join(cells)} | {v['train']['tphsmm']['rmse']:.3f} | {'yes' if v['same_chain_all_seeds'] else 'no'} |")
     let = r["letters"]
-    lines += ["", f"(b) 2Dletters, leave-one-out, median RMSE (data units; C was the tuning letter; TP-HSMM "
-              f"K = {let.get('n_states')}, references {let.get('reference_states')} components unless 'same K'):", ""]
+    lines += ["", "(b) 2Dletters, leave-one-out, median RMSE (data units; C was the tuning letter; each method's K, "
+              "chosen on C by the lowest LOO RMSE, in brackets):", ""]
     if "skipped" in let:
         lines.append(f"skipped: {let['skipped']}")
     else:
-        cols = METHODS + ("gmr_k",)
-        lines += ["| letter | " + " | ".join(names[m] for m in cols) + " |", "|---|" + "---:|" * len(cols)]
-        for name in sorted(k for k in let if isinstance(let[k], dict)):
+        cols = LETTER_METHODS
+        ks = let.get("k", {})
+        lines += ["| letter | " + " | ".join(names[m] + (f" [{ks[m]}]" if m in ks else "") for m in cols) + " |",
+                  "|---|" + "---:|" * len(cols)]
+        for name in sorted(k for k in let if isinstance(let[k], dict) and k != "k"):
             lines.append(f"| {name}{' (tuning)' if name == let['tuning_letter'] else ''} | "
                          + " | ".join(f"{let[name][m]['rmse']:.3f}" if m in let[name] else "-" for m in cols) + " |")
     v = r["valve"]
