@@ -301,7 +301,8 @@ def plots(kept: dict, out: Path) -> list[str]:
     import matplotlib.pyplot as plt
 
     out.mkdir(parents=True, exist_ok=True)
-    style = {m: (f"C{i}", ls, NAMES[m]) for i, (m, ls) in enumerate(zip(LETTER_METHODS, ["-", "-", "-", "--", "--", "--", ":", "-.", "-."]))}
+    colors = ["C0", "C1", "C2", "C3", "C4", "C5", "C6", "C9", "C8"]  # C7 (grey) is the held-out demo's
+    style = {m: (c, ls, NAMES[m]) for m, c, ls in zip(LETTER_METHODS, colors, ["-", "-", "-", "--", "--", "--", ":", "-.", "-."])}
     written = []
     for name, cases in kept.items():
         if not cases:
