@@ -10,7 +10,10 @@ per-step product (an oracle that knows the time index) and time-driven TP-GMR.
     own). N = 4, 6, 10 training demos; the test frames are new draws no demo had.
     Hyper-parameters were chosen on the tuning seeds (0-2); the figures are on REPORT_SEEDS.
 (b) ``letters``: leave-one-out on the 2Dletters sets (frames at each letter's first and last
-    point); C was the tuning letter, S is reported (C is listed too, marked).
+    point); C was the tuning letter, S is reported (C is listed too, marked). Every method's
+    number of states or components (LETTER_K) was chosen by one rule on C: the lowest median
+    leave-one-out RMSE over K in LETTER_GRID (:func:`choose_letter_k` reruns it); time-driven
+    GMR with the benchmark's 5 components is kept beside it as "gmr_5".
 (c) ``valve``: leave-one-out on the recorded valve demos (models/valve_demos.npz).
 """
 
@@ -31,7 +34,17 @@ REPORT_SEEDS = (100, 101, 102, 103, 104)
 N_DEMOS = (4, 6, 10)
 N_TEST = 5  # held-out frame pairs per seed
 T = 200
-METHODS = ("tphsmm", "tphsmm_paper", "oracle", "gmr")
+METHODS = ("tphsmm", "tphsmm_expected", "tphsmm_mix", "tphsmm_paper", "oracle", "gmr")
+# the letters: each method's K, chosen on the tuning letter C by the lowest median LOO RMSE over
+# LETTER_GRID (choose_letter_k; measured: see the README). A letter's curves need many short
+# states, a pose task's phases few (the synthetic and valve sets keep 5).
+LETTER_GRID = (5, 10, 15, 20, 25, 30)
+LETTER_K = {"tphsmm": 15, "tphsmm_expected": 30, "tphsmm_mix": 30, "tphsmm_mix_hsmm": 10, "tphsmm_mix_lqt": 20,
+            "tphsmm_paper": 10, "gmr": 30}
+LETTER_METHODS = ("tphsmm", "tphsmm_expected", "tphsmm_mix", "tphsmm_mix_hsmm", "tphsmm_mix_lqt", "tphsmm_paper",
+                  "oracle", "gmr", "gmr_5")
+LETTER_STATES = LETTER_K["tphsmm_mix"]  # the chosen TP-HSMM retrieval's K
+REFERENCE_STATES = 5  # the benchmark's GMR setting, kept as "gmr_5"
 
 
 # ---------------------------------------------------------------- (a) the synthetic pose task
@@ -131,15 +144,47 @@ def _reproduce_all(models, demos, frames, x0, new_frames, n_steps: int) -> dict:
     from fathom.tphsmm.references import per_step_product
 
     out = {k: models[k].reproduce(new_frames, x0, n_steps=n_steps).x for k in ("tphsmm", "tphsmm_paper")}
+    out["tphsmm_expected"] = models["tphsmm"].expected(new_frames, x0, n_steps=n_steps)[0]
+    out["tphsmm_mix"] = models["tphsmm"].retrieve(new_frames, n_steps)[0]
     out["oracle"] = per_step_product(demos, frames, new_frames)
     out["gmr"] = models["gmr"].predict(new_frames, n_steps)
+    return out
+
+
+def _letter_reproductions(demos, frames, x0, new_frames, n_steps: int, ks: dict, dt: float) -> dict:
+    """Every letter method at its own K (``ks``: method -> K; "gmr_5" is GMR with 5)."""
+    from fathom.tphsmm import TPHSMM
+    from fathom.tphsmm.references import TimeGMR, per_step_product
+
+    fitted: dict = {}
+
+    def tphsmm(K, method="em"):
+        if (K, method) not in fitted:
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")
+                fitted[K, method] = TPHSMM(n_states=K, dt=dt, method=method).fit(demos, frames)
+        return fitted[K, method]
+
+    runs = {
+        "tphsmm": lambda K: tphsmm(K).reproduce(new_frames, x0, n_steps=n_steps).x,
+        "tphsmm_expected": lambda K: tphsmm(K).expected(new_frames, x0, n_steps=n_steps)[0],
+        "tphsmm_mix": lambda K: tphsmm(K).retrieve(new_frames, n_steps)[0],
+        "tphsmm_mix_hsmm": lambda K: tphsmm(K).retrieve(new_frames, n_steps, source="durations")[0],
+        "tphsmm_mix_lqt": lambda K: tphsmm(K).retrieve(new_frames, n_steps, x0=x0)[0],
+        "tphsmm_paper": lambda K: tphsmm(K, "paper").reproduce(new_frames, x0, n_steps=n_steps).x,
+        "gmr": lambda K: TimeGMR(n_states=K).fit(demos, frames).predict(new_frames, n_steps),
+    }
+    out = {}
+    for name, K in ks.items():
+        out[name] = runs["gmr" if name == "gmr_5" else name](K)
+    out["oracle"] = per_step_product(demos, frames, new_frames)
     return out
 
 
 def _summary(rows: list[dict]) -> dict:
     """Median over the rows of each method's metrics."""
     out = {}
-    for m in METHODS:
+    for m in rows[0]:
         keys = rows[0][m].keys()
         out[m] = {k: float(np.median([r[m][k] for r in rows])) for k in keys}
     return out
@@ -157,14 +202,14 @@ def synthetic(seeds=REPORT_SEEDS, n_demos=N_DEMOS, n_states: int = 5, keep: list
             seed_rows = []
             for y, fs in zip(tests, test_frames):
                 plans = _reproduce_all(models, demos, frames, y[0], fs, len(y))
-                seed_rows.append({m: _errors(plans[m], y) for m in METHODS})
+                seed_rows.append({m: _errors(plans[m], y) for m in plans})
                 if keep is not None and N == n_demos[len(n_demos) // 2] and seed == seeds[0] and len(keep) < 3:
                     keep.append((y, plans))
             held.append(_summary(seed_rows))
             tr = []
             for y, fs in zip(demos, frames):
                 plans = _reproduce_all(models, demos, frames, y[0], fs, len(y))
-                tr.append({m: _errors(plans[m], y) for m in METHODS})
+                tr.append({m: _errors(plans[m], y) for m in plans})
             train.append(_summary(tr))
         results[f"N{N}"] = {"held_out": _summary(held), "train": _summary(train), "same_chain_all_seeds": bool(all(chains))}
     return {"seeds": list(seeds), "n_test_per_seed": N_TEST, "n_states": n_states, "by_n": results}
@@ -183,22 +228,32 @@ def data_dir() -> Path:
     return Path(env) if env else project_root().parent / "shared" / "data"
 
 
-def _leave_one_out(demos, frames, n_states: int, dt: float, keep: list | None = None) -> dict:
+def _leave_one_out(demos, frames, n_states: int, dt: float, keep: list | None = None, ks: dict | None = None) -> dict:
+    """Median errors with each demo held out in turn; ``ks``: the letters' per-method K."""
     rows = []
     for k in range(len(demos)):
         tr = [i for i in range(len(demos)) if i != k]
         d, f = [demos[i] for i in tr], [frames[i] for i in tr]
-        models = _fit_all(d, f, n_states, dt)
-        plans = _reproduce_all(models, d, f, demos[k][0], frames[k], len(demos[k]))
-        rows.append({m: _errors(plans[m], demos[k]) for m in METHODS})
+        if ks is None:
+            plans = _reproduce_all(_fit_all(d, f, n_states, dt), d, f, demos[k][0], frames[k], len(demos[k]))
+        else:
+            plans = _letter_reproductions(d, f, demos[k][0], frames[k], len(demos[k]), ks, dt)
+        rows.append({m: _errors(plans[m], demos[k]) for m in plans})
         if keep is not None and len(keep) < 3:
             keep.append((demos[k], plans))
     return {"n_demos": len(demos), **_summary(rows)}
 
 
-def letters(n_states: int = 5, keep: dict | None = None, only: str | None = None) -> dict:
+def _letter(name: str):
+    pos = np.load(data_dir() / f"2Dletters_{name}.npz", allow_pickle=False)["pos"]
+    demos = [pos[m] for m in range(len(pos))]
+    return demos, [[Frame(np.eye(2), x[0]), Frame(np.eye(2), x[-1])] for x in demos]
+
+
+def letters(ks: dict | None = None, keep: dict | None = None, only: str | None = None) -> dict:
+    ks = {**LETTER_K, "gmr_5": REFERENCE_STATES} if ks is None else ks
     folder = data_dir()
-    out = {"data_dir": str(folder), "tuning_letter": "C", "reported_letter": "S"}
+    out = {"data_dir": str(folder), "tuning_letter": "C", "reported_letter": "S", "k": dict(ks)}
     files = sorted(folder.glob("2Dletters_*.npz")) if folder.is_dir() else []
     if not files:
         return {**out, "skipped": f"no 2Dletters_*.npz in {folder} (set FATHOM_SHARED_DATA)"}
@@ -206,12 +261,24 @@ def letters(n_states: int = 5, keep: dict | None = None, only: str | None = None
         name = path.stem.split("_", 1)[1]
         if only is not None and name != only:
             continue
-        pos = np.load(path, allow_pickle=False)["pos"]
-        demos = [pos[m] for m in range(len(pos))]
-        frames = [[Frame(np.eye(2), x[0]), Frame(np.eye(2), x[-1])] for x in demos]
+        demos, frames = _letter(name)
         k = keep.setdefault(name, []) if keep is not None else None
-        out[name] = _leave_one_out(demos, frames, n_states, 0.01, k)
+        out[name] = _leave_one_out(demos, frames, 0, 0.01, k, ks)
     return out
+
+
+def choose_letter_k(grid=LETTER_GRID, letter: str = "C") -> dict:
+    """The rule LETTER_K came from, on the tuning letter only: for each method, the K in
+    ``grid`` with the lowest median leave-one-out RMSE. Returns {"k": method -> K,
+    "rmse": method -> {K: RMSE}} (minutes of CPU: not part of the benchmark run)."""
+    demos, frames = _letter(letter)
+    names = [m for m in LETTER_K]
+    table = {m: {} for m in names}
+    for K in grid:
+        r = _leave_one_out(demos, frames, 0, 0.01, None, {m: K for m in names})
+        for m in names:
+            table[m][K] = r[m]["rmse"]
+    return {"k": {m: min(grid, key=lambda K: (table[m][K], K)) for m in names}, "rmse": table}
 
 
 def valve(n_states: int = 5, keep: list | None = None) -> dict:
@@ -223,6 +290,10 @@ def valve(n_states: int = 5, keep: list | None = None) -> dict:
 
 
 # ---------------------------------------------------------------- plots and the command
+NAMES = {"tphsmm": "TP-HSMM (EM) plan", "tphsmm_expected": "TP-HSMM expected over timings",
+         "tphsmm_mix": "TP-HSMM mixture over timings", "tphsmm_mix_hsmm": "TP-HSMM mixture over forward variable",
+         "tphsmm_mix_lqt": "TP-HSMM mixture over timings, LQT-tracked", "tphsmm_paper": "TP-HSMM (paper)",
+         "oracle": "per-step product (oracle)", "gmr": "time-driven TP-GMR", "gmr_5": "time-driven TP-GMR, 5 components"}
 def plots(kept: dict, out: Path) -> list[str]:
     import matplotlib
 
@@ -230,8 +301,8 @@ def plots(kept: dict, out: Path) -> list[str]:
     import matplotlib.pyplot as plt
 
     out.mkdir(parents=True, exist_ok=True)
-    style = {"tphsmm": ("C0", "-", "TP-HSMM (EM)"), "tphsmm_paper": ("C1", "--", "TP-HSMM (paper)"),
-             "oracle": ("C2", ":", "per-step product (oracle)"), "gmr": ("C3", "-.", "time-driven TP-GMR")}
+    colors = ["C0", "C1", "C2", "C3", "C4", "C5", "C6", "C9", "C8"]  # C7 (grey) is the held-out demo's
+    style = {m: (c, ls, NAMES[m]) for m, c, ls in zip(LETTER_METHODS, colors, ["-", "-", "-", "--", "--", "--", ":", "-.", "-."])}
     written = []
     for name, cases in kept.items():
         if not cases:
@@ -282,8 +353,7 @@ def bench_generalize(quick: bool = False, out: Path | None = None, progress=None
 
 def report_lines(r: dict) -> list[str]:
     """The ``fathom eval`` report's section: median errors beside the two references."""
-    names = {"tphsmm": "TP-HSMM (EM)", "tphsmm_paper": "TP-HSMM (paper)", "oracle": "per-step product (oracle)",
-             "gmr": "time-driven TP-GMR"}
+    names = NAMES
     syn = r["synthetic"]
     lines = ["## 9. Generalization of the learning core (fathom bench generalize)", "",
              f"(a) Synthetic pose task, held-out frames, median over seeds {syn['seeds']} "
@@ -295,15 +365,19 @@ def report_lines(r: dict) -> list[str]:
         held = v["held_out"]
         cells = [f"{held[m]['rmse']:.3f} / {held[m]['final']:.3f} / {held[m]['rot_rmse']:.3f}" for m in METHODS]
         lines.append(f"| {key[1:]} | {' | '.join(cells)} | {v['train']['tphsmm']['rmse']:.3f} | {'yes' if v['same_chain_all_seeds'] else 'no'} |")
-    lines += ["", "(b) 2Dletters, leave-one-out, median RMSE (data units; C was the tuning letter):", ""]
     let = r["letters"]
+    lines += ["", "(b) 2Dletters, leave-one-out, median RMSE (data units; C was the tuning letter; each method's K, "
+              "chosen on C by the lowest LOO RMSE, in brackets):", ""]
     if "skipped" in let:
         lines.append(f"skipped: {let['skipped']}")
     else:
-        lines += ["| letter | " + " | ".join(names[m] for m in METHODS) + " |", "|---|" + "---:|" * len(METHODS)]
-        for name in sorted(k for k in let if isinstance(let[k], dict)):
+        cols = LETTER_METHODS
+        ks = let.get("k", {})
+        lines += ["| letter | " + " | ".join(names[m] + (f" [{ks[m]}]" if m in ks else "") for m in cols) + " |",
+                  "|---|" + "---:|" * len(cols)]
+        for name in sorted(k for k in let if isinstance(let[k], dict) and k != "k"):
             lines.append(f"| {name}{' (tuning)' if name == let['tuning_letter'] else ''} | "
-                         + " | ".join(f"{let[name][m]['rmse']:.3f}" for m in METHODS) + " |")
+                         + " | ".join(f"{let[name][m]['rmse']:.3f}" if m in let[name] else "-" for m in cols) + " |")
     v = r["valve"]
     lines += ["", f"(c) Valve demos, leave-one-out ({v['n_demos']} demos), position RMSE / final (m) / orientation RMSE (rad):", "",
               "| " + " | ".join(names[m] for m in METHODS) + " |", "|" + "---:|" * len(METHODS),
