@@ -10,10 +10,12 @@
 # loop falls back to nice -10 (see docs/compose.md).
 services:
   arm:
-    # microseconds per second the arm's FIFO threads may run: the loop (~5 % of a core now that
-    # it publishes nothing itself) and, one priority below it, the publisher, target reader and
-    # Zenoh's threads; far above what they use, so the budget never throttles them
-    cpu_rt_runtime: 400000
+    # microseconds per second the arm's FIFO threads may run: the loop and, one priority below
+    # it, the publisher, the target reader, the recording and Zenoh's threads. The whole arm
+    # process uses ~40 % of a core with its recording on; a budget it could reach would throttle
+    # the loop with the rest, so it gets most of the daemon's (the camera renders in a process of
+    # its own at normal priority, outside the budget)
+    cpu_rt_runtime: 800000
     cpu_rt_period: 1000000
     # the service runs as the unprivileged user fathom (docker/scenario_exec.py), which keeps
     # CAP_SYS_NICE (compose.yaml's cap_add) as its one ambient capability, so the loop may ask
