@@ -46,6 +46,11 @@ from .wire_convert import frames_to_wire, state_to_wire, target_from_wire
 log = logging.getLogger("fathom.arm")
 
 
+# The arm receives targets only (a few kB): Zenoh reassembles nothing larger for it, so a big
+# message on its key is dropped in Rust, fragment by fragment, and never reaches Python.
+RX_MAX_MESSAGE_BYTES = 64 * 1024
+
+
 def _every(rate_hz: float, dt: float) -> int:
     """Steps between publications for a rate (0 rate: never)."""
     return 0 if rate_hz <= 0 else max(1, int(round(1.0 / (rate_hz * dt))))
@@ -62,7 +67,8 @@ class ArmService:
         self.core = ArmCore(ArmConfig(**{k: v for k, v in settings.model_dump().items() if k in core_fields}))
         self._own_session = session is None
         self.session = session if session is not None else open_session(
-            connect=[settings.router], retry_s=settings.connect_wait_s, stop=stop, announce=log.info)
+            connect=[settings.router], retry_s=settings.connect_wait_s, stop=stop, announce=log.info,
+            max_message_bytes=RX_MAX_MESSAGE_BYTES)
         self._sub, self._inbox = subscribe(self.session, keys.ARM_TARGET)
         self._latest_lock = threading.Lock()
         self._latest = None  # the newest valid target, left by the reader thread

@@ -26,12 +26,14 @@ def test_unauthenticated_flood_does_not_displace_the_operator_stream(tmp_path):
 
 
 def test_ten_megabyte_messages_do_not_reach_the_loop(tmp_path):
-    """Refused by length before any copy (in Zenoh's reassembly or the arm's callback): none is
-    decoded or verified, and the arm's session stays up: genuine targets after them are taken.
-    (Loop lateness with and without them is a timing figure: ``fathom bench security``.)"""
-    f = attack.oversized_targets(tmp_path, n=6, duration_s=5.0, genuine_after=50)
+    """Dropped in Zenoh's reassembly (the arm's session bounds a message at 64 kB, shared memory
+    off): not one reaches the arm's Python callback, none is decoded or verified, and the arm's
+    session stays up: genuine targets after them are taken. (Loop lateness with and without
+    them is a timing figure: ``fathom bench security``.)"""
+    f = attack.oversized_targets(tmp_path, n=12, duration_s=5.0, genuine_after=50)
     seen = f["attack_targets_seen"]
-    assert f["attack_steps"] == 5000
+    assert f["attack_steps"] == 5000 and f["keys"] == 7  # the target key and the first six others
+    assert seen["targets_oversize"] == 0  # never handed to Python
     assert seen["targets_rejected"] == seen["targets_unauthenticated"] == 0
     assert seen["targets"] == 50  # the genuine ones after the attack
 

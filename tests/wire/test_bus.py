@@ -44,6 +44,26 @@ def test_two_islands_stay_apart_one_island_talks():
     assert a1.is_closed() and b1.is_closed()
 
 
+def test_a_session_bound_drops_big_messages_before_python_sees_them():
+    """A session's ``max_message_bytes`` is enforced in Zenoh's reassembly, also between processes
+    of one host (shared memory, which would skip it, is off): the callback never runs for them."""
+    import os
+
+    ep = free_endpoint()
+    sizes = []
+    with open_session(listen=ep, mode="router"):
+        with open_session(ep, max_message_bytes=64 * 1024) as small, open_session(ep) as big, open_session(ep) as pub:
+            small.declare_subscriber("t/x", lambda s: sizes.append(len(s.payload)))
+            _, everything = subscribe(big, "t/x", max_bytes=1 << 30)
+            time.sleep(0.3)
+            for n in (1000, 100_000, 3_000_000, 1000):
+                pub.put("t/x", os.urandom(n))
+                time.sleep(0.1)
+            got = [len(everything.get(timeout=3.0).payload) for _ in range(4)]
+    assert got == [1000, 100_000, 3_000_000, 1000]  # the default bound lets them all through
+    assert sizes == [1000, 1000]
+
+
 def test_inbox_is_bounded():
     inbox = Inbox(maxsize=2)
     for i in range(5):

@@ -48,13 +48,19 @@ def session_config(
     credentials: str | Path | None = None,
     user: str | None = None,
     island: str | None = None,
+    max_message_bytes: int | None = None,
 ) -> zenoh.Config:
     """A Zenoh config with scouting off and only the given endpoints.
 
     ``credentials`` (default env ``FATHOM_ZENOH_CREDENTIALS``), the deployment's dictionary of
     users (:mod:`fathom.bus.access`): a router admits only those users (and, given its
     ``island``, applies that island's access control); a client logs in as ``user`` (default
-    env ``FATHOM_ZENOH_USER``). Without credentials nothing is authenticated (tests, dev)."""
+    env ``FATHOM_ZENOH_USER``). Without credentials nothing is authenticated (tests, dev).
+
+    ``max_message_bytes`` bounds a reassembled message in Zenoh itself (default: just above the
+    largest key bound): a session that only receives small messages (the arm: targets) sets it
+    low, so a big message is dropped in Rust fragment by fragment and its Python callback never
+    runs for it."""
     connect = [connect] if isinstance(connect, str) else list(connect or [])
     listen = [listen] if isinstance(listen, str) else list(listen or [])
     if mode == "client" and not connect:
@@ -78,7 +84,13 @@ def session_config(
     # Nothing on any key is larger than its bound (fathom.wire.keys.MAX_BYTES): Zenoh's
     # reassembly bound just above the largest (the default is 1 GiB). Measured, some larger
     # messages still reach the callbacks, which refuse them by length (fathom.bus.subscribe).
-    cfg.insert_json5("transport/link/rx/max_message_size", json.dumps(MAX_MESSAGE_BYTES))
+    cfg.insert_json5("transport/link/rx/max_message_size", json.dumps(MAX_MESSAGE_BYTES if max_message_bytes is None
+                                                                        else int(max_message_bytes)))
+    # Shared memory off: between processes of one host Zenoh otherwise hands a large payload
+    # over as a shared-memory buffer, which skips reassembly and so the bound above (measured:
+    # a 10 MB put reached a subscriber whose bound was 64 kB; with shared memory off, none did).
+    # Nothing here is large enough to need it, and compose's containers share no memory anyway.
+    cfg.insert_json5("transport/shared_memory/enabled", "false")
     credentials = credentials or os.environ.get(access.ENV_CREDENTIALS) or None
     if credentials is not None:
         if mode == "router":

@@ -4,8 +4,8 @@
 - :func:`forged_targets`: forged, tampered, unsigned and replayed ``ArmTarget`` messages at a
   real arm process, also replayed into a restarted arm; counts what it accepted and how far
   the tool moved.
-- :func:`oversized_targets`: 10 MB messages on the arm's target key, against a baseline run:
-  the 1 kHz loop's worst lateness and skipped ticks.
+- :func:`oversized_targets`: 10 MB messages on every key (the arm's target key every other one),
+  against a baseline run: the 1 kHz loop's worst lateness and skipped ticks.
 - :func:`flood_link`: a flood of unauthenticated traffic at ``factor`` x the uplink's capacity
   on the operator's key while the real operator stream runs: what share of it is delivered.
 - :func:`rogue_router`: a router-mode session connected to both islands' routers, with and
@@ -195,13 +195,23 @@ def forged_targets(work: Path, n: int = 10_000, seed: int = 0, progress=None) ->
     return out
 
 
-def oversized_targets(work: Path, n: int = 10, size: int = 10 * 1024 * 1024, duration_s: float = 6.0, progress=None,
-                      genuine_after: int = 50) -> dict:
-    """The arm's loop lateness with ``n`` messages of ``size`` bytes on its target key (and on
-    its state key, which it publishes), against a run of the same length without them."""
+def every_key() -> list[str]:
+    """Every concrete key of the deployment (``fathom.wire.keys``; wildcards left out)."""
+    return sorted({v for k, v in vars(keys).items() if k.isupper() and isinstance(v, str) and v.startswith(keys.ROOT + "/")
+                   and "*" not in v})
+
+
+def oversized_targets(work: Path, n: int | None = None, size: int = 10 * 1024 * 1024, duration_s: float = 10.0,
+                      progress=None, genuine_after: int = 50) -> dict:
+    """The arm's loop lateness with ``n`` messages of ``size`` bytes, one after another on every
+    key of the deployment (:func:`every_key`, the arm's target key every other message; default
+    two rounds), against a run of the same length without them."""
     say = progress or (lambda m: None)
     work.mkdir(parents=True, exist_ok=True)
     key_file = write_key_file(work / "link.key")
+    others = [k for k in every_key() if k != keys.ARM_TARGET]
+    n = 4 * len(others) if n is None else n
+    plan = [keys.ARM_TARGET if i % 2 == 0 else others[(i // 2) % len(others)] for i in range(n)]
     out = {}
     with _Island(work, "offshore", None) as island, open_session(island.endpoint) as s:
         for phase in ("baseline", "attack"):
@@ -212,9 +222,9 @@ def oversized_targets(work: Path, n: int = 10, size: int = 10 * 1024 * 1024, dur
                 time.sleep(3.0)  # started and stepping
                 if phase == "attack":
                     big = os.urandom(size)
-                    for i in range(n):
-                        s.put(keys.ARM_TARGET if i % 2 == 0 else keys.ARM_FRAMES, big)
-                        time.sleep(0.1)
+                    for key in plan:
+                        s.put(key, big)
+                        time.sleep(0.05)
                     # and then genuine targets: the arm's session must still be up
                     signer = Signer(key_file.read_text().strip().encode())
                     _, states = subscribe(s, keys.ARM_STATE)
@@ -229,10 +239,11 @@ def oversized_targets(work: Path, n: int = 10, size: int = 10 * 1024 * 1024, dur
                 p.wait(duration_s + 60)
             st = _arm_stats(stats)
             out[f"{phase}_max_late_ms"] = round(st.get("max_late_ms", float("nan")), 2)
+            out[f"{phase}_late_steps"] = st.get("late_steps")
             out[f"{phase}_skipped"] = st.get("skipped")
             out[f"{phase}_steps"] = st.get("steps")
             out[f"{phase}_targets_seen"] = {k: st.get(k) for k in ("targets", "targets_rejected", "targets_unauthenticated", "targets_oversize")}
-    out["messages"], out["message_bytes"] = n, size
+    out["messages"], out["message_bytes"], out["keys"] = n, size, len(set(plan))
     return out
 
 
