@@ -33,6 +33,7 @@ ARM_LOOP = "fathom/arm/loop"  # the 1 kHz loop's timing (ArmLoopTiming, 1 Hz)
 
 # the link itself
 LINK_CONTROL = "fathom/link/control"  # queryable (cut, restore, set_profile, stats)
+LINK_CONTROL_REPLY = f"{LINK_CONTROL}/reply"  # what the link's control replies are signed as (never put)
 LINK_STATS = "fathom/link/stats"  # accounting, 1 Hz, published on both islands
 LINK_ALIVE = "fathom/link/alive"  # liveliness token on the offshore island
 LINK_HEARTBEAT = "fathom/link/heartbeat"  # base; per direction below
