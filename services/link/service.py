@@ -33,7 +33,7 @@ from pydantic import Field
 from fathom.bus import declare_token, open_session
 from fathom.bus.subscribe import sample_size
 from fathom.config import ServiceSettings, settings_config
-from fathom.services.link.control import ControlError, parse_request
+from fathom.services.link.control import parse_request, sign_reply
 from fathom.services.link.core import LinkCore, wait_time
 from fathom.services.link.profile import Profile, load_profile, parse_profile
 from fathom.telemetry import Telemetry
@@ -132,6 +132,7 @@ class LinkService:
         self._pending: dict[int, _PendingQuery] = {}
         self._qids = itertools.count(1)
         self._signer = Signer(key)
+        self._reply_signer = Signer(key)  # control replies (the worker thread only)
         # not_before: nothing sent before this link started can be replayed through it
         self._control_verifier = Verifier(key, not_before=wall())
         self._verifiers = {d: Verifier(key, not_before=wall()) for d in SOURCE}
@@ -481,18 +482,22 @@ class LinkService:
     # ---------------------------------------------------------------- control
 
     def _control(self, query: zenoh.Query) -> None:
+        """One control request: an authenticated one gets a signed reply bound to it (also a
+        refusal: ``ok`` false); an unauthenticated one an unsigned error reply."""
         try:
             payload = None if query.payload is None else query.payload.to_bytes()
+            att = None if query.attachment is None else query.attachment.to_bytes()
             if self.key is not None:
-                att = None if query.attachment is None else query.attachment.to_bytes()
                 cause = self._control_verifier.check(keys.LINK_CONTROL, payload or b"", att, self.wall())
                 if cause is not None:
-                    raise ControlError(f"request not authenticated ({cause})")
-            request = parse_request(payload, str(query.parameters))
-            reply = self._apply_control(request)
-            query.reply(keys.LINK_CONTROL, json.dumps(reply).encode())
-        except ValueError as exc:  # ControlError, ProfileError: the reply says what was wrong
-            query.reply_err(json.dumps({"ok": False, "error": str(exc)}).encode())
+                    query.reply_err(json.dumps({"ok": False, "error": f"request not authenticated ({cause})"}).encode())
+                    return
+            try:
+                reply = self._apply_control(parse_request(payload, str(query.parameters)))
+            except ValueError as exc:  # ControlError, ProfileError: the reply says what was wrong
+                reply = {"ok": False, "error": str(exc)}
+            body, tag = sign_reply(self._reply_signer, att, reply, self.wall())
+            query.reply(keys.LINK_CONTROL, body, attachment=tag)
         finally:
             query.drop()
 

@@ -187,6 +187,39 @@ def test_cut_and_restore_through_the_control_api(islands, tmp_path):
             assert stats["directions"]["uplink"]["keys"][keys.OPERATOR_STATE]["dropped"]["cut"]["messages"] == 21
 
 
+def test_control_replies_are_signed_and_bound_to_their_request(islands, tmp_path):
+    """A reply from anyone but the link (a rogue queryable answering first) is skipped, and the
+    link's own reply to one request does not verify as the answer to another."""
+    from fathom.services.link.control import verify_reply
+
+    with running_link(islands, tmp_path, {"name": "lab"}):
+        with open_session(islands.onshore) as on, open_session(islands.onshore) as rogue:
+            fake = rogue.declare_queryable(keys.LINK_CONTROL, lambda q: q.reply(keys.LINK_CONTROL, b'{"ok": true, "state": "up"}'))
+            time.sleep(0.3)
+            assert request_link(on, "cut", key=TEST_KEY)["state"] == "cut"  # the link's, the rogue's skipped
+            fake.undeclare()
+            with pytest.raises(ControlError, match="unknown control op"):  # a signed refusal
+                request_link(on, "explode", key=TEST_KEY)
+            # the link's signed reply, taken apart: valid for its own request only
+            payload = json.dumps({"op": "restore"}).encode()
+            att = Signer(TEST_KEY).sign(keys.LINK_CONTROL, payload, time.time())
+            reply = next(iter(on.get(keys.LINK_CONTROL, payload=payload, attachment=att, timeout=5.0))).ok
+            body, tag = reply.payload.to_bytes(), reply.attachment.to_bytes()
+            assert json.loads(body)["state"] == "up"
+            assert verify_reply(TEST_KEY, att, body, tag, time.time()) is None
+            other = Signer(TEST_KEY).sign(keys.LINK_CONTROL, payload, time.time())
+            assert verify_reply(TEST_KEY, other, body, tag, time.time()) == "bad_tag"
+            assert verify_reply(TEST_KEY, att, body.replace(b"up", b"cut"), tag, time.time()) == "bad_tag"
+            assert verify_reply(TEST_KEY, att, body, None, time.time()) == "malformed"
+    # an island where only the rogue answers: its reply is never taken for the link's
+    ep = free_endpoint()
+    with open_session(listen=ep, mode="router"), open_session(ep) as on, open_session(ep) as rogue:
+        rogue.declare_queryable(keys.LINK_CONTROL, lambda q: q.reply(keys.LINK_CONTROL, b'{"ok": true, "state": "up"}'))
+        time.sleep(0.3)
+        with pytest.raises(ControlError, match="not verified: malformed"):
+            request_link(on, "state", key=TEST_KEY, timeout_s=1.0)
+
+
 def test_queries_cross_with_the_shaped_delay_both_ways(islands, tmp_path):
     profile = {"name": "q", "uplink": {"latency_ms": 100}, "downlink": {"latency_ms": 200}}
     with running_link(islands, tmp_path, profile):
