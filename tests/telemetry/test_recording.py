@@ -191,6 +191,27 @@ def test_merge_joins_the_parts_on_one_timeline(tmp_path):
     assert merge_run(tmp_path / "empty") is None
 
 
+def test_a_long_recording_is_cut_into_parts_and_merges_whole(tmp_path):
+    """Each part is closed (its footer written, its chunk metadata freed) and the next opened;
+    the merge puts the parts back together: every sample, static styles from the first part."""
+    rid = str(uuid.uuid4())
+    tel = Telemetry(  # no flusher-driven cut here: next_part() by hand, between flushes
+        "arm", tmp_path / "rerun" / "arm.rrd", rid, start_time=0.0, flush_s=3600.0, part_s=0.0)
+    entities.style(tel, "arm/valve_angle", "valve angle (rad)", [200, 30, 30])
+    for part in range(3):
+        for k in range(10):
+            tel.scalar("arm/valve_angle", part + 0.1 * k, t=part * 1.0 + 0.1 * k)
+        tel.flush()
+        if part < 2:
+            tel.next_part()
+    tel.close()
+    assert [p.name for p in tel.parts] == ["arm.rrd", "arm-2.rrd", "arm-3.rrd"]
+    out = merge_run(tmp_path)
+    t, v = scalars(out, "arm/valve_angle")
+    assert len(v) == 30
+    np.testing.assert_allclose(np.sort(v), np.sort([p + 0.1 * k for p in range(3) for k in range(10)]))
+
+
 def test_merge_refuses_mixed_recordings(tmp_path):
     from fathom.telemetry import RecordingError
 

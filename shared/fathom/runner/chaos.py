@@ -14,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
-SERVICES = ("engine", "arm", "link", "router-offshore", "registry")
+SERVICES = ("engine", "arm", "link", "router-onshore", "router-offshore", "registry")
 
 
 def run_trials(services=SERVICES, n: int = 20, seed: int = 0, scenario: str = "mixed-geo",
@@ -44,11 +44,13 @@ def run_trials(services=SERVICES, n: int = 20, seed: int = 0, scenario: str = "m
     return trials
 
 
-def bench_chaos(n: int | None = None, progress=None) -> dict:
+def bench_chaos(n: int | None = None, progress=None, services=SERVICES, seed: int = 0) -> dict:
+    """``n`` kills (default 20) of each of ``services``; per service: tasks completed, restarts
+    recorded, the fastest tool speed while the arm held, and each failure's reason."""
     n = 20 if n is None else n
-    trials = run_trials(n=n, progress=progress)
+    trials = run_trials(services=services, n=n, seed=seed, progress=progress)
     out: dict = {}
-    for service in SERVICES:
+    for service in services:
         mine = [t for t in trials if t["service"] == service]
         ok = [t for t in mine if t["success"]]
         speeds = [t["hold_speed_max_m_s"] for t in mine if t["hold_speed_max_m_s"] is not None]

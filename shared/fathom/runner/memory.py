@@ -5,7 +5,8 @@ success angle set out of reach), so after the task the system runs on in its ste
 ``duration_s``: the operator streaming at 50 Hz, the link forwarding and shaping, the engine
 holding with the task done (where its unlocated samples used to pile up), the arm's 1 kHz
 loop, both routers and the registry. Each process's RSS is sampled every 10 s; the figure is
-its growth from the first sample after ``warmup_s`` to the last.
+its growth from the first sample after ``warmup_s`` to the last, and the least-squares slope
+of the samples after ``warmup_s`` scaled to 10 minutes (a shorter run's estimate).
 """
 
 from __future__ import annotations
@@ -15,6 +16,7 @@ import threading
 import time
 from pathlib import Path
 
+import numpy as np
 import psutil
 
 
@@ -66,5 +68,8 @@ def bench_memory(duration_s: float = 600.0, warmup_s: float = 60.0, progress=Non
         if len(steady) >= 2:
             out[f"{name}_growth_kB"] = round((steady[-1] - steady[0]) / 1024)
             out[f"{name}_rss_MB"] = round(steady[-1] / 2**20, 1)
+        if len(steady) >= 3:  # the least-squares slope: a shorter run's figure for 10 minutes
+            ts = np.array([t for t, _ in rows if t >= warmup_s])
+            out[f"{name}_slope_kB_per_10min"] = round(float(np.polyfit(ts, np.array(steady) / 1024, 1)[0]) * 600)
     out["duration_s"], out["warmup_s"] = duration_s, warmup_s
     return out

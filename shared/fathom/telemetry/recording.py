@@ -6,6 +6,11 @@ one duration timeline, ``run_time``: seconds since the run started, read from th
 wall clock (``time.time()``) against the run's start instant, so the files line up without
 any clock exchange between processes. Cores never see any of this: only shells log.
 
+A Rerun file sink keeps each chunk's metadata in memory until the file is closed (its footer),
+so a service's recording is cut into parts of ``part_s`` (default 30 s, env
+``FATHOM_TELEMETRY_PART_S``, 0: one part): measured on the arm shell, RSS grew 1.36 MB/min
+with one part and 0.48 MB/min with 20 s parts.
+
 ``rr.log`` costs ~0.1-0.2 ms per call here, too much for a 1 kHz loop. Scalars and poses are
 therefore appended to small per-entity buffers (a few µs) and sent as columns
 (``send_columns``) by a flusher thread every ``flush_s``; only rare things (text, model
@@ -27,6 +32,8 @@ TIMELINE = "run_time"
 ENV_RECORDING_ID = "FATHOM_RECORDING_ID"
 ENV_RUN_START = "FATHOM_RUN_START"
 ENV_SWITCH = "FATHOM_TELEMETRY"  # "0" / "off" / "false": telemetry off whatever else is set
+ENV_PART_S = "FATHOM_TELEMETRY_PART_S"  # seconds per part file (0: one part per process)
+PART_S = 30.0
 START_FILE = "run_start"  # in <run_dir>/rerun/: the run's start instant when no env gives it
 
 
@@ -91,7 +98,7 @@ class Telemetry(NullTelemetry):
     enabled = True
 
     def __init__(self, service: str, path: Path, recording_id: str, start_time: float,
-                 flush_s: float = 2.0, wall=time.time):
+                 flush_s: float = 2.0, wall=time.time, part_s: float | None = None):
         import rerun as rr
 
         self._rr = rr
@@ -101,9 +108,13 @@ class Telemetry(NullTelemetry):
         self.start_time = float(start_time)
         self._wall = wall
         self.path.parent.mkdir(parents=True, exist_ok=True)
-        self.rec = rr.RecordingStream(APPLICATION_ID, recording_id=recording_id)
-        self.rec.save(str(self.path))
-        self.rec.send_recording_name(self.path.parent.parent.name)  # the run folder's name, shown by the viewer
+        self.rec = self._open_part(self.path)
+        # A file sink keeps every chunk's metadata in memory until its footer is written at the
+        # close: a long run's part is closed every ``part_s`` and the next one opened
+        # (``<service>-<n>.rrd``; the merge takes every part), so that memory stays bounded.
+        self.part_s = float(os.environ.get(ENV_PART_S, PART_S)) if part_s is None else part_s
+        self._part_started = time.monotonic()
+        self.parts = [self.path]
         self._lock = threading.Lock()
         self._series: dict[str, _Series] = {}
         self._axes_sent: set[str] = set()
@@ -134,11 +145,8 @@ class Telemetry(NullTelemetry):
         folder.mkdir(parents=True, exist_ok=True)
         if start_time is None:
             start_time = run_start(folder)
-        path, n = folder / f"{service}.rrd", 1
-        while path.exists():  # a restarted service keeps what its earlier process recorded
-            n += 1
-            path = folder / f"{service}-{n}.rrd"
-        return cls(service, path, recording_id, start_time, flush_s=flush_s)
+        # a restarted service keeps what its earlier process recorded
+        return cls(service, _free_part_path(folder, service), recording_id, start_time, flush_s=flush_s)
 
     # ------------------------------------------------------------------ primitives
     def now(self) -> float:
@@ -236,10 +244,30 @@ class Telemetry(NullTelemetry):
                 columns = rr.Transform3D.columns(translation=poses[:, :3], quaternion=poses[:, [4, 5, 6, 3]])  # xyzw
             self.rec.send_columns(entity, indexes=index, columns=columns)
 
+    def _open_part(self, path: Path):
+        rec = self._rr.RecordingStream(APPLICATION_ID, recording_id=self.recording_id)
+        rec.save(str(path))
+        rec.send_recording_name(path.parent.parent.name)  # the run folder's name, shown by the viewer
+        return rec
+
+    def next_part(self) -> Path:
+        """Close this part (its footer written, its chunks' metadata freed) and go on in a new
+        one; returns the new part's path. Static data stays in the earlier part: after the
+        merge it applies to the whole recording."""
+        path = _free_part_path(self.path.parent, self.service)
+        old, self.rec = self.rec, self._open_part(path)
+        old.flush()
+        old.disconnect()
+        self.parts.append(path)
+        self._part_started = time.monotonic()
+        return path
+
     def _flush_loop(self, period: float) -> None:
         while not self._stop.wait(period):
             try:
                 self.flush(yield_gil=True)
+                if self.part_s and time.monotonic() - self._part_started >= self.part_s:
+                    self.next_part()
             except Exception:  # telemetry must never take a service down
                 pass
 
@@ -253,6 +281,15 @@ class Telemetry(NullTelemetry):
         self._closed = True
         self.rec.flush()
         self.rec.disconnect()
+
+
+def _free_part_path(folder: Path, service: str) -> Path:
+    """``<service>.rrd``, else the first free ``<service>-<n>.rrd``."""
+    path, n = folder / f"{service}.rrd", 1
+    while path.exists():
+        n += 1
+        path = folder / f"{service}-{n}.rrd"
+    return path
 
 
 def run_start(folder: Path) -> float:
