@@ -38,8 +38,13 @@ x-health: &health
 
 # Supervision: a service that dies is restarted by Docker (its back-off doubles from 100 ms).
 # The routers, registry, link, arm and engine resume (docs/security.md); the operator and the
-# judge are the run itself. NOTE: `--exit-code-from watch` implies --abort-on-container-exit;
-# whether compose stops the run at a crash before the policy restarts it is to be verified.
+# judge are the run itself. NOTE: `--exit-code-from watch` implies --abort-on-container-exit,
+# which in compose v1 (Debian's docker-compose 1.29, read from its source: the log printer
+# ends the run when any attached container's log stream ends) stops every container at the
+# first death, restart policy or not. To let Docker restart a killed service and the judge
+# decide, run detached and wait for the judge: `docker compose up -d`, then
+# `docker wait $(docker compose ps -q watch)` (its exit code is the verdict), then `down`
+# (docs/security.md, Supervision). Not run here.
 x-restart: &restart on-failure
 
 x-scenario: &scenario_exec ["python", "/opt/fathom/docker/scenario_exec.py"]

@@ -17,7 +17,8 @@ pytestmark = [pytest.mark.zenoh, pytest.mark.slow, pytest.mark.timeout(400)]
     [(1.0, "registry"), (1.8, "router-offshore"), (4.5, "link")],
     [(1.5, "engine")],
     [(2.0, "arm")],
-], ids=["registry-router-link", "engine", "arm"])
+    [(1.2, "router-onshore")],
+], ids=["registry-router-link", "engine", "arm", "router-onshore"])
 def test_the_task_survives_its_processes_dying(plan, tmp_path):
     rng = np.random.default_rng(len(plan))
     plan = [(t + float(rng.uniform(0, 0.3)), name) for t, name in plan]  # seeded moments
