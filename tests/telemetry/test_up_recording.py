@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import re
+
 import numpy as np
 import pytest
 
@@ -24,7 +26,8 @@ def test_merged_recording_holds_every_service(cut_midway_run):
     result, run = cut_midway_run
     merged = run / "recording.rrd"
     assert merged.is_file(), f"no merged recording in {run} (result: {result.reason})"
-    parts = sorted(p.stem for p in (run / "rerun").glob("*.rrd"))
+    # one or more parts per service (a long recording is cut into parts: <service>-<n>.rrd)
+    parts = sorted({re.sub(r"-\d+$", "", p.stem) for p in (run / "rerun").glob("*.rrd")})
     assert parts == ["arm", "engine", "link", "operator"]
     from rerun.chunk import RrdReader
 
