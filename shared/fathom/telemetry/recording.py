@@ -214,9 +214,10 @@ class Telemetry(NullTelemetry):
         """Row-wise log of rare things (text, ellipsoids, strips); ``t`` defaults to now."""
         if self._closed:
             return
+        rec = self.rec  # one part for both calls (the flusher may open the next one meanwhile)
         if not static:
-            self.rec.set_time(TIMELINE, duration=self.now() if t is None else t)  # per thread in Rerun
-        self.rec.log(entity, *archetypes, static=static)
+            rec.set_time(TIMELINE, duration=self.now() if t is None else t)  # per thread in Rerun
+        rec.log(entity, *archetypes, static=static)
 
     def text(self, entity: str, text: str, level: str = "INFO", t: float | None = None) -> None:
         self.log(entity, self._rr.TextLog(text, level=level), t=t)
