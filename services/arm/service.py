@@ -53,6 +53,9 @@ log = logging.getLogger("fathom.arm")
 
 
 PUBLISH_QUEUE = 64  # due publications waiting for the publisher thread (~0.3 s at 200 Hz)
+# The arm receives targets only (a few kB): Zenoh reassembles nothing larger for it, so a big
+# message on its key is dropped in Rust, fragment by fragment, and never reaches Python.
+RX_MAX_MESSAGE_BYTES = 64 * 1024
 
 
 def _every(rate_hz: float, dt: float) -> int:
@@ -71,7 +74,8 @@ class ArmService:
         self.core = ArmCore(ArmConfig(**{k: v for k, v in settings.model_dump().items() if k in core_fields}))
         self._own_session = session is None
         self.session = session if session is not None else open_session(
-            connect=[settings.router], retry_s=settings.connect_wait_s, stop=stop, announce=log.info)
+            connect=[settings.router], retry_s=settings.connect_wait_s, stop=stop, announce=log.info,
+            max_message_bytes=RX_MAX_MESSAGE_BYTES)
         self._sub, self._inbox = subscribe(self.session, keys.ARM_TARGET)
         self._latest_lock = threading.Lock()
         self._latest = None  # the newest valid target, left by the reader thread
