@@ -28,6 +28,7 @@ export FATHOM_SCENARIO="$scenario" COMPOSE_PROJECT_NAME="$project"
 FATHOM_RECORDING_ID="$(cat /proc/sys/kernel/random/uuid)"
 export FATHOM_RECORDING_ID
 mkdir -p "$(dirname "$out")"
+rm -f "$out.up.log"  # compose up's output of this run only (read back on a failure)
 
 say() { echo "[ci-compose $((SECONDS - t_start))s] $*"; }
 die() { echo "[ci-compose] FAILED: $*" >&2; exit 1; }
@@ -88,6 +89,12 @@ cleanup() {
         echo "---- compose ps / logs (last 150 lines per service) ----" >&2
         "${compose[@]}" ps >&2
         "${compose[@]}" logs --no-color --tail=150 >&2
+        # compose's own errors (a container that could not be created or started) come first in
+        # its output, far above the services' logs: repeated last, where a reader looks
+        if [ -f "$out.up.log" ]; then
+            echo "---- compose up's own errors ----" >&2
+            grep -i "error" "$out.up.log" | grep -v "^[a-z0-9-]*_[0-9]* *|" | head -n 20 >&2
+        fi
     fi
     rm -f docker/ca/ci-host-ca.crt
     "${compose[@]}" down -v --remove-orphans >/dev/null 2>&1
@@ -115,8 +122,8 @@ say "fathom image: $((SECONDS - t)) s ($("$docker" image inspect -f '{{.Size}}' 
 t=$SECONDS
 say "compose up: scenario $scenario (limit $limit s)"
 set +e
-timeout "$limit" "${compose[@]}" up --no-build --no-color --exit-code-from watch
-rc=$?
+timeout "$limit" "${compose[@]}" up --no-build --no-color --exit-code-from watch 2>&1 | tee "$out.up.log"
+rc=${PIPESTATUS[0]}
 set -e
 say "compose up: exit $rc after $((SECONDS - t)) s"
 
