@@ -118,14 +118,26 @@ rm -f docker/ca/ci-host-ca.crt
 say "fathom image: $((SECONDS - t)) s ($("$docker" image inspect -f '{{.Size}}' fathom:latest | awk '{printf "%.2f GB", $1/1e9}'))"
 
 # ---- 4. run the scenario
-"${compose[@]}" down -v --remove-orphans >/dev/null 2>&1 || true  # a fresh key and empty volumes
-t=$SECONDS
-say "compose up: scenario $scenario (limit $limit s)"
-set +e
-timeout "$limit" "${compose[@]}" up --no-build --no-color --exit-code-from watch 2>&1 | tee "$out.up.log"
-rc=${PIPESTATUS[0]}
-set -e
-say "compose up: exit $rc after $((SECONDS - t)) s"
+compose_up() {
+    "${compose[@]}" down -v --remove-orphans >/dev/null 2>&1 || true  # a fresh key and empty volumes
+    t=$SECONDS
+    say "compose up: scenario $scenario (limit $limit s)"
+    set +e
+    timeout "$limit" "${compose[@]}" up --no-build --no-color --exit-code-from watch 2>&1 | tee "$out.up.log"
+    rc=${PIPESTATUS[0]}
+    set -e
+    say "compose up: exit $rc after $((SECONDS - t)) s"
+}
+compose_up
+# A stack that did not come up at all (compose itself failed within seconds, before the judge
+# ran: once seen here, cause unknown) is brought up once more, saying why; a run that started
+# and failed is never retried.
+if [ "$rc" != 0 ] && [ "$((SECONDS - t))" -lt 60 ] && ! grep -q "^watch_1 *|" "$out.up.log"; then
+    say "compose did not bring the stack up; its own errors:"
+    grep -i "error" "$out.up.log" | grep -v "^[a-z0-9-]*_[0-9]* *|" | head -n 20 || true
+    say "bringing it up once more"
+    compose_up
+fi
 
 # The run folder as the services and the judge left it (the link's final accounting, the report
 # made from it, the recording prepare merged at the stop): this run only, no previous-* runs.
