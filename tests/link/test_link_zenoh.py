@@ -399,11 +399,19 @@ def test_ten_thousand_forged_tampered_replayed_refused_by_the_link(islands, tmp_
                 if i % 200 == 0:
                     time.sleep(0.01)
             assert wait_until(lambda: inbox.queue.qsize() >= genuine, timeout=10.0)
+
+            def refused():
+                d = link.stats_now()["directions"]["uplink"]["keys"][keys.OPERATOR_STATE]["dropped"]
+                return d, sum(d.get(f"auth_{c}", {}).get("messages", 0) for c in expected)
+
+            # The last puts may still be in the link's verifier when the last genuine one lands
+            # (a loaded CI machine): wait for every attack to be counted, not a fixed pause.
+            assert wait_until(lambda: refused()[1] >= attacks, timeout=10.0)
             time.sleep(0.3)
             verifier = Verifier(TEST_KEY, max_age_s=30.0)
             for r in inbox.drain():
                 verifier.check(r.key, r.payload, r.attachment, time.time())
-            dropped = link.stats_now()["directions"]["uplink"]["keys"][keys.OPERATOR_STATE]["dropped"]
+            dropped = refused()[0]
     assert attacks >= 10_000
     assert verifier.counts["accepted"] == genuine and verifier.rejected == 0
     assert {c: dropped.get(f"auth_{c}", {}).get("messages", 0) for c in expected} == expected
