@@ -3,6 +3,7 @@
 name: degraded
 description: degraded GEO, 64 kbit/s, 5 % burst loss, outages every ~30 s and a 20 s cut at t=60 s
 overhead_bytes: 48
+key_ids: true              # keys go once in full, then as 2-byte ids (Zenoh declared key expressions)
 uplink:
   latency_ms: 350
   jitter: {distribution: exponential, ms: 60}

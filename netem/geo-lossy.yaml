@@ -3,6 +3,7 @@
 name: geo-lossy
 description: GEO VSAT with 5 % burst loss (Gilbert-Elliott, bursts of 4) on the uplink
 overhead_bytes: 40
+key_ids: true              # keys go once in full, then as 2-byte ids (Zenoh declared key expressions)
 uplink:
   latency_ms: 295
   jitter: {distribution: normal, ms: 8}

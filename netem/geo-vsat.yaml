@@ -3,6 +3,7 @@
 name: geo-vsat
 description: GEO VSAT, ~600 ms RTT, 256 kbit/s up / 1 Mbit/s down, 0.1 % loss
 overhead_bytes: 40         # IP + transport headers per message
+key_ids: true              # keys go once in full, then as 2-byte ids (Zenoh declared key expressions)
 uplink:
   latency_ms: 295
   jitter: {distribution: normal, ms: 8}

@@ -3,6 +3,7 @@
 name: l-band
 description: L-band GEO, 128 kbit/s up / 352 kbit/s down, ~700 ms RTT, gaps up to 70 s
 overhead_bytes: 48
+key_ids: true              # keys go once in full, then as 2-byte ids (Zenoh declared key expressions)
 uplink:
   latency_ms: 340
   jitter: {distribution: exponential, ms: 25}

@@ -3,6 +3,7 @@
 name: leo
 description: LEO, ~40 ms RTT, handover spikes every 15 s, Gilbert-Elliott loss bursts
 overhead_bytes: 40
+key_ids: true              # keys go once in full, then as 2-byte ids (Zenoh declared key expressions)
 uplink:
   latency_ms: 20
   jitter: {distribution: normal, ms: 3}

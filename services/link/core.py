@@ -19,6 +19,7 @@ from fathom.services.link.profile import Profile
 from fathom.services.link.shaper import DirectionShaper, Packet
 
 DIRECTIONS = ("uplink", "downlink")
+KEY_ID_BYTES = 2  # a declared key expression on the wire: its numeric id
 
 
 @dataclass(frozen=True, slots=True)
@@ -45,6 +46,7 @@ class LinkCore:
         # drains this list; off by default so long simulations do not grow it.
         self.keep_dropped = keep_dropped
         self.dropped: list[tuple[str, Any, str]] = []
+        self._declared: set[tuple[str, str]] = set()  # (direction, key) declared as an id (profile key_ids)
         self._apply(profile, now)
 
     def _apply(self, profile: Profile, now: float) -> None:
@@ -80,13 +82,26 @@ class LinkCore:
         (default: the length of ``key``).
         """
         now = self._tick(now)
-        key_len = len(key.encode()) if key_len is None else int(key_len)
+        if key_len is None:
+            key_len = self._key_bytes(now, direction, key)
         parts = (int(payload_len), int(attachment_len), key_len, float(self.profile.overhead_bytes))
         prio = self.profile.priority(key) if priority is None else priority
         packet = Packet(key=key, size=sum(parts), priority=prio, t_arrival=now, item=(parts, item))
         self.accounting.offered(direction, key, parts)
         drops = self.shapers[direction].offer(now, packet)
         return not any(d.packet is packet for d in drops)
+
+    def _key_bytes(self, now: float, direction: str, key: str) -> int:
+        """What the key of a message costs on the link (the profile's ``key_ids``)."""
+        if not self.profile.key_ids:
+            return len(key.encode())
+        if self.outages.cause(now) is not None:
+            self._declared.clear()  # cut or out: keys are declared anew once it is back
+            return len(key.encode()) + KEY_ID_BYTES
+        if (direction, key) in self._declared:
+            return KEY_ID_BYTES
+        self._declared.add((direction, key))
+        return len(key.encode()) + KEY_ID_BYTES  # the declaration: the key and its id
 
     def refuse(self, now: float, direction: str, key: str, n: int, payload_bytes: int, attachment_bytes: int,
                cause: str = "overload") -> None:

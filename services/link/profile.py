@@ -134,6 +134,10 @@ class Profile(_Strict):
     name: str
     description: str = ""
     overhead_bytes: NonNeg = 0.0  # per-message constant (headers the satellite modem adds)
+    # Keys as Zenoh carries a declared key expression: in full the first time a key crosses a
+    # direction (and again after a cut), then as a numeric id (zenoh-protocol's ExprId, a u16:
+    # KEY_ID_BYTES). False: every message pays its whole key.
+    key_ids: bool = False
     uplink: Direction = Direction()
     downlink: Direction = Direction()
     outages: Outages = Outages()

@@ -281,3 +281,40 @@ def test_one_key_holds_at_most_its_share_of_the_queue():
         assert keys_["op"]["dropped"].get("queue_full", {}).get("messages", 0) == op_dropped
         if share < 1.0:  # 5 x 200 B fit in 1000 B, the other 15 are over the key's budget
             assert keys_["burst"]["dropped"]["key_budget"]["messages"] == 15
+
+
+def test_key_ids_charge_a_key_once_per_direction_and_again_after_a_cut():
+    """``key_ids``: a key goes in full (and its 2-byte id) the first time it crosses a direction,
+    then as the id alone, as Zenoh sends a declared key expression; a cut makes every key go in
+    full once more. Without it every message pays its whole key."""
+    key, other = "fathom/operator/state", "fathom/operator/frames"
+    for ids in (False, True):
+        c = core({"key_ids": ids, "overhead_bytes": 40, "uplink": {"latency_ms": 10}})
+        for i in range(10):
+            c.offer(i * 0.1, "uplink", key, 50, 27)
+            c.offer(i * 0.1, "downlink", key, 50, 27)
+        c.offer(1.0, "uplink", other, 50, 27)
+        c.cut(1.05, 0.2)
+        c.offer(1.1, "uplink", key, 50, 27)  # during the cut: dropped, and the ids are gone
+        for i in range(3):
+            c.offer(1.5 + i * 0.1, "uplink", key, 50, 27)
+        c.advance(5.0)
+        up = c.stats(5.0)["directions"]["uplink"]["keys"]
+        down = c.stats(5.0)["directions"]["downlink"]["keys"]
+        n = len(key)
+        if not ids:
+            assert up[key]["offered"]["key"] == 14 * n and down[key]["offered"]["key"] == 10 * n
+            continue
+        # uplink: declared at 0.0 (n + 2), then 9 ids; in the cut in full (dropped); after it
+        # declared anew by the first message (n + 2), then 2 ids
+        assert up[key]["offered"]["key"] == (n + 2) + 9 * 2 + (n + 2) + (n + 2) + 2 * 2
+        assert up[key]["delivered"]["key"] == (n + 2) + 9 * 2 + (n + 2) + 2 * 2
+        assert up[key]["delivered"]["bytes"] == 13 * (50 + 27 + 40) + 2 * (n + 2) + 11 * 2
+        assert down[key]["offered"]["key"] == (n + 2) + 9 * 2  # each direction declares its own
+        assert up[other]["offered"]["key"] == len(other) + 2
+
+
+def test_the_satellite_profiles_carry_keys_as_ids():
+    for f in ("geo-vsat", "geo-lossy", "degraded", "leo", "l-band", "trace-replay"):
+        assert load_profile(f"netem/{f}.yaml").key_ids, f
+    assert not load_profile("netem/lab.yaml").key_ids
