@@ -17,10 +17,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from fathom.services.arm.scene import BASE_POSE
-from fathom.services.operator.core import FRAMES_PERIOD_S, OperatorOutputs
+from fathom.services.operator.core import OperatorOutputs, frames_due, frames_message
 from fathom.services.operator.script import HOME_TOOL_POSE
 from fathom.tphsmm import TPHSMM, Frame
-from fathom.wire.messages import EngineStatus, OperatorCommand, OperatorFrames, OperatorState
+from fathom.wire.messages import EngineStatus, OperatorCommand, OperatorState
 
 from .workspace import PoseRefused, Workspace, validate_pose
 
@@ -61,6 +61,7 @@ class ConsoleCore:
         self.input_stamp: float | None = None  # the page's time of the input the held pose came from
         self.published_input_stamp: float | None = None  # that of the last published state
         self.engine_status: EngineStatus | None = None
+        self._status_at: float | None = None
         self.refused = 0
         self.clamped = 0
         self.last_refusal = ""
@@ -117,14 +118,14 @@ class ConsoleCore:
     # ------------------------------------------------------------------ inputs from the downlink
     def on_engine_status(self, now: float, msg: EngineStatus) -> None:
         self.engine_status = msg
+        self._status_at = now
 
     # ------------------------------------------------------------------ the step
     def step(self, now: float) -> OperatorOutputs:
         out = OperatorOutputs()
-        if now - self._frames_at >= FRAMES_PERIOD_S:
+        if frames_due(now, self._frames_at, self.engine_status, self._status_at):
             self._frames_at = now
-            names = list(self.frame_poses)
-            out.frames = OperatorFrames(seq=self._seq + 1, stamp=now, names=names, poses=[tuple(self.frame_poses[n]) for n in names])
+            out.frames = frames_message(self._seq + 1, now, self.frame_poses)
         if self._pending_cmd:
             self._cmd_seq += 1
             what = self._pending_cmd.pop(0)

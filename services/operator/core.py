@@ -20,7 +20,23 @@ from fathom.wire.messages import ArmState, EnginePrediction, EngineStatus, Opera
 from .direct import MoveAndWait
 from .script import HOME_TOOL_POSE, TaskScript
 
-FRAMES_PERIOD_S = 2.0  # operator frames are re-sent so a late engine still gets them
+FRAMES_PERIOD_S = 2.0  # operator frames are re-sent so a late (or restarted) engine still gets them,
+FRAMES_HELD_PERIOD_S = 10.0  # and this seldom while the engine's fresh status shows it maps them
+
+
+def frames_due(now: float, frames_at: float, status: EngineStatus | None, status_at: float | None) -> bool:
+    """Whether the operator's frames go again at ``now`` (last sent at ``frames_at``). An engine
+    in mixed mode maps the operator's motion with them, so it holds them: while its status says
+    so (and is under 2.5 s old: it comes about once a second) they go only every FRAMES_HELD_PERIOD_S (issue 12: at every
+    2 s they were a fifth of the coded uplink); an engine that restarts or waits shows another
+    mode and gets them every FRAMES_PERIOD_S."""
+    held = status is not None and status.mode == "mixed" and status_at is not None and now - status_at < 2.5
+    return now - frames_at >= (FRAMES_HELD_PERIOD_S if held else FRAMES_PERIOD_S)
+
+
+def frames_message(seq: int, now: float, frame_poses: dict) -> OperatorFrames:
+    names = list(frame_poses)
+    return OperatorFrames(seq=seq, stamp=now, names=names, poses=[tuple(frame_poses[n]) for n in names])
 HAND_OVER_AFTER_S = 2.0  # finished locally, robot not done for this long: ask for autonomy
 
 
@@ -121,10 +137,9 @@ class OperatorCore:
 
     def step(self, now: float) -> OperatorOutputs:
         out = OperatorOutputs()
-        if now - self._frames_at >= FRAMES_PERIOD_S:
+        if frames_due(now, self._frames_at, self.engine_status, self._status_at):
             self._frames_at = now
-            names = list(self.frame_poses)
-            out.frames = OperatorFrames(seq=self._seq + 1, stamp=now, names=names, poses=[tuple(self.frame_poses[n]) for n in names])
+            out.frames = frames_message(self._seq + 1, now, self.frame_poses)
         p = self.plan
         if p.request_autonomous_at_s is not None and not self._asked and now >= self.t_start + p.request_autonomous_at_s:
             self._asked = True

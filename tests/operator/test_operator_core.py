@@ -56,3 +56,29 @@ def test_prefetched_ticks_give_the_same_states():
     # reach model never saw, it is not (the engine's grasped-frame rule covers that)
     near_handle = min(b.pose_log, key=lambda e: abs(e[0] - (b.t_start + b.script.reach_end_s - 0.3)))
     assert near_handle[2][1] > 0.99
+
+
+def test_frames_go_every_2_s_and_every_10_s_while_the_engine_maps_them():
+    from fathom.wire.messages import EngineStatus
+
+    op = _core(keep_pose_log=False)
+
+    def status(mode):
+        return EngineStatus(seq=1, stamp=0.0, mode=mode, model_id="", h=(), link_up=True, link_health="ok", phase=0.0,
+                            distance_to_goal=0.0)
+
+    sent = []
+    for k in range(int(40 / 0.02)):
+        now = k * 0.02
+        if 10.0 <= now < 30.0 and k % 25 == 0:
+            op.on_engine_status(now, status("mixed"))  # mapping: it holds the frames
+        elif now >= 30.0 and k % 25 == 0:
+            op.on_engine_status(now, status("hold"))  # e.g. a restarted engine, waiting
+        if op.step(now).frames is not None:
+            sent.append(round(now, 2))
+    before = [t for t in sent if t < 10.0]
+    during = [t for t in sent if 12.5 <= t < 30.0]
+    after = [t for t in sent if t >= 31.0]
+    assert np.allclose(np.diff(before), 2.0) and len(before) == 5
+    assert len(during) == 2 and np.allclose(np.diff(during), 10.0)
+    assert after and np.allclose(np.diff(after), 2.0) and after[0] <= 32.0
