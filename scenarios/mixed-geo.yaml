@@ -3,6 +3,10 @@ description: mixed teleop over GEO; robot-side valve moved 6.5 cm, yawed 12 and 
 link:
   profile: netem/geo-vsat.yaml
   codec: predictive       # the coded operator stream (docs/link.md); raw: 50 Hz states
+  tolerances:             # GEO: the engine plays the stream 0.25 s behind and interpolates between
+    lag_s: 0.25           #   knots (a twentieth of the 50 Hz samples; docs/link.md, tuned on seeds 0-4)
+    pos_tol_m: 0.004
+    hedge_factor: 0       # the loss hedge cost half as many packets again (docs/link.md)
 scene:
   operator_valve: [1.5, 0.0, -0.2, 0.7071067811865476, 0.0, -0.7071067811865476, 0.0]
   robot_valve: [1.53, -0.05, -0.17, 0.6875694, -0.0185099, -0.7068645, 0.1650708]

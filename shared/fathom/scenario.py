@@ -67,6 +67,7 @@ class CodecPlan(_Strict):
     keyframe_s: float = Field(default=0.5, gt=0.0, le=1.0, description="longest time without a packet (below the engine's operator timeout)")
     hedge_factor: float = Field(default=3.0, ge=0.0, le=20.0, description="send again when a receiver that lost the last packets would be off by this many tolerances (0: off)")
     hedge_depth: int = Field(default=1, ge=1, le=16, description="how many of the last packets that receiver lost (a burst)")
+    lag_s: float = Field(default=0.0, ge=0.0, le=1.0, description="predictive codec: the engine plays the operator stream this far behind and interpolates between knots (far fewer packets for this much latency); 0: it extrapolates")
 
 
 class LinkPlan(_Strict):
@@ -86,7 +87,8 @@ class LinkPlan(_Strict):
             return None
         t = self.tolerances
         return CodecConfig(codec=codec, pos_tol_m=t.pos_tol_m, rot_tol_deg=t.rot_tol_deg, h_tol=t.h_tol, keyframe_s=t.keyframe_s,
-                           hedge_factor=t.hedge_factor, hedge_depth=t.hedge_depth)
+                           hedge_factor=t.hedge_factor, hedge_depth=t.hedge_depth,
+                           lag_s=t.lag_s if codec == "predictive" else 0.0)  # only the predictive receiver interpolates
 
 
 class ScenePlan(_Strict):

@@ -268,3 +268,131 @@ def test_quantized_matches_what_the_decoder_sees():
     s = quantized(9, 1.234, [0.12345, -0.5, 0.2, *_unit([1, 2, 3, 4])], [0.2, 0.8])
     pkt = decode_packet(encode_packet(OPERATOR_STREAM_TYPE, 1, bytes(8), [s]))
     assert pkt.samples[0].position == s.position and pkt.samples[0].quaternion == s.quaternion
+
+
+# ---------------------------------------------------------------- the interpolating receiver (lag_s > 0)
+
+def _truth_at(t, x, ts):
+    """The true stream at sender time ``ts`` (position linear between samples, orientation the
+    nearer sample's: the stream turns < 0.3 degree a tick)."""
+    j = int(np.clip(np.searchsorted(t, ts, side="right") - 1, 0, len(t) - 2))
+    a = float(np.clip((ts - t[j]) / (t[j + 1] - t[j]), 0.0, 1.0))
+    return (1 - a) * x[j, :3] + a * x[j + 1, :3], x[j if a < 0.5 else j + 1, 3:]
+
+
+def _lagged_run(cfg, loss=0.0, latency=0.3, seed=0):
+    rng = np.random.default_rng(seed + 100)
+    t, x, h = _stream(seed=seed)
+    enc, dec = StreamEncoder(cfg), StreamDecoder()
+    flight, err, behind, sizes = [], [], [], []
+    for k in range(len(t)):
+        data = enc.offer(t[k], k + 1, x[k], h[k])
+        if data is not None:
+            sizes.append(len(data))
+            if rng.random() >= loss:
+                flight.append((t[k] + latency, data))
+        now = t[k] + latency
+        for arr, d in [f for f in flight if f[0] <= now]:
+            assert dec.receive(arr, d)
+        flight = [f for f in flight if f[0] > now]
+        est = dec.estimate(now)
+        if est is not None and est[0] >= t[0]:
+            ts, p, q, _ = est
+            tp, tq = _truth_at(t, x, ts)
+            err.append((ts, np.linalg.norm(np.array(p) - tp), angle_deg(q, tq)))
+            behind.append(now - ts)
+    return enc, dec, np.array(err), np.array(behind), sizes
+
+
+def test_interpolating_receiver_stays_within_tolerance_lag_behind_with_fewer_packets():
+    lagged = CodecConfig(codec="predictive", pos_tol_m=0.003, rot_tol_deg=1.0, lag_s=0.2, hedge_factor=0)
+    enc, dec, err, behind, sizes = _lagged_run(lagged)
+    # it plays the stream the link's delay plus the lag behind (the delay measured to the ms)
+    assert np.allclose(behind, 0.3 + 0.2, atol=1.5e-3)
+    # within the tolerances plus the quantisation steps (0.1 mm; knots chosen before they are
+    # quantised) everywhere, also where it extrapolates past its newest knot
+    assert err[:, 1].max() <= 0.003 + 2e-4
+    assert err[:, 2].max() <= 1.0 + 0.05
+    assert dec.stats.missed == 0 and dec.predictor.kind == "hermite" and dec.predictor.lag_s == pytest.approx(0.2)
+    extrapolating, _, _ = _run(CodecConfig(codec="predictive", pos_tol_m=0.003, rot_tol_deg=1.0, hedge_factor=0))
+    assert enc.stats.packets < 0.7 * extrapolating.stats.packets
+    # a packet at least every keyframe_s, one or a few knots each: the 50 Hz stream in < 10 %
+    assert enc.stats.packets < 0.10 * enc.stats.samples
+    assert max(sizes) <= 17 + 8 + 8 * 39 and np.mean(sizes) < 17 + 2 + 1.5 * 39
+
+
+def test_each_packet_ends_with_the_sample_it_was_sent_at_and_the_receiver_holds_the_senders_knots():
+    t, x, h = _stream(seed=2)
+    enc, dec = StreamEncoder(CodecConfig(codec="predictive", lag_s=0.25, hedge_factor=0)), StreamDecoder()
+    n = 0
+    for k in range(len(t)):
+        data = enc.offer(t[k], k + 1, x[k], h[k])
+        if data is None:
+            continue
+        pkt = decode_packet(data)
+        assert pkt.predictor == "hermite" and pkt.lag_s == pytest.approx(0.25)
+        assert pkt.samples[0].seq == k + 1 and len(pkt.samples[0].motion) == 9  # newest first: now
+        dec.receive(t[k] + 0.3, data)
+        assert dec.predictor.history == enc.predictor.history
+        for dt in (-0.4, -0.25, -0.1, 0.0, 0.1):
+            assert dec.predictor.predict(t[k] + dt) == enc.predictor.predict(t[k] + dt)
+        n += 1
+    assert n > 10
+
+
+def test_a_lost_packet_costs_accuracy_until_the_next_one_then_it_interpolates_again():
+    lagged = CodecConfig(codec="predictive", pos_tol_m=0.003, lag_s=0.2, hedge_factor=0)
+    enc, dec, err, _, _ = _lagged_run(lagged, loss=0.2, seed=3)
+    assert dec.stats.missed > 0.1 * enc.stats.packets
+    # most of the stream is still within tolerance; what is not lasts until the next packet
+    # (a packet at least every 0.5 s: 25 ticks), not for ever
+    within = err[:, 1] <= 0.003 + 2e-4
+    run, longest = 0, 0
+    for ok in within:
+        run = 0 if ok else run + 1
+        longest = max(longest, run)
+    assert within.mean() > 0.7 and longest <= 25 and err[:, 1].max() < 0.05
+
+
+def test_the_loss_hedge_sends_the_lost_packets_knots_again():
+    t, x, h = _stream(seed=1)
+    hedged = StreamEncoder(CodecConfig(codec="predictive", lag_s=0.2, hedge_factor=3.0))
+    previous, repeats = set(), 0
+    for k in range(len(t)):
+        data = hedged.offer(t[k], k + 1, x[k], h[k])
+        if data is not None:
+            seqs = {s.seq for s in decode_packet(data).samples}
+            repeats += bool(seqs & previous)  # knots of the packet before, again
+            previous = seqs
+    assert hedged.stats.hedges > 0 and repeats == hedged.stats.hedges
+
+
+def test_hermite_segment_passes_through_its_knots_with_their_velocities():
+    from fathom.linkcode.predictor import hermite_pose
+
+    q0 = tuple(_unit([1, 0.1, 0, 0.2]))
+    k0 = Sample(1, 1.0, (0.1, 0.2, 0.3), q0, (), (0.5, -0.2, 0.1, 0, 0, 0, 0.3, 0.0, -0.2))
+    q1 = tuple(_unit([0.9, 0.2, 0.1, 0.2]))
+    k1 = Sample(21, 1.4, (0.3, 0.1, 0.33), q1, (), (0.1, 0.0, 0.2, 0, 0, 0, 0.1, 0.1, 0.0))
+    p, q = hermite_pose(k0, k1, 1.0)
+    assert np.allclose(p, k0.position) and angle_deg(q, q0) < 1e-4
+    p, q = hermite_pose(k0, k1, 1.4)
+    assert np.allclose(p, k1.position) and angle_deg(q, q1) < 1e-4
+    eps = 1e-6
+    v = (np.array(hermite_pose(k0, k1, 1.0 + eps)[0]) - np.array(k0.position)) / eps
+    assert np.allclose(v, k0.motion[:3], atol=1e-4)
+
+
+def test_codec_config_bounds_the_lag():
+    with pytest.raises(ValueError, match="lag_s"):
+        CodecConfig(codec="predictive", lag_s=1.5)
+    with pytest.raises(ValueError, match="needs codec: predictive"):
+        CodecConfig(codec="deadband", lag_s=0.2)
+    assert CodecConfig(codec="predictive", lag_s=0.2).predictor_kind == "hermite"
+    with pytest.raises(PacketError, match="lag"):
+        encode_packet(OPERATOR_STREAM_TYPE, 1, None, [(1, 1.0, [0, 0, 0, 1, 0, 0, 0], [1.0], (0.0,) * 9)],
+                      predictor="hermite", lag_s=3.0)
+    from fathom.scenario import load_scenario
+
+    link = load_scenario("mixed-geo").link
+    assert link.codec_config().lag_s == 0.25 and link.codec_config("deadband").lag_s == 0.0

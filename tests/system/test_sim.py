@@ -32,10 +32,12 @@ def test_scenarios_succeed_in_sim(name):
     if name == "cut-midway":
         assert r.autonomous and [m for _, m, _ in r.modes][-2:] == ["autonomous", "hold"]
     # the operator's uplink, coded (issue 12): a packet at least every 0.5 s while the link is
-    # up, a fraction of the 50 Hz samples
+    # up, a fraction of the 50 Hz samples (over GEO the engine plays the stream 0.25 s behind and
+    # interpolates: a few packets a second; over LEO it extrapolates: more)
     coding = r.link_coding
-    assert coding["codec"] == "predictive" and r.bandwidth["uplink"]["keys"]["fathom/operator/state"]["messages"] > 20
-    assert coding["packets"] < 0.3 * coding["samples"]
+    geo = load_scenario(name).link.tolerances.lag_s > 0
+    assert coding["codec"] == "predictive" and r.bandwidth["uplink"]["keys"]["fathom/operator/state"]["messages"] >= 5
+    assert coding["packets"] < (0.1 if geo else 0.3) * coding["samples"]
     assert r.bandwidth["uplink"]["kbit_s_mean"] < 100.0
     assert r.sim_s / r.wall_s > 1.0  # faster than real time even on a loaded 2-core machine
 
@@ -100,7 +102,10 @@ def test_coded_run_carries_no_heartbeats_while_data_flows_and_a_thin_prediction(
     assert not any("link" in str(reason) for _, _, reason in r.modes)  # no outage from the missing heartbeats
     state = up[keys.OPERATOR_STATE]
     per_packet = state["bytes"] / state["messages"]
-    assert per_packet <= 63 + COMPACT_ENVELOPE_BYTES + len(keys.OPERATOR_STATE) + 40  # largest packet: keyframe
-    assert per_packet >= 37 + COMPACT_ENVELOPE_BYTES + len(keys.OPERATOR_STATE) + 40
+    # a packet: its 17 B head (+ 8 B model id now and then), one or two 39 B knots (rarely
+    # more), the envelope, the key as a 2-byte id (once in full) and the modem's 40 B
+    head, knot, key = 17, 39, 2
+    assert per_packet >= head + knot + COMPACT_ENVELOPE_BYTES + key + 40
+    assert per_packet <= head + 8 + 2 * knot + COMPACT_ENVELOPE_BYTES + key + 40 + len(keys.OPERATOR_STATE) / state["messages"]
     pred = down[keys.ENGINE_PREDICTION]
     assert pred["messages"] > 0 and pred["bytes"] / pred["messages"] < 800  # 16 float32 poses + envelope

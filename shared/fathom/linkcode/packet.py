@@ -1,11 +1,12 @@
 """The compact packet of a coded pose stream: several quantised samples, one signed message.
 
     [schema version 1][type id] | uint8 flags (bit 7 direct, bit 5 stream id present, bits 3-4
-    predictor: 0 hold, 1 linear, 2 kinematic, bit 2 keyframe, bits 0-1 P) | uint8 n samples
-    | uint16 packet seq | uint32 seq of the newest sample | uint48 stamp of the newest sample (ms)
+    predictor: 0 hold, 1 linear, 2 kinematic, 3 hermite, bit 2 keyframe, bits 0-1 P) | uint8 n
+    samples | uint16 packet seq | uint32 seq of the newest sample | uint48 stamp of the newest
+    sample (ms) | [uint8 playout lag (10 ms): hermite only]
     | [8 B stream id (the operator's model id): keyframes only]
     | n x ( uint16 seq back | uint16 ms back | 9 B position | 6 B quaternion | P B h
-            [| 18 B velocity, acceleration, angular velocity: kinematic predictor only] )
+            [| 18 B velocity, acceleration, angular velocity: kinematic and hermite] )
 
 Samples run newest first; stamps are on the millisecond grid (the newest as whole milliseconds,
 the others whole milliseconds behind it), so both ends hold the same floats. The packet seq
@@ -49,9 +50,11 @@ STREAM_ID_BYTES = 8
 _SAMPLE_HEAD = struct.Struct("<HH")
 _DIRECT, _HAS_ID, _KEYFRAME = 0x80, 0x20, 0x04
 _MAX_MS = (1 << 48) - 1
-PREDICTOR_CODES = {"hold": 0, "linear": 1, "kinematic": 2}
+PREDICTOR_CODES = {"hold": 0, "linear": 1, "kinematic": 2, "hermite": 3}
+WITH_MOTION = ("kinematic", "hermite")  # predictors whose samples carry their derivatives
+LAG_STEP_S = 0.01  # the hermite playout lag's unit (one byte: up to 2.55 s)
 _PREDICTOR_NAMES = {v: k for k, v in PREDICTOR_CODES.items()}
-MAX_PACKET_BYTES = _HEAD.size + STREAM_ID_BYTES + MAX_SAMPLES * (_SAMPLE_HEAD.size + POSITION_BYTES + QUATERNION_BYTES + MAX_P + MOTION_BYTES)
+MAX_PACKET_BYTES = _HEAD.size + 1 + STREAM_ID_BYTES + MAX_SAMPLES * (_SAMPLE_HEAD.size + POSITION_BYTES + QUATERNION_BYTES + MAX_P + MOTION_BYTES)
 
 
 class PacketError(WireError):
@@ -79,6 +82,7 @@ class Packet:
     keyframe: bool = False
     direct: bool = False
     predictor: str = "hold"  # the receiver's predictor the sender coded against
+    lag_s: float = 0.0  # hermite: how far behind the newest sample the receiver plays
 
 
 def is_stream_packet(payload: bytes) -> bool:
@@ -99,7 +103,7 @@ def quantized(seq: int, stamp: float, pose, h=(), motion=()) -> Sample:
 
 
 def encode_packet(type_id: int, packet_seq: int, stream_id: bytes | None, samples, *, keyframe: bool = False,
-                  direct: bool = False, predictor: str = "hold") -> bytes:
+                  direct: bool = False, predictor: str = "hold", lag_s: float = 0.0) -> bytes:
     """``samples``: newest first, (seq, stamp, pose (7), h, motion) tuples or :class:`Sample`
     (motion: 9 derivatives with the kinematic predictor, else empty). ``stream_id``: 8 B, or
     None to leave it out."""
@@ -120,17 +124,22 @@ def encode_packet(type_id: int, packet_seq: int, stream_id: bytes | None, sample
         raise PacketError("newest stamp beyond the 48-bit millisecond range")
     if predictor not in PREDICTOR_CODES:
         raise PacketError(f"unknown predictor {predictor!r}")
-    kinematic = predictor == "kinematic"
+    kinematic = predictor in WITH_MOTION
+    lag = b""
+    if predictor == "hermite":
+        if not (math.isfinite(lag_s) and 0.0 <= lag_s <= 255 * LAG_STEP_S):
+            raise PacketError(f"playout lag {lag_s!r} s out of range (0 to {255 * LAG_STEP_S:g} s)")
+        lag = bytes([round(lag_s / LAG_STEP_S)])
     flags = (p | (_DIRECT if direct else 0) | (_KEYFRAME if keyframe else 0) | (_HAS_ID if stream_id is not None else 0)
              | PREDICTOR_CODES[predictor] << 3)
     out = [_HEAD.pack(SCHEMA_VERSION, type_id, flags, len(rows), packet_seq & 0xFFFF, seq0, ms0 & 0xFFFFFFFF, ms0 >> 32),
-           stream_id or b""]
+           lag, stream_id or b""]
     for seq, stamp, pose, h, motion in rows:
         back, ms = seq0 - int(seq), round((stamp0 - float(stamp)) * 1000.0)
         if len(h) != p or not 0 <= back <= 0xFFFF or not 0 <= ms <= 0xFFFF:
             raise PacketError("samples must share P and lie within 65535 ticks and 65.5 s behind the newest")
         if bool(len(motion)) != kinematic:
-            raise PacketError("samples carry derivatives exactly when the predictor is kinematic")
+            raise PacketError("samples carry derivatives exactly when the predictor is kinematic or hermite")
         try:
             out.append(_SAMPLE_HEAD.pack(back, ms) + position_to_bytes(pose[:3]) + quaternion_to_bytes(pose[3:7])
                        + weights_to_bytes(h) + (motion_to_bytes(motion) if kinematic else b""))
@@ -152,15 +161,17 @@ def decode_packet(data) -> Packet:
         raise PacketError(f"stream packet: bad flags byte 0x{flags:02x}")
     p = flags & 0x03
     predictor = _PREDICTOR_NAMES[flags >> 3 & 0x03]
-    n_motion = MOTION_BYTES if predictor == "kinematic" else 0
+    n_motion = MOTION_BYTES if predictor in WITH_MOTION else 0
+    n_lag = 1 if predictor == "hermite" else 0
     if not 1 <= n <= MAX_SAMPLES:
         raise PacketError(f"stream packet: {n} samples (1 to {MAX_SAMPLES})")
     ms0 = ms_lo | ms_hi << 32  # stamps live on the millisecond grid: exact on both ends
-    head = _HEAD.size + (STREAM_ID_BYTES if flags & _HAS_ID else 0)
+    head = _HEAD.size + n_lag + (STREAM_ID_BYTES if flags & _HAS_ID else 0)
     size = _SAMPLE_HEAD.size + POSITION_BYTES + QUATERNION_BYTES + p + n_motion
     if len(data) != head + n * size:
         raise PacketError(f"stream packet: {len(data)} B, expected {head + n * size} B for {n} samples at P={p}")
-    stream_id = data[_HEAD.size:head] if flags & _HAS_ID else None
+    stream_id = data[_HEAD.size + n_lag:head] if flags & _HAS_ID else None
+    lag_s = data[_HEAD.size] * LAG_STEP_S if n_lag else 0.0
     samples = []
     off = head
     try:
@@ -179,4 +190,4 @@ def decode_packet(data) -> Packet:
         raise PacketError(f"stream packet: {exc}") from None
     if any(b.seq >= a.seq for a, b in zip(samples, samples[1:])):
         raise PacketError("stream packet: samples must run newest first with distinct seqs")
-    return Packet(type_id, packet_seq, stream_id, tuple(samples), bool(flags & _KEYFRAME), bool(flags & _DIRECT), predictor)
+    return Packet(type_id, packet_seq, stream_id, tuple(samples), bool(flags & _KEYFRAME), bool(flags & _DIRECT), predictor, lag_s)

@@ -9,6 +9,11 @@ packet repeating them) and evaluate the same function of them, in the same float
 - ``kinematic`` (second-order, velocity and acceleration sent with the sample): the sender
   measures them on its own 50 Hz stream, so the extrapolation starts from the operator's
   current motion rather than from the chord between two sent samples; one sample is enough.
+- ``hermite`` (interpolating, with a playout lag): the receiver evaluates the stream ``lag_s``
+  behind what it has received, so it mostly *interpolates* between kinematic samples (knots):
+  a cubic Hermite curve through their positions and velocities, and through their orientations
+  and turn rates (on the rotation vector from the earlier knot). Past the newest knot it
+  extrapolates as ``kinematic`` does. The sender picks the knots (see ``linkcode.knots``).
 
 h_t is held at the last received value, or, given ``weights`` (the shared TP-HSMM's Eqs. 11-12
 on the operator's frames), computed from the predicted pose: the model predicts h_t from the
@@ -23,7 +28,8 @@ import math
 
 from fathom.linkcode.packet import Sample
 
-PREDICTORS = ("hold", "linear", "kinematic")
+PREDICTORS = ("hold", "linear", "kinematic", "hermite")
+MAX_KNOTS = 8  # the hermite predictor holds this many knots (seconds of stream at its 2-3 a second)
 HORIZON_S = 0.3  # the linear predictor extrapolates at most this far past its last sample
 MAX_GAP_S = 1.0  # two samples further apart than this give no velocity
 # The kinematic predictor's acceleration term acts for at most ACC_HORIZON_S (then the
@@ -69,12 +75,30 @@ def angle_deg(a, b) -> float:
     return math.degrees(2.0 * math.acos(min(1.0, d)))
 
 
+def hermite_pose(k0: Sample, k1: Sample, t: float):
+    """Position and quaternion at ``t`` on the cubic Hermite segment between two kinematic
+    samples (their velocities and angular velocities are the tangents)."""
+    T = k1.stamp - k0.stamp
+    s = min(max((t - k0.stamp) / T, 0.0), 1.0)
+    s2, s3 = s * s, s * s * s
+    h00, h10, h01, h11 = 2 * s3 - 3 * s2 + 1, s3 - 2 * s2 + s, 3 * s2 - 2 * s3, s3 - s2
+    m0, m1 = k0.motion, k1.motion
+    p = tuple(h00 * a + h10 * T * va + h01 * b + h11 * T * vb
+              for a, b, va, vb in zip(k0.position, k1.position, m0[0:3], m1[0:3]))
+    # orientation: the same curve on the rotation vector r from k0 (r(0) = 0, r(1) = the turn
+    # from k0 to k1; the turn rates as tangents, exact to first order in the turn)
+    r1 = angular_velocity(k0.quaternion, k1.quaternion, 1.0)
+    r = tuple(h10 * T * w0 + h01 * b + h11 * T * w1 for w0, b, w1 in zip(m0[6:9], r1, m1[6:9]))
+    return p, _qexp_apply(r, 1.0, k0.quaternion)
+
+
 class Predictor:
-    def __init__(self, kind: str = "linear", weights=None):
+    def __init__(self, kind: str = "linear", weights=None, lag_s: float = 0.0):
         if kind not in PREDICTORS:
             raise ValueError(f"predictor must be one of {PREDICTORS}, got {kind!r}")
         self.kind = kind
-        self.order = 2 if kind == "linear" else 1
+        self.lag_s = float(lag_s)  # hermite: how far behind its newest knot the receiver plays
+        self.order = {"linear": 2, "hermite": MAX_KNOTS}.get(kind, 1)
         self.history: list[Sample] = []  # oldest first, at most ``order``
         # h_t of a predicted pose from the shared model (Eqs. 11-12), the same on both ends;
         # None (or a callable that returns None: no frames yet): h_t is held at the last received
@@ -85,6 +109,14 @@ class Predictor:
 
     def add(self, sample: Sample) -> bool:
         """Take a received sample; False if it is not newer than what is held."""
+        if self.kind == "hermite":  # knots in time order; a late one fills its gap
+            if any(s.seq == sample.seq for s in self.history) or (
+                    len(self.history) == self.order and sample.seq < self.history[0].seq):
+                return False
+            self.history.append(sample)
+            self.history.sort(key=lambda s: s.seq)
+            del self.history[:-self.order]
+            return True
         if self.history and sample.seq <= self.history[-1].seq:
             if any(s.seq == sample.seq for s in self.history):
                 return False
@@ -106,15 +138,32 @@ class Predictor:
         if not self.history:
             return None
         p, q, h = self._pose(t)
+        return p, q, self.weights_at(p, q, h)
+
+    def pose_at(self, t: float):
+        """``predict`` with h_t as last received (the shared model's h_t costs more: a sender
+        that checks the pose first asks for it with ``weights_at`` only if needed)."""
+        return self._pose(t)
+
+    def weights_at(self, p, q, h):
+        """h_t of a predicted pose: the shared model's, else the one held."""
         if self.weights is not None and len(h):
             w = self.weights((*p, *q))
             if w is not None and len(w) == len(h):
-                h = tuple(float(v) for v in w)
-        return p, q, h
+                return tuple(float(v) for v in w)
+        return h
 
     def _pose(self, t: float):
         s1 = self.history[-1]
-        if self.kind == "kinematic" and s1.motion:
+        if self.kind == "hermite" and t < s1.stamp:
+            after = next(i for i, k in enumerate(self.history) if k.stamp > t)
+            if after == 0:  # before the first knot held
+                k = self.history[0]
+                return k.position, k.quaternion, k.h
+            k0 = self.history[after - 1]
+            p, q = hermite_pose(k0, self.history[after], t)
+            return p, q, k0.h
+        if self.kind in ("kinematic", "hermite") and s1.motion:
             dt = min(max(t - s1.stamp, 0.0), HORIZON_S)
             da = min(dt, ACC_HORIZON_S)
             m = s1.motion

@@ -24,9 +24,11 @@ from fathom.linkcode.packet import (
     encode_packet,
     quantized,
 )
+from fathom.linkcode.knots import KnotSelector
 from fathom.linkcode.predictor import Predictor, angle_deg, angular_velocity
 
 CODECS = ("raw", "deadband", "predictive")
+MAX_LAG_S = 1.0  # a playout lag beyond this is no longer teleoperation
 MAX_ACCELERATION = 3.0  # m/s^2 sent at most (a hand's reach peaks near 1.5): a kink is not an acceleration
 PREDICTOR_OF = {"deadband": "hold", "predictive": "kinematic"}  # "linear" is kept for comparison
 
@@ -46,6 +48,10 @@ class CodecConfig:
     # tolerances; 0 turns it off
     hedge_factor: float = 3.0
     hedge_depth: int = 1  # ... that lost the last this many packets (a burst)
+    # > 0: the receiver plays this far behind the newest sample it has and interpolates between
+    # knots (the ``hermite`` predictor, ``linkcode.knots``): far fewer packets for this much
+    # more latency; 0: it extrapolates (``predictor``), no added latency
+    lag_s: float = 0.0
 
     def __post_init__(self):
         if self.codec not in CODECS:
@@ -58,9 +64,15 @@ class CodecConfig:
             raise ValueError(f"codec hedge_depth must be 1 to 16, got {self.hedge_depth!r}")
         if not (math.isfinite(self.hedge_factor) and self.hedge_factor >= 0):
             raise ValueError(f"codec hedge_factor must be a finite number >= 0, got {self.hedge_factor!r}")
+        if not (math.isfinite(self.lag_s) and 0.0 <= self.lag_s <= MAX_LAG_S):
+            raise ValueError(f"codec lag_s must be 0 to {MAX_LAG_S:g} s, got {self.lag_s!r}")
+        if self.lag_s > 0 and self.codec != "predictive":
+            raise ValueError("codec lag_s > 0 (the interpolating receiver) needs codec: predictive")
 
     @property
     def predictor_kind(self) -> str:
+        if self.lag_s > 0:
+            return "hermite"
         return self.predictor or PREDICTOR_OF[self.codec]
 
 
@@ -80,7 +92,9 @@ class StreamEncoder:
         self.config = config
         self.stream_id = stream_id
         self.type_id = type_id
-        self.predictor = Predictor(config.predictor_kind, weights)
+        self.predictor = Predictor(config.predictor_kind, weights, config.lag_s)
+        # the interpolating receiver: the sender picks knots, sent when the receiver needs them
+        self._knots = KnotSelector(config, self.predictor) if config.predictor_kind == "hermite" else None
         self.sent: list[Sample] = []  # the last ``order`` sent, oldest first
         self._packet_seq = 0
         self._last_packet_t = -math.inf
@@ -134,11 +148,15 @@ class StreamEncoder:
         self.stats.samples += 1
         pose = [float(v) for v in pose]
         h = [float(v) for v in h]
-        kinematic = self.predictor.kind == "kinematic"
+        kinematic = self.predictor.kind in ("kinematic", "hermite")
         motion = self._motion(t, pose) if kinematic else ()
         if kinematic:
             self._recent = [*self._recent[-1:], (t, pose)]
         keyframe = bool(t - self._last_packet_t >= self.config.keyframe_s)
+        if self._knots is not None:
+            knots = self._knots.offer(t, seq, pose, h, motion, keyframe=keyframe)
+            self.stats.hedges = self._knots.hedges
+            return None if knots is None else self._packet(t, list(reversed(knots)), keyframe, direct)
         hedge = bool(self._unhedged) and self._off(t, pose, h, self._unhedged[0], self.config.hedge_factor)
         if not keyframe and not hedge and not self._off(t, pose, h):
             return None
@@ -152,13 +170,17 @@ class StreamEncoder:
         sample = quantized(seq, t, pose, h, motion)  # exactly what the receiver will decode
         self.predictor.add(sample)
         self.sent = [*self.sent, sample][-min(MAX_SAMPLES, self.predictor.order):]
+        return self._packet(t, list(reversed(self.sent)), keyframe, direct)
+
+    def _packet(self, t: float, samples: list[Sample], keyframe: bool, direct: bool) -> bytes:
+        """The packet of ``samples`` (newest first), counted."""
         self._packet_seq = (self._packet_seq + 1) & 0xFFFF
         self._last_packet_t = t
         with_id = keyframe or t - self._last_id_t >= self.config.keyframe_s
         if with_id:
             self._last_id_t = t
-        data = encode_packet(self.type_id, self._packet_seq, self.stream_id if with_id else None, list(reversed(self.sent)),
-                             keyframe=keyframe, direct=direct, predictor=self.predictor.kind)
+        data = encode_packet(self.type_id, self._packet_seq, self.stream_id if with_id else None, samples,
+                             keyframe=keyframe, direct=direct, predictor=self.predictor.kind, lag_s=self.config.lag_s)
         self.stats.packets += 1
         self.stats.keyframes += keyframe
         self.stats.bytes += len(data)
@@ -215,8 +237,8 @@ class StreamDecoder:
                 return True  # a duplicate or a late one: nothing newer in it
             self.stats.missed += gap - 1
         self._last_packet_seq = pkt.packet_seq
-        if self.predictor is None or self.predictor.kind != pkt.predictor:
-            self.predictor = Predictor(pkt.predictor, self.weights)
+        if self.predictor is None or self.predictor.kind != pkt.predictor or self.predictor.lag_s != pkt.lag_s:
+            self.predictor = Predictor(pkt.predictor, self.weights, pkt.lag_s)
         self.direct = pkt.direct
         if pkt.stream_id is not None:  # on keyframes; held in between
             self.stream_id = pkt.stream_id
@@ -231,12 +253,16 @@ class StreamDecoder:
         if not self._delays:
             return None
         d = sorted(self._delays)
-        return now - d[int(self.DELAY_QUANTILE * (len(d) - 1))]
+        # the interpolating receiver plays behind its knots anyway: wait for the slowest recent
+        # packet, so a late one does not leave it extrapolating past what the sender checked
+        q = 1.0 if self.predictor is not None and self.predictor.kind == "hermite" else self.DELAY_QUANTILE
+        return now - d[int(q * (len(d) - 1))]
 
     def estimate(self, now: float):
         """(sender time, position, quaternion, h) of the reconstructed stream; None before any."""
         ts = self.sender_time(now)
         if ts is None or self.predictor is None:
             return None
+        ts -= self.predictor.lag_s  # the interpolating receiver plays behind its newest knot
         p, q, h = self.predictor.predict(ts)
         return ts, p, q, h

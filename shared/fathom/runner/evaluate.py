@@ -291,6 +291,11 @@ def bandwidth_by_profile(workers: int, progress, seed: int = 0, quick: bool = Fa
 
 
 CODEC_PROFILES = ("lab", "geo-vsat", "leo", "l-band", "degraded", "geo-lossy")
+# (row, codec, tolerances over the scenario's): "extrapolating" is the predictive codec without
+# the playout lag, as shipped before it (3 mm, the loss hedge on), for comparison
+CODEC_VARIANTS = (("raw", "raw", {}), ("deadband", "deadband", {}),
+                  ("extrapolating", "predictive", {"lag_s": 0.0, "pos_tol_m": 0.003, "hedge_factor": 3.0}),
+                  ("predictive", "predictive", {}))
 
 
 def codec_comparison(workers: int, progress, seed: int = 0, quick: bool = False) -> dict:
@@ -299,15 +304,19 @@ def codec_comparison(workers: int, progress, seed: int = 0, quick: bool = False)
     50 Hz stream, traffic while mixed (the operator state's own share of the uplink), and the
     engine's reconstruction error against the operator's true stream. The seeds (100 + i) are
     not the ones the tolerances were chosen on (0-4)."""
-    from fathom.linkcode import CODECS
     from fathom.services.link.profile import load_profile
 
     profiles = ("geo-vsat", "degraded", "geo-lossy") if quick else CODEC_PROFILES
     seeds = [seed + 100 + i for i in range(1 if quick else 3)]
     base = load_scenario("mixed-geo")
-    scs = [(base.model_copy(update={"link": base.link.model_copy(update={"profile": f"netem/{p}.yaml", "codec": c}),
-                                    "name": f"codec-{c}-{p}"}), s)
-           for p in profiles for c in CODECS for s in seeds]
+
+    def link(p, codec, tol):
+        t = base.link.tolerances.model_copy(update=tol)
+        return base.link.model_copy(update={"profile": f"netem/{p}.yaml", "codec": codec, "tolerances": t})
+
+    scs = [(base.model_copy(update={"link": link(p, codec, tol), "name": f"codec-{name}-{p}"}), s)
+           for p in profiles for name, codec, tol in CODEC_VARIANTS for s in seeds]
+    CODECS = [name for name, _, _ in CODEC_VARIANTS]
     res = iter(_run_cases(scs, workers, progress))
     out = {}
     for p in profiles:
@@ -653,9 +662,11 @@ def codec_md(c: dict) -> list[str]:
         "## 8. Coding the operator stream (issue 12)",
         "",
         f"The mixed-geo task on every link profile with each codec of the operator stream (seeds {c['seeds']}): raw",
-        "50 Hz states, a deadband (the receiver holds the last sample) and the predictive codec (both",
-        "ends extrapolate the last sample with the velocity, acceleration and turn rate it carries, h_t",
-        "from the shared model). Packets: the share of the 50 Hz samples sent. Uplink / downlink: kbit/s",
+        "50 Hz states, a deadband (the receiver holds the last sample), the extrapolating predictive codec",
+        "(both ends extrapolate the last sample with the velocity, acceleration and turn rate it carries;",
+        "3 mm, loss hedge) and the predictive codec as shipped (the engine plays the stream the scenario's",
+        "`lag_s` behind and interpolates between knots; h_t from the shared model). Packets: the share of",
+        "the 50 Hz samples sent. Uplink / downlink: kbit/s",
         "while mixed, everything on the link (the operator's frames; the link's heartbeats where a direction idles). Operator",
         "share: the operator state's kbit/s while mixed over the uplink's capacity. Error: the engine's",
         "reconstruction against the operator's true stream, RMS / max. Time: to complete, against raw.",
@@ -664,7 +675,7 @@ def codec_md(c: dict) -> list[str]:
         "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
     ]
     for p, row in c["profiles"].items():
-        for name in ("raw", "deadband", "predictive"):
+        for name in (n for n, _, _ in CODEC_VARIANTS):
             v = row[name]
             share = v.get("operator_share_of_uplink")
             err_mm = "-" if v["pos_rms_mm"] is None else f"{v['pos_rms_mm']:.2f} / {v['pos_max_mm']:.1f}"

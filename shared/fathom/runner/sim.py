@@ -318,7 +318,7 @@ def _coding(codec, operator, engine, recon_err, stats) -> dict:
     out = {"codec": codec, "samples": len(operator.pose_log)}
     enc = operator.encoder
     if enc is not None:
-        out.update(packets=enc.stats.packets, keyframes=int(enc.stats.keyframes), payload_bytes=enc.stats.bytes,
+        out.update(packets=enc.stats.packets, keyframes=int(enc.stats.keyframes), hedges=int(enc.stats.hedges), payload_bytes=enc.stats.bytes,
                    packet_ratio=enc.stats.packets / max(1, enc.stats.samples))
         dec = engine.stream_stats
         if dec is not None:
