@@ -692,12 +692,8 @@ class Planner:
         """``time_scale`` stretches every state's duration (2.0: the task at half the pace);
         ``located``: a :meth:`locate` result to continue from (instead of ``observed``)."""
         m = self.model
-        if not isinstance(n_steps, (int, np.integer)) or n_steps < 1:
-            raise ValueError(f"n_steps must be a positive integer, got {n_steps!r}")
-        x0 = m._check_state(x0, "x0")
-        if x0.ndim != 1:
-            raise ValueError(f"x0 must be one state ({m.dim_},), got shape {x0.shape}")
-        dx0 = np.zeros(m.dim_) if dx0 is None else m._check_state(dx0, "dx0")
+        _check_steps(n_steps)
+        x0, dx0 = _check_start(m, x0, dx0)
         if not (np.isfinite(time_scale) and time_scale > 0):
             raise ValueError(f"time_scale must be a positive number, got {time_scale!r}")
         pmf = m.duration_pmf_
@@ -746,12 +742,8 @@ class Planner:
         fractions = getattr(m, "entry_fractions_", None)
         if fractions is None:
             raise ValueError("expected motion needs a left-right model fitted by this library (its demos' state timings)")
-        if not isinstance(n_steps, (int, np.integer)) or n_steps < 1:
-            raise ValueError(f"n_steps must be a positive integer, got {n_steps!r}")
-        x0 = m._check_state(x0, "x0")
-        if x0.ndim != 1:
-            raise ValueError(f"x0 must be one state ({m.dim_},), got shape {x0.shape}")
-        dx0 = np.zeros(m.dim_) if dx0 is None else m._check_state(dx0, "dx0")
+        _check_steps(n_steps)
+        x0, dx0 = _check_start(m, x0, dx0)
         xi0 = np.concatenate([self._align(x0[None])[0], dx0])
         steps = np.arange(n_steps)
         total = np.zeros((n_steps, 2 * m.dim_))
@@ -783,8 +775,7 @@ class Planner:
         independent duration Gaussians spread each later state's timing further.
         """
         m = self.model
-        if not isinstance(n_steps, (int, np.integer)) or n_steps < 1:
-            raise ValueError(f"n_steps must be a positive integer, got {n_steps!r}")
+        _check_steps(n_steps)
         if source == "durations":
             return hsmm.generative(m.transitions_, m.duration_pmf_, n_steps, initial=m.initial_, order=self._order).alpha
         if source != "timings":
@@ -816,10 +807,7 @@ class Planner:
         sigma = np.einsum("tk,kij->tij", h, self.sigma) + np.einsum("tk,tki,tkj->tij", h, dev, dev)
         D = m.dim_
         if x0 is not None:
-            x0 = m._check_state(x0, "x0")
-            if x0.ndim != 1:
-                raise ValueError(f"x0 must be one state ({D},), got shape {x0.shape}")
-            dx0 = np.zeros(D) if dx0 is None else m._check_state(dx0, "dx0")
+            x0, dx0 = _check_start(m, x0, dx0)
             lam = np.linalg.inv(sigma)
             lam = 0.5 * (lam + np.swapaxes(lam, -1, -2))
             xi0 = np.concatenate([self._align(x0[None])[0], dx0])
@@ -980,3 +968,16 @@ def _temporal_order(labels: list[np.ndarray], K: int) -> np.ndarray:
         np.add.at(total, lab, t)
         np.add.at(count, lab, 1)
     return np.where(count > 0, total / np.maximum(count, 1), 2.0)
+
+
+def _check_steps(n_steps) -> None:
+    if not isinstance(n_steps, (int, np.integer)) or n_steps < 1:
+        raise ValueError(f"n_steps must be a positive integer, got {n_steps!r}")
+
+
+def _check_start(model, x0, dx0) -> tuple[np.ndarray, np.ndarray]:
+    """The start state and velocity of a plan or a tracked retrieval, checked (dx0: 0 if None)."""
+    x0 = model._check_state(x0, "x0")
+    if x0.ndim != 1:
+        raise ValueError(f"x0 must be one state ({model.dim_},), got shape {x0.shape}")
+    return x0, (np.zeros(model.dim_) if dx0 is None else model._check_state(dx0, "dx0"))
