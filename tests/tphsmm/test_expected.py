@@ -1,6 +1,7 @@
 """The expected motion over the demonstrated timings (Planner.expected) and the timings in the
 model file (version 3; version 2 files load as before)."""
 
+import functools
 import hashlib
 import warnings
 
@@ -26,6 +27,21 @@ def paced_arcs(n: int, seed: int, T: int = 150):
         demos.append(np.c_[np.cos(ang), np.sin(ang)] * (1.0 + 0.05 * rng.normal(size=2)) + rng.normal(0, 0.005, (T, 2)))
     frames = [[Frame(np.eye(2), x[0]), Frame(np.eye(2), x[-1])] for x in demos]
     return demos, frames
+
+
+def held_out(demos, frames):
+    """Leave-one-out: (training demos, their frames, the held-out demo's frames, the demo)."""
+    for k in range(len(demos)):
+        tr = [i for i in range(len(demos)) if i != k]
+        yield [demos[i] for i in tr], [frames[i] for i in tr], frames[k], demos[k]
+
+
+@functools.lru_cache(maxsize=1)
+def paced_arcs_held_out():
+    """The ten paced arcs' leave-one-out fits (K = 8), shared by the expected motion's and the
+    retrieval's tests: (model, training demos, their frames, held-out frames, held-out demo)."""
+    demos, frames = paced_arcs(10, seed=0)
+    return [(TPHSMM(n_states=8).fit(d, f), d, f, fk, y) for d, f, fk, y in held_out(demos, frames)]
 
 
 def _rmse(x, y):
@@ -76,16 +92,11 @@ def test_expected_is_the_mean_of_the_plans_along_each_demonstrated_timing():
 def test_expected_motion_on_paced_arcs_held_out():
     """Leave-one-out on ten paced arcs: the expected motion at most GMR's error and within 5 %
     of the time-aligned oracle's (measured: 0.205 vs GMR 0.221, oracle 0.208, plan 0.195)."""
-    demos, frames = paced_arcs(10, seed=0)
     rows = []
-    for k in range(len(demos)):
-        tr = [i for i in range(len(demos)) if i != k]
-        d, f = [demos[i] for i in tr], [frames[i] for i in tr]
-        m = TPHSMM(n_states=8).fit(d, f)
-        y = demos[k]
-        rows.append([_rmse(m.expected(frames[k], y[0], len(y))[0], y),
-                     _rmse(TimeGMR(5).fit(d, f).predict(frames[k], len(y)), y),
-                     _rmse(per_step_product(d, f, frames[k]), y)])
+    for m, d, f, fk, y in paced_arcs_held_out():
+        rows.append([_rmse(m.expected(fk, y[0], len(y))[0], y),
+                     _rmse(TimeGMR(5).fit(d, f).predict(fk, len(y)), y),
+                     _rmse(per_step_product(d, f, fk), y)])
     expected, gmr, oracle = np.median(rows, axis=0)
     assert expected == pytest.approx(0.205, abs=0.01)
     assert expected <= gmr and expected <= 1.05 * oracle
@@ -137,15 +148,11 @@ def test_letters_leave_one_out_no_worse_than_time_driven_gmr(shared_data):
     demos = [p for p in pos]
     frames = [[Frame(np.eye(2), x[0]), Frame(np.eye(2), x[-1])] for x in demos]
     rows = []
-    for k in range(len(demos)):
-        tr = [i for i in range(len(demos)) if i != k]
-        d, f = [demos[i] for i in tr], [frames[i] for i in tr]
+    for d, f, fk, y in held_out(demos, frames):
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
             m = TPHSMM(n_states=LETTER_K["tphsmm_mix"]).fit(d, f)
-        y = demos[k]
-        rows.append([_rmse(m.retrieve(frames[k], len(y))[0], y),
-                     _rmse(TimeGMR(LETTER_K["gmr"]).fit(d, f).predict(frames[k], len(y)), y)])
+        rows.append([_rmse(m.retrieve(fk, len(y))[0], y), _rmse(TimeGMR(LETTER_K["gmr"]).fit(d, f).predict(fk, len(y)), y)])
     mix, gmr = np.median(rows, axis=0)
     assert mix == pytest.approx(1.368, abs=0.01) and gmr == pytest.approx(1.386, abs=0.01)
     assert mix <= gmr, (mix, gmr)

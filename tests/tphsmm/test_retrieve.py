@@ -7,9 +7,9 @@ import warnings
 import numpy as np
 import pytest
 
-from fathom.tphsmm import TPHSMM, Frame, hsmm
+from fathom.tphsmm import TPHSMM, hsmm
 from fathom.tphsmm.references import TimeGMR, per_step_product
-from test_expected import _rmse, paced_arcs
+from test_expected import _rmse, paced_arcs, paced_arcs_held_out
 
 
 @pytest.fixture(scope="module")
@@ -69,15 +69,10 @@ def test_retrieve_on_paced_arcs_held_out():
     oracle (measured: 0.222 vs GMR 0.221, oracle 0.208; on these smooth arcs the sharp plan,
     0.195, is better still: a mixture of 8 constant states blurs an arc more than it averages
     paces)."""
-    demos, frames = paced_arcs(10, seed=0)
     rows = []
-    for k in range(len(demos)):
-        tr = [i for i in range(len(demos)) if i != k]
-        d, f = [demos[i] for i in tr], [frames[i] for i in tr]
-        m = TPHSMM(n_states=8).fit(d, f)
-        y = demos[k]
-        rows.append([_rmse(m.retrieve(frames[k], len(y))[0], y), _rmse(TimeGMR(5).fit(d, f).predict(frames[k], len(y)), y),
-                     _rmse(per_step_product(d, f, frames[k]), y), _rmse(m.reproduce(frames[k], y[0], len(y)).x, y)])
+    for m, d, f, fk, y in paced_arcs_held_out():
+        rows.append([_rmse(m.retrieve(fk, len(y))[0], y), _rmse(TimeGMR(5).fit(d, f).predict(fk, len(y)), y),
+                     _rmse(per_step_product(d, f, fk), y), _rmse(m.reproduce(fk, y[0], len(y)).x, y)])
     mix, gmr, oracle, plan = np.median(rows, axis=0)
     assert mix == pytest.approx(0.222, abs=0.005) and plan == pytest.approx(0.195, abs=0.005)
     assert mix <= 1.01 * gmr and mix <= 1.07 * oracle
