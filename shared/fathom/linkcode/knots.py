@@ -42,7 +42,8 @@ class KnotSelector:
         from k0) and each sample costs a few multiplications. Orientation: the angle between
         exp(r) q0 and the true exp(r_true) q0 is |r_true - r| to first order; with the
         Baker-Campbell-Hausdorff terms it is at most |r_true - r| (1 + |r|/2 + |r|^2/6) for the
-        turns between knots (well under a radian), which is what is held to the tolerance."""
+        turns between knots (well under a radian), which is what is held to the tolerance, with
+        |r| bounded once for the whole segment (|a1| + |a2| + |a3| of its power form)."""
         if not self._between:
             return True
         c = self.config
@@ -56,7 +57,9 @@ class KnotSelector:
         w0, w1 = [T * v for v in m0[6:9]], [T * v for v in m1[6:9]]
         b2 = [3 * r - 2 * a - b for r, a, b in zip(r1, w0, w1)]
         b3 = [a + b - 2 * r for r, a, b in zip(r1, w0, w1)]
-        tol2, rot2 = c.pos_tol_m ** 2, math.radians(c.rot_tol_deg) ** 2
+        r_max = sum(math.sqrt(x * x + y * y + z * z) for x, y, z in (w0, b2, b3))
+        grow = 1.0 + 0.5 * r_max + r_max * r_max / 6.0
+        tol2, rot2 = c.pos_tol_m ** 2, (math.radians(c.rot_tol_deg) / grow) ** 2
         k0t, inv_T = k0.stamp, 1.0 / T
         x0, y0, z0 = p0
         for t, pose, rx, ry, rz in self._between:
@@ -66,13 +69,10 @@ class KnotSelector:
             dz = z0 + u * (v0[2] + u * (a2[2] + u * a3[2])) - pose[2]
             if dx * dx + dy * dy + dz * dz > tol2:
                 return False
-            ex = u * (w0[0] + u * (b2[0] + u * b3[0]))
-            ey = u * (w0[1] + u * (b2[1] + u * b3[1]))
-            ez = u * (w0[2] + u * (b2[2] + u * b3[2]))
-            r2 = ex * ex + ey * ey + ez * ez
-            grow = 1.0 + 0.5 * math.sqrt(r2) + r2 / 6.0
-            ex, ey, ez = rx - ex, ry - ey, rz - ez
-            if (ex * ex + ey * ey + ez * ez) * grow * grow > rot2:
+            ex = rx - u * (w0[0] + u * (b2[0] + u * b3[0]))
+            ey = ry - u * (w0[1] + u * (b2[1] + u * b3[1]))
+            ez = rz - u * (w0[2] + u * (b2[2] + u * b3[2]))
+            if ex * ex + ey * ey + ez * ez > rot2:
                 return False
         return True
 
@@ -101,7 +101,7 @@ class KnotSelector:
         oldest first), or None. Samples are quantised only once they become knots (that costs
         more than the fit), so a segment is fitted to within the tolerances plus the
         quantisation steps (0.1 mm, 0.01 degree, the derivatives' grid over the segment)."""
-        sample = Sample(seq, t, tuple(pose[:3]), tuple(pose[3:7]), tuple(h), tuple(motion))
+        sample = Sample(seq, t, pose[:3], pose[3:7], h, motion)  # a candidate: quantised if it becomes a knot
         # what the receiver plays until the next sample's packet could reach it (a sample
         # interval on: checking only what it plays now would let it run a tick unchecked)
         interval = t - self._recent[-1][0] if self._recent else 0.0

@@ -113,19 +113,23 @@ class StreamEncoder:
         dt1 = t - t1
         if dt1 <= 1e-9:
             return (0.0,) * 9
-        v = [(a - b) / dt1 for a, b in zip(pose[:3], x1[:3])]
+        # unrolled: this runs on every sample of the stream
+        vx, vy, vz = (pose[0] - x1[0]) / dt1, (pose[1] - x1[1]) / dt1, (pose[2] - x1[2]) / dt1
         w = angular_velocity(x1[3:7], pose[3:7], dt1)
-        acc = [0.0, 0.0, 0.0]
+        ax = ay = az = 0.0
         if len(r) > 1:
             t0, x0 = r[-2]
-            v0 = [(a - b) / (t1 - t0) for a, b in zip(x1[:3], x0[:3])]
-            if t1 - t0 > 1e-9:
-                acc = [(a - b) / (0.5 * (t - t0)) for a, b in zip(v, v0)]
-                norm = math.sqrt(sum(a * a for a in acc))
+            d0 = t1 - t0
+            if d0 > 1e-9:
+                k = 0.5 * (t - t0)
+                ax, ay, az = ((vx - (x1[0] - x0[0]) / d0) / k, (vy - (x1[1] - x0[1]) / d0) / k,
+                              (vz - (x1[2] - x0[2]) / d0) / k)
+                norm = math.sqrt(ax * ax + ay * ay + az * az)
                 if norm > MAX_ACCELERATION:
-                    acc = [a * MAX_ACCELERATION / norm for a in acc]
-                v = [a + b * 0.5 * dt1 for a, b in zip(v, acc)]  # the chord's slope is at t - dt1/2
-        return (*v, *acc, *w)
+                    ax, ay, az = ax * MAX_ACCELERATION / norm, ay * MAX_ACCELERATION / norm, az * MAX_ACCELERATION / norm
+                h = 0.5 * dt1  # the chord's slope is at t - dt1/2
+                vx, vy, vz = vx + ax * h, vy + ay * h, vz + az * h
+        return (vx, vy, vz, ax, ay, az, *w)
 
     def _off(self, t: float, pose, h, predictor=None, factor: float = 1.0) -> bool:
         """Whether the receiver's prediction at ``t`` is off by more than the tolerances (times
