@@ -183,24 +183,35 @@ def _stream(n=400, dt=0.02, seed=0):
     return t + 1.0, np.hstack([pos, q]), h
 
 
-def _run(cfg, loss=0.0, latency=0.3, seed=0):
+def _through_link(cfg, loss=0.0, latency=0.3, seed=0):
+    """The test stream through the encoder, a link of fixed latency that loses ``loss`` of the
+    packets, and the decoder: (encoder, decoder, stream, [(now, estimate)], packet sizes)."""
     rng = np.random.default_rng(seed + 100)
     t, x, h = _stream(seed=seed)
     enc, dec = StreamEncoder(cfg), StreamDecoder()
-    flight, err = [], []
+    flight, estimates, sizes = [], [], []
     for k in range(len(t)):
         data = enc.offer(t[k], k + 1, x[k], h[k])
-        if data is not None and rng.random() >= loss:
-            flight.append((t[k] + latency, data))
+        if data is not None:
+            sizes.append(len(data))
+            if rng.random() >= loss:
+                flight.append((t[k] + latency, data))
         now = t[k] + latency
         for arr, d in [f for f in flight if f[0] <= now]:
             assert dec.receive(arr, d)
         flight = [f for f in flight if f[0] > now]
         est = dec.estimate(now)
         if est is not None:
-            ts, p, q, hh = est
-            j = int(np.searchsorted(t, ts + 1e-9)) - 1
-            err.append((np.linalg.norm(np.array(p) - x[j, :3]), angle_deg(q, x[j, 3:]), np.max(np.abs(np.array(hh) - h[j]))))
+            estimates.append((now, est))
+    return enc, dec, (t, x, h), estimates, sizes
+
+
+def _run(cfg, loss=0.0, latency=0.3, seed=0):
+    enc, dec, (t, x, h), estimates, _ = _through_link(cfg, loss, latency, seed)
+    err = []
+    for _, (ts, p, q, hh) in estimates:
+        j = int(np.searchsorted(t, ts + 1e-9)) - 1
+        err.append((np.linalg.norm(np.array(p) - x[j, :3]), angle_deg(q, x[j, 3:]), np.max(np.abs(np.array(hh) - h[j]))))
     return enc, dec, np.array(err)
 
 
@@ -281,23 +292,10 @@ def _truth_at(t, x, ts):
 
 
 def _lagged_run(cfg, loss=0.0, latency=0.3, seed=0):
-    rng = np.random.default_rng(seed + 100)
-    t, x, h = _stream(seed=seed)
-    enc, dec = StreamEncoder(cfg), StreamDecoder()
-    flight, err, behind, sizes = [], [], [], []
-    for k in range(len(t)):
-        data = enc.offer(t[k], k + 1, x[k], h[k])
-        if data is not None:
-            sizes.append(len(data))
-            if rng.random() >= loss:
-                flight.append((t[k] + latency, data))
-        now = t[k] + latency
-        for arr, d in [f for f in flight if f[0] <= now]:
-            assert dec.receive(arr, d)
-        flight = [f for f in flight if f[0] > now]
-        est = dec.estimate(now)
-        if est is not None and est[0] >= t[0]:
-            ts, p, q, _ = est
+    enc, dec, (t, x, _), estimates, sizes = _through_link(cfg, loss, latency, seed)
+    err, behind = [], []
+    for now, (ts, p, q, _) in estimates:
+        if ts >= t[0]:
             tp, tq = _truth_at(t, x, ts)
             err.append((ts, np.linalg.norm(np.array(p) - tp), angle_deg(q, tq)))
             behind.append(now - ts)
