@@ -394,3 +394,30 @@ def test_codec_config_bounds_the_lag():
 
     link = load_scenario("mixed-geo").link
     assert link.codec_config().lag_s == 0.25 and link.codec_config("deadband").lag_s == 0.0
+
+
+@pytest.mark.parametrize("lag", [0.0, 0.2])
+def test_a_restarted_sender_is_followed_not_taken_for_late_packets(lag):
+    """A restarted operator begins its packet and sample seqs again; its packets are newer than
+    anything received, so the receiver follows the new stream at once (it took them for late
+    ones until the new seqs passed the old)."""
+    cfg = CodecConfig(codec="predictive", lag_s=lag, hedge_factor=0)
+    t, x, h = _stream(seed=6)
+    dec = StreamDecoder()
+    first = StreamEncoder(cfg)
+    for k in range(200):
+        if (d := first.offer(t[k], k + 1, x[k], h[k])) is not None:
+            assert dec.receive(t[k] + 0.3, d)
+            old = d
+    again = StreamEncoder(cfg)  # the new process: seqs from 1, stamps go on
+    for k in range(200, 260):
+        if (d := again.offer(t[k], k - 199, x[k], h[k])) is not None:
+            assert dec.receive(t[k] + 0.3, d)
+    assert dec.stats.restarts == 1 and dec.stats.missed == 0
+    assert dec.predictor.history == again.predictor.history
+    ts, p, _, _ = dec.estimate(t[259] + 0.3)
+    assert ts == pytest.approx(t[259] - lag, abs=2e-3)
+    # a duplicate of the old stream's last packet is still refused as late
+    packets = dec.stats.packets
+    assert dec.receive(t[259] + 0.31, old) and dec.stats.restarts == 1 and dec.predictor.history == again.predictor.history
+    assert dec.stats.packets == packets + 1

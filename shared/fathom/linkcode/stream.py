@@ -195,6 +195,7 @@ class StreamEncoder:
 class DecoderStats:
     packets: int = 0
     missed: int = 0  # packets the seq numbers show were lost (or still late)
+    restarts: int = 0  # times the sender began a new stream (tick seqs from the start, stamps newer)
     rejected: int = 0
     samples: int = 0
     errors: dict = field(default_factory=dict)
@@ -221,6 +222,7 @@ class StreamDecoder:
         self.direct = False
         self._delays: list[float] = []
         self._last_packet_seq: int | None = None
+        self._newest = (-1, -math.inf)  # (tick seq, stamp) of the newest sample received
         self.stats = DecoderStats()
 
     def receive(self, now: float, payload) -> bool:
@@ -235,12 +237,21 @@ class StreamDecoder:
             self.stats.rejected += 1
             return False
         self.stats.packets += 1
+        newest = pkt.samples[0]
+        if newest.stamp <= self._newest[1]:
+            return True  # a duplicate or a late one: nothing newer in it
+        if newest.seq <= self._newest[0]:
+            # newer, yet its tick numbers begin again: the sender restarted; follow the new
+            # stream from here (its packet seqs say nothing about the old one's)
+            self.predictor, self._last_packet_seq = None, None
+            self.stats.restarts += 1
         if self._last_packet_seq is not None:
             gap = (pkt.packet_seq - self._last_packet_seq) & 0xFFFF
             if gap == 0 or gap > 0x8000:
-                return True  # a duplicate or a late one: nothing newer in it
+                return True  # late by its packet seq, newer by its stamp: an inconsistent sender
             self.stats.missed += gap - 1
         self._last_packet_seq = pkt.packet_seq
+        self._newest = (newest.seq, newest.stamp)
         if self.predictor is None or self.predictor.kind != pkt.predictor or self.predictor.lag_s != pkt.lag_s:
             self.predictor = Predictor(pkt.predictor, self.weights, pkt.lag_s)
         self.direct = pkt.direct
