@@ -7,6 +7,7 @@ from pathlib import Path
 from pydantic import Field
 
 from fathom.config import ServiceSettings, settings_config
+from fathom.wire import keys
 
 
 class RegistrySettings(ServiceSettings):
@@ -23,4 +24,5 @@ class RegistrySettings(ServiceSettings):
     publisher: str = Field(default="fathom-registry", description="'published by' recorded for seeded models")
     allow_remote_publish: bool = Field(default=True, description="accept publish queries over Zenoh")
     auth_max_age_s: float = Field(default=30.0, gt=0, description="oldest signed request accepted (s)")
-    max_model_bytes: int = Field(default=64 * 1024 * 1024, gt=0)
+    max_model_bytes: int = Field(default=keys.MODEL_FILE_MAX_BYTES, gt=0, le=keys.MODEL_FILE_MAX_BYTES,
+                                 description="largest model file accepted (at most what a registry reply carries)")

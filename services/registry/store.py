@@ -41,13 +41,14 @@ from fathom.services.registry.errors import (
     RegistryError,
 )
 from fathom.services.registry.validate import Validator, tphsmm_validator
+from fathom.wire import keys
 
 DB_NAME = "registry.db"
 BLOB_DIR = "blobs"
 LOCK_NAME = ".lock"
 TEMP_PREFIX = ".tmp-"
 LATEST = "latest"  # implicit alias: the highest version of a task
-MAX_MODEL_BYTES = 64 * 1024 * 1024
+MAX_MODEL_BYTES = keys.MODEL_FILE_MAX_BYTES  # what a registry reply can carry
 SCHEMA_VERSION = 1
 MODEL_ID_HEX = 16  # the short id the operator announces: first 8 bytes of the sha256
 

@@ -15,6 +15,7 @@ import numpy as np
 
 from fathom.tphsmm import hsmm
 from fathom.tphsmm.gaussian import is_spd
+from fathom.wire.keys import MODEL_FILE_MAX_BYTES
 
 FORMAT = "fathom.tphsmm"
 FORMAT_VERSION = 3
@@ -33,7 +34,7 @@ class ModelFileError(ValueError):
 # over the network, and the engine's cost grows with K * d_max (the HSMM forward pass) and
 # with the array sizes. Each bound is well beyond any model this project learns (K = 5,
 # P = 2, D = 7, d_max ~ 100 steps).
-MAX_FILE_BYTES = 16 * 1024 * 1024
+MAX_FILE_BYTES = MODEL_FILE_MAX_BYTES  # what the registry can carry (fathom.wire.keys)
 MAX_STATES = 64
 MAX_FRAMES = 8
 MAX_DIM = 16

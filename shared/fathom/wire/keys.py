@@ -70,6 +70,11 @@ MAX_BYTES = {
     LINK_STATS: 1024 * 1024,
 }
 MAX_BYTES_DEFAULT = 8 * 1024 * 1024  # registry queries and replies, anything not listed
+# The largest model file anywhere (file validation, the registry's store and its messages): a
+# registry reply or publish request carries one with its fields under MAX_BYTES_DEFAULT, and
+# Zenoh drops a larger message unreassembled, so a file that passed a bigger bound could be
+# stored and never fetched.
+MODEL_FILE_MAX_BYTES = MAX_BYTES_DEFAULT - 64 * 1024
 
 
 def max_bytes(key_expr: str) -> int:

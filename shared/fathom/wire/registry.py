@@ -36,12 +36,13 @@ import msgpack
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
 from fathom.wire.codec import WireError
+from fathom.wire import keys
 from fathom.wire.keys import REGISTRY_GET, REGISTRY_LIST, REGISTRY_PREFIX, REGISTRY_RESOLVE
 
 REGISTRY_PUBLISH = f"{REGISTRY_PREFIX}/publish"
 SCHEMA_VERSION = 1
 ENCODING = "application/msgpack"
-MAX_MODEL_BYTES = 64 * 1024 * 1024
+MAX_MODEL_BYTES = keys.MODEL_FILE_MAX_BYTES
 
 Text = Annotated[str, Field(min_length=1, max_length=128)]
 Sha256 = Annotated[str, Field(pattern=r"^[0-9a-f]{64}$")]
