@@ -70,16 +70,6 @@ if ! "$docker" info >/dev/null 2>&1; then
 fi
 
 if docker compose version >/dev/null 2>&1; then compose=(docker compose); else compose=(docker-compose); fi
-# The arm's loop under SCHED_FIFO where the daemon can give its container a real-time budget
-# (docker/compose.rt.yaml): a kernel without RT group scheduling needs none; with it, the
-# daemon's own cgroup must hold one (dockerd --cpu-rt-runtime). FATHOM_CI_RT=0 leaves it out.
-rt_budget="$(cat /sys/fs/cgroup/cpu/docker/cpu.rt_runtime_us 2>/dev/null || echo 0)"
-if [ "${FATHOM_CI_RT:-1}" = 1 ] && [ "$rt_budget" -ge 400000 ]; then
-    compose+=(-f compose.yaml -f docker/compose.rt.yaml)
-    say "arm loop: SCHED_FIFO overlay (the daemon's real-time budget: $rt_budget us/s)"
-else
-    say "arm loop: no real-time budget from the daemon ($rt_budget us/s): the loop runs at nice -10"
-fi
 say "engine $("$docker" version -f '{{.Server.Version}}'), compose: ${compose[*]} ($("${compose[@]}" version --short 2>/dev/null || echo ?))"
 
 cleanup() {
@@ -116,6 +106,23 @@ DOCKER_BUILDKIT=0 "$docker" build -t fathom:latest . >"$out.build.log" 2>&1 \
     || { tail -n 60 "$out.build.log" >&2; die "image build (full log: $out.build.log)"; }
 rm -f docker/ca/ci-host-ca.crt
 say "fathom image: $((SECONDS - t)) s ($("$docker" image inspect -f '{{.Size}}' fathom:latest | awk '{printf "%.2f GB", $1/1e9}'))"
+
+# The arm's loop under SCHED_FIFO where the daemon can give its container a real-time budget
+# (docker/compose.rt.yaml): a kernel without RT group scheduling needs none; with it, the
+# daemon's own cgroup must hold one (dockerd --cpu-rt-runtime). FATHOM_CI_RT=0 leaves it out.
+# Read after the builds: dockerd creates its cgroup (and writes the budget) with its first
+# container, so a daemon just started by this script shows none before (the loop then ran at
+# nice -10 in a fresh CI: 39 % of the steps late).
+if [ -f /sys/fs/cgroup/cpu/cpu.rt_runtime_us ] && [ ! -f /sys/fs/cgroup/cpu/docker/cpu.rt_runtime_us ]; then
+    "$docker" run --rm --entrypoint true fathom:latest >/dev/null 2>&1 || true  # a cached build ran none
+fi
+rt_budget="$(cat /sys/fs/cgroup/cpu/docker/cpu.rt_runtime_us 2>/dev/null || echo 0)"
+if [ "${FATHOM_CI_RT:-1}" = 1 ] && [ "$rt_budget" -ge 400000 ]; then
+    compose+=(-f compose.yaml -f docker/compose.rt.yaml)
+    say "arm loop: SCHED_FIFO overlay (the daemon's real-time budget: $rt_budget us/s)"
+else
+    say "arm loop: no real-time budget from the daemon ($rt_budget us/s): the loop runs at nice -10"
+fi
 
 # ---- 4. run the scenario
 compose_up() {
