@@ -259,6 +259,8 @@ class Telemetry(NullTelemetry):
         old, self.rec = self.rec, self._open_part(path)
         old.flush()
         old.disconnect()
+        del old  # our last reference: the closed part's stream is now an orphan ...
+        _release_closed_streams()  # ... which Rerun frees only when asked
         self.parts.append(path)
         self._part_started = time.monotonic()
         return path
@@ -282,6 +284,27 @@ class Telemetry(NullTelemetry):
         self._closed = True
         self.rec.flush()
         self.rec.disconnect()
+
+
+def _release_closed_streams() -> None:
+    """Free every Rerun recording stream that nothing references any more.
+
+    Rerun's Python bindings keep each ``RecordingStream`` ever created in a process-wide list;
+    dropping the Python object and disconnecting it closes its file but frees neither its
+    native batcher and sink threads nor their buffers and allocator arenas: only
+    ``rr.init`` sweeps that list (``flush_and_cleanup_orphaned_recordings``), and the services
+    never call it. Measured (rerun 0.41): every part cut left 2 threads behind (a service's
+    thread count 9 -> 31 after 11 cuts) and 5 s parts grew RSS 3.9 MB/min against 1.7 MB/min
+    with one part. The sweep also flushes the live streams (they are thread-safe), so it is
+    called from the flusher thread, once per cut, never from a hot loop.
+    """
+    try:
+        import rerun_bindings
+    except ImportError:  # pragma: no cover - rerun without its bindings module
+        return
+    cleanup = getattr(rerun_bindings, "flush_and_cleanup_orphaned_recordings", None)
+    if cleanup is not None:
+        cleanup()
 
 
 def _free_part_path(folder: Path, service: str) -> Path:
