@@ -8,13 +8,43 @@ for messages and for every byte component, exactly.
 from __future__ import annotations
 
 import math
-from collections import defaultdict, deque
+from collections import defaultdict
 from dataclasses import dataclass, field
 
 import numpy as np
 
 PARTS = ("payload", "attachment", "key", "overhead")
-_SAMPLES = 4096  # recent delay samples kept per key for quantiles (~80 s of the 50 Hz stream: a long run's memory stays flat)
+_SAMPLES = 4096  # recent delay samples kept per key for quantiles (~80 s of the 50 Hz stream, ~7 min of a 10 Hz key)
+
+
+class _Recent:
+    """The last ``_SAMPLES`` values of one figure, in one array allocated (and written) at the
+    first value: a ring, so a long run's memory is the same after its first sample as after a
+    day. (A ``deque(maxlen=_SAMPLES)`` of Python floats grew by 32 B a sample until it was full:
+    ~2.6 MB over the link's ten keys, still growing after 10 minutes on its 2-10 Hz keys.)"""
+
+    __slots__ = ("_a", "_n", "_i")
+
+    def __init__(self):
+        self._a: np.ndarray | None = None  # allocated at the first value: a key never delivered costs nothing
+        self._n = 0
+        self._i = 0
+
+    def append(self, x: float) -> None:
+        if self._a is None:
+            self._a = np.empty(_SAMPLES)
+            self._a.fill(0.0)  # every page written now: resident from the start, not as it fills
+        self._a[self._i] = x
+        self._i = (self._i + 1) % _SAMPLES
+        if self._n < _SAMPLES:
+            self._n += 1
+
+    def __len__(self) -> int:
+        return self._n
+
+    def values(self) -> np.ndarray:
+        """The samples held (at most ``_SAMPLES``; in ring order, not time order)."""
+        return np.zeros(0) if self._a is None else self._a[: self._n]
 
 
 @dataclass
@@ -44,8 +74,8 @@ class _KeyStats:
     offered: _Tally = field(default_factory=_Tally)
     delivered: _Tally = field(default_factory=_Tally)
     dropped: dict[str, _Tally] = field(default_factory=lambda: defaultdict(_Tally))
-    queue_delay: deque = field(default_factory=lambda: deque(maxlen=_SAMPLES))
-    latency: deque = field(default_factory=lambda: deque(maxlen=_SAMPLES))
+    queue_delay: _Recent = field(default_factory=_Recent)
+    latency: _Recent = field(default_factory=_Recent)
     queue_delay_max: float = 0.0
     queue_delay_sum: float = 0.0
 
@@ -61,9 +91,9 @@ class _KeyStats:
 
 
 def _summary(samples, peak: float | None = None, total: float | None = None, n: int | None = None) -> dict:
-    if not samples:
+    if not len(samples):
         return dict(n=0)
-    a = np.asarray(samples) * 1e3
+    a = np.asarray(samples.values() if isinstance(samples, _Recent) else samples) * 1e3
     out = dict(n=len(a), mean=float(a.mean()), p50=float(np.percentile(a, 50)),
                p99=float(np.percentile(a, 99)), max=float(a.max()))
     if peak is not None and n:
@@ -71,13 +101,64 @@ def _summary(samples, peak: float | None = None, total: float | None = None, n: 
     return out
 
 
+class _Timeline:
+    """Per-bin [delivered bytes, delivered messages, dropped messages] of one direction for the
+    whole run (the bandwidth report's), as one dense array of bins from the first touched: 25 B
+    a bin (15 kB per 10 minutes of 1 s bins) where a dict of lists took ~250 B. It grows with
+    the run's length by design (the report is the whole run's), by doubling."""
+
+    __slots__ = ("first", "n", "_v", "_touched")
+
+    def __init__(self):
+        self.first: int | None = None  # bin index of row 0
+        self.n = 0  # rows in use
+        self._v = np.zeros((0, 3))
+        self._touched = np.zeros(0, dtype=bool)  # bins something was counted in (rows of the report)
+
+    def _row(self, b: int) -> int:
+        if self.first is None:
+            self.first = b
+        if b < self.first:  # a bin before the first (rare: a late drop): shift the rows up
+            k = self.first - b
+            self._grow(self.n + k)
+            self._v[k:self.n + k], self._touched[k:self.n + k] = self._v[:self.n].copy(), self._touched[:self.n].copy()
+            self._v[:k], self._touched[:k] = 0.0, False
+            self.first, self.n = b, self.n + k
+        i = b - self.first
+        if i >= self.n:
+            self._grow(i + 1)
+            self.n = i + 1
+        self._touched[i] = True
+        return i
+
+    def _grow(self, rows: int) -> None:
+        if rows <= len(self._v):
+            return
+        cap = max(rows, 2 * len(self._v), 64)
+        v, t = np.zeros((cap, 3)), np.zeros(cap, dtype=bool)
+        v[:self.n], t[:self.n] = self._v[:self.n], self._touched[:self.n]
+        self._v, self._touched = v, t
+
+    def add(self, b: int, column: int, x: float) -> None:
+        i = self._row(b)  # first: it may replace the array
+        self._v[i, column] += x
+
+    def rows(self, bin_s: float) -> list[list[float]]:
+        """``[t_s, bytes, messages, drops]`` of each touched bin, in time order."""
+        out = []
+        for i in np.flatnonzero(self._touched[:self.n]):
+            byte, msgs, drops = self._v[i]
+            out.append([(self.first + int(i)) * bin_s, float(byte), int(msgs), int(drops)])
+        return out
+
+
 class Accounting:
     def __init__(self, t0: float, directions=("uplink", "downlink"), bin_s: float = 1.0):
         self.t0 = t0
         self.bin_s = bin_s
         self.keys: dict[str, dict[str, _KeyStats]] = {d: defaultdict(_KeyStats) for d in directions}
-        # timeline[direction][bin] = [delivered bytes, delivered messages, dropped messages]
-        self.timeline: dict[str, dict[int, list[float]]] = {d: defaultdict(lambda: [0.0, 0, 0]) for d in directions}
+        # timeline[direction]: per bin [delivered bytes, delivered messages, dropped messages]
+        self.timeline: dict[str, _Timeline] = {d: _Timeline() for d in directions}
 
     def _bin(self, t: float) -> int:
         return int(math.floor((t - self.t0) / self.bin_s))
@@ -93,20 +174,20 @@ class Accounting:
         ks.queue_delay_sum += qd
         ks.queue_delay_max = max(ks.queue_delay_max, qd)
         ks.latency.append(t_deliver - t_arrival)
-        row = self.timeline[direction][self._bin(t_deliver)]
-        row[0] += sum(parts)
-        row[1] += 1
+        tl, b = self.timeline[direction], self._bin(t_deliver)
+        tl.add(b, 0, sum(parts))
+        tl.add(b, 1, 1)
 
     def refused(self, direction: str, key: str, n: int, parts, cause: str, t: float) -> None:
         """``n`` messages offered and dropped at once (``parts``: their summed bytes)."""
         ks = self.keys[direction][key]
         ks.offered.add(parts, n)
         ks.dropped[cause].add(parts, n)
-        self.timeline[direction][self._bin(t)][2] += n
+        self.timeline[direction].add(self._bin(t), 2, n)
 
     def dropped(self, direction: str, key: str, parts, cause: str, t: float) -> None:
         self.keys[direction][key].dropped[cause].add(parts)
-        self.timeline[direction][self._bin(t)][2] += 1
+        self.timeline[direction].add(self._bin(t), 2, 1)
 
     def totals(self, direction: str) -> dict:
         offered, delivered, dropped = _Tally(), _Tally(), defaultdict(_Tally)
@@ -123,10 +204,9 @@ class Accounting:
         for direction, keys in self.keys.items():
             d = dict(totals=self.totals(direction), keys={k: ks.as_dict() for k, ks in sorted(keys.items())})
             if timeline:
-                rows = self.timeline[direction]
                 d["timeline"] = dict(
                     bin_s=self.bin_s,
-                    rows=[[i * self.bin_s, *rows[i]] for i in sorted(rows)],
+                    rows=self.timeline[direction].rows(self.bin_s),
                     columns=["t_s", "bytes", "messages", "drops"],
                 )
             out[direction] = d
