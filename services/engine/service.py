@@ -20,6 +20,7 @@ from fathom.bus import open_session
 from fathom.bus.health import LinkMonitor
 from fathom.bus.subscribe import Inbox, subscribe
 from fathom.linkcode import is_stream_packet
+from fathom.spool import RowSpool
 from fathom.telemetry import NullTelemetry, Telemetry
 from fathom.telemetry import entities as te
 from fathom.tphsmm import TPHSMM
@@ -49,7 +50,8 @@ class EngineService:
         self.verifier = Verifier(self.key, not_before=wall())
         self.signer = Signer(self.key)
         self.decode_errors = 0
-        self.reconstruction: list[list[float]] = []  # (sender time, pose) while mixed, for the run's error
+        # (sender time, pose) while mixed, for the run's error: up to 50 rows a second, on disk (RowSpool)
+        self.reconstruction = RowSpool(8)
         self._fetching = threading.Lock()
         self._wanted: str | None = None
         self._last_fetch = -1e9
@@ -198,7 +200,7 @@ class EngineService:
                         self._put_signed(session, keys.ENGINE_PREDICTION, encode(out.prediction))
                         te.engine_prediction(tel, out.prediction)
                     rec = self.core.last_reconstruction
-                    if rec is not None and self.core.mode == "mixed" and (not self.reconstruction or rec[0] != self.reconstruction[-1][0]):
+                    if rec is not None and self.core.mode == "mixed" and (self.reconstruction.last is None or rec[0] != self.reconstruction.last[0]):
                         self.reconstruction.append([rec[0], *rec[1].tolist()])
                         if tel.due("engine/operator", 25.0):
                             tel.pose("engine/operator_reconstructed", rec[1])
@@ -228,7 +230,7 @@ class EngineService:
         st = self.core.stream_stats
         if st is None:
             return
-        doc = {"received": st.packets, "missed": st.missed, "rejected": st.rejected, "stream": self.reconstruction}
+        doc = {"received": st.packets, "missed": st.missed, "rejected": st.rejected, "stream": self.reconstruction.to_list()}
         try:
             self.settings.run_dir.mkdir(parents=True, exist_ok=True)
             (self.settings.run_dir / "engine_stream.json").write_text(json.dumps(doc))

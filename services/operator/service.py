@@ -17,6 +17,7 @@ import time
 from fathom.bus import open_session
 from fathom.bus.subscribe import Inbox, subscribe
 from fathom.scenario import load_scenario
+from fathom.spool import RowSpool
 from fathom.telemetry import Telemetry
 from fathom.telemetry import entities as te
 from fathom.tphsmm import TPHSMM
@@ -80,7 +81,9 @@ def main(settings: OperatorSettings) -> int:
         # take seconds on a busy machine: a core timed from before had its task half over)
         core.start_at(clock())
         log.info("operator stream codec: %s", codec)
-        true_stream: list[list[float]] = []  # (stamp, pose): what the engine's reconstruction is measured against
+        # (stamp, pose) of every tick: what the engine's reconstruction is measured against; 50
+        # rows a second for as long as the operator runs, so on disk, not in memory (RowSpool)
+        true_stream = RowSpool(8)
         frame_names = model.metadata["frame_names"]
         print(READY_LINE, flush=True)
         end = clock() + (settings.run_for_s or scenario.time_limit_s + scenario.operator.start_delay_s)
@@ -137,7 +140,7 @@ def main(settings: OperatorSettings) -> int:
             if core.encoder is not None:
                 counts.update(codec=codec, samples=core.encoder.stats.samples, packets=core.encoder.stats.packets,
                               hedges=core.encoder.stats.hedges)
-                _write_stream(settings.run_dir, codec, core, true_stream)
+                _write_stream(settings.run_dir, codec, core, true_stream.to_list())
     log.info("stopped: %s", counts)
     print(f"fathom operator: stopped {counts}", flush=True)
     return 0

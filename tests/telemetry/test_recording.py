@@ -281,3 +281,28 @@ def test_camera_frames_and_the_operator_side_prediction(tmp_path):
     assert s["operator/camera"].rows == 1 and s["operator/prediction"].rows == 1
     _, blobs = column(tel.path, "operator/camera", "EncodedImage:blob")
     assert bytes(blobs[0][0]) == jpeg
+
+
+def test_cutting_parts_leaves_no_rerun_stream_behind(tmp_path):
+    """Each closed part's native Rerun stream is freed at the cut. Rerun keeps every stream in a
+    process-wide list until swept, and each one holds a batcher and a sink thread (with their
+    buffers and allocator arenas): unswept, 12 cuts left 24 threads behind and a long run's
+    memory grew by one stream every part."""
+    import psutil
+
+    me = psutil.Process()
+    tel = Telemetry("arm", tmp_path / "rerun" / "arm.rrd", str(uuid.uuid4()), start_time=0.0, flush_s=3600.0, part_s=0.0)
+    tel.scalar("arm/valve_angle", 0.0, t=0.0)
+    tel.flush()
+    tel.next_part()  # one cut first: whatever a cut starts once is counted in the baseline
+    threads = me.num_threads()
+    for part in range(1, 13):
+        tel.scalar("arm/valve_angle", float(part), t=float(part))
+        tel.flush()
+        tel.next_part()
+    grown = me.num_threads() - threads
+    tel.close()
+    assert grown <= 2, f"{grown} threads more after 12 part cuts (2 per leaked stream)"
+    assert len(tel.parts) == 14
+    t, v = scalars(merge_run(tmp_path), "arm/valve_angle")
+    np.testing.assert_allclose(np.sort(v), np.arange(13.0))  # every part still whole

@@ -1,0 +1,76 @@
+"""Fixed-width rows of floats kept in an anonymous temporary file, not in memory.
+
+A service that must hand over a whole run's per-tick rows at its exit (the operator's true
+stream, the engine's reconstruction of it: 50 rows a second each, for the run's
+reconstruction error) would otherwise hold them in a list for as long as it runs: about
+300 B a row as Python floats, 9 MB per 10 minutes at 50 Hz, for ever. A :class:`RowSpool`
+holds at most ``buffer_rows`` rows in memory (one preallocated array) and appends the rest to
+the file, so its memory stays flat however long the run; :meth:`to_list` reads them all back
+once, at the exit.
+"""
+
+from __future__ import annotations
+
+import tempfile
+
+import numpy as np
+
+BUFFER_ROWS = 512  # rows held in memory before they go to the file (512 x 8 floats = 32 kB)
+
+
+class RowSpool:
+    """Append-only rows of ``width`` floats; ``len()`` counts them, :attr:`last` is the newest."""
+
+    def __init__(self, width: int, buffer_rows: int = BUFFER_ROWS):
+        if int(width) < 1 or int(buffer_rows) < 1:
+            raise ValueError(f"RowSpool needs width >= 1 and buffer_rows >= 1, got {width}, {buffer_rows}")
+        self.width = int(width)
+        self._buf = np.zeros((int(buffer_rows), self.width))  # written once here: its pages are resident from the start
+        self._n = 0  # rows in the buffer
+        self._file = None  # opened at the first spill
+        self._filed = 0  # rows in the file
+        self.last: tuple[float, ...] | None = None
+
+    def __len__(self) -> int:
+        return self._filed + self._n
+
+    def append(self, row) -> None:
+        r = np.asarray(row, dtype=float).ravel()
+        if r.shape != (self.width,):
+            raise ValueError(f"RowSpool row must hold {self.width} numbers, got {len(r)}")
+        self._buf[self._n] = r
+        self._n += 1
+        self.last = tuple(r.tolist())
+        if self._n == len(self._buf):
+            self._spill()
+
+    @property
+    def in_memory_rows(self) -> int:
+        """Rows held in memory now (at most ``buffer_rows``)."""
+        return self._n
+
+    def _spill(self) -> None:
+        if self._file is None:
+            self._file = tempfile.TemporaryFile(prefix="fathom-rows-")  # gone with the process, even after kill -9
+        self._file.seek(0, 2)
+        self._file.write(self._buf[: self._n].tobytes())
+        self._filed += self._n
+        self._n = 0
+
+    def to_array(self) -> np.ndarray:
+        """Every row so far, in order, as an ``(n, width)`` array."""
+        parts = []
+        if self._file is not None:
+            self._file.flush()
+            self._file.seek(0)
+            parts.append(np.frombuffer(self._file.read(), dtype=float).reshape(-1, self.width))
+        parts.append(self._buf[: self._n])
+        return np.concatenate(parts) if len(parts) > 1 else parts[0].copy()
+
+    def to_list(self) -> list[list[float]]:
+        return self.to_array().tolist()
+
+    def close(self) -> None:
+        if self._file is not None:
+            self._file.close()
+            self._file = None

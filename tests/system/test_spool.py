@@ -1,0 +1,56 @@
+"""RowSpool: the operator's true stream and the engine's reconstruction (50 rows a second for
+a whole run) are kept on disk, a bounded buffer in memory, and come back whole."""
+
+from __future__ import annotations
+
+import tracemalloc
+
+import numpy as np
+import pytest
+
+from fathom.spool import BUFFER_ROWS, RowSpool
+
+
+def test_rows_come_back_whole_and_in_order():
+    sp = RowSpool(8, buffer_rows=64)
+    rows = np.arange(1000 * 8, dtype=float).reshape(1000, 8) / 7.0
+    for r in rows:
+        sp.append(r)
+    assert len(sp) == 1000 and sp.in_memory_rows == 1000 % 64
+    assert sp.last == tuple(rows[-1])
+    np.testing.assert_array_equal(sp.to_array(), rows)  # bit for bit: float64 in, float64 out
+    assert sp.to_list()[:2] == rows[:2].tolist()
+    sp.append(rows[0])  # appending after a read-back goes on at the end
+    assert len(sp) == 1001 and sp.to_list()[-1] == rows[0].tolist()
+    sp.close()
+
+
+def test_memory_stays_flat_however_many_rows():
+    """10 minutes of the 50 Hz stream (30 000 rows): a list of [stamp, *pose] held ~9 MB;
+    the spool's traced memory does not grow past its first buffer."""
+    sp = RowSpool(8)
+    row = [1.0, 0.5, 0.1, -0.2, 1.0, 0.0, 0.0, 0.0]
+    for _ in range(BUFFER_ROWS):  # the buffer and the file are in place
+        sp.append(row)
+    tracemalloc.start()
+    try:
+        before = tracemalloc.get_traced_memory()[0]
+        for k in range(30_000):
+            row[0] = float(k)
+            sp.append(row)
+        grown = tracemalloc.get_traced_memory()[0] - before
+    finally:
+        tracemalloc.stop()
+    assert grown < 16 * 1024, f"30 000 rows grew the spool's memory by {grown} B"
+    assert len(sp) == 30_000 + BUFFER_ROWS and sp.in_memory_rows < BUFFER_ROWS
+    assert sp.to_array()[-1, 0] == 29_999.0
+    sp.close()
+
+
+def test_empty_and_bad_rows():
+    sp = RowSpool(8)
+    assert len(sp) == 0 and sp.last is None and sp.to_list() == []
+    with pytest.raises(ValueError, match="8 numbers"):
+        sp.append([1.0, 2.0])
+    with pytest.raises(ValueError, match="width >= 1"):
+        RowSpool(0)
