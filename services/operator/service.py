@@ -8,7 +8,6 @@ would show, Sect. 5.6), and in direct mode the arm state and camera frames it cl
 
 from __future__ import annotations
 
-import json
 import logging
 import signal
 import threading
@@ -17,7 +16,7 @@ import time
 from fathom.bus import open_session
 from fathom.bus.subscribe import Inbox, subscribe
 from fathom.scenario import load_scenario
-from fathom.spool import RowSpool
+from fathom.spool import RowSpool, write_json
 from fathom.telemetry import Telemetry
 from fathom.telemetry import entities as te
 from fathom.tphsmm import TPHSMM
@@ -140,7 +139,7 @@ def main(settings: OperatorSettings) -> int:
             if core.encoder is not None:
                 counts.update(codec=codec, samples=core.encoder.stats.samples, packets=core.encoder.stats.packets,
                               hedges=core.encoder.stats.hedges)
-                _write_stream(settings.run_dir, codec, core, true_stream.to_list())
+                _write_stream(settings.run_dir, codec, core, true_stream)
     log.info("stopped: %s", counts)
     print(f"fathom operator: stopped {counts}", flush=True)
     return 0
@@ -151,9 +150,9 @@ def _write_stream(run_dir, codec: str, core: OperatorCore, true_stream) -> None:
     reconstruction error (``fathom up``)."""
     st = core.encoder.stats
     doc = {"codec": codec, "samples": st.samples, "packets": st.packets, "keyframes": st.keyframes, "hedges": st.hedges,
-           "payload_bytes": st.bytes, "stream": true_stream}
+           "payload_bytes": st.bytes}
     try:
         run_dir.mkdir(parents=True, exist_ok=True)
-        (run_dir / "operator_stream.json").write_text(json.dumps(doc))
+        write_json(run_dir / "operator_stream.json", doc, "stream", true_stream)
     except OSError as exc:
         log.warning("cannot write the operator stream: %s", exc)

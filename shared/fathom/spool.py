@@ -70,7 +70,38 @@ class RowSpool:
     def to_list(self) -> list[list[float]]:
         return self.to_array().tolist()
 
+    def chunks(self):
+        """Every row so far, in order, as arrays of at most ``buffer_rows`` rows (reads the file
+        a buffer at a time: a whole run's rows are never all in memory at once)."""
+        if self._file is not None:
+            self._file.flush()
+            size = len(self._buf) * self.width * 8
+            self._file.seek(0)
+            for _ in range(-(-self._filed // len(self._buf))):
+                yield np.frombuffer(self._file.read(size), dtype=float).reshape(-1, self.width)
+        if self._n:
+            yield self._buf[: self._n].copy()
+
     def close(self) -> None:
         if self._file is not None:
             self._file.close()
             self._file = None
+
+
+def write_json(path, doc: dict, key: str, spool: RowSpool) -> None:
+    """``doc`` with ``doc[key]`` = every row of ``spool`` as a JSON list of lists, written to
+    ``path`` a buffer of rows at a time: the same text as ``json.dumps({**doc, key: rows})``
+    without the whole list (~300 B a row as Python objects) in memory at the service's exit."""
+    import json
+
+    head = json.dumps({**doc, key: []})
+    if not head.endswith("[]}"):
+        raise ValueError(f"write_json: {key!r} must be the last key of the document")
+    with open(path, "w") as f:
+        f.write(head[:-2])
+        first = True
+        for chunk in spool.chunks():
+            if len(chunk):
+                f.write(("" if first else ", ") + json.dumps(chunk.tolist())[1:-1])
+                first = False
+        f.write("]}")

@@ -54,3 +54,23 @@ def test_empty_and_bad_rows():
         sp.append([1.0, 2.0])
     with pytest.raises(ValueError, match="width >= 1"):
         RowSpool(0)
+
+
+def test_write_json_is_the_same_text_as_one_dumps(tmp_path):
+    """The operator's and engine's stream files: written a buffer at a time, read as before."""
+    import json
+
+    from fathom.spool import write_json
+
+    doc = {"codec": "predictive", "samples": 3}
+    for n in (0, 5, 64, 130):
+        sp = RowSpool(8, buffer_rows=64)
+        rows = (np.arange(n * 8, dtype=float).reshape(n, 8) / 3.0).tolist()
+        for r in rows:
+            sp.append(r)
+        write_json(tmp_path / "s.json", doc, "stream", sp)
+        text = (tmp_path / "s.json").read_text()
+        assert text == json.dumps({**doc, "stream": rows})
+        assert json.loads(text)["stream"] == rows
+    with pytest.raises(ValueError, match="last key"):
+        write_json(tmp_path / "t.json", {"stream": 1, "z": 2}, "stream", RowSpool(8))
