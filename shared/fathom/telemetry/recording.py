@@ -9,7 +9,9 @@ any clock exchange between processes. Cores never see any of this: only shells l
 A Rerun file sink keeps each chunk's metadata in memory until the file is closed (its footer),
 so a service's recording is cut into parts of ``part_s`` (default 30 s, env
 ``FATHOM_TELEMETRY_PART_S``, 0: one part): measured on the arm shell, RSS grew 1.36 MB/min
-with one part and 0.48 MB/min with 20 s parts.
+with one part and 0.48 MB/min with 20 s parts. Each closed part's stream must also be freed
+at the cut (:func:`_release_closed_streams`): Rerun keeps every stream a process made until
+swept, and without the sweep the parts leaked a stream each (two threads and their buffers).
 
 ``rr.log`` costs ~0.1-0.2 ms per call here, too much for a 1 kHz loop. Scalars and poses are
 therefore appended to small per-entity buffers (a few µs) and sent as columns
