@@ -107,13 +107,18 @@ class _Timeline:
     a bin (15 kB per 10 minutes of 1 s bins) where a dict of lists took ~250 B. It grows with
     the run's length by design (the report is the whole run's), by doubling."""
 
-    __slots__ = ("first", "n", "_v", "_touched")
+    __slots__ = ("first", "n", "_v", "_touched", "_far")
+
+    # A bin this far outside the dense range (a time off the link's clock) goes to a sparse
+    # dict instead of stretching the array across the gap (an epoch-sized gap: gigabytes).
+    MAX_GAP_BINS = 3600
 
     def __init__(self):
         self.first: int | None = None  # bin index of row 0
         self.n = 0  # rows in use
         self._v = np.zeros((0, 3))
         self._touched = np.zeros(0, dtype=bool)  # bins something was counted in (rows of the report)
+        self._far: dict[int, list[float]] = {}
 
     def _row(self, b: int) -> int:
         if self.first is None:
@@ -140,6 +145,9 @@ class _Timeline:
         self._v, self._touched = v, t
 
     def add(self, b: int, column: int, x: float) -> None:
+        if self.first is not None and not (self.first - self.MAX_GAP_BINS <= b < self.first + self.n + self.MAX_GAP_BINS):
+            self._far.setdefault(b, [0.0, 0, 0])[column] += x
+            return
         i = self._row(b)  # first: it may replace the array
         self._v[i, column] += x
 
@@ -149,6 +157,9 @@ class _Timeline:
         for i in np.flatnonzero(self._touched[:self.n]):
             byte, msgs, drops = self._v[i]
             out.append([(self.first + int(i)) * bin_s, float(byte), int(msgs), int(drops)])
+        if self._far:
+            out += [[b * bin_s, float(r[0]), int(r[1]), int(r[2])] for b, r in self._far.items()]
+            out.sort(key=lambda r: r[0])
         return out
 
 

@@ -83,3 +83,15 @@ def test_timeline_rows_match_what_was_counted():
     assert rows == [[0.0, 0.0, 0, 3], [2.0, 2 * float(sum(PARTS)), 2, 0], [5.0, 0.0, 0, 1]]
     assert acc.snapshot(timeline=True)["downlink"]["timeline"]["rows"] == []
     assert np.isclose(sum(r[1] for r in rows), acc.totals("uplink")["delivered"]["bytes"])
+
+
+def test_a_time_far_off_the_clock_does_not_stretch_the_timeline():
+    """A bin an epoch away (a time from another clock) is kept sparse, not as a gigabyte gap."""
+    acc = Accounting(0.0)
+    acc.delivered("uplink", "k", PARTS, 1.0, 1.0, 1.5)
+    acc.dropped("uplink", "k", PARTS, "loss", 1.7e9)
+    acc.dropped("uplink", "k", PARTS, "loss", -1.7e9)
+    tl = acc.timeline["uplink"]
+    assert len(tl._v) <= 64  # the dense part holds the one real bin
+    rows = acc.snapshot(timeline=True)["uplink"]["timeline"]["rows"]
+    assert [r[0] for r in rows] == [-1.7e9, 1.0, 1.7e9] and [r[3] for r in rows] == [1, 0, 1]
