@@ -51,7 +51,10 @@ class RowSpool:
 
     def _spill(self) -> None:
         if self._file is None:
-            self._file = tempfile.TemporaryFile(prefix="fathom-rows-")  # gone with the process, even after kill -9
+            try:
+                self._file = tempfile.TemporaryFile(prefix="fathom-rows-")  # gone with the process, even after kill -9
+            except OSError:  # no writable temp dir: keep the rows in memory (as before) rather than fail the service
+                self._file = _MemoryFile()
         self._file.seek(0, 2)
         self._file.write(self._buf[: self._n].tobytes())
         self._filed += self._n
@@ -105,3 +108,19 @@ def write_json(path, doc: dict, key: str, spool: RowSpool) -> None:
                 f.write(("" if first else ", ") + json.dumps(chunk.tolist())[1:-1])
                 first = False
         f.write("]}")
+
+
+class _MemoryFile:
+    """The file interface :class:`RowSpool` uses, in memory: the fallback without a temp dir."""
+
+    def __init__(self):
+        import io
+
+        self._b = io.BytesIO()
+        self.seek, self.write, self.read = self._b.seek, self._b.write, self._b.read
+
+    def flush(self) -> None:
+        pass
+
+    def close(self) -> None:
+        self._b.close()

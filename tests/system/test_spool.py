@@ -74,3 +74,17 @@ def test_write_json_is_the_same_text_as_one_dumps(tmp_path):
         assert json.loads(text)["stream"] == rows
     with pytest.raises(ValueError, match="last key"):
         write_json(tmp_path / "t.json", {"stream": 1, "z": 2}, "stream", RowSpool(8))
+
+
+def test_without_a_temp_dir_the_rows_stay_in_memory(monkeypatch):
+    import tempfile
+
+    def refuse(*a, **k):
+        raise OSError("read-only file system")
+
+    monkeypatch.setattr(tempfile, "TemporaryFile", refuse)
+    sp = RowSpool(2, buffer_rows=4)
+    for k in range(10):
+        sp.append([k, -k])
+    assert sp.to_list() == [[float(k), float(-k)] for k in range(10)]
+    assert [len(c) for c in sp.chunks()] == [4, 4, 2]
