@@ -8,7 +8,6 @@ would show, Sect. 5.6), and in direct mode the arm state and camera frames it cl
 
 from __future__ import annotations
 
-import json
 import logging
 import signal
 import threading
@@ -17,6 +16,7 @@ import time
 from fathom.bus import open_session
 from fathom.bus.subscribe import Inbox, subscribe
 from fathom.scenario import load_scenario
+from fathom.spool import RowSpool, write_json
 from fathom.telemetry import Telemetry
 from fathom.telemetry import entities as te
 from fathom.tphsmm import TPHSMM
@@ -80,7 +80,9 @@ def main(settings: OperatorSettings) -> int:
         # take seconds on a busy machine: a core timed from before had its task half over)
         core.start_at(clock())
         log.info("operator stream codec: %s", codec)
-        true_stream: list[list[float]] = []  # (stamp, pose): what the engine's reconstruction is measured against
+        # (stamp, pose) of every tick: what the engine's reconstruction is measured against; 50
+        # rows a second for as long as the operator runs, so on disk, not in memory (RowSpool)
+        true_stream = RowSpool(8)
         frame_names = model.metadata["frame_names"]
         print(READY_LINE, flush=True)
         end = clock() + (settings.run_for_s or scenario.time_limit_s + scenario.operator.start_delay_s)
@@ -148,9 +150,9 @@ def _write_stream(run_dir, codec: str, core: OperatorCore, true_stream) -> None:
     reconstruction error (``fathom up``)."""
     st = core.encoder.stats
     doc = {"codec": codec, "samples": st.samples, "packets": st.packets, "keyframes": st.keyframes, "hedges": st.hedges,
-           "payload_bytes": st.bytes, "stream": true_stream}
+           "payload_bytes": st.bytes}
     try:
         run_dir.mkdir(parents=True, exist_ok=True)
-        (run_dir / "operator_stream.json").write_text(json.dumps(doc))
+        write_json(run_dir / "operator_stream.json", doc, "stream", true_stream)
     except OSError as exc:
         log.warning("cannot write the operator stream: %s", exc)

@@ -9,7 +9,9 @@ any clock exchange between processes. Cores never see any of this: only shells l
 A Rerun file sink keeps each chunk's metadata in memory until the file is closed (its footer),
 so a service's recording is cut into parts of ``part_s`` (default 30 s, env
 ``FATHOM_TELEMETRY_PART_S``, 0: one part): measured on the arm shell, RSS grew 1.36 MB/min
-with one part and 0.48 MB/min with 20 s parts.
+with one part and 0.48 MB/min with 20 s parts. Each closed part's stream must also be freed
+at the cut (:func:`_release_closed_streams`): Rerun keeps every stream a process made until
+swept, and without the sweep the parts leaked a stream each (two threads and their buffers).
 
 ``rr.log`` costs ~0.1-0.2 ms per call here, too much for a 1 kHz loop. Scalars and poses are
 therefore appended to small per-entity buffers (a few µs) and sent as columns
@@ -259,6 +261,8 @@ class Telemetry(NullTelemetry):
         old, self.rec = self.rec, self._open_part(path)
         old.flush()
         old.disconnect()
+        del old  # our last reference: the closed part's stream is now an orphan ...
+        _release_closed_streams()  # ... which Rerun frees only when asked
         self.parts.append(path)
         self._part_started = time.monotonic()
         return path
@@ -282,6 +286,27 @@ class Telemetry(NullTelemetry):
         self._closed = True
         self.rec.flush()
         self.rec.disconnect()
+
+
+def _release_closed_streams() -> None:
+    """Free every Rerun recording stream that nothing references any more.
+
+    Rerun's Python bindings keep each ``RecordingStream`` ever created in a process-wide list;
+    dropping the Python object and disconnecting it closes its file but frees neither its
+    native batcher and sink threads nor their buffers and allocator arenas: only
+    ``rr.init`` sweeps that list (``flush_and_cleanup_orphaned_recordings``), and the services
+    never call it. Measured (rerun 0.41): every part cut left 2 threads behind (a service's
+    thread count 9 -> 31 after 11 cuts) and 5 s parts grew RSS 3.9 MB/min against 1.7 MB/min
+    with one part. The sweep also flushes the live streams (they are thread-safe), so it is
+    called from the flusher thread, once per cut, never from a hot loop.
+    """
+    try:
+        import rerun_bindings
+    except ImportError:  # pragma: no cover - rerun without its bindings module
+        return
+    cleanup = getattr(rerun_bindings, "flush_and_cleanup_orphaned_recordings", None)
+    if cleanup is not None:
+        cleanup()
 
 
 def _free_part_path(folder: Path, service: str) -> Path:
