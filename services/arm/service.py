@@ -53,6 +53,7 @@ log = logging.getLogger("fathom.arm")
 
 
 PUBLISH_QUEUE = 64  # due publications waiting for the publisher thread (~0.3 s at 200 Hz)
+ARM_SWITCH_INTERVAL_S = 1e-4  # the GIL switch interval while the loop runs (see run())
 # The arm receives targets only (a few kB): Zenoh reassembles nothing larger for it, so a big
 # message on its key is dropped in Rust, fragment by fragment, and never reaches Python.
 RX_MAX_MESSAGE_BYTES = 64 * 1024
@@ -319,7 +320,12 @@ class ArmService:
         switch = sys.getswitchinterval()
         if not s.headless:
             self.priority, restore = _raise_priority(s.rt_priority, s.loop_nice)
-            sys.setswitchinterval(5e-4)
+            # The loop shares the GIL with this process's publisher, reader, recording and camera
+            # threads: a thread holding it gives it up only when asked, after the switch
+            # interval. At 0.5 ms a step that waited for it ran past its 1 ms tick (fathom up,
+            # every scenario: 0.16-1.18 % of the steps late, p99 step 630-690 us); at 0.1 ms
+            # 0.006-0.07 %, p99 290-440 us
+            sys.setswitchinterval(ARM_SWITCH_INTERVAL_S)
             # Everything imported and built so far (MuJoCo, Pinocchio, Numba's compiled law) is
             # moved out of the collector's reach: a full collection over it takes tens of ms,
             # and it would run inside whichever step happened to allocate.
