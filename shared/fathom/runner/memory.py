@@ -5,7 +5,8 @@ success angle set out of reach), so after the task the system runs on in its ste
 ``duration_s``: the operator streaming at 50 Hz, the link forwarding and shaping, the engine
 holding with the task done (where its unlocated samples used to pile up), the arm's 1 kHz
 loop, both routers and the registry. Each process's RSS is sampled every 10 s; the figure is
-its growth from the first sample after ``warmup_s`` to the last, and the least-squares slope
+its growth from the first sample after ``warmup_s`` to the last taken while the deployment still
+ran (none from its stop, when services write their files and exit), and the least-squares slope
 of the samples after ``warmup_s`` scaled to 10 minutes (a shorter run's estimate).
 """
 
@@ -20,8 +21,7 @@ import numpy as np
 import psutil
 
 
-def _sample(stop: threading.Event, samples: dict, period_s: float) -> None:
-    t0 = time.monotonic()
+def _sample(stop: threading.Event, samples: dict, period_s: float, t0: float) -> None:
     me = psutil.Process()
     while not stop.wait(period_s):
         for p in me.children(recursive=True):  # the deployment's processes
@@ -53,17 +53,28 @@ def bench_memory(duration_s: float = 600.0, warmup_s: float = 60.0, progress=Non
     stop = threading.Event()
     with tempfile.TemporaryDirectory(prefix="fathom-memory-") as tmp:
         runs = Path(tmp) / "runs"
-        sampler = threading.Thread(target=_sample, args=(stop, samples, 10.0), daemon=True)
+        t0 = time.monotonic()
+        sampler = threading.Thread(target=_sample, args=(stop, samples, 10.0, t0), daemon=True)
         sampler.start()
         if progress:
             progress(f"mixed-geo held for {duration_s:g} s")
+        running = [None]  # when the supervisor last printed a status line: the deployment ran
+
+        def seen(line: str) -> None:
+            if line.startswith("[up] t="):
+                running[0] = time.monotonic() - t0
+
         try:
-            run_up(sc, runs_dir=runs, registry_dir=Path(tmp) / "registry", progress=lambda *_: None)
+            run_up(sc, runs_dir=runs, registry_dir=Path(tmp) / "registry", progress=seen)
         finally:
             stop.set()
             sampler.join(15)
+    # samples taken once the deployment began to stop (a service writing its files at exit, or
+    # half of them gone) are not its steady state: only those up to the last status line count
+    until = running[0] if running[0] is not None else float("inf")
     out = {}
     for name, rows in sorted(samples.items()):
+        rows = [(t, rss) for t, rss in rows if t <= until]
         steady = [rss for t, rss in rows if t >= warmup_s]
         if len(steady) >= 2:
             out[f"{name}_growth_kB"] = round((steady[-1] - steady[0]) / 1024)
