@@ -90,3 +90,17 @@ def test_loop_timing_prefers_the_arms_final_figures(tmp_path):
     got = up._loop_timing(latest, tmp_path / "arm_stats.json")
     assert got["steps"] == 4000 and got["late_fraction"] == pytest.approx(2 / 4001) and "camera" not in got
     assert up._loop_timing(None, None) == {}
+
+
+def test_a_silent_service_is_named_at_once_and_ends_the_run_after_the_restart_grace():
+    said = []
+    sup = up.Supervisor(load_scenario("mixed-geo"), "tcp/127.0.0.1:1", "tcp/127.0.0.1:2", KEY, progress=said.append)
+    now = time.monotonic()
+    sup.watch.last_seen = {"arm": now - 3.5, "engine": now - 0.5}
+    assert sup.silent_beyond(30.0) == [] and len(said) == 1 and "WARNING arm silent for 3.5 s" in said[0]
+    assert sup.silent_beyond(30.0) == [] and len(said) == 1  # named once
+    sup.watch.last_seen["arm"] = now - 0.1  # back: Docker restarted it
+    assert sup.silent_beyond(30.0) == [] and len(said) == 1
+    sup.watch.last_seen["arm"] = now - 31.0  # silent past the grace: the run ends, named
+    gone = sup.silent_beyond(30.0)
+    assert [g.split()[0] for g in gone] == ["arm"] and "silent for 31.0 s" in gone[0] and len(said) == 2

@@ -7,8 +7,9 @@ the verdict: it prints it and writes result.json at once, then ends the link's a
 and completes result.json (bandwidth, bandwidth_by_mode, arm loop timing) and the bandwidth
 report from it, as ``fathom up`` does after its stop. A link that does not answer (paused,
 unplugged from both islands) is waited for ``--accounting-wait`` seconds. It sees no processes,
-so a service whose stream falls silent (arm state 3 s, engine status 4 s) ends the run as
-stopped, named. Exits 0 only on success.
+so a service whose stream falls silent (arm state 3 s, engine status 4 s) is named at once, and
+ends the run as stopped if it stays silent for ``--restart-grace`` seconds (Docker may be
+restarting it). Exits 0 only on success.
 """
 
 from __future__ import annotations
@@ -25,6 +26,9 @@ def add_arguments(parser) -> None:
     parser.add_argument("--offshore", required=True, help="offshore router endpoint")
     parser.add_argument("--key-file", help="pre-shared key file (else $FATHOM_AUTH_KEY_FILE / $FATHOM_AUTH_KEY)")
     parser.add_argument("--out", type=Path, default=Path("runs/watch"), help="where result.json goes")
+    parser.add_argument("--restart-grace", type=float, default=30.0,
+                        help="seconds a silent service may take to come back (Docker restarting it) before the run fails; "
+                             "it is named at once")
     parser.add_argument("--accounting-wait", type=float, default=20.0,
                         help="seconds to wait for the link's final accounting after the verdict (default 20)")
 
@@ -50,7 +54,7 @@ def run(args) -> int:
     args.out.mkdir(parents=True, exist_ok=True)
     with Supervisor(scenario, args.onshore, args.offshore, key, progress=lambda m: print(m, flush=True)) as sup:
         sup.attach(timeout_s=120.0)
-        reason = sup.run(stop, dead=sup.silent)
+        reason = sup.run(stop, dead=lambda: sup.silent_beyond(args.restart_grace))
         wall = time.perf_counter() - t0
         result = sup.finish(reason, args.out, wall, runner="watch")  # the verdict, before any wait
         verdict = "SUCCESS" if result.success else "FAILED"

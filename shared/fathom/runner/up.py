@@ -148,6 +148,7 @@ class Supervisor:
         self.on, self.off, self.key = onshore, offshore, key
         self.progress = progress
         self.watch = _Watch(key)
+        self._named_silent: set[str] = set()  # silent services already named (silent_beyond)
         self.link_stats: dict = {}
         self.restarts: list = []
         self._tel = NullTelemetry()  # the supervisor's part of the run's recording (restarts)
@@ -197,6 +198,33 @@ class Supervisor:
             seen = dict(self.watch.last_seen)
         return [f"{name} (silent for {now - seen[name]:.1f} s)" for name, limit in self.SILENCE_S.items()
                 if name in seen and now - seen[name] > limit]
+
+    # A judge that sees no processes (compose's) cannot tell a dead service from one Docker is
+    # restarting: a restarted arm container took longer than its 3 s to publish again
+    RESTART_GRACE_S = 30.0
+
+    def silent_beyond(self, grace_s: float | None = None) -> list[str]:
+        """``silent`` for such a judge: a service is named the moment it falls silent (a
+        warning), and returned, ending the run, only once it has been silent for ``grace_s``."""
+        grace = self.RESTART_GRACE_S if grace_s is None else grace_s
+        now = time.monotonic()
+        with self.watch.lock:
+            seen = dict(self.watch.last_seen)
+        gone = []
+        for name, limit in self.SILENCE_S.items():
+            if name not in seen:
+                continue
+            quiet = now - seen[name]
+            if quiet <= limit:
+                self._named_silent.discard(name)  # back (restarted, or a stall passed)
+                continue
+            if name not in self._named_silent:
+                self._named_silent.add(name)
+                self.progress(f"[watch] WARNING {name} silent for {quiet:.1f} s (dead, paused or stuck): the run ends "
+                              f"if it stays silent for {grace:g} s (a restarted service comes back)")
+            if quiet > grace:
+                gone.append(f"{name} (silent for {quiet:.1f} s)")
+        return gone
 
     def run(self, stop: threading.Event, dead=lambda: [], restart=None, policy: RestartPolicy | None = None) -> str:
         """Until success, the time limit, ``stop``, or a dead service: the reason it ended.
