@@ -19,7 +19,7 @@ import math
 from collections import deque
 
 from fathom.linkcode.packet import MAX_SAMPLES, Sample, quantized
-from fathom.linkcode.predictor import Predictor, angle_deg, angular_velocity
+from fathom.linkcode.predictor import Predictor, angular_velocity
 
 
 class KnotSelector:
@@ -80,21 +80,13 @@ class KnotSelector:
         """Whether ``receiver`` is off by more than the tolerances (times ``factor``) at ``at``,
         the latest it plays before the next sample's packet could reach it (only possible past
         its newest knot, where it extrapolates)."""
-        c = self.config
         newest = receiver.history[-1].stamp if receiver.history else -math.inf
         if at <= newest:
             return False  # between knots it has: fitted within tolerance when they were chosen
         ts, pose, h = self._recent[0]
         if ts > at:  # the stream is younger than the lag: the receiver holds the first knot
             return False
-        p, q, hp = receiver.pose_at(ts)
-        tol = c.pos_tol_m * factor
-        if (pose[0] - p[0]) ** 2 + (pose[1] - p[1]) ** 2 + (pose[2] - p[2]) ** 2 > tol * tol:
-            return True
-        if angle_deg(q, pose[3:7]) > c.rot_tol_deg * factor:
-            return True
-        hp = receiver.weights_at(p, q, hp)  # the shared model's h_t, only if the pose holds
-        return len(h) != len(hp) or any(abs(a - b) > c.h_tol * factor for a, b in zip(h, hp))
+        return receiver.off(ts, pose, h, self.config, factor)
 
     def offer(self, t: float, seq: int, pose, h, motion, *, keyframe: bool) -> list[Sample] | None:
         """The newest true sample (with its derivatives): the knots to send now (quantised,
@@ -130,7 +122,7 @@ class KnotSelector:
 
     def _send(self, sample: Sample, repeat=()) -> list[Sample]:
         knots = [*self.pending, _quantized(sample)]
-        repeat = list(repeat)[len(knots) - MAX_SAMPLES:] if len(repeat) + len(knots) > MAX_SAMPLES else list(repeat)
+        repeat = list(repeat)[max(0, len(repeat) + len(knots) - MAX_SAMPLES):]  # one packet's worth
         self.pending, self.anchor, self._between, self._candidate = [], knots[-1], [], None
         if self.config.hedge_factor > 0 and self.receiver.history:  # the receiver that misses this packet
             self._unhedged = Predictor(self.receiver.kind, self.receiver.weights, self.receiver.lag_s)

@@ -140,10 +140,21 @@ class Predictor:
         p, q, h = self._pose(t)
         return p, q, self.weights_at(p, q, h)
 
-    def pose_at(self, t: float):
-        """``predict`` with h_t as last received (the shared model's h_t costs more: a sender
-        that checks the pose first asks for it with ``weights_at`` only if needed)."""
-        return self._pose(t)
+    def off(self, t: float, pose, h, tolerances, factor: float = 1.0) -> bool:
+        """Whether this receiver's prediction at ``t`` is off the true ``pose`` and ``h`` by more
+        than ``tolerances`` (``pos_tol_m``, ``rot_tol_deg``, ``h_tol``) times ``factor``; True
+        before any sample. The shared model's h_t, which costs most, only if the pose holds."""
+        if not self.history:
+            return True
+        p, q, hp = self._pose(t)
+        tol = tolerances.pos_tol_m * factor
+        if (pose[0] - p[0]) ** 2 + (pose[1] - p[1]) ** 2 + (pose[2] - p[2]) ** 2 > tol * tol:
+            return True
+        if angle_deg(q, pose[3:7]) > tolerances.rot_tol_deg * factor:
+            return True
+        hp = self.weights_at(p, q, hp)
+        h_tol = tolerances.h_tol * factor
+        return len(h) != len(hp) or any(abs(a - b) > h_tol for a, b in zip(h, hp))
 
     def weights_at(self, p, q, h):
         """h_t of a predicted pose: the shared model's, else the one held."""

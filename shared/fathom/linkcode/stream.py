@@ -25,7 +25,7 @@ from fathom.linkcode.packet import (
     quantized,
 )
 from fathom.linkcode.knots import KnotSelector
-from fathom.linkcode.predictor import Predictor, angle_deg, angular_velocity
+from fathom.linkcode.predictor import Predictor, angular_velocity
 
 CODECS = ("raw", "deadband", "predictive")
 MAX_LAG_S = 1.0  # a playout lag beyond this is no longer teleoperation
@@ -134,18 +134,7 @@ class StreamEncoder:
     def _off(self, t: float, pose, h, predictor=None, factor: float = 1.0) -> bool:
         """Whether the receiver's prediction at ``t`` is off by more than the tolerances (times
         ``factor``)."""
-        guess = (predictor or self.predictor).predict(t)
-        if guess is None:
-            return True
-        c = self.config
-        p, q, hp = guess
-        tol = c.pos_tol_m * factor
-        if (pose[0] - p[0]) ** 2 + (pose[1] - p[1]) ** 2 + (pose[2] - p[2]) ** 2 > tol * tol:
-            return True
-        if angle_deg(q, pose[3:7]) > c.rot_tol_deg * factor:
-            return True
-        h_tol = c.h_tol * factor
-        return len(h) != len(hp) or any(abs(a - b) > h_tol for a, b in zip(h, hp))
+        return (predictor or self.predictor).off(t, pose, h, self.config, factor)
 
     def offer(self, t: float, seq: int, pose, h=(), *, direct: bool = False) -> bytes | None:
         """One sample of the true stream at sender time ``t``: the packet to send, or None."""

@@ -316,14 +316,14 @@ def codec_comparison(workers: int, progress, seed: int = 0, quick: bool = False)
 
     scs = [(base.model_copy(update={"link": link(p, codec, tol), "name": f"codec-{name}-{p}"}), s)
            for p in profiles for name, codec, tol in CODEC_VARIANTS for s in seeds]
-    CODECS = [name for name, _, _ in CODEC_VARIANTS]
+    names = [name for name, _, _ in CODEC_VARIANTS]
     res = iter(_run_cases(scs, workers, progress))
     out = {}
     for p in profiles:
         prof = load_profile(ROOT / "netem" / f"{p}.yaml")
         cap = prof.direction("uplink").bandwidth_kbps
         row = {"uplink_capacity_kbps": cap}
-        for c in CODECS:
+        for c in names:
             runs = [next(res) for _ in seeds]
             mixed = [r["bandwidth_by_mode"].get("mixed", {}) for r in runs]
             state = [r["bandwidth"]["uplink"]["keys"].get("fathom/operator/state", {}) for r in runs]
@@ -351,7 +351,7 @@ def codec_comparison(workers: int, progress, seed: int = 0, quick: bool = False)
                 per_s = [8 * b / s_ / 1000.0 for b, s_ in zip(byt, secs) if s_ > 0]
                 row[c]["operator_share_of_uplink"] = _mean(per_s) / cap if per_s else None
         raw_t = row["raw"]["time_s_mean"]
-        for c in CODECS:
+        for c in names:
             t = row[c]["time_s_mean"]
             row[c]["time_vs_raw"] = t / raw_t - 1.0 if t and raw_t else None
         out[p] = row
