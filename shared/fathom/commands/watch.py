@@ -26,9 +26,9 @@ def add_arguments(parser) -> None:
     parser.add_argument("--offshore", required=True, help="offshore router endpoint")
     parser.add_argument("--key-file", help="pre-shared key file (else $FATHOM_AUTH_KEY_FILE / $FATHOM_AUTH_KEY)")
     parser.add_argument("--out", type=Path, default=Path("runs/watch"), help="where result.json goes")
-    parser.add_argument("--restart-grace", type=float, default=30.0,
-                        help="seconds a silent service may take to come back (Docker restarting it) before the run fails; "
-                             "it is named at once")
+    parser.add_argument("--restart-grace", type=float, default=None,
+                        help="seconds a silent service may take to come back (Docker restarting it) before the run fails "
+                             "(default 30: Supervisor.RESTART_GRACE_S); it is named at once")
     parser.add_argument("--accounting-wait", type=float, default=20.0,
                         help="seconds to wait for the link's final accounting after the verdict (default 20)")
 

@@ -191,13 +191,16 @@ class Supervisor:
     # 2 Hz; the margins let a badly overloaded machine stall a process for a second or two.
     SILENCE_S = {"arm": 3.0, "engine": 4.0}
 
-    def silent(self) -> list[str]:
-        """Services whose stream was heard once and then stopped (dead, paused or stuck)."""
+    def _quiet(self) -> dict[str, float]:
+        """Seconds since each watched service's stream was last heard (those heard once)."""
         now = time.monotonic()
         with self.watch.lock:
             seen = dict(self.watch.last_seen)
-        return [f"{name} (silent for {now - seen[name]:.1f} s)" for name, limit in self.SILENCE_S.items()
-                if name in seen and now - seen[name] > limit]
+        return {name: now - seen[name] for name in self.SILENCE_S if name in seen}
+
+    def silent(self) -> list[str]:
+        """Services whose stream was heard once and then stopped (dead, paused or stuck)."""
+        return [f"{name} (silent for {q:.1f} s)" for name, q in self._quiet().items() if q > self.SILENCE_S[name]]
 
     # A judge that sees no processes (compose's) cannot tell a dead service from one Docker is
     # restarting: a restarted arm container took longer than its 3 s to publish again
@@ -207,15 +210,9 @@ class Supervisor:
         """``silent`` for such a judge: a service is named the moment it falls silent (a
         warning), and returned, ending the run, only once it has been silent for ``grace_s``."""
         grace = self.RESTART_GRACE_S if grace_s is None else grace_s
-        now = time.monotonic()
-        with self.watch.lock:
-            seen = dict(self.watch.last_seen)
         gone = []
-        for name, limit in self.SILENCE_S.items():
-            if name not in seen:
-                continue
-            quiet = now - seen[name]
-            if quiet <= limit:
+        for name, quiet in self._quiet().items():
+            if quiet <= self.SILENCE_S[name]:
                 self._named_silent.discard(name)  # back (restarted, or a stall passed)
                 continue
             if name not in self._named_silent:
