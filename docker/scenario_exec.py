@@ -43,13 +43,11 @@ def scenario_flags(service: str, sc, ref: str) -> tuple[list[str], dict[str, str
     if service == "link":
         return ["--profile", str(sc.path(sc.link.profile)), "--seed", str(sc.link.seed)], {}
     if service == "arm":
-        from fathom.scenario import ARM_STATE_DOWN_HZ
-
         direct = sc.operator.mode == "direct"
         return (["--valve-pose", " ".join(map(str, sc.scene.robot_valve)),
                  "--frame-noise", str(sc.scene.perception_noise_m),
                  "--camera-rate", "25" if direct else "0"],
-                {"FATHOM_ARM_STATE_DOWN_RATE_HZ": str(ARM_STATE_DOWN_HZ["direct" if direct else "mixed"])})
+                sc.arm_downlink_env(direct))
     if service == "engine":
         return (["--restore-policy", sc.engine.restore_policy],
                 {"FATHOM_ENGINE_OPERATOR_TIMEOUT_S": str(sc.engine.operator_timeout_s)})

@@ -7,6 +7,9 @@ link:
     lag_s: 0.25           #   knots (a twentieth of the 50 Hz samples; docs/link.md, tuned on seeds 0-4)
     pos_tol_m: 0.004
     hedge_factor: 0       # the loss hedge cost half as many packets again (docs/link.md)
+  downlink:               # the arm's tool pose for the display, coded the same way (docs/link.md,
+    codec: predictive     #   tuned on seeds 0-2); the full arm state beside it every 5 s
+    full_state_hz: 0.2
 scene:
   operator_valve: [1.5, 0.0, -0.2, 0.7071067811865476, 0.0, -0.7071067811865476, 0.0]
   robot_valve: [1.53, -0.05, -0.17, 0.6875694, -0.0185099, -0.7068645, 0.1650708]

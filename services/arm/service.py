@@ -35,6 +35,8 @@ from pathlib import Path
 import numpy as np
 
 from fathom.bus import open_session, subscribe
+from fathom.linkcode import ARM_STREAM_TYPE, StreamEncoder
+from fathom.spool import RowSpool, write_json
 from fathom.telemetry import Telemetry
 from fathom.telemetry import entities as te
 from fathom.telemetry.robot import RobotView
@@ -92,6 +94,14 @@ class ArmService:
         self._n_state = _every(settings.state_rate_hz, dt)
         self._n_frames = _every(settings.frames_rate_hz, dt)
         self._n_down = _every(settings.state_down_rate_hz, dt)
+        # mixed mode's display: the tool pose as a coded stream on the same key (issue 12)
+        coding = settings.state_down_coding
+        self._down_encoder = None if coding is None or coding.codec == "raw" else StreamEncoder(
+            coding.codec_config(), type_id=ARM_STREAM_TYPE)
+        self._n_coded = _every(coding.sample_hz, dt) if self._down_encoder is not None else 0
+        # (stamp, tool pose) of every coded sample: what the display's error is measured against
+        # (``arm_stream.json``, ``fathom up``); 50 rows a second, on disk (RowSpool)
+        self._down_truth = RowSpool(8) if self._down_encoder is not None else None
         self._n_camera = _every(settings.camera_rate_hz, dt)
         self._camera = None
         if self._n_camera:
@@ -111,8 +121,8 @@ class ArmService:
         self.priority = "normal"
         self.stats = LoopStats()
         self.counts = {"targets": 0, "targets_rejected": 0, "targets_unauthenticated": 0, "state": 0, "frames": 0,
-                       "state_down": 0, "camera": 0}
-        self._seq = {"state": 0, "frames": 0, "state_down": 0, "loop": 0}
+                       "state_down": 0, "state_down_packets": 0, "camera": 0}
+        self._seq = {"state": 0, "frames": 0, "state_down": 0, "coded": 0, "loop": 0}
         self._n_loop = _every(1.0, dt)
         self._late_reported = 0
         self._last_reject_log = -1e9
@@ -224,14 +234,15 @@ class ArmService:
         state = k % self._n_state == 0
         frames = self.core.perceived_frames() if k % self._n_frames == 0 else None
         down = bool(self._n_down) and k % self._n_down == 0
+        coded = bool(self._n_coded) and k % self._n_coded == 0
         timing = k % self._n_loop == 0
         if self._n_state_file and k % self._n_state_file == 0:
             self._snapshot_slot[:] = [self.core.snapshot()]
             self._snapshot_ready.set()
         if self._camera is not None and k % self._n_camera == 0:
             self._camera.submit(self.core.mj_data.qpos, stamp)
-        if state or frames is not None or down or timing:
-            return out, stamp, state, frames, down, timing, self._target_pose
+        if state or frames is not None or down or coded or timing:
+            return out, stamp, state, frames, down, coded, timing, self._target_pose
         return None
 
     def _publish(self, k: int, out, stamp: float) -> None:
@@ -267,7 +278,7 @@ class ArmService:
                 except Exception as exc:  # a closed session at shutdown; never kill the thread silently
                     log.warning("arm publisher: %s", exc)
 
-    def _send(self, out, stamp: float, state: bool, frames, down: bool, timing: bool, target_pose) -> None:
+    def _send(self, out, stamp: float, state: bool, frames, down: bool, coded: bool, timing: bool, target_pose) -> None:
         if state:
             self._seq["state"] += 1
             msg = state_to_wire(out, self._seq["state"], stamp)
@@ -286,6 +297,13 @@ class ArmService:
             payload = codec.encode(state_to_wire(out, self._seq["state_down"], stamp))
             self._put_signed(self._pub_down, keys.ARM_STATE_DOWN, payload, stamp)
             self.counts["state_down"] += 1
+        if coded:
+            self._seq["coded"] += 1
+            packet = self._down_encoder.offer(stamp, self._seq["coded"], out.tool_pose, velocity=out.tool_twist)
+            self._down_truth.append([stamp, *out.tool_pose])
+            if packet is not None:  # one compact tag a packet, as the operator's stream
+                self._pub_down.put(packet, attachment=self._signer.sign(keys.ARM_STATE_DOWN, packet, stamp, compact=True))
+                self.counts["state_down_packets"] += 1
         if timing:
             self._publish_loop(stamp)
 
@@ -378,9 +396,24 @@ class ArmService:
         self._drain_outbox()
         with self._send_lock:
             self._publish_loop(time.time())
+            self._write_down_stream()
         return {**self.stats.summary(), **self.counts, "targets_oversize": self._inbox.oversize,
                 "targets_overflow": self._inbox.overflow, "resumed": self.resumed, "sim_time_s": self.core.sim_time,
                 "priority": self.priority}
+
+
+    def _write_down_stream(self) -> None:
+        """The coded display stream's true samples and counts (``arm_stream.json``), for the
+        run's display error (``fathom up``); nothing when the downlink is not coded."""
+        if self._down_encoder is None:
+            return
+        st = self._down_encoder.stats
+        doc = {"samples": st.samples, "packets": st.packets, "payload_bytes": st.bytes}
+        try:
+            self.settings.run_dir.mkdir(parents=True, exist_ok=True)
+            write_json(self.settings.run_dir / "arm_stream.json", doc, "stream", self._down_truth)
+        except OSError as exc:
+            log.warning("cannot write the display stream: %s", exc)
 
 
 def _threads() -> list[int]:

@@ -11,6 +11,7 @@ from pathlib import Path
 from pydantic import Field
 
 from fathom.config import ServiceSettings, settings_config
+from fathom.scenario import DownlinkPlan
 
 from .config import ArmConfig
 
@@ -24,6 +25,7 @@ class ArmSettings(ServiceSettings, ArmConfig):
     state_rate_hz: float = Field(default=200.0, gt=0.0, le=1000.0, description="ARM_STATE publish rate")
     frames_rate_hz: float = Field(default=10.0, gt=0.0, le=1000.0, description="ARM_FRAMES (perceived frames) rate")
     state_down_rate_hz: float = Field(default=5.0, ge=0.0, le=100.0, description="ARM_STATE_DOWN rate for the downlink (0: off)")
+    state_down_coding: DownlinkPlan | None = Field(default=None, description="mixed mode: the tool pose also goes down as a coded stream (the scenario's link.downlink, JSON); None: the full state only")
     camera_rate_hz: float = Field(default=0.0, ge=0.0, le=60.0, description="ARM_CAMERA JPEG rate (0: off; direct-teleop baseline)")
     camera_width: int = Field(default=320, gt=0, le=1920)
     camera_height: int = Field(default=240, gt=0, le=1080)

@@ -21,6 +21,7 @@ import numpy as np
 
 from fathom.bus import open_session
 from fathom.bus.subscribe import Inbox, subscribe
+from fathom.linkcode import ArmDisplay, is_stream_packet
 from fathom.scenario import load_scenario
 from fathom.telemetry import Telemetry
 from fathom.telemetry import entities as te
@@ -125,6 +126,7 @@ class Station:
         self.core.direct = scenario.operator.mode == "direct"  # a direct-mode scenario starts direct (the page switches)
         self.kin = ArmKinematics(scenario.scene.operator_valve)
         self.kin.solve(self.core.pose)
+        self._valve_pose = scenario.scene.operator_valve
         self.signer, self.verifier = Signer(key), Verifier(key)
         self.inbox = Inbox()
         self.subs = [subscribe(session, k, self.inbox)[0] for k in (*_DOWN, keys.LINK_STATS, keys.LINK_HEARTBEAT_DOWN)]
@@ -133,6 +135,10 @@ class Station:
         self.meter = LinkMeter()
         self.arm: ArmState | None = None
         self.arm_at: float | None = None
+        # mixed mode's coded downlink (issue 12): the tool pose between the sparse full states;
+        # the ghost's joints then come from inverse kinematics, warm-started at the last full state
+        self.arm_display = ArmDisplay()
+        self._ghost_kin: ArmKinematics | None = None
         self.status_at: float | None = None
         self.heartbeat_at: float | None = None
         self.last_command: str | None = None
@@ -215,6 +221,10 @@ class Station:
             if item.key == keys.LINK_HEARTBEAT_DOWN:
                 self.heartbeat_at = item.t_recv
                 continue
+            if item.key == keys.ARM_STATE_DOWN and is_stream_packet(item.payload):
+                if not self.arm_display.on_packet(item.t_recv, item.payload):
+                    self.counts["rejected_downlink"] += 1
+                continue
             try:
                 msg = decode(item.payload, _DOWN[item.key])
             except WireError:
@@ -227,6 +237,9 @@ class Station:
                 self.status_at = item.t_recv
             elif isinstance(msg, ArmState):
                 self.arm, self.arm_at = msg, item.t_recv
+                self.arm_display.on_state(item.t_recv, msg)
+                if self._ghost_kin is not None:
+                    self._ghost_kin.q = np.asarray(msg.q, dtype=float)
             elif isinstance(msg, CameraFrame):
                 self.counts["video_frames"] += 1
                 self.pages.broadcast(msg.jpeg)  # the page shows it as the wrist camera
@@ -313,15 +326,24 @@ class Station:
         lat = np.array(self.latencies_ms) if self.latencies_ms else None
         hb_age = None if self.heartbeat_at is None else now - self.heartbeat_at
         valve_angle = 0.0 if self.arm is None else float(self.arm.valve_angle)
-        ghost = None
+        ghost, ghost_q, ghost_age = None, None, None
         if self.arm is not None:
-            ghost = {n: p for n, p in self.kin.body_poses(self.arm.q).items() if n in GHOST_BODIES}
+            ghost_q, ghost_age = list(self.arm.q), now - self.arm_at
+            if self.arm_display.coded:  # the coded tool pose, newer than the last full state
+                view = self.arm_display.tool_pose(now)
+                if view is not None:
+                    if self._ghost_kin is None:
+                        self._ghost_kin = ArmKinematics(self._valve_pose)
+                        self._ghost_kin.q = np.asarray(self.arm.q, dtype=float)
+                    ghost_q = self._ghost_kin.solve(view[1])[0].tolist()
+                    ghost_age = self.arm_display.decoder.predictor.lag_s  # it plays this far behind its newest data
+            ghost = {n: p for n, p in self.kin.body_poses(ghost_q).items() if n in GHOST_BODIES}
         return {
             "type": "view", "pose": c.pose.tolist(), "q": self.kin.q.tolist(), "bodies": self.kin.body_poses(valve_angle=valve_angle),
             "ghost_bodies": ghost, "h": c.h.tolist(), "direct": c.direct,
             "frame_names": self.frame_names, "streaming": c.streaming,
-            "ghost": None if self.arm is None else {"q": list(self.arm.q), "valve_angle": self.arm.valve_angle,
-                                                    "grasped": self.arm.grasped, "age_s": now - self.arm_at},
+            "ghost": None if self.arm is None else {"q": ghost_q, "valve_angle": self.arm.valve_angle,
+                                                    "grasped": self.arm.grasped, "age_s": ghost_age},
             "engine": None if st is None else {"mode": st.mode, "why": explain_mode(st, self.last_command, status_age),
                                                "h": list(st.h), "link_health": st.link_health, "link_up": st.link_up,
                                                "phase": st.phase, "distance": st.distance_to_goal, "age_s": status_age},

@@ -11,7 +11,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from fathom.linkcode import CodecConfig, StreamEncoder
+from fathom.linkcode import ArmDisplay, CodecConfig, StreamEncoder
 from fathom.scenario import OperatorPlan
 from fathom.services.arm.scene import BASE_POSE
 from fathom.tphsmm import TPHSMM, Frame
@@ -78,6 +78,7 @@ class OperatorCore:
         self.engine_status: EngineStatus | None = None
         self._status_at = -1e9
         self.prediction: EnginePrediction | None = None
+        self.arm_display = ArmDisplay()  # the arm as the downlink shows it (full states, coded tool pose)
         # (t, pose, h) of every tick, for the simulator's metrics only: a service runs for
         # hours, so it keeps none (keep_pose_log=False)
         self.keep_pose_log = keep_pose_log
@@ -127,8 +128,13 @@ class OperatorCore:
         self.prediction = msg
 
     def on_arm_state(self, now: float, msg: ArmState) -> None:
+        self.arm_display.on_state(now, msg)
         if self.direct is not None:
             self.direct.on_feedback(now, msg.tool_pose, msg.tool_twist, msg.grasped, msg.valve_angle)
+
+    def on_arm_packet(self, now: float, payload) -> bool:
+        """A coded packet of the arm's tool pose (mixed mode's display stream)."""
+        return self.arm_display.on_packet(now, payload)
 
     def _command(self, now: float, what: str, out: OperatorOutputs) -> None:
         self._cmd_seq += 1

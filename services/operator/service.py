@@ -15,6 +15,7 @@ import time
 
 from fathom.bus import open_session
 from fathom.bus.subscribe import Inbox, subscribe
+from fathom.linkcode import is_stream_packet
 from fathom.scenario import load_scenario
 from fathom.spool import RowSpool, write_json
 from fathom.telemetry import Telemetry
@@ -31,6 +32,7 @@ from .settings import OperatorSettings
 log = logging.getLogger("fathom.operator")
 READY_LINE = "fathom operator ready"
 
+DISPLAY_SAMPLE_S = 0.02  # the arm display's error is sampled at 50 Hz
 _DOWN = {keys.ENGINE_STATUS: EngineStatus, keys.ENGINE_PREDICTION: EnginePrediction, keys.ARM_STATE_DOWN: ArmState,
          keys.ARM_CAMERA: CameraFrame}
 
@@ -58,7 +60,7 @@ def main(settings: OperatorSettings) -> int:
     for sig in (signal.SIGINT, signal.SIGTERM):
         signal.signal(sig, lambda *_: stop.set())
     signer, verifier = Signer(key), Verifier(key, not_before=time.time())  # no replays from before this start
-    counts = {"video_frames": 0, "video_bytes": 0, "status": 0, "predictions": 0, "rejected": 0}
+    counts = {"video_frames": 0, "video_bytes": 0, "status": 0, "predictions": 0, "arm_packets": 0, "rejected": 0}
     try:
         session = open_session(settings.router)
     except ConnectionError as exc:
@@ -83,6 +85,9 @@ def main(settings: OperatorSettings) -> int:
         # (stamp, pose) of every tick: what the engine's reconstruction is measured against; 50
         # rows a second for as long as the operator runs, so on disk, not in memory (RowSpool)
         true_stream = RowSpool(8)
+        # (wall time, time shown, pose) of the arm as the coded downlink shows it while mixed, for
+        # the display's error (``arm_display.json``); 50 rows a second at most, on disk
+        display_rows, next_display = RowSpool(9), 0.0
         frame_names = model.metadata["frame_names"]
         print(READY_LINE, flush=True)
         end = clock() + (settings.run_for_s or scenario.time_limit_s + scenario.operator.start_delay_s)
@@ -92,6 +97,12 @@ def main(settings: OperatorSettings) -> int:
                 for item in inbox.drain():
                     if not verifier.verify(item.key, item.payload, item.attachment, time.time()):
                         counts["rejected"] += 1
+                        continue
+                    if item.key == keys.ARM_STATE_DOWN and is_stream_packet(item.payload):
+                        # mixed mode's display stream: the arm's coded tool pose (issue 12)
+                        counts["arm_packets"] += 1
+                        if not core.on_arm_packet(item.t_recv, item.payload):
+                            counts["rejected"] += 1
                         continue
                     try:
                         msg = decode(item.payload, _DOWN[item.key])
@@ -114,6 +125,15 @@ def main(settings: OperatorSettings) -> int:
                         counts["video_bytes"] += len(msg.jpeg)
                         te.camera_frame(tel, msg)
                 out = core.step(clock())
+                if core.arm_display.coded and clock() >= next_display:
+                    next_display = clock() + DISPLAY_SAMPLE_S
+                    view = core.arm_display.tool_pose(clock())
+                    status = core.engine_status
+                    if view is not None:
+                        if tel.due("operator/arm_display", 10.0):
+                            te.arm_display(tel, *view)
+                        if status is not None and status.mode == "mixed":  # shown on the arm's clock, age on the wall's
+                            display_rows.append([time.time(), view[0], *view[1]])
                 for event in out.events:
                     log.info("%s", event)
                 state = encode(out.state) if out.state is not None and core.encoder is None else out.packet
@@ -140,9 +160,22 @@ def main(settings: OperatorSettings) -> int:
                 counts.update(codec=codec, samples=core.encoder.stats.samples, packets=core.encoder.stats.packets,
                               hedges=core.encoder.stats.hedges)
                 _write_stream(settings.run_dir, codec, core, true_stream)
+            if core.arm_display.coded:
+                _write_display(settings.run_dir, core, display_rows)
     log.info("stopped: %s", counts)
     print(f"fathom operator: stopped {counts}", flush=True)
     return 0
+
+
+def _write_display(run_dir, core: OperatorCore, rows) -> None:
+    """The arm as the coded downlink showed it and the decoder's counts (``arm_display.json``)."""
+    st = core.arm_display.decoder.stats
+    try:
+        run_dir.mkdir(parents=True, exist_ok=True)
+        write_json(run_dir / "arm_display.json", {"received": st.packets, "missed": st.missed, "rejected": st.rejected},
+                   "shown", rows)
+    except OSError as exc:
+        log.warning("cannot write the arm display stream: %s", exc)
 
 
 def _write_stream(run_dir, codec: str, core: OperatorCore, true_stream) -> None:

@@ -30,10 +30,10 @@ def project_root() -> Path:
 
 ROOT = project_root()
 SCENARIO_DIR = ROOT / "scenarios"
-# The arm's low-rate state copy for the operator (ARM_STATE_DOWN), per operator mode: direct
-# teleoperation closes its loop on it; the scripted mixed-mode operator does not read it at all
-# (the engine maps its stream), so it goes at 1 Hz there, for the display (issue 12's downlink)
-ARM_STATE_DOWN_HZ = {"direct": 5.0, "mixed": 1.0}
+# The arm's state copy for the operator (ARM_STATE_DOWN) in direct teleoperation, which closes
+# its loop on it; in mixed mode the engine maps the operator's stream and the copy is for the
+# display only: ``link.downlink`` (DownlinkPlan) says how it goes there (issue 12's downlink)
+DIRECT_STATE_DOWN_HZ = 5.0
 DEFAULT_VALVE = [1.5, 0.0, -0.2, 0.7071067811865476, 0.0, -0.7071067811865476, 0.0]
 
 
@@ -70,6 +70,33 @@ class CodecPlan(_Strict):
     lag_s: float = Field(default=0.0, ge=0.0, le=1.0, description="predictive codec: the engine plays the operator stream this far behind and interpolates between knots (far fewer packets for this much latency); 0: it extrapolates")
 
 
+class DownlinkPlan(_Strict):
+    """The arm's state on the downlink in mixed mode, for the operator's display (issue 12).
+
+    ``raw``: the full ArmState at ``full_state_hz`` (1 Hz). ``predictive``: the tool pose as a
+    coded stream (the arm offers its pose and measured twist ``sample_hz`` times a second; the
+    display plays ``lag_s`` behind and interpolates between knots, as the engine does with the
+    operator's stream) beside the full state at ``full_state_hz`` for the joints, the grasp and
+    the valve. Direct teleoperation always gets the raw state (its loop closes on it)."""
+
+    codec: Literal["raw", "predictive"] = Field(default="raw", description="raw: the full ArmState only; predictive: a coded tool pose beside it")
+    full_state_hz: float = Field(default=1.0, gt=0.0, le=50.0, description="the full ArmState copy's rate in mixed mode")
+    sample_hz: float = Field(default=50.0, gt=0.0, le=200.0, description="predictive: tool poses offered to the coder a second")
+    pos_tol_m: float = Field(default=0.003, gt=0.0, le=0.05, description="predictive: display position tolerance (m)")
+    rot_tol_deg: float = Field(default=2.0, gt=0.0, le=20.0, description="predictive: display orientation tolerance (degrees)")
+    keyframe_s: float = Field(default=1.0, gt=0.0, le=5.0, description="predictive: longest time without a packet")
+    lag_s: float = Field(default=0.25, ge=0.0, le=1.0, description="predictive: the display plays this far behind and interpolates (0: it extrapolates)")
+
+    def codec_config(self):
+        """The arm's encoder configuration (None for raw)."""
+        from fathom.linkcode import CodecConfig
+
+        if self.codec == "raw":
+            return None
+        return CodecConfig(codec="predictive", pos_tol_m=self.pos_tol_m, rot_tol_deg=self.rot_tol_deg, keyframe_s=self.keyframe_s,
+                           hedge_factor=0.0, lag_s=self.lag_s)
+
+
 class LinkPlan(_Strict):
     profile: str = Field(default="netem/lab.yaml", description="link profile file, relative to the project")
     outages: list[Outage] = Field(default_factory=list, description="cuts through the control API")
@@ -77,6 +104,7 @@ class LinkPlan(_Strict):
     seed: int = 0
     codec: Literal["raw", "deadband", "predictive"] = Field(default="raw", description="coding of the operator stream: raw 50 Hz states, a deadband (hold) or the shared linear predictor")
     tolerances: CodecPlan = Field(default_factory=CodecPlan)
+    downlink: DownlinkPlan = Field(default_factory=DownlinkPlan, description="the arm's state for the operator's display in mixed mode")
 
     def codec_config(self, codec: str | None = None):
         """The operator encoder's configuration (None for raw)."""
@@ -137,6 +165,18 @@ class Scenario(_Strict):
     time_limit_s: float = Field(default=60.0, gt=0.0)
     success: Success = Field(default_factory=Success)
     model: str = Field(default="models/valve.tphsmm", description="example model seeded into an empty registry")
+
+    def arm_downlink_env(self, direct: bool) -> dict[str, str]:
+        """The arm service's downlink settings for this scenario (its FATHOM_ARM_* environment,
+        the same for ``fathom up`` and compose): the direct rate for direct teleoperation,
+        else ``link.downlink``'s full-state rate and, when coded, its plan."""
+        if direct:
+            return {"FATHOM_ARM_STATE_DOWN_RATE_HZ": str(DIRECT_STATE_DOWN_HZ)}
+        d = self.link.downlink
+        env = {"FATHOM_ARM_STATE_DOWN_RATE_HZ": str(d.full_state_hz)}
+        if d.codec != "raw":
+            env["FATHOM_ARM_STATE_DOWN_CODING"] = d.model_dump_json()
+        return env
 
     @model_validator(mode="after")
     def _check(self):

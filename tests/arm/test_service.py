@@ -184,3 +184,46 @@ def test_settings_precedence_yaml_env_cli(tmp_path, monkeypatch):
     assert s.valve_pose[:3] == [1.4, 0.1, -0.25]
     with pytest.raises(ValueError, match="state_rate_hz"):
         load_settings(ArmSettings, cfg, state_rate_hz=-1)
+
+
+def test_headless_arm_codes_its_tool_pose_for_the_display_when_the_scenario_says(router, monkeypatch):
+    """mixed-geo's downlink (issue 12), through the settings path fathom up and compose use:
+    the scenario's arm environment gives the arm its full-state rate and the coding plan, and the
+    arm then sends signed compact packets of its tool pose on ARM_STATE_DOWN beside the sparse
+    full states; a display decodes the held pose from them."""
+    from fathom.linkcode import ARM_STREAM_TYPE, ArmDisplay, decode_packet, is_stream_packet
+    from fathom.scenario import load_scenario
+    from fathom.wire.auth import COMPACT_ENVELOPE_BYTES, Verifier
+
+    sc = load_scenario("mixed-geo")
+    env = sc.arm_downlink_env(direct=False)
+    assert env["FATHOM_ARM_STATE_DOWN_RATE_HZ"] == "0.2"
+    assert sc.arm_downlink_env(direct=True) == {"FATHOM_ARM_STATE_DOWN_RATE_HZ": "5.0"}  # direct: raw, its loop's rate
+    for k, v in env.items():
+        monkeypatch.setenv(k, v)
+    settings = load_settings(ArmSettings, None, router=router, headless=True, time_scale=2.0, duration_s=3.0)
+    assert settings.state_down_coding == sc.link.downlink and settings.state_down_rate_hz == 0.2
+    arm, stop, th, result = _run_arm(settings)
+    verifier = Verifier(TEST_KEY)
+    with open_session(connect=[router]) as client:
+        _, down = subscribe(client, keys.ARM_STATE_DOWN)
+        _, states = subscribe(client, keys.ARM_STATE)
+        th.join(20)
+        time.sleep(0.2)
+        items = down.drain()
+        held = codec.decode(states.drain()[-1].payload, ArmState).tool_pose
+    arm.close()
+    packets = [r for r in items if is_stream_packet(r.payload)]
+    full = [codec.decode(r.payload, ArmState) for r in items if not is_stream_packet(r.payload)]
+    assert all(verifier.verify(keys.ARM_STATE_DOWN, r.payload, r.attachment, time.time()) for r in items)
+    assert all(len(r.attachment) == COMPACT_ENVELOPE_BYTES for r in packets)
+    # 3 s held still: a keyframe a second, the first one at the start (the subscriber may come
+    # after it), and no more than one full state (every 5 s)
+    assert 3 <= result["state_down_packets"] <= 4 and result["state_down_packets"] - 1 <= len(packets)
+    assert all(decode_packet(r.payload).type_id == ARM_STREAM_TYPE for r in packets)
+    assert len(full) <= 1 and result["state_down"] == 1
+    display = ArmDisplay()
+    for r in items:
+        (display.on_packet if is_stream_packet(r.payload) else lambda t, p: display.on_state(t, codec.decode(p, ArmState)))(r.t_recv, r.payload)
+    ts, pose = display.tool_pose(items[-1].t_recv)
+    assert display.coded and np.linalg.norm(pose[:3] - np.asarray(held[:3])) < 1e-3

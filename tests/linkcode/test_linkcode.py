@@ -8,7 +8,9 @@ import numpy as np
 import pytest
 
 from fathom.linkcode import (
+    ARM_STREAM_TYPE,
     OPERATOR_STREAM_TYPE,
+    ArmDisplay,
     CodecConfig,
     PacketError,
     Predictor,
@@ -421,3 +423,60 @@ def test_a_restarted_sender_is_followed_not_taken_for_late_packets(lag):
     packets = dec.stats.packets
     assert dec.receive(t[259] + 0.31, old) and dec.stats.restarts == 1 and dec.predictor.history == again.predictor.history
     assert dec.stats.packets == packets + 1
+
+
+def test_a_sender_that_measures_its_velocity_sends_that_velocity_in_its_knots():
+    """The arm knows its tool twist: given as ``velocity``, the knots carry it (on the motion
+    grid) instead of finite differences, and the acceleration is the change between offers."""
+    t, x, _ = _stream()
+    dt = t[1] - t[0]
+    vel = np.zeros((len(t), 6))
+    vel[1:, :3] = np.diff(x[:, :3], axis=0) / dt
+    vel[:, 5] = 0.25  # a turn rate the positions alone would not give
+    enc = StreamEncoder(CodecConfig(codec="predictive", pos_tol_m=0.003, lag_s=0.2, hedge_factor=0), type_id=ARM_STREAM_TYPE)
+    dec = StreamDecoder(type_id=ARM_STREAM_TYPE)
+    for k in range(len(t)):
+        data = enc.offer(t[k], k + 1, x[k], velocity=vel[k])
+        if data is not None:
+            assert dec.receive(t[k] + 0.3, data)
+    knots = dec.predictor.history
+    assert knots and dec.stats.rejected == 0
+    for s in knots:
+        k = int(round((s.stamp - t[0]) / dt))
+        assert np.allclose(s.motion[:3], vel[k, :3], atol=1e-4) and np.allclose(s.motion[6:], vel[k, 3:], atol=1e-3)
+    # an operator-stream decoder refuses the arm's packets (another stream type)
+    other = StreamDecoder()
+    assert other.receive(0.0, enc._packet(t[-1], [knots[-1]], True, False)) is False
+    with pytest.raises(ValueError, match="velocity must be 6 finite numbers"):
+        enc.offer(t[-1] + dt, len(t) + 1, x[-1], velocity=[0.0, float("nan"), 0, 0, 0, 0])
+
+
+def test_the_arm_display_shows_the_coded_pose_while_it_flows_else_the_last_full_state():
+    from fathom.linkcode.display import CODED_STALE_S
+    from fathom.wire.messages import ArmState
+
+    disp = ArmDisplay()
+    assert disp.tool_pose(0.0) is None and not disp.coded
+    held = (0.1, 0.2, 0.3, 1.0, 0.0, 0.0, 0.0)
+    state = ArmState(seq=1, stamp=1.0, q=(0.0,) * 6, dq=(0.0,) * 6, tool_pose=held, tool_twist=(0.0,) * 6,
+                     tau=(0.0,) * 6, grasped=False, valve_angle=0.0)
+    disp.on_state(1.3, state)
+    ts, pose = disp.tool_pose(1.5)
+    assert ts == 1.0 and np.allclose(pose, held)
+    t, x, _ = _stream()
+    enc = StreamEncoder(CodecConfig(codec="predictive", pos_tol_m=0.003, lag_s=0.2, hedge_factor=0), type_id=ARM_STREAM_TYPE)
+    last = None
+    for k in range(len(t)):
+        data = enc.offer(t[k], k + 1, x[k])
+        if data is not None:
+            assert disp.on_packet(t[k] + 0.3, data)
+            last = t[k] + 0.3
+        if k > 100 and data is not None:
+            ts, pose = disp.tool_pose(t[k] + 0.3)
+            tp, _ = _truth_at(t, x, ts)
+            assert np.linalg.norm(pose[:3] - tp) <= 0.003 + 2e-4 and ts == pytest.approx(t[k] - 0.2, abs=2e-3)
+    assert disp.coded
+    assert disp.on_packet(last, b"\x01\x0d garbage") is False
+    # the coded stream gone quiet for longer than the arm's longest keyframe: the full state again
+    ts, pose = disp.tool_pose(last + CODED_STALE_S + 0.1)
+    assert ts == 1.0 and np.allclose(pose, held)

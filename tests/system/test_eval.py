@@ -42,4 +42,9 @@ def test_eval_quick_meets_the_targets_it_covers(tmp_path):
     assert saved["checks"]["coded_reconstruction_rms_deg"] is True
     assert saved["checks"]["coded_reconstruction_max_mm"] is True
     assert saved["checks"]["coded_time_vs_raw_geo-vsat"] is True
+    # ... and the downlink's display: coded, within its tolerance, far closer than the 1 Hz copy
+    shown = saved["codecs"]["display"]["geo-vsat"]
+    assert shown["coded (shipped)"]["pos_rms_mm"] < 2.0 and shown["coded (shipped)"]["mixed_downlink_kbit_s"] <= 8.0
+    assert shown["coded (shipped)"]["steady_rms_mm"] < 0.2 * shown["full state 1 Hz"]["steady_rms_mm"]
+    assert "operator's view of the arm" in (out / "report.md").read_text()
     assert results["wall_s"] < 600

@@ -109,3 +109,30 @@ def test_coded_run_carries_no_heartbeats_while_data_flows_and_a_thin_prediction(
     assert per_packet <= head + 8 + 2 * knot + COMPACT_ENVELOPE_BYTES + key + 40 + len(keys.OPERATOR_STATE) / state["messages"]
     pred = down[keys.ENGINE_PREDICTION]
     assert pred["messages"] > 0 and pred["bytes"] / pred["messages"] < 800  # 16 float32 poses + envelope
+
+
+def test_coded_downlink_shows_the_arm_within_its_tolerance_for_little_more_traffic():
+    """Issue 12's downlink: mixed-geo's display stream (the arm's tool pose coded against the
+    shared predictor, the display 0.25 s behind) against the raw 1 Hz full state, same seed:
+    the display within the 3 mm tolerance of the arm at the time it shows, at a steady age, for
+    a few hundred bit/s more; the held 1 Hz copy is centimetres off the arm at the same age."""
+    sc = load_scenario("mixed-geo")
+    assert sc.link.downlink.codec == "predictive"
+    raw_link = sc.link.model_copy(update={"downlink": sc.link.downlink.model_copy(update={"codec": "raw", "full_state_hz": 1.0})})
+    raw = run_sim(sc.model_copy(update={"link": raw_link}), seed=21)
+    coded = run_sim(sc, seed=21)
+    assert raw.success and coded.success
+    assert coded.time_to_complete_s == pytest.approx(raw.time_to_complete_s, abs=0.05)  # display only
+    d, r = coded.link_coding["downlink"], raw.link_coding["downlink"]
+    assert d["codec"] == "predictive" and r["codec"] == "raw" and "packets" not in r
+    assert 0.02 < d["packet_ratio"] < 0.06  # 1-3 packets a second of the 50 samples
+    shown = d["display"]
+    assert shown["samples"] > 100
+    assert shown["pos_rms_mm"] < 2.0 and shown["pos_max_mm"] < 6.0 and shown["rot_rms_deg"] < 1.0
+    assert shown["age_max_s"] - shown["age_mean_s"] < 0.05  # it plays at a steady lag
+    assert shown["pos_rms_mm_at_steady_age"] < 3.0
+    assert r["display"]["pos_rms_mm_at_steady_age"] > 20.0  # the held 1 Hz pose, aged up to a second more
+    key = "fathom/arm/state/down"
+    kb = {x.link_coding["downlink"]["codec"]: x.bandwidth["downlink"]["keys"][key]["kbit_s"] for x in (raw, coded)}
+    assert kb["predictive"] < kb["raw"] + 1.0
+    assert coded.bandwidth_by_mode["mixed"]["downlink_kbit_s"] <= 8.0  # the issue's downlink target

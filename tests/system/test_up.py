@@ -68,6 +68,12 @@ def test_up_mixed_geo_succeeds(mixed, runs):
     rec = coding["reconstruction"]
     assert rec["samples"] > 100 and rec["pos_rms_mm"] < 3.0 and rec["rot_rms_deg"] < 1.5
     assert result["bandwidth"]["uplink"]["keys"]["fathom/operator/state"]["messages_s"] < 0.3 * 50
+    # and the arm's tool pose down to the operator's display, against the arm's own samples
+    down = coding["downlink"]
+    assert down["codec"] == "predictive" and 0 < down["packets"] < 0.1 * down["samples"]
+    shown = down["display"]
+    assert shown["samples"] > 50 and shown["pos_rms_mm"] < 3.0 and shown["pos_max_mm"] < 10.0
+    assert shown["age_max_s"] < 2.0 and "arm display coded:" in out
     assert not _leftovers(runs)
 
 

@@ -60,8 +60,9 @@ def run(args) -> int:
     t = "-" if result.time_to_complete_s is None else f"{result.time_to_complete_s:.2f} s"
     print(f"[sim] {scenario.name}: {verdict} ({result.reason}); time to complete {t}; "
           f"{result.sim_s:.1f} s simulated in {result.wall_s:.1f} s ({result.sim_s / max(result.wall_s, 1e-9):.1f}x real time)")
-    from fathom.runner.result import coding_line
+    from fathom.runner.result import coding_line, display_line
 
-    if coding_line(result):
-        print(f"[sim] {coding_line(result)}")
+    for line in (coding_line(result), display_line(result)):
+        if line:
+            print(f"[sim] {line}")
     return 0 if result.success else 1

@@ -32,10 +32,11 @@ def run(args) -> int:
     t = "-" if result.time_to_complete_s is None else f"{result.time_to_complete_s:.1f} s"
     print(f"[up] {scenario.name}: {verdict} ({result.reason}); time to complete {t}; modes: "
           + " -> ".join(m for _, m, _ in result.modes))
-    from fathom.runner.result import coding_line
+    from fathom.runner.result import coding_line, display_line
 
-    if coding_line(result):
-        print(f"[up] {coding_line(result)}")
+    for line in (coding_line(result), display_line(result)):
+        if line:
+            print(f"[up] {line}")
     print(f"[up] run folder: {run_dir}")
     if (run_dir / "recording.rrd").exists():
         print(f"[up] recording: fathom view {run_dir}")

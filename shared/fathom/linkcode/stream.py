@@ -136,15 +136,38 @@ class StreamEncoder:
         ``factor``)."""
         return (predictor or self.predictor).off(t, pose, h, self.config, factor)
 
-    def offer(self, t: float, seq: int, pose, h=(), *, direct: bool = False) -> bytes | None:
-        """One sample of the true stream at sender time ``t``: the packet to send, or None."""
+    def _measured_motion(self, t: float, velocity) -> tuple[float, ...]:
+        """A sender that measures its own velocity (the arm: its tool twist [v; w]): that
+        velocity, and the acceleration between it and the previous sample's (capped)."""
+        v = [float(x) for x in velocity]
+        if len(v) != 6 or not all(math.isfinite(x) for x in v):
+            raise ValueError(f"velocity must be 6 finite numbers [v; w], got {velocity!r}")
+        a = (0.0, 0.0, 0.0)
+        if self._recent:
+            t1, v1 = self._recent[-1]
+            if 1e-9 < t - t1 <= 0.1:
+                a = tuple((v[i] - v1[i]) / (t - t1) for i in range(3))
+                norm = math.sqrt(sum(x * x for x in a))
+                if norm > MAX_ACCELERATION:
+                    a = tuple(x * MAX_ACCELERATION / norm for x in a)
+        self._recent = [(t, v)]
+        return (*v[:3], *a, *v[3:])
+
+    def offer(self, t: float, seq: int, pose, h=(), *, direct: bool = False, velocity=None) -> bytes | None:
+        """One sample of the true stream at sender time ``t``: the packet to send, or None.
+        ``velocity`` ([v; w], world-aligned): the sender's measured twist, used instead of
+        finite differences of the samples by the kinematic and hermite predictors."""
         self.stats.samples += 1
         pose = [float(v) for v in pose]
         h = [float(v) for v in h]
         kinematic = self.predictor.kind in ("kinematic", "hermite")
-        motion = self._motion(t, pose) if kinematic else ()
-        if kinematic:
+        if kinematic and velocity is not None:
+            motion = self._measured_motion(t, velocity)
+        elif kinematic:
+            motion = self._motion(t, pose)
             self._recent = [*self._recent[-1:], (t, pose)]
+        else:
+            motion = ()
         keyframe = bool(t - self._last_packet_t >= self.config.keyframe_s)
         if self._knots is not None:
             knots = self._knots.offer(t, seq, pose, h, motion, keyframe=keyframe)

@@ -355,7 +355,49 @@ def codec_comparison(workers: int, progress, seed: int = 0, quick: bool = False)
             t = row[c]["time_s_mean"]
             row[c]["time_vs_raw"] = t / raw_t - 1.0 if t and raw_t else None
         out[p] = row
-    return {"seeds": seeds, "profiles": out}
+    return {"seeds": seeds, "profiles": out, "display": display_comparison(workers, progress, seeds, quick)}
+
+
+# (row, the scenario's link.downlink over mixed-geo's): the full state alone at 1 Hz (as before
+# the coded display) and at the direct mode's 5 Hz, and the coded tool pose as shipped
+DISPLAY_VARIANTS = (("full state 1 Hz", {"codec": "raw", "full_state_hz": 1.0}),
+                    ("full state 5 Hz", {"codec": "raw", "full_state_hz": 5.0}),
+                    ("coded (shipped)", {}))
+DISPLAY_PROFILES = ("geo-vsat", "leo", "degraded")
+
+
+def display_comparison(workers: int, progress, seeds: list[int], quick: bool = False) -> dict:
+    """Issue 12's downlink: the operator's view of the arm in mixed mode, per way of sending it,
+    on held-out seeds: the arm's key and the whole downlink while mixed (kbit/s), and the pose
+    shown against the arm's (at the time shown, and at a steady age), and its age."""
+    profiles = ("geo-vsat",) if quick else DISPLAY_PROFILES
+    base = load_scenario("mixed-geo")
+
+    def link(p, dl):
+        return base.link.model_copy(update={"profile": f"netem/{p}.yaml", "downlink": base.link.downlink.model_copy(update=dl)})
+
+    scs = [(base.model_copy(update={"link": link(p, dl), "name": f"display-{name}-{p}"}), s)
+           for p in profiles for name, dl in DISPLAY_VARIANTS for s in seeds]
+    res = iter(_run_cases(scs, workers, progress))
+    out = {}
+    for p in profiles:
+        row = {}
+        for name, _ in DISPLAY_VARIANTS:
+            runs = [next(res) for _ in seeds]
+            shown = [r["link_coding"].get("downlink", {}).get("display") or {} for r in runs]
+            ok = all(shown)
+            row[name] = {
+                "arm_kbit_s": _mean([r["bandwidth"]["downlink"]["keys"].get("fathom/arm/state/down", {}).get("kbit_s", 0.0) for r in runs]),
+                "mixed_downlink_kbit_s": _mean([r["bandwidth_by_mode"].get("mixed", {}).get("downlink_kbit_s", 0.0) for r in runs]),
+                "pos_rms_mm": float(np.sqrt(np.mean([x["pos_rms_mm"] ** 2 for x in shown]))) if ok else None,
+                "pos_max_mm": max(x["pos_max_mm"] for x in shown) if ok else None,
+                "age_mean_s": _mean([x["age_mean_s"] for x in shown]) if ok else None,
+                "age_max_s": max(x["age_max_s"] for x in shown) if ok else None,
+                "steady_rms_mm": float(np.sqrt(np.mean([x["pos_rms_mm_at_steady_age"] ** 2 for x in shown]))) if ok else None,
+                "steady_max_mm": max(x["pos_max_mm_at_steady_age"] for x in shown) if ok else None,
+            }
+        out[p] = row
+    return out
 
 
 # ---------------------------------------------------------------- report
@@ -685,4 +727,22 @@ def codec_md(c: dict) -> list[str]:
                          f"{100 * v['packet_ratio']:.1f} % | {v['mixed_uplink_kbit_s']:.1f} / {v['mixed_downlink_kbit_s']:.1f} | "
                          f"{'-' if share is None else f'{100 * share:.1f} %'} | {err_mm} | {err_deg} | {v['missed']} |")
     lines.append("")
+    if c.get("display"):
+        lines += [
+            "The downlink in mixed mode: the operator's view of the arm (same seeds), sent as the full arm state alone",
+            "or as the arm's tool pose coded the same way (knots where the display, 0.25 s behind, would be off by",
+            "3 mm or 2 degrees; the full state every 5 s beside it). Shown: the displayed pose against the arm at the",
+            "time it shows, RMS / max; age: how old that is; at a steady age: against the arm at the least age seen",
+            "(what a held copy costs while it ages).",
+            "",
+            "| profile | display | arm key kbit/s | downlink kbit/s | shown mm | age s (mean / max) | at a steady age mm |",
+            "|---|---|---:|---:|---:|---:|---:|",
+        ]
+        for p, row in c["display"].items():
+            for name, v in row.items():
+                shown = "-" if v["pos_rms_mm"] is None else f"{v['pos_rms_mm']:.2f} / {v['pos_max_mm']:.1f}"
+                age = "-" if v["age_mean_s"] is None else f"{v['age_mean_s']:.2f} / {v['age_max_s']:.2f}"
+                steady = "-" if v["steady_rms_mm"] is None else f"{v['steady_rms_mm']:.1f} / {v['steady_max_mm']:.1f}"
+                lines.append(f"| {p} | {name} | {v['arm_kbit_s']:.2f} | {v['mixed_downlink_kbit_s']:.1f} | {shown} | {age} | {steady} |")
+        lines.append("")
     return lines

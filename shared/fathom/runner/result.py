@@ -121,6 +121,25 @@ def reconstruction_error(pairs) -> dict:
             "rot_max_deg": float(a[:, 1].max())}
 
 
+def display_error(arm_truth, shown) -> dict:
+    """The operator's view of the arm (mixed mode's downlink) against the arm itself: ``shown``
+    holds (receiver time, time shown, pose 7) rows, ``arm_truth`` (stamp, pose 7) rows, both on
+    the arm's clock. The error at the time shown, how old what was shown was (age), and the error
+    against the arm at a steady age (the least seen): that plus how far the arm moved while a
+    held pose aged beyond it (what a sparse copy costs the display). Empty if nothing was shown."""
+    import numpy as np
+
+    if not len(shown):
+        return {}
+    rows = np.asarray(shown, dtype=float).reshape(-1, 9)
+    ages = rows[:, 0] - rows[:, 1]
+    steady = np.column_stack([rows[:, 0] - ages.min(), rows[:, 2:]])
+    behind = reconstruction_error(stream_errors(arm_truth, steady))
+    return {**reconstruction_error(stream_errors(arm_truth, rows[:, 1:])),
+            "age_mean_s": float(ages.mean()), "age_max_s": float(ages.max()), "steady_age_s": float(ages.min()),
+            "pos_rms_mm_at_steady_age": behind.get("pos_rms_mm"), "pos_max_mm_at_steady_age": behind.get("pos_max_mm")}
+
+
 def stream_errors(true_stream, reconstructed) -> list[tuple[float, float]]:
     """(position error m, orientation error deg) of each reconstructed (sender time, pose)
     against the true stream (rows of stamp and pose, in time order) at the same time, between
@@ -165,4 +184,20 @@ def coding_line(result: ScenarioResult) -> str | None:
     up = result.bandwidth_by_mode.get("mixed", {}).get("uplink_kbit_s")
     if up is not None:
         line += f"; uplink {up:.1f} kbit/s while mixed"
+    return line
+
+
+def display_line(result: ScenarioResult) -> str | None:
+    """One line on mixed mode's coded downlink (the arm display), None where it was not coded."""
+    d = (result.link_coding or {}).get("downlink") or {}
+    if d.get("codec") != "predictive" or "packets" not in d:
+        return None
+    line = f"arm display coded: {d['packets']} packets for {d['samples']} samples ({100 * d['packet_ratio']:.1f} %)"
+    shown = d.get("display") or {}
+    if shown:
+        line += (f"; shown {shown['pos_rms_mm']:.2f} mm RMS ({shown['pos_max_mm']:.1f} max) off the arm, "
+                 f"{shown['age_mean_s']:.2f} s old")
+    down = result.bandwidth_by_mode.get("mixed", {}).get("downlink_kbit_s")
+    if down is not None:
+        line += f"; downlink {down:.1f} kbit/s while mixed"
     return line

@@ -17,8 +17,10 @@ from collections.abc import Callable
 
 import numpy as np
 
-from fathom.runner.result import ScenarioResult, bandwidth_by_mode, reconstruction_error, stream_errors, summarize_bandwidth
-from fathom.scenario import ARM_STATE_DOWN_HZ, Scenario
+from fathom.runner.result import (ScenarioResult, bandwidth_by_mode, display_error, reconstruction_error, stream_errors,
+                                  summarize_bandwidth)
+from fathom.scenario import DIRECT_STATE_DOWN_HZ, Scenario
+from fathom.linkcode import ARM_STREAM_TYPE, StreamEncoder
 from fathom.services.arm import scene
 from fathom.services.arm.core import ArmCore, Target
 from fathom.services.arm.wire_convert import frames_to_wire, state_to_wire
@@ -129,7 +131,16 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
     target = None
     out = arm.step(0.0, None)
     n_engine = int(round(1.0 / (ENGINE_RATE_HZ * arm_dt)))
-    n_down = int(round(1.0 / (ARM_STATE_DOWN_HZ[sc.operator.mode] * arm_dt)))
+    n_down = int(round(1.0 / ((DIRECT_STATE_DOWN_HZ if direct else sc.link.downlink.full_state_hz) * arm_dt)))
+    # mixed mode's display stream: the arm's tool pose coded against the shared predictor (issue 12)
+    down_config = None if direct else sc.link.downlink.codec_config()
+    down_encoder = None if down_config is None else StreamEncoder(down_config, type_id=ARM_STREAM_TYPE)
+    n_coded = int(round(1.0 / (sc.link.downlink.sample_hz * arm_dt))) if down_encoder is not None else 0
+    coded_seq = 0
+    if n_coded and n_coded % n_engine and n_coded % n_op:
+        raise ValueError(f"link.downlink.sample_hz {sc.link.downlink.sample_hz:g} must divide the engine's or the operator's rate")
+    arm_truth: list[list[float]] = []  # (t, tool pose) at the coder's rate, for the display's error
+    shown: list[tuple[float, float, np.ndarray]] = []  # (now, time shown, pose) while mixed
     n_frames = int(round(1.0 / (FRAMES_HZ * arm_dt)))
     n_cam = int(round(1.0 / (CAMERA_HZ * arm_dt)))
     n_op = max(1, int(round(1.0 / (sc.operator.rate_hz * arm_dt))))
@@ -177,7 +188,8 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
         ("uplink", keys.LINK_HEARTBEAT_UP): heartbeat_up,
         ("downlink", keys.ENGINE_STATUS): operator.on_engine_status,
         ("downlink", keys.ENGINE_PREDICTION): operator.on_prediction,
-        ("downlink", keys.ARM_STATE_DOWN): operator.on_arm_state,
+        ("downlink", keys.ARM_STATE_DOWN): lambda t, msg: (operator.on_arm_packet(t, msg) if isinstance(msg, bytes)
+                                                           else operator.on_arm_state(t, msg)),
     }
 
     def tick(i, now, out):
@@ -187,7 +199,7 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
         the engine and the downlink. Returns the engine's new target, if any (the arm ages its
         target itself, as the service's does between arrivals)."""
         target = None
-        nonlocal last_hb_up, hb_seq, seq, ahead_until
+        nonlocal last_hb_up, hb_seq, seq, ahead_until, coded_seq
         # the link's own events since the last visit, in time order
         while True:
             t_hb = last_hb_up + hb_period
@@ -248,6 +260,17 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
                 send(now, "downlink", keys.ENGINE_PREDICTION, e_out.prediction)
         if i % n_down == 0:
             send(now, "downlink", keys.ARM_STATE_DOWN, state_msg or state_to_wire(out, seq, now))
+        if n_coded and i % n_coded == 0:
+            coded_seq += 1
+            packet = down_encoder.offer(now, coded_seq, out.tool_pose, velocity=out.tool_twist)
+            if packet is not None:
+                send(now, "downlink", keys.ARM_STATE_DOWN, packet)
+        if not direct and i % n_engine == 0:
+            arm_truth.append([now, *out.tool_pose])
+        if not direct and i % n_engine == 0 and engine.mode == "mixed":
+            view = operator.arm_display.tool_pose(now)
+            if view is not None:
+                shown.append((now, *view))
         if camera is not None and i % n_cam == 0:
             jpeg = camera.frame()
             frame = CameraFrame(seq=i, stamp=now, width=camera.size[0], height=camera.size[1], jpeg=jpeg)
@@ -305,11 +328,25 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
         direction_change_rad=direction_changes([p[:3] for _, p, _ in operator.pose_log]),
         tool_direction_change_rad=direction_changes(tool_path),
         bandwidth=summarize_bandwidth(stats), bandwidth_by_mode=bandwidth_by_mode(stats, [(t, m) for t, m, _ in engine.timeline]),
-        link_coding=_coding(codec, operator, engine, recon_err, stats),
+        link_coding={**_coding(codec, operator, engine, recon_err, stats),
+                     **({} if direct else {"downlink": _display(sc.link.downlink.codec, down_encoder, arm_truth, shown)})},
         wall_s=time.perf_counter() - t_wall, sim_s=sim_s, seed=seed,
         operator_start_s=t0_op, link_states=link_states, link_start_s=link.t_start,
         time_origin={"timeline": "run_time", "clock": "virtual (fathom sim)"},
     )
+
+
+def _display(codec: str, encoder, arm_truth, shown) -> dict:
+    """Mixed mode's downlink for the display: the coded tool pose's packets (if coded), and the
+    pose the operator's side showed while mixed against the arm's true one at the time shown
+    (error), and how old what it showed was (age: its clock minus the time shown)."""
+    out = {"codec": codec}
+    if encoder is not None:
+        out.update(samples=encoder.stats.samples, packets=encoder.stats.packets, payload_bytes=encoder.stats.bytes,
+                   packet_ratio=encoder.stats.packets / max(1, encoder.stats.samples))
+    if shown:
+        out["display"] = display_error(arm_truth, [[now, ts, *pose] for now, ts, pose in shown])
+    return out
 
 
 def _coding(codec, operator, engine, recon_err, stats) -> dict:

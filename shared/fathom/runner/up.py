@@ -28,7 +28,7 @@ from fathom.launch import Deployment, ServiceSpec
 from fathom.linkcode import decode_packet, is_stream_packet
 from fathom.runner.result import ScenarioResult, bandwidth_by_mode, summarize_bandwidth
 from fathom.runner.supervise import RestartPolicy
-from fathom.scenario import ARM_STATE_DOWN_HZ, Scenario
+from fathom.scenario import Scenario
 from fathom.telemetry import NullTelemetry, Telemetry
 from fathom.services.arm import scene
 from fathom.tphsmm import quaternion as quat
@@ -363,6 +363,9 @@ class Supervisor:
             stats_file.write_text(json.dumps(stats, indent=1))
         result = _result(self.sc, self.watch, reason, stats, wall, self.origin, self.run_start_epoch, self.link_changes)
         result.link_coding = link_coding(Path(out_dir), self.sc.link.codec)
+        downlink = display_coding(Path(out_dir))
+        if downlink:
+            result.link_coding["downlink"] = downlink
         result.runner = runner
         result.arm_loop = _loop_timing(self.watch.loop, arm_stats_file)
         t0 = self.watch.operator_start or 0.0
@@ -450,8 +453,8 @@ def run_up(scenario: Scenario, *, runs_dir: Path = Path("runs"), registry_dir: P
                             "--state-file", str(run / "arm_world.npz"),  # a restarted arm finds the world where it was
                             "--frame-noise", str(sc.scene.perception_noise_m), "--camera-rate", "25" if direct else "0",
                             "--stats-file", str(run / "arm_stats.json")], settle_s=0.5,
-                    # a person at the console watches the arm: the direct rate for them
-                    env={"FATHOM_ARM_STATE_DOWN_RATE_HZ": str(ARM_STATE_DOWN_HZ["direct" if direct or operator == "console" else "mixed"])}),
+                    # a person at the console watches the arm: the direct rate, unless the display is coded
+                    env=sc.arm_downlink_env(direct or (operator == "console" and sc.link.downlink.codec == "raw"))),
         ServiceSpec("engine", ["engine", "--router", off, "--cache-dir", str(run / "engine-cache"),
                                "--restore-policy", sc.engine.restore_policy], ready_line="fathom engine ready",
                     env={"FATHOM_ENGINE_OPERATOR_TIMEOUT_S": str(sc.engine.operator_timeout_s)}),
@@ -546,6 +549,22 @@ def link_coding(run: Path, codec: str) -> dict:
                received=got["received"], missed=got["missed"], rejected=got["rejected"])
     out["reconstruction"] = reconstruction_error(stream_errors(sent["stream"], got["stream"]))
     return out
+
+
+def display_coding(run: Path) -> dict:
+    """Mixed mode's coded downlink in a run: the arm's packets and the display's error, from
+    what the arm coded (``arm_stream.json``) and what the operator showed (``arm_display.json``);
+    empty when the downlink was not coded."""
+    from fathom.runner.result import display_error
+
+    try:
+        sent = json.loads((run / "arm_stream.json").read_text())
+        shown = json.loads((run / "arm_display.json").read_text())
+    except (OSError, ValueError):
+        return {}
+    return {"codec": "predictive", "samples": sent["samples"], "packets": sent["packets"], "payload_bytes": sent["payload_bytes"],
+            "packet_ratio": sent["packets"] / max(1, sent["samples"]), "received": shown["received"], "missed": shown["missed"],
+            "display": display_error(sent["stream"], shown["shown"])}
 
 
 def _last_error_line(text: str) -> str:

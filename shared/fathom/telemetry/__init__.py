@@ -41,6 +41,8 @@ engine/link_up                  engine     1 while the engine hears the operator
 engine/prediction               engine     LineStrips3D: predicted tool path (EnginePrediction)
 operator/prediction             operator   LineStrips3D: the same prediction as it reached the operator
 operator/camera                 operator   EncodedImage: direct mode's video as received (<= 5 Hz)
+operator/arm_display            operator   transform: the tool as the coded downlink shows it onshore,
+                                           at the time it shows (mixed mode, <= 10 Hz)
 model/info                      engine     TextLog: model id, task, states, frames (on change)
 model/<frame>                   engine     transform: that frame's pose on the robot side
 model/<frame>/state<i>          engine     Ellipsoids3D: state i's position Gaussian in the frame (1 sigma)

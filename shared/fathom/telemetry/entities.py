@@ -145,6 +145,13 @@ def arm_state(tel: NullTelemetry, msg) -> None:
     tel.scalar("arm/grasped", 1.0 if msg.grasped else 0.0, t=t)
 
 
+def arm_display(tel: NullTelemetry, stamp: float, pose) -> None:
+    """``operator/arm_display``: the tool as the operator's side shows it from the coded
+    downlink, at the time it shows (the arm's stamp), beside ``robot/tool`` (the measured one)."""
+    tel.pose("operator/arm_display", pose, t=stamp - getattr(tel, "start_time", 0.0), axis_length=0.06,
+             label="tool (as displayed onshore)")
+
+
 def arm_loop(tel: NullTelemetry, msg) -> None:
     """``arm/loop/late_steps``, ``arm/loop/max_late_ms``, ``arm/loop/step_us_p99`` (ArmLoopTiming, 1 Hz)."""
     t = tel.now()

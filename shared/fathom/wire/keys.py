@@ -22,7 +22,7 @@ REGISTRY_ALL = f"{REGISTRY_PREFIX}/**"
 # downlink (offshore -> onshore, through the link)
 ENGINE_STATUS = "fathom/engine/status"
 ENGINE_PREDICTION = "fathom/engine/prediction"
-ARM_STATE_DOWN = "fathom/arm/state/down"  # low-rate copy of the arm state (direct mode)
+ARM_STATE_DOWN = "fathom/arm/state/down"  # low-rate copy of the arm state; in mixed mode also the coded tool pose
 ARM_CAMERA = "fathom/arm/camera"  # JPEG frames (direct mode)
 
 # offshore-local
