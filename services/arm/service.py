@@ -126,7 +126,7 @@ class ArmService:
         self._n_loop = _every(1.0, dt)
         self._late_reported = 0
         self._last_reject_log = -1e9
-        self._tel = Telemetry.open("arm", settings.run_dir, settings.recording_id)  # no-op outside a recorded run
+        self._tel = Telemetry.for_service("arm", settings)  # no-op outside a recorded run
         # the arm and valve drawn from the MJCF, joints measured vs commanded (no-op without telemetry)
         self._robot_view = RobotView(self._tel, self.core.mj_model, scene.ARM_JOINTS, scene.TOOL_SITE, scene.VALVE_JOINT)
         self._target_pose = None  # the newest commanded tool pose, for the recording

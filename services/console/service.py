@@ -130,7 +130,7 @@ class Station:
         self.signer, self.verifier = Signer(key), Verifier(key)
         self.inbox = Inbox()
         self.subs = [subscribe(session, k, self.inbox)[0] for k in (*_DOWN, keys.LINK_STATS, keys.LINK_HEARTBEAT_DOWN)]
-        self.tel = Telemetry.open("console", settings.run_dir, settings.recording_id)
+        self.tel = Telemetry.for_service("console", settings)
         self.frame_names = model.metadata["frame_names"]
         self.meter = LinkMeter()
         self.arm: ArmState | None = None

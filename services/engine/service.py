@@ -174,7 +174,7 @@ class EngineService:
             inbox = Inbox()
             subs = [subscribe(session, k, inbox)[0] for k in (*_UPLINK, keys.ARM_STATE, keys.ARM_FRAMES)]
             monitor = LinkMonitor(session, self.key, "uplink", timeout_s=s.heartbeat_timeout_s, not_before=self.wall())
-            tel = self.tel = Telemetry.open("engine", s.run_dir, s.recording_id)  # no-op outside a recorded run
+            tel = self.tel = Telemetry.for_service("engine", s)  # no-op outside a recorded run
             self._scene_view, tel_mode = te.ModelView(tel), None
             try:
                 period = 1.0 / s.rate_hz

@@ -143,7 +143,7 @@ class LinkService:
         self.heartbeats_local = {d: 0 for d in SOURCE}  # heartbeats the data stood in for (not on the link)
         self.final_stats: dict | None = None  # the run's accounting, set by "finish" or stop()
         self._stopped = False
-        self._telemetry = LinkView(Telemetry.open("link", settings.run_dir, settings.recording_id))  # no-op outside a recorded run
+        self._telemetry = LinkView(Telemetry.for_service("link", settings))  # no-op outside a recorded run
 
     # ---------------------------------------------------------------- lifecycle
 

@@ -75,7 +75,7 @@ def main(settings: OperatorSettings) -> int:
         subs = [subscribe(session, k, inbox)[0] for k in _DOWN]
         clock = time.monotonic
         codec = settings.codec or scenario.link.codec
-        tel = Telemetry.open("operator", settings.run_dir, settings.recording_id)  # no-op outside a recorded run
+        tel = Telemetry.for_service("operator", settings)  # no-op outside a recorded run
         core = OperatorCore(scenario.operator, model, scenario.scene.operator_valve,
                             robot_valve=scenario.scene.robot_valve, codec=scenario.link.codec_config(codec))
         # the performance's clock starts once the recording is open and the core built (each can

@@ -95,6 +95,9 @@ class ServiceSettings(BaseSettings):
     seed: int = Field(default=0, description="seed for every random choice the service makes")
     run_dir: Path = Field(default=Path("runs/current"), description="where the service writes its outputs")
     recording_id: str | None = Field(default=None, description="shared Rerun recording id for the run")
+    telemetry: bool = Field(default=True, description="record into the run's Rerun recording (given a run folder and a recording id); false: nothing is recorded")
+    telemetry_part_s: float = Field(default=30.0, ge=0.0, description="seconds of recording per part file (0: one part per process): a part's metadata stays in memory until it is closed")
+    run_start: float | None = Field(default=None, gt=0.0, description="the run's start instant (epoch s), the recording's time zero; None: the first process of the run writes it into the run folder")
     log_level: str = Field(default="INFO")
 
     @classmethod

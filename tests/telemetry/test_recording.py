@@ -18,7 +18,7 @@ RID = "c0ffee00-0000-4000-8000-000000000001"
 
 @pytest.fixture(autouse=True)
 def _clean_env(monkeypatch):
-    for name in ("FATHOM_RECORDING_ID", "FATHOM_RUN_START", "FATHOM_TELEMETRY"):
+    for name in ("FATHOM_RECORDING_ID", "FATHOM_RUN_START", "FATHOM_TELEMETRY", "FATHOM_TELEMETRY_PART_S"):
         monkeypatch.delenv(name, raising=False)
 
 
@@ -127,11 +127,16 @@ def test_model_ellipsoids_match_the_covariances(tmp_path):
 
 
 def test_disabled_telemetry_writes_nothing(tmp_path, monkeypatch):
+    from fathom.config import ServiceSettings, load_settings
+
     assert isinstance(Telemetry.open("arm", tmp_path, None), NullTelemetry)  # no recording id
     assert not Telemetry.open("arm", None, RID).enabled  # no run folder
     assert not Telemetry.open("arm", tmp_path, RID, enabled=False).enabled
+    # the switch is a common setting: env FATHOM_TELEMETRY, as fathom up's children get it
     monkeypatch.setenv("FATHOM_TELEMETRY", "off")
-    tel = Telemetry.open("arm", tmp_path, RID)
+    settings = load_settings(ServiceSettings, None, run_dir=tmp_path, recording_id=RID)
+    assert settings.telemetry is False
+    tel = Telemetry.for_service("arm", settings)
     assert not tel.enabled
     entities.operator_state(tel, _op_state(), ["base", "valve"])
     tel.scalar("x", 1.0)
@@ -140,16 +145,26 @@ def test_disabled_telemetry_writes_nothing(tmp_path, monkeypatch):
     assert list(tmp_path.iterdir()) == []
 
 
-def test_env_recording_id_and_shared_start(tmp_path, monkeypatch):
+def test_settings_recording_id_part_length_and_shared_start(tmp_path, monkeypatch):
+    from fathom.config import ServiceSettings, load_settings
+
     monkeypatch.setenv("FATHOM_RECORDING_ID", RID)
-    a = Telemetry.open("a", tmp_path)
-    b = Telemetry.open("b", tmp_path)  # second process of the run: same start instant from the file
-    assert a.enabled and a.recording_id == RID
+    monkeypatch.setenv("FATHOM_TELEMETRY_PART_S", "5")
+    settings = load_settings(ServiceSettings, None, run_dir=tmp_path)
+    a = Telemetry.for_service("a", settings)
+    b = Telemetry.for_service("b", settings)  # second process of the run: same start instant from the file
+    assert a.enabled and a.recording_id == RID and a.part_s == 5.0
     assert a.start_time == b.start_time
     a.close(), b.close()
+    monkeypatch.setenv("FATHOM_RUN_START", "1700000000.5")
+    c = Telemetry.for_service("c", load_settings(ServiceSettings, None, run_dir=tmp_path))
+    assert c.start_time == 1700000000.5
+    c.close()
 
 
-def test_bad_input_is_refused_clearly(tmp_path):
+def test_bad_input_is_refused_clearly(tmp_path, monkeypatch):
+    from fathom.config import ServiceSettings, load_settings
+
     with pytest.raises(ValueError, match="service name"):
         Telemetry.open("a/b", tmp_path, RID)
     tel = Telemetry.open("a", tmp_path, RID)
@@ -163,13 +178,9 @@ def test_bad_input_is_refused_clearly(tmp_path):
             entities.frames(tel, "world", ["a"], [[0, 0, 0, 1, 0, 0, 0]])
     finally:
         tel.close()
-    monkeypatch = pytest.MonkeyPatch()
     monkeypatch.setenv("FATHOM_RUN_START", "yesterday")
-    try:
-        with pytest.raises(ValueError, match="FATHOM_RUN_START"):
-            Telemetry.open("c", tmp_path, RID)
-    finally:
-        monkeypatch.undo()
+    with pytest.raises(ValueError, match="run_start"):
+        load_settings(ServiceSettings, None, run_dir=tmp_path, recording_id=RID)
 
 
 def test_merge_joins_the_parts_on_one_timeline(tmp_path):

@@ -137,13 +137,13 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
     down_encoder = None if down_config is None else StreamEncoder(down_config, type_id=ARM_STREAM_TYPE)
     n_coded = int(round(1.0 / (sc.link.downlink.sample_hz * arm_dt))) if down_encoder is not None else 0
     coded_seq = 0
-    if n_coded and n_coded % n_engine and n_coded % n_op:
-        raise ValueError(f"link.downlink.sample_hz {sc.link.downlink.sample_hz:g} must divide the engine's or the operator's rate")
     arm_truth: list[list[float]] = []  # (t, tool pose) at the coder's rate, for the display's error
     shown: list[tuple[float, float, np.ndarray]] = []  # (now, time shown, pose) while mixed
     n_frames = int(round(1.0 / (FRAMES_HZ * arm_dt)))
     n_cam = int(round(1.0 / (CAMERA_HZ * arm_dt)))
     n_op = max(1, int(round(1.0 / (sc.operator.rate_hz * arm_dt))))
+    if n_coded and n_coded % n_engine and n_coded % n_op:
+        raise ValueError(f"link.downlink.sample_hz {sc.link.downlink.sample_hz:g} must divide the engine's or the operator's rate")
     grasp = None  # (t, pos err, rot err)
     done_at = None
     seq = 0

@@ -1,14 +1,15 @@
 """Rerun telemetry: every service logs into the run's recording.
 
-One ``rr.RecordingStream`` per process (:class:`Telemetry`, opened with
-``Telemetry.open(service, run_dir, recording_id)``) saves ``<run_dir>/rerun/<service>.rrd``
-under application id ``fathom`` and the run's shared recording id (setting ``recording_id`` /
-env ``FATHOM_RECORDING_ID``, set by ``fathom up``). Without a recording id, or with
-``FATHOM_TELEMETRY=0``, the object is a no-op and nothing is written. After the run the parts
+One ``rr.RecordingStream`` per process (:class:`Telemetry`, opened by a service with
+``Telemetry.for_service(service, settings)``) saves ``<run_dir>/rerun/<service>.rrd`` under
+application id ``fathom`` and the run's shared recording id. Its settings are common ones
+(``ServiceSettings``: ``recording_id``, ``telemetry``, ``telemetry_part_s``, ``run_start``; env
+``FATHOM_RECORDING_ID`` etc., set by ``fathom up`` and compose). Without a recording id, or with
+``telemetry`` false (``FATHOM_TELEMETRY=0``), the object is a no-op and nothing is written. After the run the parts
 are merged into ``<run_dir>/recording.rrd`` (:func:`merge_run`); ``fathom view RUN`` opens it.
 
 Timeline: ``run_time`` (duration, seconds since the run started, each process's wall clock
-against the run's start instant ``FATHOM_RUN_START``): the run's one clock, the same as the
+against the run's start instant, setting ``run_start``): the run's one clock, the same as the
 progress lines, result.json and the bandwidth report. Rerun adds ``log_time`` to row logs.
 
 Plotted series carry their legend name, with units and, for coded states, what each number

@@ -7,8 +7,8 @@ wall clock (``time.time()``) against the run's start instant, so the files line 
 any clock exchange between processes. Cores never see any of this: only shells log.
 
 A Rerun file sink keeps each chunk's metadata in memory until the file is closed (its footer),
-so a service's recording is cut into parts of ``part_s`` (default 30 s, env
-``FATHOM_TELEMETRY_PART_S``, 0: one part): measured on the arm shell, RSS grew 1.36 MB/min
+so a service's recording is cut into parts of ``part_s`` (default 30 s, the settings'
+``telemetry_part_s``, env ``FATHOM_TELEMETRY_PART_S``, 0: one part): measured on the arm shell, RSS grew 1.36 MB/min
 with one part and 0.48 MB/min with 20 s parts. Each closed part's stream must also be freed
 at the cut (:func:`_release_closed_streams`): Rerun keeps every stream a process made until
 swept, and without the sweep the parts leaked a stream each (two threads and their buffers).
@@ -31,12 +31,8 @@ import numpy as np
 
 APPLICATION_ID = "fathom"
 TIMELINE = "run_time"
-ENV_RECORDING_ID = "FATHOM_RECORDING_ID"
-ENV_RUN_START = "FATHOM_RUN_START"
-ENV_SWITCH = "FATHOM_TELEMETRY"  # "0" / "off" / "false": telemetry off whatever else is set
-ENV_PART_S = "FATHOM_TELEMETRY_PART_S"  # seconds per part file (0: one part per process)
-PART_S = 30.0
-START_FILE = "run_start"  # in <run_dir>/rerun/: the run's start instant when no env gives it
+PART_S = 30.0  # seconds per part file (ServiceSettings.telemetry_part_s)
+START_FILE = "run_start"  # in <run_dir>/rerun/: the run's start instant when no setting gives it
 
 
 class NullTelemetry:
@@ -114,7 +110,7 @@ class Telemetry(NullTelemetry):
         # A file sink keeps every chunk's metadata in memory until its footer is written at the
         # close: a long run's part is closed every ``part_s`` and the next one opened
         # (``<service>-<n>.rrd``; the merge takes every part), so that memory stays bounded.
-        self.part_s = float(os.environ.get(ENV_PART_S, PART_S)) if part_s is None else part_s
+        self.part_s = PART_S if part_s is None else float(part_s)
         self._part_started = time.monotonic()
         self.parts = [self.path]
         self._lock = threading.Lock()
@@ -130,25 +126,32 @@ class Telemetry(NullTelemetry):
     # ------------------------------------------------------------------ opening
     @classmethod
     def open(cls, service: str, run_dir: str | Path | None, recording_id: str | None = None,
-             enabled: bool = True, start_time: float | None = None, flush_s: float = 2.0) -> NullTelemetry:
+             enabled: bool = True, start_time: float | None = None, flush_s: float = 2.0,
+             part_s: float | None = None) -> NullTelemetry:
         """The service's recording, or a :class:`NullTelemetry` when there is nothing to record into.
 
-        Off when ``enabled`` is false, env ``FATHOM_TELEMETRY`` says off, there is no run
-        folder, or no recording id (argument, else env ``FATHOM_RECORDING_ID``): a plain
-        service start, a test or ``fathom sim`` records nothing and pays nothing.
+        Off when ``enabled`` is false, there is no run folder, or no recording id: a plain
+        service start, a test or ``fathom sim`` records nothing and pays nothing. A service
+        opens it from its settings (:meth:`for_service`).
         """
         if not service or "/" in service:
             raise ValueError(f"telemetry service name must be a plain non-empty name, got {service!r}")
-        switch = os.environ.get(ENV_SWITCH, "").strip().lower()
-        recording_id = recording_id or os.environ.get(ENV_RECORDING_ID) or None
-        if not enabled or switch in ("0", "off", "false", "no") or run_dir is None or recording_id is None:
+        if not enabled or run_dir is None or not recording_id:
             return NullTelemetry()
         folder = Path(run_dir) / "rerun"
         folder.mkdir(parents=True, exist_ok=True)
         if start_time is None:
             start_time = run_start(folder)
         # a restarted service keeps what its earlier process recorded
-        return cls(service, _free_part_path(folder, service), recording_id, start_time, flush_s=flush_s)
+        return cls(service, _free_part_path(folder, service), recording_id, start_time, flush_s=flush_s, part_s=part_s)
+
+    @classmethod
+    def for_service(cls, service: str, settings) -> NullTelemetry:
+        """The recording a service's settings (:class:`fathom.config.ServiceSettings`) ask for:
+        ``run_dir``, ``recording_id``, ``telemetry``, ``telemetry_part_s``, ``run_start`` (env
+        ``FATHOM_RECORDING_ID``, ``FATHOM_TELEMETRY``, ... as for every common setting)."""
+        return cls.open(service, settings.run_dir, settings.recording_id, enabled=settings.telemetry,
+                        start_time=settings.run_start, part_s=settings.telemetry_part_s)
 
     # ------------------------------------------------------------------ primitives
     def now(self) -> float:
@@ -319,14 +322,8 @@ def _free_part_path(folder: Path, service: str) -> Path:
 
 
 def run_start(folder: Path) -> float:
-    """The run's start instant (epoch s): env ``FATHOM_RUN_START``, else the first process of
-    the run to ask writes it into ``folder/run_start`` and the others read it back."""
-    env = os.environ.get(ENV_RUN_START)
-    if env:
-        try:
-            return float(env)
-        except ValueError:
-            raise ValueError(f"{ENV_RUN_START} must be seconds since the epoch, got {env!r}") from None
+    """The run's start instant (epoch s) when no setting gives it: the first process of the run
+    to ask writes it into ``folder/run_start`` and the others read it back."""
     path = Path(folder) / START_FILE
     now = time.time()
     try:
