@@ -13,6 +13,7 @@ from typing import Literal
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
+from fathom.linkcode.stream import MAX_LAG_S
 from fathom.yamlio import read_mapping
 
 
@@ -67,7 +68,7 @@ class CodecPlan(_Strict):
     keyframe_s: float = Field(default=0.5, gt=0.0, le=1.0, description="longest time without a packet (below the engine's operator timeout)")
     hedge_factor: float = Field(default=3.0, ge=0.0, le=20.0, description="send again when a receiver that lost the last packets would be off by this many tolerances (0: off)")
     hedge_depth: int = Field(default=1, ge=1, le=16, description="how many of the last packets that receiver lost (a burst)")
-    lag_s: float = Field(default=0.0, ge=0.0, le=1.0, description="predictive codec: the engine plays the operator stream this far behind and interpolates between knots (far fewer packets for this much latency); 0: it extrapolates")
+    lag_s: float = Field(default=0.0, ge=0.0, le=MAX_LAG_S, description="predictive codec: the engine plays the operator stream this far behind and interpolates between knots (far fewer packets for this much latency); 0: it extrapolates")
 
 
 class DownlinkPlan(_Strict):
@@ -85,7 +86,7 @@ class DownlinkPlan(_Strict):
     pos_tol_m: float = Field(default=0.003, gt=0.0, le=0.05, description="predictive: display position tolerance (m)")
     rot_tol_deg: float = Field(default=2.0, gt=0.0, le=20.0, description="predictive: display orientation tolerance (degrees)")
     keyframe_s: float = Field(default=1.0, gt=0.0, le=5.0, description="predictive: longest time without a packet")
-    lag_s: float = Field(default=0.25, ge=0.0, le=1.0, description="predictive: the display plays this far behind and interpolates (0: it extrapolates)")
+    lag_s: float = Field(default=0.25, ge=0.0, le=MAX_LAG_S, description="predictive: the display plays this far behind and interpolates (0: it extrapolates)")
 
     def codec_config(self):
         """The arm's encoder configuration (None for raw)."""
