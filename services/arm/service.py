@@ -36,7 +36,7 @@ import numpy as np
 
 from fathom.bus import open_session, subscribe
 from fathom.linkcode import ARM_STREAM_TYPE, StreamEncoder
-from fathom.spool import RowSpool, write_json
+from fathom.spool import RowSpool, save_run_file
 from fathom.telemetry import Telemetry
 from fathom.telemetry import entities as te
 from fathom.telemetry.robot import RobotView
@@ -408,12 +408,8 @@ class ArmService:
         if self._down_encoder is None:
             return
         st = self._down_encoder.stats
-        doc = {"samples": st.samples, "packets": st.packets, "payload_bytes": st.bytes}
-        try:
-            self.settings.run_dir.mkdir(parents=True, exist_ok=True)
-            write_json(self.settings.run_dir / "arm_stream.json", doc, "stream", self._down_truth)
-        except OSError as exc:
-            log.warning("cannot write the display stream: %s", exc)
+        save_run_file(self.settings.run_dir, "arm_stream.json", {"samples": st.samples, "packets": st.packets,
+                                                                 "payload_bytes": st.bytes}, "stream", self._down_truth)
 
 
 def _threads() -> list[int]:

@@ -20,7 +20,7 @@ from fathom.bus import open_session
 from fathom.bus.health import LinkMonitor
 from fathom.bus.subscribe import Inbox, subscribe
 from fathom.linkcode import is_stream_packet
-from fathom.spool import RowSpool, write_json
+from fathom.spool import RowSpool, save_run_file
 from fathom.telemetry import NullTelemetry, Telemetry
 from fathom.telemetry import entities as te
 from fathom.tphsmm import TPHSMM
@@ -230,12 +230,8 @@ class EngineService:
         st = self.core.stream_stats
         if st is None:
             return
-        doc = {"received": st.packets, "missed": st.missed, "rejected": st.rejected}
-        try:
-            self.settings.run_dir.mkdir(parents=True, exist_ok=True)
-            write_json(self.settings.run_dir / "engine_stream.json", doc, "stream", self.reconstruction)
-        except OSError as exc:
-            log.warning("cannot write the reconstructed stream: %s", exc)
+        save_run_file(self.settings.run_dir, "engine_stream.json", {"received": st.packets, "missed": st.missed,
+                                                                    "rejected": st.rejected}, "stream", self.reconstruction)
 
 
 def main(settings: EngineSettings) -> int:

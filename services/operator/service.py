@@ -17,7 +17,7 @@ from fathom.bus import open_session
 from fathom.bus.subscribe import Inbox, subscribe
 from fathom.linkcode import is_stream_packet
 from fathom.scenario import load_scenario
-from fathom.spool import RowSpool, write_json
+from fathom.spool import RowSpool, save_run_file
 from fathom.telemetry import Telemetry
 from fathom.telemetry import entities as te
 from fathom.tphsmm import TPHSMM
@@ -170,22 +170,14 @@ def main(settings: OperatorSettings) -> int:
 def _write_display(run_dir, core: OperatorCore, rows) -> None:
     """The arm as the coded downlink showed it and the decoder's counts (``arm_display.json``)."""
     st = core.arm_display.decoder.stats
-    try:
-        run_dir.mkdir(parents=True, exist_ok=True)
-        write_json(run_dir / "arm_display.json", {"received": st.packets, "missed": st.missed, "rejected": st.rejected},
-                   "shown", rows)
-    except OSError as exc:
-        log.warning("cannot write the arm display stream: %s", exc)
+    save_run_file(run_dir, "arm_display.json", {"received": st.packets, "missed": st.missed, "rejected": st.rejected},
+                  "shown", rows)
 
 
 def _write_stream(run_dir, codec: str, core: OperatorCore, true_stream) -> None:
     """The true stream and the encoder's counts (``operator_stream.json``), for the run's
     reconstruction error (``fathom up``)."""
     st = core.encoder.stats
-    doc = {"codec": codec, "samples": st.samples, "packets": st.packets, "keyframes": st.keyframes, "hedges": st.hedges,
-           "payload_bytes": st.bytes}
-    try:
-        run_dir.mkdir(parents=True, exist_ok=True)
-        write_json(run_dir / "operator_stream.json", doc, "stream", true_stream)
-    except OSError as exc:
-        log.warning("cannot write the operator stream: %s", exc)
+    save_run_file(run_dir, "operator_stream.json", {"codec": codec, "samples": st.samples, "packets": st.packets,
+                                                    "keyframes": st.keyframes, "hedges": st.hedges, "payload_bytes": st.bytes},
+                  "stream", true_stream)

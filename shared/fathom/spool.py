@@ -110,6 +110,21 @@ def write_json(path, doc: dict, key: str, spool: RowSpool) -> None:
         f.write("]}")
 
 
+def save_run_file(run_dir, name: str, doc: dict, key: str, spool: RowSpool) -> bool:
+    """:func:`write_json` into ``run_dir/name`` (made if missing) at a service's exit: False,
+    with a warning naming the file, where it cannot be written (the service still stops cleanly)."""
+    import logging
+    from pathlib import Path
+
+    try:
+        Path(run_dir).mkdir(parents=True, exist_ok=True)
+        write_json(Path(run_dir) / name, doc, key, spool)
+        return True
+    except OSError as exc:
+        logging.getLogger("fathom.spool").warning("cannot write %s: %s", name, exc)
+        return False
+
+
 class _MemoryFile:
     """The file interface :class:`RowSpool` uses, in memory: the fallback without a temp dir."""
 

@@ -88,3 +88,23 @@ def test_without_a_temp_dir_the_rows_stay_in_memory(monkeypatch):
         sp.append([k, -k])
     assert sp.to_list() == [[float(k), float(-k)] for k in range(10)]
     assert [len(c) for c in sp.chunks()] == [4, 4, 2]
+
+
+def test_save_run_file_writes_the_document_or_says_which_file_it_could_not(tmp_path, caplog):
+    import json
+    import logging
+
+    from fathom.spool import RowSpool, save_run_file
+
+    spool = RowSpool(2, buffer_rows=4)
+    for i in range(10):
+        spool.append([i, 2 * i])
+    assert save_run_file(tmp_path / "run", "s.json", {"n": 10}, "rows", spool)
+    doc = json.loads((tmp_path / "run" / "s.json").read_text())
+    assert doc["n"] == 10 and doc["rows"][-1] == [9.0, 18.0] and len(doc["rows"]) == 10
+    blocker = tmp_path / "file"
+    blocker.write_text("x")  # a run folder that is a file: nothing can go under it
+    with caplog.at_level(logging.WARNING, logger="fathom.spool"):
+        assert save_run_file(blocker, "s.json", {}, "rows", spool) is False
+    assert "cannot write s.json" in caplog.text
+    spool.close()
