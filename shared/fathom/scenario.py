@@ -35,6 +35,7 @@ SCENARIO_DIR = ROOT / "scenarios"
 # its loop on it; in mixed mode the engine maps the operator's stream and the copy is for the
 # display only: ``link.downlink`` (DownlinkPlan) says how it goes there (issue 12's downlink)
 DIRECT_STATE_DOWN_HZ = 5.0
+PERSON_FULL_STATE_HZ = 1.0  # the least full-state rate for a person at the console beside a coded pose
 DEFAULT_VALVE = [1.5, 0.0, -0.2, 0.7071067811865476, 0.0, -0.7071067811865476, 0.0]
 
 
@@ -167,14 +168,16 @@ class Scenario(_Strict):
     success: Success = Field(default_factory=Success)
     model: str = Field(default="models/valve.tphsmm", description="example model seeded into an empty registry")
 
-    def arm_downlink_env(self, direct: bool) -> dict[str, str]:
+    def arm_downlink_env(self, direct: bool, person: bool = False) -> dict[str, str]:
         """The arm service's downlink settings for this scenario (its FATHOM_ARM_* environment,
         the same for ``fathom up`` and compose): the direct rate for direct teleoperation,
-        else ``link.downlink``'s full-state rate and, when coded, its plan."""
-        if direct:
-            return {"FATHOM_ARM_STATE_DOWN_RATE_HZ": str(DIRECT_STATE_DOWN_HZ)}
+        else ``link.downlink``'s full-state rate and, when coded, its plan. A ``person`` at the
+        console watching a raw downlink gets the direct rate, and beside a coded one the full
+        state at least every second (its grasp and valve angle are not in the coded pose)."""
         d = self.link.downlink
-        env = {"FATHOM_ARM_STATE_DOWN_RATE_HZ": str(d.full_state_hz)}
+        if direct or (person and d.codec == "raw"):
+            return {"FATHOM_ARM_STATE_DOWN_RATE_HZ": str(DIRECT_STATE_DOWN_HZ)}
+        env = {"FATHOM_ARM_STATE_DOWN_RATE_HZ": str(max(d.full_state_hz, PERSON_FULL_STATE_HZ) if person else d.full_state_hz)}
         if d.codec != "raw":
             env["FATHOM_ARM_STATE_DOWN_CODING"] = d.model_dump_json()
         return env

@@ -199,6 +199,8 @@ def test_headless_arm_codes_its_tool_pose_for_the_display_when_the_scenario_says
     env = sc.arm_downlink_env(direct=False)
     assert env["FATHOM_ARM_STATE_DOWN_RATE_HZ"] == "0.2"
     assert sc.arm_downlink_env(direct=True) == {"FATHOM_ARM_STATE_DOWN_RATE_HZ": "5.0"}  # direct: raw, its loop's rate
+    # a person at the console: the grasp and the valve (full state) at least every second beside the coded pose
+    assert sc.arm_downlink_env(direct=False, person=True)["FATHOM_ARM_STATE_DOWN_RATE_HZ"] == "1.0"
     for k, v in env.items():
         monkeypatch.setenv(k, v)
     settings = load_settings(ArmSettings, None, router=router, headless=True, time_scale=2.0, duration_s=3.0)

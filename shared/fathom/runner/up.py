@@ -453,8 +453,7 @@ def run_up(scenario: Scenario, *, runs_dir: Path = Path("runs"), registry_dir: P
                             "--state-file", str(run / "arm_world.npz"),  # a restarted arm finds the world where it was
                             "--frame-noise", str(sc.scene.perception_noise_m), "--camera-rate", "25" if direct else "0",
                             "--stats-file", str(run / "arm_stats.json")], settle_s=0.5,
-                    # a person at the console watches the arm: the direct rate, unless the display is coded
-                    env=sc.arm_downlink_env(direct or (operator == "console" and sc.link.downlink.codec == "raw"))),
+                    env=sc.arm_downlink_env(direct, person=operator == "console")),
         ServiceSpec("engine", ["engine", "--router", off, "--cache-dir", str(run / "engine-cache"),
                                "--restore-policy", sc.engine.restore_policy], ready_line="fathom engine ready",
                     env={"FATHOM_ENGINE_OPERATOR_TIMEOUT_S": str(sc.engine.operator_timeout_s)}),
