@@ -104,3 +104,90 @@ def test_a_silent_service_is_named_at_once_and_ends_the_run_after_the_restart_gr
     sup.watch.last_seen["arm"] = now - 31.0  # silent past the grace: the run ends, named
     gone = sup.silent_beyond(30.0)
     assert [g.split()[0] for g in gone] == ["arm"] and "silent for 31.0 s" in gone[0] and len(said) == 2
+
+
+class _Bytes:
+    def __init__(self, b):
+        self.b = b
+
+    def __len__(self):
+        return len(self.b)
+
+    def to_bytes(self):
+        return self.b
+
+
+class _Sample:
+    """What a Zenoh callback gets, without Zenoh: key, payload, attachment."""
+
+    def __init__(self, key_expr, payload, attachment):
+        self.key_expr, self.payload = key_expr, _Bytes(payload)
+        self.attachment = None if attachment is None else _Bytes(attachment)
+
+
+class _Tel:
+    enabled = True
+
+    def __init__(self):
+        self.rows = []
+
+    def text(self, entity, text, level="INFO"):
+        self.rows.append((entity, text, level))
+
+    def close(self):
+        pass
+
+
+def _status(signer, mode="mixed"):
+    from fathom.wire.codec import encode
+    from fathom.wire.keys import ENGINE_STATUS
+    from fathom.wire.messages import EngineStatus
+
+    now = time.time()
+    payload = encode(EngineStatus(seq=signer.seq + 1, stamp=now, mode=mode, model_id="", h=(), link_up=True,
+                                  link_health="up", phase=0.0, distance_to_goal=0.0))
+    return _Sample(ENGINE_STATUS, payload, signer.sign(ENGINE_STATUS, payload, now))
+
+
+def test_a_new_sender_id_on_a_services_stream_is_its_restart(tmp_path):
+    from fathom.wire.auth import Signer
+
+    said, tel = [], _Tel()
+    sup = up.Supervisor(load_scenario("mixed-geo"), "tcp/127.0.0.1:1", "tcp/127.0.0.1:2", KEY, progress=said.append,
+                        open_recording=lambda: tel)
+    w = sup.watch
+    boot1, boot2 = Signer(KEY), Signer(KEY)  # the engine's first process, then its restart
+    for _ in range(3):
+        w.on_status(_status(boot1))
+    assert w.restarts_seen == [] and w.status.mode == "mixed"
+    forged = _status(Signer(b"not-the-key-0123456789abcdef0123"))  # a new id, but not authentic
+    unsigned = _status(boot2)
+    unsigned.attachment = None
+    w.on_status(forged)
+    w.on_status(unsigned)
+    assert w.restarts_seen == [] and w.verifier.counts["bad_tag"] == 1 and w.verifier.counts["malformed"] == 1
+    w.on_status(_status(boot2))
+    w.on_status(_status(boot2))
+    w.on_status(_status(boot1))  # the old process heard again (two at once): no new restart
+    assert [(r["service"], r["boot"], r["sender"]) for r in w.restarts_seen] == [("engine", 2, boot2.sender_id.hex())]
+    assert w.restarts_seen[0]["silent_s"] >= 0.0
+    # silent for: from the old process's last message to the new one's first (the clock given)
+    assert w.heard_from("arm", b"\x00\x00\x00\x01", 100.0) is None  # the first id heard: no restart
+    assert w.heard_from("arm", b"\x00\x00\x00\x01", 101.0) is None
+    seen = w.heard_from("arm", b"\x00\x00\x00\x02", 108.5)
+    assert seen["silent_s"] == pytest.approx(7.5) and seen["boot"] == 2
+    assert w.heard_from("arm", None, 109.0) is None  # no envelope to read: nothing
+    sup._say_restarts_seen(time.monotonic())
+    sup._say_restarts_seen(time.monotonic())  # each said once
+    assert len(said) == 2 and "s engine restarted: a new process" in said[0] and "s arm restarted" in said[1]
+    assert "silent for 7.5 s before" in said[1]
+    assert [(e, t.split()[0], lv) for e, t, lv in tel.rows] == [("supervisor/restarts", "engine", "WARN"),
+                                                                 ("supervisor/restarts", "arm", "WARN")]
+    w.restarts_seen[1]["heard_at"] = sup.origin + 12.25  # run time 12.25 s
+    result = sup.finish("interrupted", tmp_path, 1.0, runner="watch")
+    doc = json.loads((tmp_path / "result.json").read_text())
+    assert doc["restarts"] == [] and [r["service"] for r in doc["restarts_seen"]] == ["engine", "arm"]
+    assert doc["restarts_seen"][1] == {"service": "arm", "heard_at": pytest.approx(12.25), "silent_s": pytest.approx(7.5),
+                                       "boot": 2, "sender": "00000002"}
+    assert result.restarts_seen == doc["restarts_seen"]
+    sup.close()

@@ -155,3 +155,30 @@ def test_services_refuse_to_start_without_a_key(tmp_path, monkeypatch):
     path = write_key_file(tmp_path / "k")
     assert require_key(ServiceSettings(auth_key_file=path)) == path.read_bytes().strip()
     assert isinstance(AuthConfigError("x"), ValueError)
+
+
+def test_the_sender_id_names_the_process_that_signed():
+    from fathom.wire.auth import sender_of
+
+    boot1, boot2 = Signer(KEY), Signer(KEY)  # two process starts: two random ids (4 B)
+    v = Verifier(KEY)
+    got = []
+    for signer in (boot1, boot1, boot2):
+        payload = state(signer.seq + 1, 1000.0)
+        att = signer.sign(keys.OPERATOR_STATE, payload, 1000.0)
+        assert v.verify(keys.OPERATOR_STATE, payload, att, 1000.0)
+        got.append(sender_of(att))
+    assert got == [boot1.sender_id, boot1.sender_id, boot2.sender_id] and len(boot1.sender_id) == 4
+    compact = boot2.sign(keys.OPERATOR_STATE, b"coded", 1000.0, compact=True)  # the 27 B envelope too
+    assert len(compact) == 27 and sender_of(compact) == boot2.sender_id
+    fixed = Signer(None, sender_id=b"\x01\x02\x03\x04").sign(keys.ARM_STATE, b"x", 1.0)
+    assert sender_of(fixed) == b"\x01\x02\x03\x04" and sender_of(memoryview(fixed)) == b"\x01\x02\x03\x04"
+
+
+def test_a_sender_id_from_garbage_is_none_never_an_error():
+    from fathom.wire.auth import sender_of
+
+    good = Signer(KEY).sign(keys.ARM_STATE, b"x", 1.0)
+    for bad in (None, b"", b"\x01\x02", good[:-1], good + b"\x00", b"\x09" + good[1:], 37, "a" * 37, object(),
+                bytes([2]) + good[1:], b"\x01" + bytes(26)):  # version 2 at 37 B, version 1 at 27 B
+        assert sender_of(bad) is None, bad

@@ -9,7 +9,11 @@ report from it, as ``fathom up`` does after its stop. A link that does not answe
 unplugged from both islands) is waited for ``--accounting-wait`` seconds. It sees no processes,
 so a service whose stream falls silent (arm state 3 s, engine status 4 s) is named at once, and
 ends the run as stopped if it stays silent for ``--restart-grace`` seconds (Docker may be
-restarting it). Exits 0 only on success.
+restarting it). A service that comes back is seen as a new process by its messages' sender id
+(random per process start, :func:`fathom.wire.auth.sender_of`): said at once, and recorded in
+result.json's ``restarts_seen`` and the recording's ``supervisor/restarts`` (the judge's part of
+the run's recording, opened at the first restart when the run has a recording id). Exits 0
+only on success.
 """
 
 from __future__ import annotations
@@ -41,6 +45,7 @@ def run(args) -> int:
 
     from fathom.runner.up import Supervisor
     from fathom.scenario import load_scenario
+    from fathom.telemetry import Telemetry
     from fathom.wire.auth import load_key
 
     scenario = load_scenario(args.scenario)
@@ -52,7 +57,10 @@ def run(args) -> int:
         signal.signal(sig, lambda *_: stop.set())
     t0 = time.perf_counter()
     args.out.mkdir(parents=True, exist_ok=True)
-    with Supervisor(scenario, args.onshore, args.offshore, key, progress=lambda m: print(m, flush=True)) as sup:
+    # the judge's part of the run's recording (env FATHOM_RECORDING_ID; none without): opened
+    # at the first restart it hears, as fathom up's supervisor does
+    with Supervisor(scenario, args.onshore, args.offshore, key, progress=lambda m: print(m, flush=True),
+                    open_recording=lambda: Telemetry.open("supervisor", args.out)) as sup:
         sup.attach(timeout_s=120.0)
         reason = sup.run(stop, dead=lambda: sup.silent_beyond(args.restart_grace))
         wall = time.perf_counter() - t0
@@ -62,6 +70,9 @@ def run(args) -> int:
         stats_file = args.out / "link_stats.json"
         sup.link_stats = sup.final_accounting(args.accounting_wait, stats_file)
         result = sup.finish(reason, args.out, wall, stats_file=stats_file if stats_file.exists() else None, runner="watch")
+    for r in result.restarts_seen:
+        print(f"[watch] restart seen: {r['service']} (a new process at run time {r['heard_at']:.1f} s, "
+              f"silent {r['silent_s']:.1f} s before)", flush=True)
     loop = result.arm_loop
     if loop:
         print(f"[watch] arm loop: {loop['late_steps']} of {loop['steps'] + loop['skipped']} steps late "

@@ -35,7 +35,16 @@ class ScenarioResult:
     # the arm's 1 kHz loop (up/compose): steps, late_steps (ended after the next tick, skipped
     # ticks included), late_fraction, max_late_ms, step_us_p99, step_us_max, priority
     arm_loop: dict = field(default_factory=dict)
-    restarts: list = field(default_factory=list)  # fathom up's supervision: {service, exited_at, exit_code, restarted_at, attempt}
+    # fathom up's supervision (the processes it restarted; empty under compose, where Docker
+    # restarts them): {service, exited_at, exit_code, restarted_at, attempt}, times in seconds
+    # since the operator's start
+    restarts: list = field(default_factory=list)
+    # restarts as the judge hears them on the wire, under fathom up and compose alike: a new
+    # sender id on a service's signed stream is a new process (fathom.runner.up.BOOT_STREAMS:
+    # arm, engine, operator, link; the routers and the registry sign nothing it watches).
+    # {service, heard_at: run time of the new process's first message, silent_s: since the old
+    # one's last, boot: 2 for its first restart, sender: the new id, hex}
+    restarts_seen: list = field(default_factory=list)
     hold_speed_max_m_s: float | None = None  # the tool's fastest speed while a service was down
     link_coding: dict = field(default_factory=dict)  # the operator stream's codec, packets, reconstruction error
     wall_s: float = 0.0

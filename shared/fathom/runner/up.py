@@ -33,7 +33,7 @@ from fathom.telemetry import NullTelemetry, Telemetry
 from fathom.services.arm import scene
 from fathom.tphsmm import quaternion as quat
 from fathom.wire import keys
-from fathom.wire.auth import Verifier, write_key_file
+from fathom.wire.auth import Verifier, sender_of, write_key_file
 from fathom.wire.codec import decode
 from fathom.wire.messages import ArmLoopTiming, ArmState, EngineStatus, OperatorState
 
@@ -49,8 +49,17 @@ def new_run_dir(scenario: Scenario, base: Path) -> Path:
     return run
 
 
+# The stream whose signer names each watched service's process: a Signer draws its 4 B sender
+# id at random when the process starts (fathom.wire.auth), so a new id on that stream is a new
+# process, a restart, whether or not the judge sees processes (compose's does not).
+BOOT_STREAMS = {keys.ARM_STATE: "arm", keys.ENGINE_STATUS: "engine", keys.OPERATOR_STATE: "operator",
+                keys.LINK_STATS: "link"}
+MAX_BOOTS = 64  # sender ids remembered per service (bounded: a run has a handful)
+
+
 class _Watch:
-    """What the supervisor sees: arm states offshore, engine status and operator start onshore."""
+    """What the supervisor sees: arm states offshore, engine status and operator start onshore,
+    and each service's restarts, from the sender ids of its authentic messages."""
 
     def __init__(self, key: bytes):
         self.verifier = Verifier(key, not_before=time.time())
@@ -67,16 +76,52 @@ class _Watch:
         self.hold_speed_max: float | None = None
         self.loop: ArmLoopTiming | None = None  # the arm loop's timing, latest (1 Hz)
         self.last_seen: dict[str, float] = {}  # service -> when its stream was last heard
+        # per service: its current process's sender id and when it was last heard (monotonic);
+        # every id it has had; each restart seen: {service, heard_at (monotonic), silent_s, boot, sender}
+        self.boot: dict[str, tuple[bytes, float]] = {}
+        self.boots: dict[str, list[bytes]] = {}
+        self.restarts_seen: list[dict] = []
 
     def _authentic(self, sample) -> bytes | None:
-        """The payload of an authentic sample within its key's size bound, else None."""
-        if sample_size(sample) > keys.max_bytes(str(sample.key_expr)):
+        """The payload of an authentic sample within its key's size bound, else None. On a
+        service's boot stream (BOOT_STREAMS) its sender id is noted (:meth:`heard_from`)."""
+        key_expr = str(sample.key_expr)
+        if sample_size(sample) > keys.max_bytes(key_expr):
             return None
         att = sample.attachment
+        att = None if att is None else att.to_bytes()
         payload = sample.payload.to_bytes()
         with self.lock:  # the Verifier's windows: one callback at a time
-            ok = self.verifier.verify(str(sample.key_expr), payload, None if att is None else att.to_bytes(), time.time())
+            ok = self.verifier.verify(key_expr, payload, att, time.time())
+        if ok and key_expr in BOOT_STREAMS:
+            self.heard_from(BOOT_STREAMS[key_expr], sender_of(att), time.monotonic())
         return payload if ok else None
+
+    def heard_from(self, service: str, sender: bytes | None, now: float) -> dict | None:
+        """An authentic message of ``service`` signed by ``sender`` at ``now`` (monotonic): the
+        restart it shows (a sender id not seen before from that service), else None. An id
+        heard before coming back (two processes signing at once) is no new restart."""
+        if sender is None:
+            return None
+        with self.lock:
+            current = self.boot.get(service)
+            self.boot[service] = (sender, now)
+            if current is None:
+                self.boots[service] = [sender]
+                return None
+            if current[0] == sender:
+                return None
+            known = self.boots[service]
+            if sender in known:
+                return None
+            known.append(sender)
+            del known[:-MAX_BOOTS]
+            seen = {"service": service, "heard_at": now, "silent_s": now - current[1], "boot": len(known), "sender": sender.hex()}
+            self.restarts_seen.append(seen)
+            return seen
+
+    def on_link(self, sample) -> None:
+        self._authentic(sample)  # the link's accounting (1 Hz): its sender id only
 
     def on_loop(self, sample) -> None:
         payload = self._authentic(sample)
@@ -113,11 +158,11 @@ class _Watch:
             self.status = msg
 
     def on_operator(self, sample) -> None:
+        payload = self._authentic(sample)  # every sample: its sender id tells a restart
+        if payload is None:
+            return
         self.last_seen["operator"] = time.monotonic()
         if self.operator_start is None:
-            payload = self._authentic(sample)
-            if payload is None:
-                return
             if is_stream_packet(payload):
                 decode_packet(payload)  # the coded stream's first packet (fathom.linkcode)
             else:
@@ -151,6 +196,7 @@ class Supervisor:
         self._named_silent: set[str] = set()  # silent services already named (silent_beyond)
         self.link_stats: dict = {}
         self.restarts: list = []
+        self._restarts_said = 0  # restarts seen on the wire (watch.restarts_seen) already said
         self._tel = NullTelemetry()  # the supervisor's part of the run's recording (restarts)
         self._open_tel = open_recording  # opens it, at the first restart (None: never)
         self.link_state = "up"  # the link's own word for its state (its control API), as `fathom sim` prints it
@@ -174,6 +220,7 @@ class Supervisor:
         self.offshore.declare_subscriber(keys.ARM_LOOP, w.on_loop)
         self.offshore.declare_subscriber(keys.ENGINE_STATUS, w.on_status)  # offshore: a cut hides it onshore
         self.onshore.declare_subscriber(keys.OPERATOR_STATE, w.on_operator)
+        self.offshore.declare_subscriber(keys.LINK_STATS, w.on_link)  # the link's restarts (its sender id)
         return self
 
     def close(self) -> None:
@@ -270,6 +317,7 @@ class Supervisor:
                 except Exception as exc:  # could not even start: counts as another exit
                     self.progress(f"[up] {name} restart failed: {exc}")
             self.restarts = policy.history
+            self._say_restarts_seen(now)
             t0 = watch.operator_start
             if self.time_limit and t0 is None and now - start_wait > 120.0:
                 reason = "the operator never started"
@@ -314,6 +362,20 @@ class Supervisor:
                     late_said = loop.late_steps
             time.sleep(0.05)
         return reason
+
+    def _say_restarts_seen(self, now: float) -> None:
+        """Each restart seen on the wire (a new sender id), once: a progress line and the
+        recording's supervisor/restarts."""
+        with self.watch.lock:
+            new = self.watch.restarts_seen[self._restarts_said:]
+        self._restarts_said += len(new)
+        for r in new:
+            line = (f"{r['service']} restarted: a new process (sender id {r['sender']}) heard at run time "
+                    f"{r['heard_at'] - self.origin:.1f} s, silent for {r['silent_s']:.1f} s before")
+            self.progress(f"[up] t={now - self.origin:5.1f}s {line}")
+            if self._open_tel is not None and not self._tel.enabled:
+                self._tel, self._open_tel = self._open_tel(), None
+            self._tel.text("supervisor/restarts", line, level="WARN")
 
     def final_accounting(self, wait_s: float, stats_file: Path | None = None) -> dict:
         """The link's final accounting (with its timeline): asked with a "finish" request on
@@ -367,6 +429,8 @@ class Supervisor:
         result.arm_loop = _loop_timing(self.watch.loop, arm_stats_file)
         t0 = self.watch.operator_start or 0.0
         result.restarts = [r.as_dict(t0) for r in self.restarts]
+        with self.watch.lock:
+            result.restarts_seen = [{**r, "heard_at": r["heard_at"] - self.origin} for r in self.watch.restarts_seen]
         result.hold_speed_max_m_s = self.watch.hold_speed_max
         result.write(Path(out_dir) / "result.json")
         if stats_file is not None and stats_file.exists():

@@ -17,7 +17,8 @@ The receiver rejects, and counts by cause: ``malformed`` (no or short envelope, 
 version), ``bad_tag`` (forged or tampered: key expression, payload, seq or stamp changed),
 ``stale`` (stamp older than ``max_age_s`` or further than ``max_future_s`` ahead of its clock)
 and ``replay`` (a seq already seen from that sender, or older than the sliding window). It
-never raises on bad input.
+never raises on bad input. :func:`sender_of` reads an accepted envelope's sender id (random
+per :class:`Signer`, so per process start: how a judge that sees no processes sees a restart).
 
 Every key is signed, the offshore-local ones too (an unsigned ``ArmTarget`` must not move the
 arm). The tag key is derived from the pre-shared key per *scope* (:func:`scope_of`): ``link``
@@ -211,6 +212,23 @@ class Signer:
             return head + _tag(self._keys, key_expr, bytes(payload), head, COMPACT_TAG_BYTES)
         head = _HEAD.pack(ENVELOPE_VERSION, self.sender_id, self.seq, float(stamp))
         return head + _tag(self._keys, key_expr, bytes(payload), head)
+
+
+def sender_of(attachment: Any) -> bytes | None:
+    """The 4 B sender id of an envelope (either version), else None; never raises.
+
+    Read from the envelope as is, without checking its tag: call it only on a message the
+    :class:`Verifier` accepted. Each :class:`Signer` draws its id at random when it is made, so a
+    new id on a stream one process signs means a new process (a restart)."""
+    try:
+        envelope = as_bytes(attachment)
+    except (WireError, TypeError, ValueError):
+        return None
+    if len(envelope) == ENVELOPE_BYTES and envelope[0] == ENVELOPE_VERSION:
+        return bytes(envelope[1:5])
+    if len(envelope) == COMPACT_ENVELOPE_BYTES and envelope[0] == COMPACT_VERSION:
+        return bytes(envelope[1:5])
+    return None
 
 
 class _Window:
