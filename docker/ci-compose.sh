@@ -8,13 +8,17 @@
 #      run folder copied out and checked: the verdict, the bandwidth report (markdown + PNG) and
 #      bandwidth_by_mode from the link's final accounting, the recording, the arm loop's timing
 #   5. `compose down -v`, always; logs printed on any failure; exit non-zero on any failure
+#   6. a kill run: `compose up -d`, the engine's process killed -9 from the host mid-task, Docker
+#      restarts it; the judge must still say success and its result.json show the restart
 # Idempotent: leftovers of an earlier run (same project name) are removed first.
 #
 #   bash docker/ci-compose.sh                       # mixed-geo
 #   FATHOM_SCENARIO=cut-midway bash docker/ci-compose.sh
 # Settings (env): FATHOM_SCENARIO, FATHOM_CI_TIMEOUT_S (compose up limit, default 420),
 # FATHOM_CA_BUNDLE (default /etc/ssl/certs/ca-certificates.crt), FATHOM_CI_OUT (where the
-# verdict and link accounting are copied, default runs/compose-ci), FATHOM_CI_KEEP_DOCKERD=1.
+# verdict and link accounting are copied, default runs/compose-ci; the kill run's result.json
+# goes to <that>-kill/), FATHOM_CI_KEEP_DOCKERD=1, FATHOM_CI_KILL (the kill run's victim: engine
+# by default, arm or link; none: no kill run), FATHOM_CI_KILL_WAIT_S (for mode=mixed, default 120).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 t_start=$SECONDS
@@ -194,3 +198,69 @@ for p in problems:
 sys.exit(1 if problems else 0)
 PY
 say "SUCCESS: $scenario under compose; the run folder (verdict, report, recording) in $out/"
+
+# ---- 6. a kill under compose: Docker's restart policy and the judge's verdict
+# `--exit-code-from watch` stops every container at the first death (compose.yaml, Supervision),
+# so this run is detached: up -d, the victim's service process killed -9 from the host once the
+# judge says mode=mixed, the judge waited for (its exit code is the verdict), and then its
+# result.json must say success and show the restart, as the judge heard it on the wire (a new
+# sender id from the victim: restarts_seen). FATHOM_CI_KILL: the victim (arm, engine, link or
+# operator is not restarted; default engine), "none" to skip.
+victim="${FATHOM_CI_KILL:-engine}"
+case "$victim" in
+    none) say "kill run: skipped (FATHOM_CI_KILL=none)"; exit 0 ;;
+    arm|engine|link) ;;
+    *) die "FATHOM_CI_KILL is arm, engine, link or none, not '$victim' (the judge hears only those restart)" ;;
+esac
+mixed_wait="${FATHOM_CI_KILL_WAIT_S:-120}"
+kout="$out-kill"
+"${compose[@]}" down -v --remove-orphans >/dev/null 2>&1 || true
+FATHOM_RECORDING_ID="$(cat /proc/sys/kernel/random/uuid)"
+export FATHOM_RECORDING_ID
+t=$SECONDS
+say "kill run: compose up -d, scenario $scenario; kill -9 of the $victim at mode=mixed"
+"${compose[@]}" up -d --no-build --no-color >"$out.kill.up.log" 2>&1 \
+    || { tail -n 20 "$out.kill.up.log" >&2; die "kill run: compose up -d (log: $out.kill.up.log)"; }
+watch_id="$("${compose[@]}" ps -q watch)"
+[ -n "$watch_id" ] || die "kill run: no watch container"
+# the judge's log, read whole each time (a `grep -q` on the pipe would fail it under pipefail)
+until [[ "$("${compose[@]}" logs --no-color watch 2>/dev/null)" == *mode=mixed* ]]; do
+    [ "$("$docker" inspect -f '{{.State.Running}}' "$watch_id")" = true ] || die "kill run: the judge ended before mode=mixed"
+    [ "$((SECONDS - t))" -lt "$mixed_wait" ] || die "kill run: no mode=mixed from the judge within $mixed_wait s"
+    sleep 0.5
+done
+victim_id="$("${compose[@]}" ps -q "$victim")"
+init_pid="$("$docker" inspect -f '{{.State.Pid}}' "$victim_id")"
+# the service's own process: the container's init's child (compose's init: true), else the init
+pid="$(ps -o pid= --ppid "$init_pid" 2>/dev/null | head -n1 | tr -d ' ')"
+pid="${pid:-$init_pid}"
+[ "${pid:-0}" -gt 0 ] || die "kill run: no process for the $victim container"
+what="$(tr '\0' ' ' </proc/"$pid"/cmdline 2>/dev/null | cut -c1-60 || true)"
+kill -9 "$pid" || die "kill run: kill -9 $pid (the $victim) failed"
+say "kill run: killed the $victim (host pid $pid: $what) at $((SECONDS - t)) s after up"
+set +e
+code="$(timeout "$limit" "$docker" wait "$watch_id")"
+wrc=$?
+set -e
+[ "$wrc" = 0 ] || die "kill run: the judge did not finish within $limit s"
+say "kill run: the judge exited $code after $((SECONDS - t)) s; Docker restarted the $victim $("$docker" inspect -f '{{.RestartCount}}' "$victim_id") time(s)"
+"${compose[@]}" logs --no-color watch | grep -E "restart|WARNING .* silent|SUCCESS|FAILED" | tail -n 8 || true
+rm -rf "$kout" && mkdir -p "$kout"
+"$docker" cp "$watch_id:/data/runs/current/result.json" "$kout/result.json" 2>/dev/null || die "kill run: no result.json from the judge"
+python3 - "$kout/result.json" "$victim" "$code" <<'PY' || die "kill run: not survived, or the restart is not in result.json (above)"
+import json, sys
+res, victim, code = json.load(open(sys.argv[1])), sys.argv[2], sys.argv[3]
+seen = [r for r in res.get("restarts_seen", []) if r.get("service") == victim]
+ttc = res.get("time_to_complete_s")
+print(f"[ci-compose] kill run: success {res.get('success')} ({res.get('reason')}), time to complete "
+      f"{'-' if ttc is None else f'{ttc:.1f} s'}, restarts_seen {json.dumps(res.get('restarts_seen'))}")
+problems = []
+if code != "0" or not res.get("success"):
+    problems.append(f"the judge exited {code}: {res.get('reason')}")
+if not seen:
+    problems.append(f"result.json: no restart of the {victim} in restarts_seen")
+for p in problems:
+    print("[ci-compose] kill run:", p, file=sys.stderr)
+sys.exit(1 if problems else 0)
+PY
+say "SUCCESS: $scenario under compose survived a kill -9 of the $victim; its restart in $kout/result.json"
