@@ -204,8 +204,8 @@ say "SUCCESS: $scenario under compose; the run folder (verdict, report, recordin
 # so this run is detached: up -d, the victim's service process killed -9 from the host once the
 # judge says mode=mixed, the judge waited for (its exit code is the verdict), and then its
 # result.json must say success and show the restart, as the judge heard it on the wire (a new
-# sender id from the victim: restarts_seen). FATHOM_CI_KILL: the victim (arm, engine, link or
-# operator is not restarted; default engine), "none" to skip.
+# sender id from the victim: restarts_seen). FATHOM_CI_KILL: the victim, engine (default), arm
+# or link (restarted by Docker, and a signed stream the judge hears), or none to skip.
 victim="${FATHOM_CI_KILL:-engine}"
 case "$victim" in
     none) say "kill run: skipped (FATHOM_CI_KILL=none)"; exit 0 ;;
@@ -222,17 +222,19 @@ say "kill run: compose up -d, scenario $scenario; kill -9 of the $victim at mode
 "${compose[@]}" up -d --no-build --no-color >"$out.kill.up.log" 2>&1 \
     || { tail -n 20 "$out.kill.up.log" >&2; die "kill run: compose up -d (log: $out.kill.up.log)"; }
 watch_id="$("${compose[@]}" ps -q watch)"
-[ -n "$watch_id" ] || die "kill run: no watch container"
-# the judge's log, read whole each time (a `grep -q` on the pipe would fail it under pipefail)
-until [[ "$("${compose[@]}" logs --no-color watch 2>/dev/null)" == *mode=mixed* ]]; do
+victim_id="$("${compose[@]}" ps -q "$victim")"  # looked up now: compose v1 takes a second to answer
+[ -n "$watch_id" ] && [ -n "$victim_id" ] || die "kill run: no watch or $victim container"
+# The judge's log from Docker itself (compose v1's `logs` takes a second or more to start, and
+# mixed mode lasts ~5 s: a kill that late came after the task was done), read whole each time
+# (a `grep -q` on a pipe fails it under pipefail)
+until [[ "$("$docker" logs "$watch_id" 2>&1)" == *mode=mixed* ]]; do
     [ "$("$docker" inspect -f '{{.State.Running}}' "$watch_id")" = true ] || die "kill run: the judge ended before mode=mixed"
     [ "$((SECONDS - t))" -lt "$mixed_wait" ] || die "kill run: no mode=mixed from the judge within $mixed_wait s"
-    sleep 0.5
+    sleep 0.1
 done
-victim_id="$("${compose[@]}" ps -q "$victim")"
 init_pid="$("$docker" inspect -f '{{.State.Pid}}' "$victim_id")"
 # the service's own process: the container's init's child (compose's init: true), else the init
-pid="$(ps -o pid= --ppid "$init_pid" 2>/dev/null | head -n1 | tr -d ' ')"
+pid="$(ps -o pid= --ppid "$init_pid" 2>/dev/null | head -n1 | tr -d ' ' || true)"
 pid="${pid:-$init_pid}"
 [ "${pid:-0}" -gt 0 ] || die "kill run: no process for the $victim container"
 what="$(tr '\0' ' ' </proc/"$pid"/cmdline 2>/dev/null | cut -c1-60 || true)"
@@ -246,10 +248,13 @@ set -e
 say "kill run: the judge exited $code after $((SECONDS - t)) s; Docker restarted the $victim $("$docker" inspect -f '{{.RestartCount}}' "$victim_id") time(s)"
 "${compose[@]}" logs --no-color watch | grep -E "restart|WARNING .* silent|SUCCESS|FAILED" | tail -n 8 || true
 rm -rf "$kout" && mkdir -p "$kout"
-"$docker" cp "$watch_id:/data/runs/current/result.json" "$kout/result.json" 2>/dev/null || die "kill run: no result.json from the judge"
-python3 - "$kout/result.json" "$victim" "$code" <<'PY' || die "kill run: not survived, or the restart is not in result.json (above)"
+"$docker" cp "$watch_id:/data/runs/current/." "$kout/" 2>/dev/null || true
+[ -f "$kout/result.json" ] || die "kill run: no result.json from the judge"
+python3 - "$kout" "$victim" "$code" <<'PY' || die "kill run: not survived, or the restart is not in result.json (above)"
 import json, sys
-res, victim, code = json.load(open(sys.argv[1])), sys.argv[2], sys.argv[3]
+from pathlib import Path
+run, victim, code = Path(sys.argv[1]), sys.argv[2], sys.argv[3]
+res = json.loads((run / "result.json").read_text())
 seen = [r for r in res.get("restarts_seen", []) if r.get("service") == victim]
 ttc = res.get("time_to_complete_s")
 print(f"[ci-compose] kill run: success {res.get('success')} ({res.get('reason')}), time to complete "
@@ -259,6 +264,12 @@ if code != "0" or not res.get("success"):
     problems.append(f"the judge exited {code}: {res.get('reason')}")
 if not seen:
     problems.append(f"result.json: no restart of the {victim} in restarts_seen")
+# the judge's part of the recording, opened at the first restart it heard (supervisor/restarts;
+# merged into recording.rrd when the stack stops): there whenever the run records
+parts = sorted(p.name for p in (run / "rerun").glob("supervisor*.rrd")) if (run / "rerun").is_dir() else None
+if parts is not None and not any((run / "rerun" / p).stat().st_size > 0 for p in parts):
+    problems.append("the judge's recording part (rerun/supervisor.rrd) is missing")
+print(f"[ci-compose] kill run: the judge's recording part: {', '.join(parts) if parts else 'none'}")
 for p in problems:
     print("[ci-compose] kill run:", p, file=sys.stderr)
 sys.exit(1 if problems else 0)
