@@ -131,8 +131,8 @@ class _Tel:
     def __init__(self):
         self.rows = []
 
-    def text(self, entity, text, level="INFO"):
-        self.rows.append((entity, text, level))
+    def text(self, entity, text, level="INFO", t=None):
+        self.rows.append((entity, text, level, t))
 
     def close(self):
         pass
@@ -181,8 +181,9 @@ def test_a_new_sender_id_on_a_services_stream_is_its_restart(tmp_path):
     sup._say_restarts_seen(time.monotonic())  # each said once
     assert len(said) == 2 and "s engine restarted: a new process" in said[0] and "s arm restarted" in said[1]
     assert "silent for 7.5 s before" in said[1]
-    assert [(e, t.split()[0], lv) for e, t, lv in tel.rows] == [("supervisor/restarts", "engine", "WARN"),
-                                                                 ("supervisor/restarts", "arm", "WARN")]
+    assert [(e, t.split()[0], lv) for e, t, lv, _ in tel.rows] == [("supervisor/restarts", "engine", "WARN"),
+                                                                    ("supervisor/restarts", "arm", "WARN")]
+    assert tel.rows[1][3] == pytest.approx(108.5 - sup.origin)  # on the run clock, when it was heard
     w.restarts_seen[1]["heard_at"] = sup.origin + 12.25  # run time 12.25 s
     result = sup.finish("interrupted", tmp_path, 1.0, runner="watch")
     doc = json.loads((tmp_path / "result.json").read_text())

@@ -375,7 +375,8 @@ class Supervisor:
             self.progress(f"[up] t={now - self.origin:5.1f}s {line}")
             if self._open_tel is not None and not self._tel.enabled:
                 self._tel, self._open_tel = self._open_tel(), None
-            self._tel.text("supervisor/restarts", line, level="WARN")
+            # at the moment it was heard (opening the recording at the first restart takes seconds)
+            self._tel.text("supervisor/restarts", line, level="WARN", t=r["heard_at"] - self.origin)
 
     def final_accounting(self, wait_s: float, stats_file: Path | None = None) -> dict:
         """The link's final accounting (with its timeline): asked with a "finish" request on
