@@ -302,7 +302,8 @@ class Supervisor:
                 if name in HOLDS_WHILE_DOWN:
                     with watch.lock:
                         watch.hold_from, watch.hold_until = now + 0.5, float("inf")
-                self._tel.text("supervisor/restarts", f"{name} exited with code {code}; restart in {due - now:.1f} s", level="WARN")
+                self._tel.text("supervisor/restarts", f"{name} exited with code {code}; restart in {due - now:.1f} s", level="WARN",
+                               t=now - self.origin)  # when seen, not once the recording opened (seconds later)
             if policy.gave_up:
                 reason = f"service kept failing: {', '.join(policy.gave_up)} (exited {policy.max_restarts} times)"
                 break
@@ -313,7 +314,7 @@ class Supervisor:
                     if name in HOLDS_WHILE_DOWN:
                         with watch.lock:
                             watch.hold_until = now + 1.0
-                    self._tel.text("supervisor/restarts", f"{name} restarted", level="WARN")
+                    self._tel.text("supervisor/restarts", f"{name} restarted", level="WARN", t=now - self.origin)
                 except Exception as exc:  # could not even start: counts as another exit
                     self.progress(f"[up] {name} restart failed: {exc}")
             self.restarts = policy.history
