@@ -192,3 +192,11 @@ def test_a_new_sender_id_on_a_services_stream_is_its_restart(tmp_path):
                                        "boot": 2, "sender": "00000002"}
     assert result.restarts_seen == doc["restarts_seen"]
     sup.close()
+
+
+def test_the_restarts_kept_are_bounded():
+    w = up._Watch(KEY)
+    for i in range(up.MAX_RESTARTS_SEEN + 45):  # a new process every second, forever
+        w.heard_from("link", i.to_bytes(4, "big"), float(i))
+    assert len(w.restarts_seen) == up.MAX_RESTARTS_SEEN and w.restarts_unkept == 44  # the first id is no restart
+    assert len(w.boots["link"]) == up.MAX_BOOTS and w.boot["link"] == ((up.MAX_RESTARTS_SEEN + 44).to_bytes(4, "big"), 300.0)

@@ -55,6 +55,7 @@ def new_run_dir(scenario: Scenario, base: Path) -> Path:
 BOOT_STREAMS = {keys.ARM_STATE: "arm", keys.ENGINE_STATUS: "engine", keys.OPERATOR_STATE: "operator",
                 keys.LINK_STATS: "link"}
 MAX_BOOTS = 64  # sender ids remembered per service (bounded: a run has a handful)
+MAX_RESTARTS_SEEN = 256  # restarts kept for result.json, all services together (the rest counted)
 
 
 class _Watch:
@@ -81,6 +82,7 @@ class _Watch:
         self.boot: dict[str, tuple[bytes, float]] = {}
         self.boots: dict[str, list[bytes]] = {}
         self.restarts_seen: list[dict] = []
+        self.restarts_unkept = 0  # seen beyond MAX_RESTARTS_SEEN
 
     def _authentic(self, sample) -> bytes | None:
         """The payload of an authentic sample within its key's size bound, else None. On a
@@ -117,7 +119,10 @@ class _Watch:
             known.append(sender)
             del known[:-MAX_BOOTS]
             seen = {"service": service, "heard_at": now, "silent_s": now - current[1], "boot": len(known), "sender": sender.hex()}
-            self.restarts_seen.append(seen)
+            if len(self.restarts_seen) < MAX_RESTARTS_SEEN:
+                self.restarts_seen.append(seen)
+            else:
+                self.restarts_unkept += 1
             return seen
 
     def on_link(self, sample) -> None:
@@ -433,6 +438,9 @@ class Supervisor:
         result.restarts = [r.as_dict(t0) for r in self.restarts]
         with self.watch.lock:
             result.restarts_seen = [{**r, "heard_at": r["heard_at"] - self.origin} for r in self.watch.restarts_seen]
+            unkept = self.watch.restarts_unkept
+        if unkept:
+            self.progress(f"[up] WARNING {unkept} more restarts heard than result.json keeps ({len(result.restarts_seen)})")
         result.hold_speed_max_m_s = self.watch.hold_speed_max
         result.write(Path(out_dir) / "result.json")
         if stats_file is not None and stats_file.exists():
