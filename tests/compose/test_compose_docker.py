@@ -1,7 +1,7 @@
 """With a Docker engine: the real compose tool accepts compose.yaml; the full run on request.
 
-The full run (docker/ci-compose.sh: base image, image build, mixed-geo under compose) takes
-minutes, so it runs only with FATHOM_TEST_COMPOSE=1; CI calls the script directly.
+The full run (docker/ci-compose.sh: base image, image build, mixed-geo under compose, then its
+kill run) takes minutes, so it runs only with FATHOM_TEST_COMPOSE=1; CI calls the script directly.
 """
 
 import os
@@ -43,3 +43,7 @@ def test_mixed_geo_under_compose():
                          timeout=1200)
     assert out.returncode == 0, out.stdout[-3000:] + out.stderr[-3000:]
     assert "SUCCESS: mixed-geo under compose" in out.stdout
+    # and its kill run: the victim (the engine) killed -9 mid-task, restarted by Docker, heard by the judge
+    victim = os.environ.get("FATHOM_CI_KILL", "engine")
+    if victim != "none":
+        assert f"survived a kill -9 of the {victim}; its restart in" in out.stdout
