@@ -14,7 +14,7 @@ import os
 from pathlib import Path
 from typing import Any, TypeVar
 
-from pydantic import Field, ValidationError
+from pydantic import Field, ValidationError, field_validator
 from pydantic_settings import BaseSettings, PydanticBaseSettingsSource, SettingsConfigDict
 
 from fathom.yamlio import read_mapping
@@ -99,6 +99,12 @@ class ServiceSettings(BaseSettings):
     telemetry_part_s: float = Field(default=30.0, ge=0.0, description="seconds of recording per part file (0: one part per process): a part's metadata stays in memory until it is closed")
     run_start: float | None = Field(default=None, gt=0.0, description="the run's start instant (epoch s), the recording's time zero; None: the first process of the run writes it into the run folder")
     log_level: str = Field(default="INFO")
+
+    @field_validator("run_start", "recording_id", mode="before")
+    @classmethod
+    def _empty_is_unset(cls, v):
+        # compose passes an unset variable on as an empty one (FATHOM_RUN_START: ${FATHOM_RUN_START:-})
+        return None if isinstance(v, str) and not v.strip() else v
 
     @classmethod
     def settings_customise_sources(

@@ -156,6 +156,8 @@ def test_settings_recording_id_part_length_and_shared_start(tmp_path, monkeypatc
     assert a.enabled and a.recording_id == RID and a.part_s == 5.0
     assert a.start_time == b.start_time
     a.close(), b.close()
+    monkeypatch.setenv("FATHOM_RUN_START", "")  # compose passes an unset variable on empty: unset
+    assert load_settings(ServiceSettings, None, run_dir=tmp_path).run_start is None
     monkeypatch.setenv("FATHOM_RUN_START", "1700000000.5")
     c = Telemetry.for_service("c", load_settings(ServiceSettings, None, run_dir=tmp_path))
     assert c.start_time == 1700000000.5
