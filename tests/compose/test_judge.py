@@ -200,3 +200,35 @@ def test_the_restarts_kept_are_bounded():
         w.heard_from("link", i.to_bytes(4, "big"), float(i))
     assert len(w.restarts_seen) == up.MAX_RESTARTS_SEEN and w.restarts_unkept == 44  # the first id is no restart
     assert len(w.boots["link"]) == up.MAX_BOOTS and w.boot["link"] == ((up.MAX_RESTARTS_SEEN + 44).to_bytes(4, "big"), 300.0)
+
+
+def test_fathom_watch_runs_and_stops_on_sigterm_with_its_verdict_on_the_run_clock(islands, tmp_path):
+    """`fathom watch` itself (compose's judge), as a process: it reads the run's clock and
+    recording from the common settings (env, as compose sets them: an empty FATHOM_RUN_START is
+    unset), attaches to both islands, and on SIGTERM writes result.json (interrupted, not a
+    success: exit 1) on that clock."""
+    import os
+    import signal
+    import subprocess
+    import sys
+
+    on, off = islands
+    key = tmp_path / "link.key"
+    key.write_bytes(KEY)
+    out = tmp_path / "run"
+    env = {**os.environ, "FATHOM_RECORDING_ID": "watch-test", "FATHOM_RUN_START": ""}
+    proc = subprocess.Popen([sys.executable, "-m", "fathom", "watch", "mixed-geo", "--onshore", on, "--offshore", off,
+                             "--key-file", str(key), "--out", str(out), "--accounting-wait", "1"],
+                            env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    deadline = time.monotonic() + 60
+    while not (out / "rerun" / "run_start").exists() and time.monotonic() < deadline and proc.poll() is None:
+        time.sleep(0.2)
+    time.sleep(2.0)
+    proc.send_signal(signal.SIGTERM)
+    text, _ = proc.communicate(timeout=60)
+    assert proc.returncode == 1, text[-2000:]
+    result = json.loads((out / "result.json").read_text())
+    assert result["success"] is False and result["reason"] == "interrupted" and result["runner"] == "watch"
+    # its clock is the recording's zero, which it wrote into the run folder (no service had)
+    start = float((out / "rerun" / "run_start").read_text())
+    assert abs(start - time.time()) < 120

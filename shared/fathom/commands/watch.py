@@ -43,10 +43,10 @@ def run(args) -> int:
     import threading
     import time
 
+    from fathom.config import ServiceSettings, load_settings
     from fathom.runner.up import Supervisor
     from fathom.scenario import load_scenario
     from fathom.telemetry import Telemetry
-    from fathom.telemetry.recording import ENV_RECORDING_ID, ENV_RUN_START
     from fathom.telemetry.recording import run_start as recording_start
     from fathom.wire.auth import load_key
 
@@ -59,17 +59,21 @@ def run(args) -> int:
         signal.signal(sig, lambda *_: stop.set())
     t0 = time.perf_counter()
     args.out.mkdir(parents=True, exist_ok=True)
-    # The run's clock: $FATHOM_RUN_START, else, in a recorded run (compose sets a recording id),
-    # the recording's zero, which the run's first service wrote into the run folder; so
-    # result.json's run times are the recording's run_time (without either: this start)
-    run_start = None
-    if not os.environ.get(ENV_RUN_START) and os.environ.get(ENV_RECORDING_ID):
+    # The run's clock and recording: the common settings the services read too (env
+    # FATHOM_RUN_START, FATHOM_RECORDING_ID, FATHOM_TELEMETRY). Without a run start, in a recorded
+    # run (compose sets a recording id), the recording's zero, which the run's first service
+    # wrote into the run folder; so result.json's run times are the recording's run_time
+    # (without either: this start)
+    common = load_settings(ServiceSettings, None)
+    run_start = common.run_start
+    if run_start is None and common.recording_id:
         (args.out / "rerun").mkdir(exist_ok=True)
         run_start = recording_start(args.out / "rerun")
-    # the judge's part of the run's recording (env FATHOM_RECORDING_ID; none without): opened
-    # at the first restart it hears, as fathom up's supervisor does
+    # the judge's part of the run's recording (none without a recording id): opened at the
+    # first restart it hears, as fathom up's supervisor does
     with Supervisor(scenario, args.onshore, args.offshore, key, progress=lambda m: print(m, flush=True),
-                    open_recording=lambda: Telemetry.open("supervisor", args.out, start_time=run_start),
+                    open_recording=lambda: Telemetry.open("supervisor", args.out, common.recording_id, enabled=common.telemetry,
+                                                          start_time=run_start, part_s=common.telemetry_part_s),
                     run_start=run_start) as sup:
         sup.attach(timeout_s=120.0)
         reason = sup.run(stop, dead=lambda: sup.silent_beyond(args.restart_grace))
