@@ -15,12 +15,13 @@ import threading
 import time
 from collections.abc import Callable
 
-from fathom.bus import open_session
+from fathom.bus import declare_token, open_session
 from fathom.services.registry.errors import RegistryError
 from fathom.services.registry.handlers import REPLY_KEYS, RegistryHandler, error_reply
 from fathom.services.registry.seed import seed_store
 from fathom.services.registry.settings import RegistrySettings
 from fathom.services.registry.store import Store
+from fathom.wire import keys
 from fathom.wire import registry as wire
 from fathom.wire.auth import require_key
 from fathom.wire.codec import WireError
@@ -93,6 +94,8 @@ def serve(
                 session.declare_queryable(key_expr, lambda q, op=op: inbox.put((op, q)), complete=True)
                 for op, key_expr in QUERYABLES.items()
             ]
+            # this process's token: a restart shows as a new id under REGISTRY_ALIVE (the judge's)
+            alive = declare_token(session, f"{keys.REGISTRY_ALIVE}/{session.zid()}")
             log.info("serving %s from %s", ", ".join(QUERYABLES.values()), settings.store_dir)
             if on_ready is not None:
                 on_ready()
@@ -108,6 +111,7 @@ def serve(
                     except Exception:  # e.g. the querier went away: keep serving the others
                         log.exception("%s: could not reply", op)
             finally:
+                alive.undeclare()
                 for q in queryables:
                     q.undeclare()
     finally:

@@ -7,7 +7,7 @@ import json
 import numpy as np
 import pytest
 
-from fathom.runner.up import BOOT_STREAMS, run_up
+from fathom.runner.up import RESTARTS_HEARD, run_up
 from fathom.scenario import load_scenario
 
 pytestmark = [pytest.mark.zenoh, pytest.mark.slow, pytest.mark.timeout(400)]
@@ -30,10 +30,9 @@ def test_the_task_survives_its_processes_dying(plan, tmp_path):
     assert all(r["exit_code"] == -9 and r["restarted_at"] is not None for r in result.restarts)
     doc = json.loads((run / "result.json").read_text())
     assert {r["service"] for r in doc["restarts"]} == restarted
-    # the judge heard the watched ones come back as new processes (their signed streams'
-    # sender ids), after the supervisor restarted them
-    watched = restarted & set(BOOT_STREAMS.values())
-    assert {r["service"] for r in doc["restarts_seen"]} == watched
+    # the judge heard every one come back as a new process (signed streams' sender ids, the
+    # registry's liveliness token, a router's Zenoh id), after the supervisor restarted it
+    assert {r["service"] for r in doc["restarts_seen"]} == restarted <= RESTARTS_HEARD
     started = {r["service"]: r["restarted_at"] + result.operator_start_s for r in result.restarts}
     assert all(r["heard_at"] > started[r["service"]] and r["silent_s"] > 0 for r in doc["restarts_seen"])
     assert (run / "rerun" / "supervisor.rrd").exists()

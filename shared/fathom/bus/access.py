@@ -10,7 +10,8 @@ cannot join either island, let alone bridge them.
 Access control (:func:`acl_config`): on top, each router refuses (ingress) the puts and
 queryable declarations of a key from every user but the one service that owns it there (the
 engine alone puts arm targets, the arm alone arm states, the link alone what crosses the
-link...). Default permission is allow, so subscriptions and queries, which the signed
+link...), and the liveliness tokens the same way (only the link may say it is alive, only the
+registry its boot token). Default permission is allow, so subscriptions and queries, which the signed
 envelopes already make harmless to the arm, stay as they are.
 """
 
@@ -49,6 +50,12 @@ PUT_OWNERS = {
 QUERYABLE_OWNERS = {
     "offshore": [((keys.REGISTRY_ALL, keys.LINK_CONTROL), "link")],
     "onshore": [((keys.REGISTRY_ALL,), "registry"), ((keys.LINK_CONTROL,), "link")],
+}
+
+# (keys, owner): only the owner may declare a liveliness token on them on that island
+TOKEN_OWNERS = {
+    "offshore": [((keys.LINK_ALIVE,), "link")],
+    "onshore": [((keys.LINK_ALIVE,), "link"), ((f"{keys.REGISTRY_ALIVE}/**",), "registry")],
 }
 
 
@@ -101,7 +108,8 @@ def acl_config(island: str) -> dict:
         raise ValueError(f"unknown island {island!r}; expected one of {', '.join(ISLAND_USERS)}")
     users = ISLAND_USERS[island]
     rules, subjects, policies = [], [], []
-    owned = [("put", ["put", "delete"], PUT_OWNERS[island]), ("queryable", ["declare_queryable"], QUERYABLE_OWNERS[island])]
+    owned = [("put", ["put", "delete"], PUT_OWNERS[island]), ("queryable", ["declare_queryable"], QUERYABLE_OWNERS[island]),
+             ("token", ["liveliness_token"], TOKEN_OWNERS[island])]
     for kind, messages, table in owned:
         for n, (key_exprs, owner) in enumerate(table):
             rid, sid = f"{kind}-{n}-{owner}-only", f"not-{owner}"

@@ -50,7 +50,7 @@ def run_trials(services=SERVICES, n: int = 20, seed: int = 0, scenario: str = "m
 def bench_chaos(n: int | None = None, progress=None, services=SERVICES, seed: int = 0) -> dict:
     """``n`` kills (default 20) of each of ``services``; per service: tasks completed, restarts
     recorded, the fastest tool speed while the arm held, and each failure's reason."""
-    from fathom.runner.up import BOOT_STREAMS
+    from fathom.runner.up import RESTARTS_HEARD
 
     n = 20 if n is None else n
     trials = run_trials(services=services, n=n, seed=seed, progress=progress)
@@ -61,7 +61,7 @@ def bench_chaos(n: int | None = None, progress=None, services=SERVICES, seed: in
         speeds = [t["hold_speed_max_m_s"] for t in mine if t["hold_speed_max_m_s"] is not None]
         out[f"{service}_completed"] = f"{len(ok)}/{len(mine)}"
         out[f"{service}_restart_recorded"] = f"{sum(t['restarted'] for t in mine)}/{len(mine)}"
-        if service in set(BOOT_STREAMS.values()):  # the judge hears this service's restarts on the wire
+        if service in RESTARTS_HEARD:  # the judge hears this service's restarts on the wire
             out[f"{service}_restart_seen"] = f"{sum(t['restart_seen'] for t in mine)}/{len(mine)}"
         out[f"{service}_hold_speed_max_cm_s"] = round(100 * max(speeds), 2) if speeds else None
         out[f"{service}_failures"] = [f"t={t['t_kill']:.1f}: {t['reason']}" for t in mine if not t["success"]]

@@ -39,9 +39,9 @@ class ScenarioResult:
     # restarts them): {service, exited_at, exit_code, restarted_at, attempt}, times in seconds
     # since the operator's start
     restarts: list = field(default_factory=list)
-    # restarts as the judge hears them on the wire, under fathom up and compose alike: a new
-    # sender id on a service's signed stream is a new process (fathom.runner.up.BOOT_STREAMS:
-    # arm, engine, operator, link; the routers and the registry sign nothing it watches).
+    # restarts as the judge hears them on the wire, under fathom up and compose alike
+    # (fathom.runner.up.RESTARTS_HEARD): a new sender id on a service's signed stream (arm,
+    # engine, operator, link), a new id on the registry's liveliness token, a router's new Zenoh id.
     # {service, heard_at: run time of the new process's first message, silent_s: since the old
     # one's last, boot: 2 for its first restart, sender: the new id, hex}
     restarts_seen: list = field(default_factory=list)

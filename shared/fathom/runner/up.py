@@ -20,6 +20,7 @@ from datetime import datetime, timezone
 from pathlib import Path
 
 import numpy as np
+import zenoh
 
 from fathom.bus import free_port, open_session
 from fathom.bus.access import ENV_CREDENTIALS, ENV_USER, write_credentials
@@ -54,8 +55,19 @@ def new_run_dir(scenario: Scenario, base: Path) -> Path:
 # process, a restart, whether or not the judge sees processes (compose's does not).
 BOOT_STREAMS = {keys.ARM_STATE: "arm", keys.ENGINE_STATUS: "engine", keys.OPERATOR_STATE: "operator",
                 keys.LINK_STATS: "link"}
+# every service whose restarts the judge tells apart on the wire: those with a boot stream, the
+# registry by its liveliness token (REGISTRY_ALIVE/<id>), each router by its Zenoh id
+RESTARTS_HEARD = frozenset(BOOT_STREAMS.values()) | {"registry", "router-onshore", "router-offshore"}
 MAX_BOOTS = 64  # sender ids remembered per service (bounded: a run has a handful)
 MAX_RESTARTS_SEEN = 256  # restarts kept for result.json, all services together (the rest counted)
+
+
+def _zenoh_id(text: str) -> bytes:
+    """A Zenoh id (hex text) as bytes, the form of a sender id."""
+    try:
+        return bytes.fromhex(text if len(text) % 2 == 0 else "0" + text)
+    except ValueError:
+        return text.encode()
 
 
 class _Watch:
@@ -124,6 +136,28 @@ class _Watch:
             else:
                 self.restarts_unkept += 1
             return seen
+
+    def on_registry_token(self, sample) -> None:
+        """The registry's liveliness token (REGISTRY_ALIVE/<session id>): a new id is a new
+        process; a token gone marks when the old one went silent."""
+        boot = _zenoh_id(str(sample.key_expr).rsplit("/", 1)[-1])
+        if sample.kind == zenoh.SampleKind.PUT:
+            self.heard_from("registry", boot, time.monotonic())
+        else:
+            self.went_silent("registry", boot, time.monotonic())
+
+    def on_routers(self, island: str, router_ids: list, now: float) -> None:
+        """The router ids this island's session is connected to now (polled): a router that
+        comes back with a new id was restarted (its id is random per process)."""
+        for rid in router_ids:
+            self.heard_from(f"router-{island}", _zenoh_id(str(rid)), now)
+
+    def went_silent(self, service: str, sender: bytes, now: float) -> None:
+        """``service``'s process ``sender`` is gone at ``now``: its restart's silence counts from here."""
+        with self.lock:
+            current = self.boot.get(service)
+            if current is not None and current[0] == sender:
+                self.boot[service] = (sender, now)
 
     def on_link(self, sample) -> None:
         self._authentic(sample)  # the link's accounting (1 Hz): its sender id only
@@ -226,7 +260,17 @@ class Supervisor:
         self.offshore.declare_subscriber(keys.ENGINE_STATUS, w.on_status)  # offshore: a cut hides it onshore
         self.onshore.declare_subscriber(keys.OPERATOR_STATE, w.on_operator)
         self.offshore.declare_subscriber(keys.LINK_STATS, w.on_link)  # the link's restarts (its sender id)
+        self.onshore.liveliness().declare_subscriber(f"{keys.REGISTRY_ALIVE}/*", w.on_registry_token, history=True)
+        self._poll_routers(time.monotonic())
         return self
+
+    def _poll_routers(self, now: float) -> None:
+        """Which routers the judge's two sessions are connected to (a restarted one has a new id)."""
+        for island, session in (("onshore", self.onshore), ("offshore", self.offshore)):
+            try:
+                self.watch.on_routers(island, list(session.info.routers_zid()), now)
+            except Exception:  # a session between routers: nothing to tell this time
+                pass
 
     def close(self) -> None:
         self._stack.close()
@@ -284,7 +328,7 @@ class Supervisor:
         sc, watch = self.sc, self.watch
         cuts = None
         next_print = 0.0
-        next_link_poll = 0.0
+        next_link_poll = next_router_poll = 0.0
         start_wait = time.monotonic()
         late_said = 0
         reason = "interrupted"
@@ -323,6 +367,9 @@ class Supervisor:
                 except Exception as exc:  # could not even start: counts as another exit
                     self.progress(f"[up] {name} restart failed: {exc}")
             self.restarts = policy.history
+            if now >= next_router_poll:
+                next_router_poll = now + 0.5
+                self._poll_routers(now)
             self._say_restarts_seen(now)
             t0 = watch.operator_start
             if self.time_limit and t0 is None and now - start_wait > 120.0:

@@ -18,6 +18,9 @@ REGISTRY_LIST = f"{REGISTRY_PREFIX}/list"
 REGISTRY_RESOLVE = f"{REGISTRY_PREFIX}/resolve"
 REGISTRY_GET = f"{REGISTRY_PREFIX}/get"
 REGISTRY_ALL = f"{REGISTRY_PREFIX}/**"
+# liveliness token of the registry process, one per boot (its session id ends the key): the
+# judge tells a restarted registry by a new id (it sends no stream a sender id could tell)
+REGISTRY_ALIVE = f"{REGISTRY_PREFIX}/alive"
 
 # downlink (offshore -> onshore, through the link)
 ENGINE_STATUS = "fathom/engine/status"
