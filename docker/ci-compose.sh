@@ -8,17 +8,20 @@
 #      run folder copied out and checked: the verdict, the bandwidth report (markdown + PNG) and
 #      bandwidth_by_mode from the link's final accounting, the recording, the arm loop's timing
 #   5. `compose down -v`, always; logs printed on any failure; exit non-zero on any failure
-#   6. a kill run: `compose up -d`, the engine's process killed -9 from the host mid-task, Docker
-#      restarts it; the judge must still say success and its result.json show the restart
+#   6. kill runs: `compose up -d`, the engine's process killed -9 from the host mid-task, Docker
+#      restarts it; the judge must still say success and its result.json show the restart; then
+#      the same with the offshore router
 # Idempotent: leftovers of an earlier run (same project name) are removed first.
 #
 #   bash docker/ci-compose.sh                       # mixed-geo
 #   FATHOM_SCENARIO=cut-midway bash docker/ci-compose.sh
 # Settings (env): FATHOM_SCENARIO, FATHOM_CI_TIMEOUT_S (compose up limit, default 420),
 # FATHOM_CA_BUNDLE (default /etc/ssl/certs/ca-certificates.crt), FATHOM_CI_OUT (where the
-# verdict and link accounting are copied, default runs/compose-ci; the kill run's result.json
-# goes to <that>-kill/), FATHOM_CI_KEEP_DOCKERD=1, FATHOM_CI_KILL (the kill run's victim: engine
-# by default, arm or link; none: no kill run), FATHOM_CI_KILL_WAIT_S (for mode=mixed, default 120).
+# verdict and link accounting are copied, default runs/compose-ci; the engine kill run's
+# result.json goes to <that>-kill/, another victim's to <that>-kill-<victim>/),
+# FATHOM_CI_KEEP_DOCKERD=1, FATHOM_CI_KILL (the kill runs' victims, one run each, space
+# separated: "engine router-offshore" by default; arm, link, registry, router-onshore too; none:
+# no kill run), FATHOM_CI_KILL_WAIT_S (for mode=mixed, default 120).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 t_start=$SECONDS
@@ -204,16 +207,20 @@ say "SUCCESS: $scenario under compose; the run folder (verdict, report, recordin
 # so this run is detached: up -d, the victim's service process killed -9 from the host once the
 # judge says mode=mixed, the judge waited for (its exit code is the verdict), and then its
 # result.json must say success and show the restart, as the judge heard it on the wire (a new
-# sender id from the victim: restarts_seen). FATHOM_CI_KILL: the victim, engine (default), arm
-# or link (restarted by Docker, and a signed stream the judge hears), or none to skip.
-victim="${FATHOM_CI_KILL:-engine}"
-case "$victim" in
-    none) say "kill run: skipped (FATHOM_CI_KILL=none)"; exit 0 ;;
-    arm|engine|link) ;;
-    *) die "FATHOM_CI_KILL is arm, engine, link or none, not '$victim' (the judge hears only those restart)" ;;
-esac
+# id from the victim: restarts_seen). FATHOM_CI_KILL: the victim, engine (default), arm, link,
+# registry or a router (restarted by Docker; the judge hears each one's new id), or none to skip.
+victims="${FATHOM_CI_KILL:-engine router-offshore}"
+for victim in $victims; do
+    case "$victim" in
+        none) say "kill run: skipped (FATHOM_CI_KILL=none)"; exit 0 ;;
+        arm|engine|link|registry|router-onshore|router-offshore) ;;
+        *) die "FATHOM_CI_KILL names arm, engine, link, registry, router-onshore, router-offshore or none, not '$victim'" ;;
+    esac
+done
 mixed_wait="${FATHOM_CI_KILL_WAIT_S:-120}"
-kout="$out-kill"
+
+kill_run() {  # one kill run: $1 the victim, $2 where its run folder goes
+local victim="$1" kout="$2" t watch_id victim_id init_pid pid what code wrc
 "${compose[@]}" down -v --remove-orphans >/dev/null 2>&1 || true
 FATHOM_RECORDING_ID="$(cat /proc/sys/kernel/random/uuid)"
 export FATHOM_RECORDING_ID
@@ -275,3 +282,8 @@ for p in problems:
 sys.exit(1 if problems else 0)
 PY
 say "SUCCESS: $scenario under compose survived a kill -9 of the $victim; its restart in $kout/result.json"
+}
+
+for victim in $victims; do
+    if [ "$victim" = engine ]; then kill_run engine "$out-kill"; else kill_run "$victim" "$out-kill-$victim"; fi
+done

@@ -43,7 +43,9 @@ def test_mixed_geo_under_compose():
                          timeout=1200)
     assert out.returncode == 0, out.stdout[-3000:] + out.stderr[-3000:]
     assert "SUCCESS: mixed-geo under compose" in out.stdout
-    # and its kill run: the victim (the engine) killed -9 mid-task, restarted by Docker, heard by the judge
-    victim = os.environ.get("FATHOM_CI_KILL", "engine")
-    if victim != "none":
-        assert f"survived a kill -9 of the {victim}; its restart in" in out.stdout
+    # and its kill runs: each victim (the engine, then the offshore router) killed -9 mid-task,
+    # restarted by Docker, its new process heard by the judge
+    victims = os.environ.get("FATHOM_CI_KILL", "engine router-offshore").split()
+    if victims != ["none"]:
+        for victim in victims:
+            assert f"survived a kill -9 of the {victim}; its restart in" in out.stdout
