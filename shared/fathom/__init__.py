@@ -15,3 +15,13 @@ __version__ = "0.1.0"
 # the user says otherwise; this must happen before numpy is first imported.
 for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
     _os.environ.setdefault(_var, "1")
+
+# The Rerun bindings (telemetry) allocate through their own mimalloc, which by default keeps
+# freed pages resident for a while and leaves the pages of exited threads (each recording part
+# has its own) to be reclaimed later: over a 10-minute run that kept ~0.5-0.8 MB more in each
+# recording service (fathom bench memory: engine 1.26 / 1.37 MB growth with the defaults,
+# 0.72 MB with these two; link 1.06 / 0.84 -> 0.48, operator 1.26 / 1.17 -> 0.72). The Rust
+# side only (the recorder's flusher and Rerun's own threads, never a control loop); this must
+# happen before rerun is first imported.
+_os.environ.setdefault("MIMALLOC_PURGE_DELAY", "0")
+_os.environ.setdefault("MIMALLOC_ABANDONED_PAGE_PURGE", "1")
