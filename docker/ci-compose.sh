@@ -207,8 +207,9 @@ say "SUCCESS: $scenario under compose; the run folder (verdict, report, recordin
 # so this run is detached: up -d, the victim's service process killed -9 from the host once the
 # judge says mode=mixed, the judge waited for (its exit code is the verdict), and then its
 # result.json must say success and show the restart, as the judge heard it on the wire (a new
-# id from the victim: restarts_seen). FATHOM_CI_KILL: the victim, engine (default), arm, link,
-# registry or a router (restarted by Docker; the judge hears each one's new id), or none to skip.
+# id from the victim: restarts_seen). FATHOM_CI_KILL: the victims, one run each (default the
+# engine, then the offshore router; arm, link, registry, router-onshore too: Docker restarts
+# each and the judge hears its new id), or none to skip.
 victims="${FATHOM_CI_KILL:-engine router-offshore}"
 for victim in $victims; do
     case "$victim" in

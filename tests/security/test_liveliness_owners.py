@@ -6,7 +6,7 @@ import time
 
 import pytest
 
-from fathom.bus import free_endpoint, open_session
+from fathom.bus import declare_token, free_endpoint, open_session
 from fathom.bus.access import write_credentials
 from fathom.bus.liveliness import token_alive
 from fathom.wire import keys
@@ -16,7 +16,7 @@ pytestmark = pytest.mark.zenoh
 
 def _alive_after(router, creds, user, key, watcher_user="watch"):
     with open_session(router, credentials=creds, user=user) as s, open_session(router, credentials=creds, user=watcher_user) as w:
-        token = s.liveliness().declare_token(key)
+        token = declare_token(s, key)
         try:
             deadline = time.monotonic() + 2.0
             while time.monotonic() < deadline:  # a refused token never shows; an allowed one within ms
