@@ -231,7 +231,8 @@ class EngineService:
         if st is None:
             return
         save_run_file(self.settings.run_dir, "engine_stream.json", {"received": st.packets, "missed": st.missed,
-                                                                    "rejected": st.rejected}, "stream", self.reconstruction)
+                                                                    "recovered": st.recovered, "rejected": st.rejected,
+                                                                    "waited_s": st.waited_s, "skipped_s": st.skipped_s}, "stream", self.reconstruction)
 
 
 def main(settings: EngineSettings) -> int:

@@ -158,7 +158,7 @@ def main(settings: OperatorSettings) -> int:
                 sub.undeclare()
             if core.encoder is not None:
                 counts.update(codec=codec, samples=core.encoder.stats.samples, packets=core.encoder.stats.packets,
-                              hedges=core.encoder.stats.hedges)
+                              hedges=core.encoder.stats.hedges, repeats=core.encoder.stats.repeats)
                 _write_stream(settings.run_dir, codec, core, true_stream)
             if core.arm_display.coded:
                 _write_display(settings.run_dir, core, display_rows)
@@ -179,5 +179,6 @@ def _write_stream(run_dir, codec: str, core: OperatorCore, true_stream) -> None:
     reconstruction error (``fathom up``)."""
     st = core.encoder.stats
     save_run_file(run_dir, "operator_stream.json", {"codec": codec, "samples": st.samples, "packets": st.packets,
-                                                    "keyframes": st.keyframes, "hedges": st.hedges, "payload_bytes": st.bytes},
+                                                    "keyframes": st.keyframes, "hedges": st.hedges, "repeats": st.repeats,
+                                                    "payload_bytes": st.bytes},
                   "stream", true_stream)

@@ -70,6 +70,15 @@ class CodecPlan(_Strict):
     hedge_factor: float = Field(default=3.0, ge=0.0, le=20.0, description="send again when a receiver that lost the last packets would be off by this many tolerances (0: off)")
     hedge_depth: int = Field(default=1, ge=1, le=16, description="how many of the last packets that receiver lost (a burst)")
     lag_s: float = Field(default=0.0, ge=0.0, le=MAX_LAG_S, description="predictive codec: the engine plays the operator stream this far behind and interpolates between knots (far fewer packets for this much latency); 0: it extrapolates")
+    wait_s: float = Field(default=0.0, ge=0.0, le=MAX_LAG_S, description="with lag_s > 0: the engine extrapolates at most this far past the newest knot, then waits, and plays past what lost packets held instead of guessing it (a loss costs latency, not a wrong pose); 0: it extrapolates on")
+
+    @model_validator(mode="after")
+    def _wait_needs_lag_without_hedge(self):
+        if self.wait_s > 0 and not self.lag_s > 0:
+            raise ValueError("wait_s > 0 needs lag_s > 0 (only the interpolating receiver waits)")
+        if self.wait_s > 0 and self.hedge_factor > 0:
+            raise ValueError("wait_s > 0 and hedge_factor > 0 exclude each other (the waiting receiver plays past a lost packet; the hedge resends it): set hedge_factor: 0")
+        return self
 
 
 class DownlinkPlan(_Strict):
@@ -118,7 +127,8 @@ class LinkPlan(_Strict):
         t = self.tolerances
         return CodecConfig(codec=codec, pos_tol_m=t.pos_tol_m, rot_tol_deg=t.rot_tol_deg, h_tol=t.h_tol, keyframe_s=t.keyframe_s,
                            hedge_factor=t.hedge_factor, hedge_depth=t.hedge_depth,
-                           lag_s=t.lag_s if codec == "predictive" else 0.0)  # only the predictive receiver interpolates
+                           lag_s=t.lag_s if codec == "predictive" else 0.0,  # only the predictive receiver interpolates
+                           wait_s=t.wait_s if codec == "predictive" else 0.0)
 
 
 class ScenePlan(_Strict):

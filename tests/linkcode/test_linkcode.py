@@ -86,7 +86,7 @@ def _samples(n, p=2):
 def test_packet_round_trip_sizes_and_flags():
     rows = _samples(2)
     data = encode_packet(OPERATOR_STREAM_TYPE, 7, bytes(range(8)), rows, keyframe=True, predictor="linear")
-    assert len(data) == 16 + 8 + 2 * 21  # head, stream id, two samples
+    assert len(data) == 16 + 8 + 2 * 21 - 4  # head, stream id, two samples (the newest without its offsets)
     assert is_stream_packet(data)
     pkt = decode_packet(data)
     assert pkt.packet_seq == 7 and pkt.keyframe and not pkt.direct and pkt.predictor == "linear"
@@ -97,9 +97,9 @@ def test_packet_round_trip_sizes_and_flags():
         assert np.max(np.abs(np.array(s.position) - pose[:3])) <= 0.5e-4 + 1e-12
         assert angle_deg(s.quaternion, pose[3:]) < 0.01
         assert np.max(np.abs(np.array(s.h) - h)) < 1 / 255
-    assert len(encode_packet(OPERATOR_STREAM_TYPE, 1, bytes(8), _samples(1))) == 45  # raw OperatorState: 59 B
+    assert len(encode_packet(OPERATOR_STREAM_TYPE, 1, bytes(8), _samples(1))) == 41  # raw OperatorState: 59 B
     without = decode_packet(encode_packet(OPERATOR_STREAM_TYPE, 2, None, _samples(1)))
-    assert without.stream_id is None and len(encode_packet(OPERATOR_STREAM_TYPE, 2, None, _samples(1))) == 37
+    assert without.stream_id is None and len(encode_packet(OPERATOR_STREAM_TYPE, 2, None, _samples(1))) == 33
     stamp = decode_packet(encode_packet(OPERATOR_STREAM_TYPE, 3, None, [(5, 1.8e9 + 0.123, rows[0][2], rows[0][3])])).samples[0].stamp
     assert stamp == round((1.8e9 + 0.123) * 1000) / 1000  # a wall-clock stamp, exact on the ms grid
 
@@ -107,7 +107,7 @@ def test_packet_round_trip_sizes_and_flags():
 @pytest.mark.parametrize("mutate, match", [
     (lambda d: d[:12], "shorter than"),
     (lambda d: d + b"\x00", "expected"),
-    (lambda d: d[:2] + bytes([d[2] | 0x40]) + d[3:], "bad flags"),
+    (lambda d: d[:2] + bytes([d[2] ^ 0x20]) + d[3:], "expected"),  # the stream id flag without the id
     (lambda d: d[:3] + b"\x00" + d[4:], "0 samples"),
     (lambda d: d[:3] + b"\x09" + d[4:], "9 samples"),
     (lambda d: bytes([1, 1]) + d[2:], "not a stream packet"),

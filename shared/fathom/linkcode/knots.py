@@ -11,6 +11,13 @@ them: when its extrapolation past the knots it has would be off by a tolerance a
 is playing (``lag_s`` ago), when ``keyframe_s`` passed, or when a packet's worth is pending.
 A packet then carries the pending knots and the newest sample, so the receiver can interpolate
 up to the send time: a smooth motion goes as a few knots a second, at the cost of the lag.
+
+Sent just in time, each packet's knots are needed as soon as it arrives, so a lost one leaves
+the receiver extrapolating for a whole packet interval more (tens of millimetres mid-reach). The
+loss hedge (``hedge_factor`` > 0, after Kammerl et al., without acknowledgements): the sender
+also runs the receiver that lost the last packet, and once that one would be off by
+``hedge_factor`` tolerances it sends the packet again as it was (a *repeat*, which a receiver
+that has it ignores), so one lost packet costs about that much and no more.
 """
 
 from __future__ import annotations
@@ -31,9 +38,10 @@ class KnotSelector:
         self._between: list[tuple] = []  # (t, pose, rotation vector from the anchor) of the true samples after it, before the newest
         self._candidate: Sample | None = None  # the newest sample, as a knot
         self._recent: deque = deque()  # (t, pose, h) of the last lag_s and a bit: the truth the receiver plays
-        self._unhedged: Predictor | None = None  # the receiver that lost the last packet
+        self._unhedged: Predictor | None = None  # the receiver that lost the last packet (until it is hedged)
         self._last_knots: list[Sample] = []  # that packet's new knots
         self.hedges = 0
+        self.repeat = False  # the last offer's knots are the last packet's: it goes again as it was
 
     def _fits(self, k0: Sample, k1: Sample) -> bool:
         """Whether the segment k0 -> k1 (``predictor.hermite_pose``) stays within the
@@ -76,6 +84,11 @@ class KnotSelector:
                 return False
         return True
 
+    def _waits(self, at: float) -> bool:
+        """Whether the receiver would be waiting at ``at``: ``wait_s`` past its newest knot."""
+        w = self.config.wait_s
+        return w > 0 and bool(self.receiver.history) and at > self.receiver.history[-1].stamp + w
+
     def _off(self, receiver: Predictor, at: float, factor: float = 1.0) -> bool:
         """Whether ``receiver`` is off by more than the tolerances (times ``factor``) at ``at``,
         the latest it plays before the next sample's packet could reach it (only possible past
@@ -110,21 +123,25 @@ class KnotSelector:
             self.anchor, self._between = knot, []
         self._candidate = sample
         c = self.config
-        # Kammerl-style hedge: the receiver that lost the last packet, and is far off for it,
-        # gets that packet's knots again
+        self.repeat = False
+        # the hedge: the receiver that lost the last packet would be far off for it
         hedge = c.hedge_factor > 0 and self._unhedged is not None and self._off(self._unhedged, at, c.hedge_factor)
-        if hedge or keyframe or len(self.pending) >= MAX_SAMPLES - 1 or self._off(self.receiver, at):
-            self.hedges += hedge
+        self.hedges += hedge
+        if keyframe or self._waits(at) or len(self.pending) >= MAX_SAMPLES - 1 or self._off(self.receiver, at):
+            # a packet goes anyway: with the lost one's knots in front if it is hedged
             return self._send(sample, repeat=self._last_knots if hedge else [])
         # the true orientation as a rotation vector from the anchor, once per sample
         self._between.append((t, pose, *angular_velocity(self.anchor.quaternion, pose[3:7], 1.0)))
+        if hedge:  # the last packet again, once; the receiver that has it ignores the copy
+            self._unhedged, self.repeat = None, True
+            return self._last_knots
         return None
 
     def _send(self, sample: Sample, repeat=()) -> list[Sample]:
         knots = [*self.pending, _quantized(sample)]
         repeat = list(repeat)[max(0, len(repeat) + len(knots) - MAX_SAMPLES):]  # one packet's worth
         self.pending, self.anchor, self._between, self._candidate = [], knots[-1], [], None
-        if self.config.hedge_factor > 0 and self.receiver.history:  # the receiver that misses this packet
+        if self.config.hedge_factor > 0:  # the receiver that misses this packet (the first: one with nothing)
             self._unhedged = Predictor(self.receiver.kind, self.receiver.weights, self.receiver.lag_s)
             self._unhedged.history = list(self.receiver.history)
         self._last_knots = knots

@@ -16,10 +16,12 @@ import math
 from dataclasses import dataclass, field
 
 from fathom.linkcode.packet import (
+    ID_PERIOD_S,
     MAX_SAMPLES,
     OPERATOR_STREAM_TYPE,
     PacketError,
     Sample,
+    as_repeat,
     decode_packet,
     encode_packet,
     quantized,
@@ -52,6 +54,10 @@ class CodecConfig:
     # knots (the ``hermite`` predictor, ``linkcode.knots``): far fewer packets for this much
     # more latency; 0: it extrapolates (``predictor``), no added latency
     lag_s: float = 0.0
+    # > 0 (with lag_s > 0): the receiver extrapolates at most this far past its newest knot,
+    # then waits for the next packet (the sender sends before it would), and plays past what a
+    # lost packet held rather than guess it; 0: it extrapolates on, whatever it lost
+    wait_s: float = 0.0
 
     def __post_init__(self):
         if self.codec not in CODECS:
@@ -68,6 +74,13 @@ class CodecConfig:
             raise ValueError(f"codec lag_s must be 0 to {MAX_LAG_S:g} s, got {self.lag_s!r}")
         if self.lag_s > 0 and self.codec != "predictive":
             raise ValueError("codec lag_s > 0 (the interpolating receiver) needs codec: predictive")
+        if not (math.isfinite(self.wait_s) and 0.0 <= self.wait_s <= MAX_LAG_S):
+            raise ValueError(f"codec wait_s must be 0 to {MAX_LAG_S:g} s, got {self.wait_s!r}")
+        if self.wait_s > 0 and not self.lag_s > 0:
+            raise ValueError("codec wait_s > 0 (the waiting receiver) needs lag_s > 0 (the interpolating one)")
+        if self.wait_s > 0 and self.hedge_factor > 0:
+            # the waiting receiver plays past what a lost packet held; a hedge would resend it
+            raise ValueError("codec wait_s > 0 and hedge_factor > 0 exclude each other: set hedge_factor: 0")
 
     @property
     def predictor_kind(self) -> str:
@@ -82,6 +95,7 @@ class EncoderStats:
     packets: int = 0
     keyframes: int = 0
     hedges: int = 0  # packets sent because a receiver that lost the last one would be off
+    repeats: int = 0  # of them, copies of the last packet (the interpolating receiver's hedge)
     bytes: int = 0
 
 
@@ -97,8 +111,9 @@ class StreamEncoder:
         self._knots = KnotSelector(config, self.predictor) if config.predictor_kind == "hermite" else None
         self.sent: list[Sample] = []  # the last ``order`` sent, oldest first
         self._packet_seq = 0
+        self._last_packet: bytes = b""
         self._last_packet_t = -math.inf
-        self._last_id_t = -math.inf  # the stream id goes at least every keyframe_s (and on keyframes)
+        self._last_id_t = -math.inf  # the stream id goes on keyframes and at least every ID_PERIOD_S
         self._recent: list[tuple[float, list[float]]] = []  # the last true samples (derivatives)
         self._unhedged: list[Predictor] = []  # the receivers that lost the last 1..depth packets, oldest first
         self.stats = EncoderStats()
@@ -172,7 +187,11 @@ class StreamEncoder:
         if self._knots is not None:
             knots = self._knots.offer(t, seq, pose, h, motion, keyframe=keyframe)
             self.stats.hedges = self._knots.hedges
-            return None if knots is None else self._packet(t, list(reversed(knots)), keyframe, direct)
+            if knots is None:
+                return None
+            if self._knots.repeat:  # the hedge: the last packet again, flagged a copy
+                return self._count(as_repeat(self._last_packet), repeat=True)
+            return self._packet(t, list(reversed(knots)), keyframe, direct)
         hedge = bool(self._unhedged) and self._off(t, pose, h, self._unhedged[0], self.config.hedge_factor)
         if not keyframe and not hedge and not self._off(t, pose, h):
             return None
@@ -192,13 +211,19 @@ class StreamEncoder:
         """The packet of ``samples`` (newest first), counted."""
         self._packet_seq = (self._packet_seq + 1) & 0xFFFF
         self._last_packet_t = t
-        with_id = keyframe or t - self._last_id_t >= self.config.keyframe_s
+        with_id = keyframe or t - self._last_id_t >= ID_PERIOD_S
         if with_id:
             self._last_id_t = t
         data = encode_packet(self.type_id, self._packet_seq, self.stream_id if with_id else None, samples,
-                             keyframe=keyframe, direct=direct, predictor=self.predictor.kind, lag_s=self.config.lag_s)
-        self.stats.packets += 1
+                             keyframe=keyframe, direct=direct, predictor=self.predictor.kind, lag_s=self.config.lag_s,
+                             wait_s=self.config.wait_s if self.predictor.kind == "hermite" else 0.0)
+        self._last_packet = data
         self.stats.keyframes += keyframe
+        return self._count(data)
+
+    def _count(self, data: bytes, repeat: bool = False) -> bytes:
+        self.stats.packets += 1
+        self.stats.repeats += repeat
         self.stats.bytes += len(data)
         return data
 
@@ -207,6 +232,9 @@ class StreamEncoder:
 class DecoderStats:
     packets: int = 0
     missed: int = 0  # packets the seq numbers show were lost (or still late)
+    recovered: int = 0  # packets lost whose repeat (the sender's hedge) arrived
+    waited_s: float = 0.0  # the waiting receiver: time its playout spent behind its nominal clock
+    skipped_s: float = 0.0  # ... and stream time it played past, held by lost packets
     restarts: int = 0  # times the sender began a new stream (tick seqs from the start, stamps newer)
     rejected: int = 0
     samples: int = 0
@@ -220,9 +248,17 @@ class StreamDecoder:
     ``estimate(now)`` is the stream at the sender time that corresponds to ``now``: now minus
     the 90th percentile of the recent packets' delays (arrival minus stamp): late enough that
     the packets sent by then have mostly arrived, so the receiver evaluates what the sender
-    assumed; a clock offset between the ends is taken out with it."""
+    assumed; a clock offset between the ends is taken out with it.
+
+    The waiting receiver (packets with a wait, ``CodecConfig.wait_s``) has a playout clock of its
+    own: it extrapolates at most the wait past its newest knot and then holds that instant; once
+    a packet comes it plays on at up to ``CATCH_UP`` times real time until it is back on the
+    nominal clock; it never plays before its first knot; and where packets were lost (their seqs
+    show it) it plays past the stretch they held instead of guessing it. Every pose it gives is
+    then one the sender checked, but for at most the wait's extrapolation; a loss costs latency."""
 
     DELAY_WINDOW = 32
+    CATCH_UP = 1.5  # the waiting receiver's playout, behind after a wait, runs at most this fast
     DELAY_QUANTILE = 0.9  # of the recent delays: late enough that most packets are in (measured: 0.5 gave larger errors)
 
     def __init__(self, type_id: int = OPERATOR_STREAM_TYPE, weights=None):
@@ -235,6 +271,9 @@ class StreamDecoder:
         self._delays: list[float] = []
         self._last_packet_seq: int | None = None
         self._newest = (-1, -math.inf)  # (tick seq, stamp) of the newest sample received
+        self.wait_s = 0.0  # the packets' wait (0: the receiver extrapolates on)
+        self._played: tuple[float, float] | None = None  # the waiting receiver's (now, sender time) last played
+        self._lost: list[tuple[float, float]] = []  # stretches of stream that lost packets held, not yet played
         self.stats = DecoderStats()
 
     def receive(self, now: float, payload) -> bool:
@@ -256,22 +295,31 @@ class StreamDecoder:
             # newer, yet its tick numbers begin again: the sender restarted; follow the new
             # stream from here (its packet seqs say nothing about the old one's)
             self.predictor, self._last_packet_seq = None, None
+            self._played, self._lost = None, []
             self.stats.restarts += 1
         if self._last_packet_seq is not None:
             gap = (pkt.packet_seq - self._last_packet_seq) & 0xFFFF
             if gap == 0 or gap > 0x8000:
                 return True  # late by its packet seq, newer by its stamp: an inconsistent sender
             self.stats.missed += gap - 1
+            if gap > 1 and self.predictor is not None and self.predictor.history:
+                # each packet's knots run on from the one before's newest: the lost ones held
+                # the stream from the newest knot here to this packet's oldest
+                self._lost = [*self._lost[-3:], (self.predictor.history[-1].stamp, pkt.samples[-1].stamp)]
         self._last_packet_seq = pkt.packet_seq
         self._newest = (newest.seq, newest.stamp)
         if self.predictor is None or self.predictor.kind != pkt.predictor or self.predictor.lag_s != pkt.lag_s:
             self.predictor = Predictor(pkt.predictor, self.weights, pkt.lag_s)
         self.direct = pkt.direct
+        self.wait_s = pkt.wait_s
         if pkt.stream_id is not None:  # on keyframes; held in between
             self.stream_id = pkt.stream_id
         for s in reversed(pkt.samples):  # oldest first
             self.stats.samples += self.predictor.add(s)
-        self._delays.append(now - pkt.samples[0].stamp)
+        if pkt.repeat:  # late by design: its delay says nothing of the path's
+            self.stats.recovered += 1
+        else:
+            self._delays.append(now - pkt.samples[0].stamp)
         del self._delays[:-self.DELAY_WINDOW]
         self.last_arrival = now
         return True
@@ -291,5 +339,26 @@ class StreamDecoder:
         if ts is None or self.predictor is None:
             return None
         ts -= self.predictor.lag_s  # the interpolating receiver plays behind its newest knot
+        if self.wait_s > 0 and self.predictor.kind == "hermite":
+            ts = self._playout(now, ts)
         p, q, h = self.predictor.predict(ts)
         return ts, p, q, h
+
+    def _playout(self, now: float, nominal: float) -> float:
+        """The waiting receiver's sender time at ``now`` (its nominal one: ``nominal``)."""
+        knots = self.predictor.history
+        ts = min(nominal, knots[-1].stamp + self.wait_s)  # it waits rather than guess further
+        if self._played is not None:
+            last_now, last_ts = self._played
+            dt = max(0.0, now - last_now)
+            ts = max(min(ts, last_ts + self.CATCH_UP * dt), last_ts)  # catches up, never goes back
+            if ts < nominal - 1e-3:
+                self.stats.waited_s += dt
+        ts = max(ts, knots[0].stamp)  # nothing before its first knot: it holds that until then
+        for start, end in self._lost:
+            if start < ts < end:
+                self.stats.skipped_s += end - ts
+                ts = end  # past what the lost packets held
+        self._lost = [g for g in self._lost if g[1] > ts]
+        self._played = (now, ts)
+        return ts

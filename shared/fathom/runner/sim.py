@@ -17,10 +17,11 @@ from collections.abc import Callable
 
 import numpy as np
 
-from fathom.runner.result import (ScenarioResult, bandwidth_by_mode, display_error, reconstruction_error, stream_errors,
+from fathom.runner.result import (ScenarioResult, bandwidth_by_mode, display_error, reconstruction_error,
                                   summarize_bandwidth)
 from fathom.scenario import DIRECT_STATE_DOWN_HZ, Scenario
 from fathom.linkcode import ARM_STREAM_TYPE, StreamEncoder
+from fathom.linkcode.errors import stream_errors
 from fathom.services.arm import scene
 from fathom.services.arm.core import ArmCore, Target
 from fathom.services.arm.wire_convert import frames_to_wire, state_to_wire
@@ -355,11 +356,12 @@ def _coding(codec, operator, engine, recon_err, stats) -> dict:
     out = {"codec": codec, "samples": len(operator.pose_log)}
     enc = operator.encoder
     if enc is not None:
-        out.update(packets=enc.stats.packets, keyframes=int(enc.stats.keyframes), hedges=int(enc.stats.hedges), payload_bytes=enc.stats.bytes,
+        out.update(packets=enc.stats.packets, keyframes=int(enc.stats.keyframes), hedges=int(enc.stats.hedges), repeats=int(enc.stats.repeats), payload_bytes=enc.stats.bytes,
                    packet_ratio=enc.stats.packets / max(1, enc.stats.samples))
         dec = engine.stream_stats
         if dec is not None:
-            out.update(received=dec.packets, missed=dec.missed, rejected=dec.rejected)
+            out.update(received=dec.packets, missed=dec.missed, recovered=dec.recovered, rejected=dec.rejected,
+                       waited_s=dec.waited_s, skipped_s=dec.skipped_s)
     else:
         out.update(packets=len(operator.pose_log), packet_ratio=1.0)
     out["reconstruction"] = reconstruction_error(recon_err)

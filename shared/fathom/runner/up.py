@@ -656,7 +656,8 @@ def _loop_timing(latest: ArmLoopTiming | None, arm_stats_file: Path | None) -> d
 def link_coding(run: Path, codec: str) -> dict:
     """The operator stream's coding in a run, from what the operator sent (its true stream) and
     what the engine reconstructed (``operator_stream.json``, ``engine_stream.json``)."""
-    from fathom.runner.result import reconstruction_error, stream_errors
+    from fathom.linkcode.errors import stream_errors
+    from fathom.runner.result import reconstruction_error
 
     out: dict = {"codec": codec}
     try:
@@ -665,8 +666,10 @@ def link_coding(run: Path, codec: str) -> dict:
     except (OSError, ValueError):
         return out
     out.update(samples=sent["samples"], packets=sent["packets"], keyframes=sent["keyframes"], hedges=sent["hedges"],
+               repeats=sent.get("repeats", 0),
                payload_bytes=sent["payload_bytes"], packet_ratio=sent["packets"] / max(1, sent["samples"]),
-               received=got["received"], missed=got["missed"], rejected=got["rejected"])
+               received=got["received"], missed=got["missed"], recovered=got.get("recovered", 0),
+               waited_s=got.get("waited_s", 0.0), skipped_s=got.get("skipped_s", 0.0), rejected=got["rejected"])
     out["reconstruction"] = reconstruction_error(stream_errors(sent["stream"], got["stream"]))
     return out
 
