@@ -6,7 +6,8 @@ link:
   tolerances:             # GEO: the engine plays the stream 0.25 s behind and interpolates between
     lag_s: 0.25           #   knots (a twentieth of the 50 Hz samples; docs/link.md, tuned on seeds 0-4)
     pos_tol_m: 0.004
-    hedge_factor: 0       # the loss hedge cost half as many packets again (docs/link.md)
+    wait_s: 0.12          # ... extrapolates at most 0.12 s past its newest knot, then waits, and plays
+    hedge_factor: 0       #   past what lost packets held: a loss costs a wait, not a wrong pose
   downlink:               # the arm's tool pose for the display, coded the same way (docs/link.md,
     codec: predictive     #   tuned on seeds 0-2); the full arm state beside it every 5 s
     full_state_hz: 0.2

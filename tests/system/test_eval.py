@@ -42,6 +42,10 @@ def test_eval_quick_meets_the_targets_it_covers(tmp_path):
     assert saved["checks"]["coded_reconstruction_rms_deg"] is True
     assert saved["checks"]["coded_reconstruction_max_mm"] is True
     assert saved["checks"]["coded_time_vs_raw_geo-vsat"] is True
+    # ... whichever one packet is lost: the waiting receiver within the bound, the guessing one not
+    one = saved["codecs"]["one_loss"]
+    assert saved["checks"]["coded_reconstruction_max_after_any_one_loss_mm"] is True
+    assert one["no wait"]["one_lost_pos_max_mm"] > 20.0 and one["predictive"]["kbit_s"] < 3.0
     # ... and the downlink's display: coded, within its tolerance, far closer than the 1 Hz copy
     shown = saved["codecs"]["display"]["geo-vsat"]
     assert shown["coded (shipped)"]["pos_rms_mm"] < 2.0 and shown["coded (shipped)"]["mixed_downlink_kbit_s"] <= 8.0

@@ -14,8 +14,8 @@ the others whole milliseconds behind it), so both ends hold the same floats. The
 counts packets (wrapping at 2^16), so the receiver knows how many it missed; sample seqs are the
 sender's tick numbers. A *repeat* is the sender's second copy of a packet (the loss hedge:
 the same packet seq and samples, sent later), so the receiver takes its samples if it lost the
-first and leaves its delay out of the playout clock. The stream id rides on keyframes and at
-least every ``ID_PERIOD_S`` (the first packet among them); the receiver keeps the last one it
+first and leaves its delay out of the playout clock. The stream id rides on the first three
+packets, on keyframes and at least every ``ID_PERIOD_S``; the receiver keeps the last one it
 got. 16 B (18 B hermite) + (19 + P) B a sample, 4 B less for the newest (+ 18 B a sample with
 the derivatives, + 8 B with the id): 33 B for one sample at P = 2 (the raw OperatorState is
 59 B), 51 B with derivatives. Decoding checks every length and range first and raises only

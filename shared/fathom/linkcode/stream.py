@@ -113,7 +113,7 @@ class StreamEncoder:
         self._packet_seq = 0
         self._last_packet: bytes = b""
         self._last_packet_t = -math.inf
-        self._last_id_t = -math.inf  # the stream id goes on keyframes and at least every ID_PERIOD_S
+        self._last_id_t = -math.inf
         self._recent: list[tuple[float, list[float]]] = []  # the last true samples (derivatives)
         self._unhedged: list[Predictor] = []  # the receivers that lost the last 1..depth packets, oldest first
         self.stats = EncoderStats()
@@ -211,7 +211,9 @@ class StreamEncoder:
         """The packet of ``samples`` (newest first), counted."""
         self._packet_seq = (self._packet_seq + 1) & 0xFFFF
         self._last_packet_t = t
-        with_id = keyframe or t - self._last_id_t >= ID_PERIOD_S
+        # the receiver needs the id to use the stream: in the first few packets (one lost at
+        # the start costs no wait), on keyframes and at least every ID_PERIOD_S
+        with_id = keyframe or self.stats.packets < 3 or t - self._last_id_t >= ID_PERIOD_S
         if with_id:
             self._last_id_t = t
         data = encode_packet(self.type_id, self._packet_seq, self.stream_id if with_id else None, samples,

@@ -292,10 +292,18 @@ def bandwidth_by_profile(workers: int, progress, seed: int = 0, quick: bool = Fa
 
 CODEC_PROFILES = ("lab", "geo-vsat", "leo", "l-band", "degraded", "geo-lossy")
 # (row, codec, tolerances over the scenario's): "extrapolating" is the predictive codec without
-# the playout lag, as shipped before it (3 mm, the loss hedge on), for comparison
+# the playout lag, as shipped before it (3 mm, the loss hedge on), and "no wait" the
+# interpolating one as shipped before the wait (it guesses what a lost packet held), for comparison
 CODEC_VARIANTS = (("raw", "raw", {}), ("deadband", "deadband", {}),
-                  ("extrapolating", "predictive", {"lag_s": 0.0, "pos_tol_m": 0.003, "hedge_factor": 3.0}),
+                  ("extrapolating", "predictive", {"lag_s": 0.0, "wait_s": 0.0, "pos_tol_m": 0.003, "hedge_factor": 3.0}),
+                  ("no wait", "predictive", {"wait_s": 0.0}),
                   ("predictive", "predictive", {}))
+# the coders the single-loss probe replays (tolerances over the scenario's, as above): the hedge
+# (a copy of the last packet once a receiver without it would be 2 tolerances off) beside them
+PROBE_VARIANTS = (("extrapolating", {"lag_s": 0.0, "wait_s": 0.0, "pos_tol_m": 0.003, "hedge_factor": 3.0}),
+                  ("no wait", {"wait_s": 0.0}),
+                  ("no wait, hedge 2", {"wait_s": 0.0, "hedge_factor": 2.0}),
+                  ("predictive", {}))
 
 
 def codec_comparison(workers: int, progress, seed: int = 0, quick: bool = False) -> dict:
@@ -338,6 +346,8 @@ def codec_comparison(workers: int, progress, seed: int = 0, quick: bool = False)
                 "mixed_uplink_kbit_s": _mean([m.get("uplink_kbit_s", 0.0) for m in mixed]),
                 "mixed_downlink_kbit_s": _mean([m.get("downlink_kbit_s", 0.0) for m in mixed]),
                 "missed": int(sum(r["link_coding"].get("missed", 0) for r in runs)),
+                "waited_s": float(sum(r["link_coding"].get("waited_s", 0.0) for r in runs)),
+                "skipped_s": float(sum(r["link_coding"].get("skipped_s", 0.0) for r in runs)),
                 "pos_rms_mm": float(np.sqrt(np.mean([x["pos_rms_mm"] ** 2 for x in rec]))) if all(rec) else None,
                 "pos_max_mm": max(x["pos_max_mm"] for x in rec) if all(rec) else None,
                 "rot_rms_deg": float(np.sqrt(np.mean([x["rot_rms_deg"] ** 2 for x in rec]))) if all(rec) else None,
@@ -355,7 +365,43 @@ def codec_comparison(workers: int, progress, seed: int = 0, quick: bool = False)
             t = row[c]["time_s_mean"]
             row[c]["time_vs_raw"] = t / raw_t - 1.0 if t and raw_t else None
         out[p] = row
-    return {"seeds": seeds, "profiles": out, "display": display_comparison(workers, progress, seeds, quick)}
+    return {"seeds": seeds, "profiles": out, "display": display_comparison(workers, progress, seeds, quick),
+            "one_loss": single_loss_comparison(seeds, progress)}
+
+
+def single_loss_comparison(seeds: list[int], progress) -> dict:
+    """Every coder of PROBE_VARIANTS on the scripted operator's true stream of each seed, with
+    each packet lost in turn (``fathom.linkcode.loss_probe``): what the worst single loss costs,
+    where a simulated link shows only the packets its seed drops. kbit/s: the operator stream
+    alone, with geo-vsat's per-message costs (compact envelope, key id, modem overhead)."""
+    from fathom.linkcode.loss_probe import probe_single_losses
+    from fathom.services.link.profile import load_profile
+    from fathom.services.operator.core import OperatorCore
+    from fathom.tphsmm import TPHSMM
+    from fathom.wire.auth import COMPACT_ENVELOPE_BYTES
+
+    base = load_scenario("mixed-geo")
+    model = TPHSMM.load(base.path(base.model))
+    per_packet = COMPACT_ENVELOPE_BYTES + 2 + load_profile(ROOT / "netem" / "geo-vsat.yaml").overhead_bytes
+    streams = []
+    for s in seeds:
+        plan = base.operator.model_copy(update={"seed": s})
+        op = OperatorCore(plan, model, base.scene.operator_valve, robot_valve=base.scene.robot_valve)
+        ts = op.t_start + np.arange(0.0, op.nominal_duration_s + 1.0, 1.0 / plan.rate_hz)
+        poses = op.script.poses(ts - op.t_start)
+        streams.append((ts, poses, op.mapper.importance(poses), op.mapper.importance))
+    out = {}
+    for name, tol in PROBE_VARIANTS:
+        progress(f"[eval]   one lost packet at a time: {name}")
+        config = base.link.model_copy(update={"tolerances": base.link.tolerances.model_copy(update=tol)}).codec_config("predictive")
+        rows = [probe_single_losses(config, ts, x, h, weights=w).summary(per_packet) for ts, x, h, w in streams]
+        out[name] = {"kbit_s": _mean([r["kbit_s"] for r in rows]), "packets_s": _mean([r["packets_s"] for r in rows]),
+                     "lossless_pos_rms_mm": float(np.sqrt(np.mean([r["lossless_pos_rms_mm"] ** 2 for r in rows]))),
+                     "lossless_pos_max_mm": max(r["lossless_pos_max_mm"] for r in rows),
+                     "one_lost_pos_median_mm": float(np.median([r["one_lost_pos_median_mm"] for r in rows])),
+                     "one_lost_pos_max_mm": max(r["one_lost_pos_max_mm"] for r in rows),
+                     "one_lost_rot_max_deg": max(r["one_lost_rot_max_deg"] for r in rows)}
+    return out
 
 
 # (row, the scenario's link.downlink over mixed-geo's): the full state alone at 1 Hz (as before
@@ -480,6 +526,9 @@ def codec_checks(c: dict) -> list[tuple[str, float | None, str, float]]:
             ("coded_reconstruction_rms_deg", geo["rot_rms_deg"], "<=", 1.0),
             ("coded_reconstruction_max_mm", geo["pos_max_mm"], "<=", 10.0),
         ]
+    one = c.get("one_loss", {}).get("predictive")
+    if one:  # the same bound, whichever one packet a run loses
+        out.append(("coded_reconstruction_max_after_any_one_loss_mm", one["one_lost_pos_max_mm"], "<=", 10.0))
     for p in ("geo-vsat", "geo-lossy"):
         v = rows.get(p, {}).get("predictive")
         if v:
@@ -706,14 +755,17 @@ def codec_md(c: dict) -> list[str]:
         f"The mixed-geo task on every link profile with each codec of the operator stream (seeds {c['seeds']}): raw",
         "50 Hz states, a deadband (the receiver holds the last sample), the extrapolating predictive codec",
         "(both ends extrapolate the last sample with the velocity, acceleration and turn rate it carries;",
-        "3 mm, loss hedge) and the predictive codec as shipped (the engine plays the stream the scenario's",
-        "`lag_s` behind and interpolates between knots; h_t from the shared model). Packets: the share of",
-        "the 50 Hz samples sent. Uplink / downlink: kbit/s",
+        "3 mm, loss hedge), the interpolating one without the wait (the engine plays the stream the",
+        "scenario's `lag_s` behind and interpolates between knots; h_t from the shared model; past its newest",
+        "knot it extrapolates, whatever was lost) and the predictive codec as shipped (the same, but it",
+        "extrapolates at most `wait_s` and then waits, and plays past what lost packets held). Packets: the",
+        "share of the 50 Hz samples sent. Uplink / downlink: kbit/s",
         "while mixed, everything on the link (the operator's frames; the link's heartbeats where a direction idles). Operator",
         "share: the operator state's kbit/s while mixed over the uplink's capacity. Error: the engine's",
         "reconstruction against the operator's true stream, RMS / max. Time: to complete, against raw.",
+        "Missed: packets lost over the seeds; waited: the engine's playout behind its nominal clock (s).",
         "",
-        "| profile | codec | success | time (s) | vs raw | packets | up / down kbit/s | operator share | error mm | error deg | missed |",
+        "| profile | codec | success | time (s) | vs raw | packets | up / down kbit/s | operator share | error mm | error deg | missed / waited |",
         "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
     ]
     for p, row in c["profiles"].items():
@@ -725,8 +777,24 @@ def codec_md(c: dict) -> list[str]:
             vs = "-" if v["time_vs_raw"] is None else f"{100 * v['time_vs_raw']:+.1f} %"
             lines.append(f"| {p} | {name} | {100 * v['success_rate']:.0f} % | {_fmt(v['time_s_mean'], '.2f')} | {vs} | "
                          f"{100 * v['packet_ratio']:.1f} % | {v['mixed_uplink_kbit_s']:.1f} / {v['mixed_downlink_kbit_s']:.1f} | "
-                         f"{'-' if share is None else f'{100 * share:.1f} %'} | {err_mm} | {err_deg} | {v['missed']} |")
+                         f"{'-' if share is None else f'{100 * share:.1f} %'} | {err_mm} | {err_deg} | "
+                         f"{v['missed']} / {v.get('waited_s', 0.0):.1f} |")
     lines.append("")
+    if c.get("one_loss"):
+        lines += [
+            "One lost packet at a time (`fathom.linkcode.loss_probe`): the scripted operator's true stream of each",
+            "seed, coded once and received over a fixed 0.3 s delay with each packet lost in turn (and none). A",
+            "simulated link shows the packets its seed drops; this is the worst any one loss does. kbit/s: the",
+            "operator stream alone, with geo-vsat's per-message costs. Errors: position, against the true stream.",
+            "",
+            "| coder | packets / s | kbit/s | no loss: RMS / max mm | one lost: median / worst mm | one lost: worst deg |",
+            "|---|---:|---:|---:|---:|---:|",
+        ]
+        for name, v in c["one_loss"].items():
+            lines.append(f"| {name} | {v['packets_s']:.2f} | {v['kbit_s']:.2f} | {v['lossless_pos_rms_mm']:.2f} / "
+                         f"{v['lossless_pos_max_mm']:.1f} | {v['one_lost_pos_median_mm']:.1f} / {v['one_lost_pos_max_mm']:.1f} | "
+                         f"{v['one_lost_rot_max_deg']:.1f} |")
+        lines.append("")
     if c.get("display"):
         lines += [
             "The downlink in mixed mode: the operator's view of the arm (same seeds), sent as the full arm state alone",
