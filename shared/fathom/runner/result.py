@@ -158,6 +158,8 @@ def coding_line(result: ScenarioResult) -> str | None:
         return None
     line = (f"operator stream {c['codec']}: {c['packets']} packets for {c['samples']} samples "
             f"({100 * c.get('packet_ratio', 0.0):.1f} %), {c.get('missed', 0)} missed")
+    if c.get("waited_s"):  # the waiting receiver: what the losses cost instead of a wrong pose
+        line += f" (the engine waited {c['waited_s']:.2f} s, played past {c.get('skipped_s', 0.0):.2f} s of stream)"
     rec = c.get("reconstruction") or {}
     if rec:
         line += (f"; reconstruction {rec['pos_rms_mm']:.2f} mm RMS ({rec['pos_max_mm']:.1f} max), "
