@@ -97,6 +97,13 @@ class DownlinkPlan(_Strict):
     rot_tol_deg: float = Field(default=2.0, gt=0.0, le=20.0, description="predictive: display orientation tolerance (degrees)")
     keyframe_s: float = Field(default=1.0, gt=0.0, le=5.0, description="predictive: longest time without a packet")
     lag_s: float = Field(default=0.25, ge=0.0, le=MAX_LAG_S, description="predictive: the display plays this far behind and interpolates (0: it extrapolates)")
+    wait_s: float = Field(default=0.0, ge=0.0, le=MAX_LAG_S, description="predictive, with lag_s > 0: the display extrapolates at most this far past its newest knot, then waits, and plays past what lost packets held (0: it extrapolates on)")
+
+    @model_validator(mode="after")
+    def _wait_needs_lag(self):
+        if self.wait_s > 0 and not self.lag_s > 0:
+            raise ValueError("downlink wait_s > 0 needs lag_s > 0 (only the interpolating display waits)")
+        return self
 
     def codec_config(self):
         """The arm's encoder configuration (None for raw)."""
@@ -105,7 +112,7 @@ class DownlinkPlan(_Strict):
         if self.codec == "raw":
             return None
         return CodecConfig(codec="predictive", pos_tol_m=self.pos_tol_m, rot_tol_deg=self.rot_tol_deg, keyframe_s=self.keyframe_s,
-                           hedge_factor=0.0, lag_s=self.lag_s)
+                           hedge_factor=0.0, lag_s=self.lag_s, wait_s=self.wait_s)
 
 
 class LinkPlan(_Strict):

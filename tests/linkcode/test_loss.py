@@ -133,3 +133,12 @@ def test_the_scenario_refuses_a_wait_with_the_hedge_by_name():
 def test_the_probe_refuses_a_stream_it_cannot_replay():
     with pytest.raises(ValueError, match="increasing stamps"):
         probe_single_losses(CodecConfig(**GUESSING), [1.0, 1.0], np.zeros((2, 7)))
+
+
+def test_the_display_can_wait_too_and_names_a_wait_without_a_lag():
+    from fathom.scenario import DownlinkPlan
+
+    plan = DownlinkPlan(codec="predictive", wait_s=0.12)
+    assert plan.codec_config().wait_s == 0.12 and plan.codec_config().predictor_kind == "hermite"
+    with pytest.raises(ValueError, match="needs lag_s"):
+        DownlinkPlan(codec="predictive", lag_s=0.0, wait_s=0.12)
