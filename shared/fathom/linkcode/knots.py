@@ -8,7 +8,8 @@ to the newest sample whose curve stays within the tolerances of every true sampl
 compressors, with Hermite segments); when the newest sample breaks it, the sample before
 becomes a knot. Knots are chosen as the stream goes, but sent only when the receiver needs
 them: when its extrapolation past the knots it has would be off by a tolerance at the time it
-is playing (``lag_s`` ago), when ``keyframe_s`` passed, or when a packet's worth is pending.
+is playing (``lag_s`` ago), when it would be ``wait_s`` past its newest knot (the waiting
+receiver stops there), when ``keyframe_s`` passed, or when a packet's worth is pending.
 A packet then carries the pending knots and the newest sample, so the receiver can interpolate
 up to the send time: a smooth motion goes as a few knots a second, at the cost of the lag.
 

@@ -6,8 +6,10 @@ has sent and sends a sample only when the prediction is off by more than a toler
 (position, orientation, h_t), or when ``keyframe_s`` passed since its last packet. Each packet
 repeats the last ``order`` sent samples, so any packet that arrives leaves the receiver with the
 predictor state the sender assumes (loss resilience without acknowledgements: a lost packet
-costs accuracy until the next one, never a lasting divergence). ``codec = raw`` is not coded
-here: the plain wire message goes as before.
+costs accuracy until the next one, never a lasting divergence). The waiting receiver
+(``wait_s``) goes further: it never guesses more than the wait past what it has, so a lost packet
+costs it a wait instead (``StreamDecoder``). ``codec = raw`` is not coded here: the plain wire
+message goes as before.
 """
 
 from __future__ import annotations
@@ -49,7 +51,7 @@ class CodecConfig:
     # receiver that lost the last packet, and sends again once that one is off by this many
     # tolerances; 0 turns it off
     hedge_factor: float = 3.0
-    hedge_depth: int = 1  # ... that lost the last this many packets (a burst)
+    hedge_depth: int = 1  # ... that lost the last this many packets (a burst; the interpolating receiver's hedge is one copy)
     # > 0: the receiver plays this far behind the newest sample it has and interpolates between
     # knots (the ``hermite`` predictor, ``linkcode.knots``): far fewer packets for this much
     # more latency; 0: it extrapolates (``predictor``), no added latency
