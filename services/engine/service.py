@@ -206,6 +206,7 @@ class EngineService:
                             tel.pose("engine/operator_reconstructed", rec[1])
                             st = self.core.stream_stats
                             tel.scalar("engine/stream/missed_packets", float(st.missed))
+                            tel.scalar("engine/stream/waited_s", float(st.waited_s))  # the waiting receiver's losses
                     self._scene_view.model(self.core.model)
                     self._maybe_fetch(session, out.want_model)
                     next_t += period
