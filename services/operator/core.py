@@ -109,6 +109,13 @@ class OperatorCore:
         hs = self.mapper.importance(poses)
         self._ahead = {float(t): (x, h) for t, x, h in zip(ticks.tolist(), poses, hs)}
 
+    def scripted_stream(self, tail_s: float = 1.0):
+        """The scripted performance as the 50 Hz true stream the operator would send: (tick
+        times, poses, h_t), from its start to ``tail_s`` past its end (the codec's benches)."""
+        ts = self.t_start + np.arange(0.0, self.nominal_duration_s + tail_s, 1.0 / self.plan.rate_hz)
+        poses = self.script.poses(ts - self.t_start)
+        return ts, poses, self.mapper.importance(poses)
+
     @property
     def nominal_duration_s(self) -> float:
         """How long the scripted performance takes (for cuts at a fraction of the task)."""

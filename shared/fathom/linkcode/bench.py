@@ -26,9 +26,7 @@ def bench_coding(rounds: int = 3) -> dict:
     sc = load_scenario("mixed-geo")
     model = TPHSMM.load(sc.path(sc.model))
     op = OperatorCore(sc.operator, model, sc.scene.operator_valve, robot_valve=sc.scene.robot_valve)
-    ts = op.t_start + np.arange(0.0, op.nominal_duration_s + 1.0, 1.0 / sc.operator.rate_hz)
-    poses = op.script.poses(ts - op.t_start)
-    hs = op.mapper.importance(poses)
+    ts, poses, hs = op.scripted_stream()
     weights = op.mapper.importance
     config = sc.link.codec_config("predictive")
     enc_us, dec_us, packets = [], [], 0

@@ -359,10 +359,11 @@ class StreamDecoder:
             if ts < nominal - 1e-3:
                 self.stats.waited_s += dt
         ts = max(ts, knots[0].stamp)  # nothing before its first knot: it holds that until then
-        for start, end in self._lost:
-            if start < ts < end:
-                self.stats.skipped_s += end - ts
-                ts = end  # past what the lost packets held
-        self._lost = [g for g in self._lost if g[1] > ts]
+        if self._lost:
+            for start, end in self._lost:
+                if start < ts < end:
+                    self.stats.skipped_s += end - ts
+                    ts = end  # past what the lost packets held
+            self._lost = [g for g in self._lost if g[1] > ts]
         self._played = (now, ts)
         return ts

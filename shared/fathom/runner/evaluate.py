@@ -294,13 +294,14 @@ CODEC_PROFILES = ("lab", "geo-vsat", "leo", "l-band", "degraded", "geo-lossy")
 # (row, codec, tolerances over the scenario's): "extrapolating" is the predictive codec without
 # the playout lag, as shipped before it (3 mm, the loss hedge on), and "no wait" the
 # interpolating one as shipped before the wait (it guesses what a lost packet held), for comparison
+EXTRAPOLATING = {"lag_s": 0.0, "wait_s": 0.0, "pos_tol_m": 0.003, "hedge_factor": 3.0}
 CODEC_VARIANTS = (("raw", "raw", {}), ("deadband", "deadband", {}),
-                  ("extrapolating", "predictive", {"lag_s": 0.0, "wait_s": 0.0, "pos_tol_m": 0.003, "hedge_factor": 3.0}),
+                  ("extrapolating", "predictive", EXTRAPOLATING),
                   ("no wait", "predictive", {"wait_s": 0.0}),
                   ("predictive", "predictive", {}))
 # the coders the single-loss probe replays (tolerances over the scenario's, as above): the hedge
 # (a copy of the last packet once a receiver without it would be 2 tolerances off) beside them
-PROBE_VARIANTS = (("extrapolating", {"lag_s": 0.0, "wait_s": 0.0, "pos_tol_m": 0.003, "hedge_factor": 3.0}),
+PROBE_VARIANTS = (("extrapolating", EXTRAPOLATING),
                   ("no wait", {"wait_s": 0.0}),
                   ("no wait, hedge 2", {"wait_s": 0.0, "hedge_factor": 2.0}),
                   ("predictive", {}))
@@ -387,9 +388,7 @@ def single_loss_comparison(seeds: list[int], progress) -> dict:
     for s in seeds:
         plan = base.operator.model_copy(update={"seed": s})
         op = OperatorCore(plan, model, base.scene.operator_valve, robot_valve=base.scene.robot_valve)
-        ts = op.t_start + np.arange(0.0, op.nominal_duration_s + 1.0, 1.0 / plan.rate_hz)
-        poses = op.script.poses(ts - op.t_start)
-        streams.append((ts, poses, op.mapper.importance(poses), op.mapper.importance))
+        streams.append((*op.scripted_stream(), op.mapper.importance))
     out = {}
     for name, tol in PROBE_VARIANTS:
         progress(f"[eval]   one lost packet at a time: {name}")
