@@ -36,4 +36,8 @@ class EngineConfig(BaseModel):
     turn_tol_deg: float = Field(default=1.0, gt=0.0, description="done when the valve is within this of the turn angle")
     turn_overshoot_deg: float = Field(default=5.0, ge=0.0, description="commanded past the end stop so the valve seats")
     grasped_frame: str | None = Field(default="valve", description="mixed mode: frame that maps the operator while the arm holds the handle (None: always the operator's h)")
+    reach_check: bool = Field(default=True, description="check the task's key poses against the arm's reach when the robot's frames move (fathom.reach)")
+    reach_hold: bool = Field(default=True, description="hold the arm where it is while the task is out of reach (False: drive it anyway)")
+    reach_recheck_m: float = Field(default=0.005, gt=0.0, description="check again when the perceived valve moved this far since the last check (m)")
+    reach_recheck_deg: float = Field(default=1.0, gt=0.0, description="... or turned this much (degrees)")
     frame_map: dict[str, str] = Field(default_factory=dict, description="perceived frame name -> model frame name (default: same)")

@@ -134,8 +134,16 @@ def _decode_generic(cls: type[WireMessage], body: bytes) -> dict[str, Any]:
     except Exception as exc:  # msgpack raises several unrelated types for garbage
         raise WireError(f"{cls.__name__}: body is not valid msgpack ({type(exc).__name__})") from None
     names = list(cls.model_fields)
-    if not isinstance(values, list) or len(values) != len(names):
+    if not isinstance(values, list):
         raise WireError(f"{cls.__name__}: expected an array of {len(names)} fields")
+    if len(values) != len(names):
+        # an older sender leaves out trailing fields that have defaults; a newer one may append
+        # fields to an extensible message (ignored here)
+        required = max((i + 1 for i, n in enumerate(names) if cls.model_fields[n].is_required()), default=0)
+        if len(values) < required or (len(values) > len(names) and not cls.WIRE_EXTENSIBLE):
+            raise WireError(f"{cls.__name__}: expected an array of {len(names)} fields")
+        values = values[:len(names)]
+        names = names[:len(values)]
     out = dict(zip(names, values))
     for name in cls.WIRE_F32:
         out[name] = _from_f32_block(out[name], name)

@@ -17,6 +17,8 @@ from typing import Annotated, Any, ClassVar, Literal
 
 from pydantic import AfterValidator, BaseModel, BeforeValidator, ConfigDict, Field, model_validator
 
+from fathom.wire.reasons import MAX_REASON_TEXT
+
 UINT32_MAX = 2**32 - 1
 # Unit-quaternion tolerance: loose enough for float32 round trips and operator-side
 # integration drift, tight enough to catch a quaternion that is not one.
@@ -104,6 +106,8 @@ class WireMessage(BaseModel):
     WIRE_ID: ClassVar[int] = 0
     WIRE_F32: ClassVar[frozenset[str]] = frozenset()
     WIRE_POSES: ClassVar[frozenset[str]] = frozenset()
+    # a newer sender may append fields with defaults: decode what is known, ignore the rest
+    WIRE_EXTENSIBLE: ClassVar[bool] = False
 
 
 class _NamedPoses(WireMessage):
@@ -187,6 +191,12 @@ class ArmState(WireMessage):
 
 
 class EngineStatus(WireMessage):
+    """The engine's mode and why (``reason``: a word of :mod:`fathom.wire.reasons`, with
+    ``reason_text`` in plain words), and the reach check of the task's key poses in the robot's
+    scene (``reach``; the pose that fails, robot base frame, and by how much). The reason and
+    reach fields trail the others with defaults: a status from an older engine decodes to
+    ``unknown``, and a receiver ignores trailing fields it does not know (``WIRE_EXTENSIBLE``)."""
+
     seq: Seq
     stamp: Stamp
     mode: Label
@@ -196,9 +206,16 @@ class EngineStatus(WireMessage):
     link_health: Label
     phase: Annotated[float, Field(ge=0.0, le=1.0)]
     distance_to_goal: Annotated[float, Field(ge=0.0)]
+    reason: Label = "unknown"
+    reason_text: Annotated[str, Field(max_length=MAX_REASON_TEXT)] = ""
+    reach: Literal["unknown", "reachable", "near_limit", "unreachable"] = "unknown"
+    reach_miss_m: Annotated[float, Field(ge=0.0, le=1e3)] = 0.0
+    reach_miss_rad: Annotated[float, Field(ge=0.0, le=math.pi + 1e-6)] = 0.0
+    reach_pose: Pose | None = None
 
     WIRE_ID: ClassVar[int] = 7
     WIRE_F32: ClassVar[frozenset[str]] = frozenset({"h"})
+    WIRE_EXTENSIBLE: ClassVar[bool] = True
 
 
 class EnginePrediction(WireMessage):
