@@ -95,7 +95,8 @@ class EngineCore:
         self._reach_dirty = False
         self._reach_checked_valve: np.ndarray | None = None
         self.reach_report: ReachReport | None = None
-        self.reach_log: list[tuple[float, str, float, str]] = []
+        self.reach_log: list[tuple[float, str, float, float, float, str]] = []  # (t, verdict, miss m, miss rad, ms, text)
+        self.located_at: float | None = None  # when the robot's task frames were first in
         self._flip = False  # the robot's valve frame taken half a turn about its axis (reach)
         self._scene_problem: str | None = None
         # (time, mode, reason word, reason text) on each change: the timeline with the words
@@ -223,6 +224,8 @@ class EngineCore:
             self._weights_mapper = None
 
     def on_perceived_frames(self, now: float, msg: PerceivedFrames) -> None:
+        if self.located_at is None and msg.names:
+            self.located_at = now  # the robot's frames, perceived: located (the model may come later)
         poses = {self.config.frame_map.get(n, n): np.asarray(p, dtype=float) for n, p in zip(msg.names, msg.poses)}
         if self._robot_poses and all(n in self._robot_poses and _same_frame(poses[n], self._robot_poses[n]) for n in poses):
             return  # perception jitter below a millimetre: keep the prepared mapper and planner
@@ -600,7 +603,7 @@ class EngineCore:
     def _take_reach(self, now: float, report: ReachReport, out: EngineOutputs) -> None:
         before = self.reach_report
         self.reach_report = report
-        self.reach_log.append((now, report.verdict, round(report.elapsed_ms, 3), report.text))
+        self.reach_log.append((now, report.verdict, float(report.miss_m), float(report.miss_rad), round(report.elapsed_ms, 3), report.text))
         if before is None or before.verdict != report.verdict or before.text != report.text:
             out.events.append(f"reach: {report.text}")
             self._last_status = -1e9  # say it now, not at the next status period

@@ -54,6 +54,10 @@ class ScenarioResult:
     link_states: list[tuple[float, str]] = field(default_factory=list)  # (run time, the link's state word) on each change
     link_start_s: float | None = None  # run time the link's accounting (and its bandwidth timeline) starts
     time_origin: dict = field(default_factory=lambda: {"timeline": "run_time"})  # what t = 0 is, see TIME_ORIGIN_DOC
+    # the engine's own words: (run time, mode, reason word of fathom.wire.reasons, text) per change
+    reasons: list = field(default_factory=list)
+    reach: dict = field(default_factory=dict)  # the engine's reach checks (fathom.failure.reach_summary)
+    failure: dict = field(default_factory=dict)  # why it failed: fathom.failure.classify ("none" for a success)
 
     def to_json(self) -> str:
         return json.dumps(asdict(self), indent=2)

@@ -17,6 +17,7 @@ from collections.abc import Callable
 
 import numpy as np
 
+from fathom.failure import RunTrace, classify, joint_margin, reach_summary
 from fathom.runner.result import (ScenarioResult, bandwidth_by_mode, display_error, reconstruction_error,
                                   summarize_bandwidth)
 from fathom.scenario import DIRECT_STATE_DOWN_HZ, Scenario
@@ -155,6 +156,16 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
     ahead_until = -1  # the step up to which the operator's ticks are evaluated ahead
 
     tool_path: list[np.ndarray] = []  # the robot's tool position at the engine's ticks
+    # for the failure's class: the arm at 5 Hz, and when the operator's side heard "unreachable"
+    limits = np.array([arm.mj_model.joint(n).range for n in scene.ARM_JOINTS])
+    arm_trace: list[tuple] = []
+    n_trace = int(round(0.2 / arm_dt))
+    heard = {"unreachable": None}
+
+    def engine_status(t, msg):
+        if msg.reach == "unreachable" and heard["unreachable"] is None:
+            heard["unreachable"] = t
+        operator.on_engine_status(t, msg)
 
     def send(now, direction, key, msg, item=None):
         payload = encode(msg) if not isinstance(msg, bytes) else msg
@@ -187,7 +198,7 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
         ("uplink", keys.OPERATOR_FRAMES): engine.on_operator_frames,
         ("uplink", keys.OPERATOR_COMMAND): engine.on_command,
         ("uplink", keys.LINK_HEARTBEAT_UP): heartbeat_up,
-        ("downlink", keys.ENGINE_STATUS): operator.on_engine_status,
+        ("downlink", keys.ENGINE_STATUS): engine_status,
         ("downlink", keys.ENGINE_PREDICTION): operator.on_prediction,
         ("downlink", keys.ARM_STATE_DOWN): lambda t, msg: (operator.on_arm_packet(t, msg) if isinstance(msg, bytes)
                                                            else operator.on_arm_state(t, msg)),
@@ -293,6 +304,9 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
         if out.grasped and grasp is None:
             handle = scene.grasp_pose(robot_valve)
             grasp = (now, float(np.linalg.norm(out.tool_pose[:3] - handle[:3])), float(np.degrees(quat.angle_between(out.tool_pose[3:], handle[3:]))))
+        if i % n_trace == 0:
+            arm_trace.append((now, float(out.handle_pos_error), bool(out.grasped), float(np.degrees(out.valve_angle)),
+                              *joint_margin(out.q, limits[:, 0], limits[:, 1])))
         if done_at is None and out.valve_angle >= turn_rad:
             done_at = now
         if done_at is not None and now >= done_at + 0.5:
@@ -313,10 +327,21 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
     autonomous = any(m == "autonomous" for _, m, _ in modes)
     success = done_at is not None
     reason = "valve turned" if success else f"valve at {np.degrees(out.valve_angle):.1f} deg after {sc.time_limit_s:.0f} s"
+    requirement = grasp_off = None
     if success and sc.success.require_autonomous and not autonomous:
         success, reason = False, "finished without the autonomous mode the scenario asks for"
+        requirement = reason
     if success and grasp is not None and (grasp[1] > sc.success.pos_tol_m or grasp[2] > sc.success.rot_tol_deg):
         success, reason = False, f"grasped {grasp[1]*100:.1f} cm / {grasp[2]:.1f} deg off the handle"
+        grasp_off = reason
+    trace = RunTrace(success=success, ended=reason, end_s=now, turn_deg=float(sc.success.turn_deg), reasons=list(engine.reasons),
+                     reach=[(t, v, m, r, txt) for t, v, m, r, _, txt in engine.reach_log], arm=arm_trace,
+                     link=list(link_states), located_s=engine.located_at,
+                     requirement=requirement, grasp_off=grasp_off)
+    failure = classify(trace)
+    if not success:
+        words = failure["text"] if failure["text"].startswith(failure["class"]) else f"{failure['class']}: {failure['text']}"
+        reason = f"{reason}; {words}"
     return ScenarioResult(
         scenario=sc.name, runner="sim", success=success, reason=reason,
         time_to_complete_s=None if done_at is None else done_at - t0_op,
@@ -334,6 +359,8 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
         wall_s=time.perf_counter() - t_wall, sim_s=sim_s, seed=seed,
         operator_start_s=t0_op, link_states=link_states, link_start_s=link.t_start,
         time_origin={"timeline": "run_time", "clock": "virtual (fathom sim)"},
+        reasons=[list(r) for r in engine.reasons], failure=failure,
+        reach=reach_summary(engine.reach_log, engine.located_at, heard["unreachable"]),
     )
 
 

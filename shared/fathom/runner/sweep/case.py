@@ -68,15 +68,25 @@ class CaseRunner:
                        autonomous=r.autonomous, sim_s=r.sim_s,
                        uplink_kbit_s=r.bandwidth.get("uplink", {}).get("kbit_s_mean"),
                        downlink_kbit_s=r.bandwidth.get("downlink", {}).get("kbit_s_mean"),
-                       modes=json.dumps([list(m) for m in r.modes]), wall_s=r.wall_s)
+                       modes=json.dumps([list(m) for m in r.modes]), wall_s=r.wall_s, **failure_columns(r.failure, r.reach))
         except Exception as exc:
-            row.update(reason=f"{type(exc).__name__}: {exc}"[:500], error=traceback.format_exc(), wall_s=time.perf_counter() - t0)
+            row.update(reason=f"{type(exc).__name__}: {exc}"[:500], error=traceback.format_exc(), wall_s=time.perf_counter() - t0,
+                       failure_class="crashed", failure_text=f"{type(exc).__name__}: {exc}"[:500])
         return row
 
 
 def error_row(index: int, message: str, node_id: str = "") -> dict:
     """A case whose worker process died under it (the driver records it, the sweep goes on)."""
-    return {"case": index, "status": "error", "reason": message[:500], "error": message, "node_id": node_id}
+    return {"case": index, "status": "error", "reason": message[:500], "error": message, "node_id": node_id,
+            "failure_class": "crashed", "failure_text": message[:500]}
+
+
+def failure_columns(failure: dict, reach: dict) -> dict:
+    """A result's failure record and reach summary as the sweep's columns."""
+    return {"failure_class": failure.get("class", "unknown"), "failure_at_s": failure.get("at_s"),
+            "failure_text": failure.get("text"), "failure_evidence": json.dumps(failure.get("evidence", {})),
+            "reach": reach.get("verdict", "unknown"), "reach_miss_m": reach.get("miss_m"), "reach_miss_rad": reach.get("miss_rad"),
+            "reach_check_ms": reach.get("check_ms_median"), "reach_said_after_located_s": reach.get("said_after_located_s")}
 
 
 RESULT_COLUMNS = [name for name, _ in RESULT_FIELDS]

@@ -24,7 +24,7 @@ PARTS = "parts"
 META = "sweep.json"
 # Columns that say how a case ran, not what it gave: they differ between a one-worker and a
 # cluster run of the same spec.
-MACHINERY = ("wall_s", "node_id", "worker_pid")
+MACHINERY = ("wall_s", "node_id", "worker_pid", "reach_check_ms")
 
 RESULT_FIELDS = [
     ("status", pa.string()),  # "ok" | "error"
@@ -41,6 +41,17 @@ RESULT_FIELDS = [
     ("downlink_kbit_s", pa.float64()),
     ("modes", pa.string()),  # JSON: [[t, mode, reason], ...]
     ("error", pa.string()),  # the traceback of a case that crashed
+    # why it failed (fathom.failure): the class, when, in words, and its evidence (JSON)
+    ("failure_class", pa.string()),
+    ("failure_at_s", pa.float64()),
+    ("failure_text", pa.string()),
+    ("failure_evidence", pa.string()),
+    # the engine's reach check: its last verdict, the miss where unreachable, its cost
+    ("reach", pa.string()),
+    ("reach_miss_m", pa.float64()),
+    ("reach_miss_rad", pa.float64()),
+    ("reach_check_ms", pa.float64()),
+    ("reach_said_after_located_s", pa.float64()),
     ("wall_s", pa.float64()),
     ("node_id", pa.string()),
     ("worker_pid", pa.int64()),
