@@ -143,9 +143,11 @@ def arm_torques(xyzquat, J, dq, tau_g, ref, KD, params, valve_angle, latch, out)
     out[HANDLE_POS_ERR] = math.sqrt(dx * dx + dy * dy + dz * dz)
     c, s = math.cos(0.5 * valve_angle), math.sin(0.5 * valve_angle)
     cos_half = 0.0
+    cos_other = 0.0  # the bar is the same after half a turn: the grasp from its other side
     for i, qi in enumerate((qw, qx, qy, qz)):
         cos_half += (c * params[_HANDLE_A + i] + s * params[_HANDLE_B + i]) * qi
-    cos_half = abs(cos_half)
+        cos_other += (c * params[_HANDLE_B + i] - s * params[_HANDLE_A + i]) * qi
+    cos_half = max(abs(cos_half), abs(cos_other))
     out[HANDLE_ROT_ERR] = 2.0 * math.acos(cos_half if cos_half < 1.0 else 1.0)
 
 

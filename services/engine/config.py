@@ -40,4 +40,7 @@ class EngineConfig(BaseModel):
     reach_hold: bool = Field(default=True, description="hold the arm where it is while the task is out of reach (False: drive it anyway)")
     reach_recheck_m: float = Field(default=0.005, gt=0.0, description="check again when the perceived valve moved this far since the last check (m)")
     reach_recheck_deg: float = Field(default=1.0, gt=0.0, description="... or turned this much (degrees)")
+    turn_check_m: float = Field(default=0.06, gt=0.0, description="this near the handle, check the wrist's room for the turn from the arm's joints")
+    turn_check_deg: float = Field(default=15.0, gt=0.0, description="... once the tool is lined up with the handle within this (degrees)")
+    flip_step_s: float = Field(default=0.3, gt=0.0, description="grasping from the handle's other side: the valve frame turned an eighth of a turn per this")
     frame_map: dict[str, str] = Field(default_factory=dict, description="perceived frame name -> model frame name (default: same)")

@@ -97,7 +97,13 @@ class EngineCore:
         self.reach_report: ReachReport | None = None
         self.reach_log: list[tuple[float, str, float, float, float, str]] = []  # (t, verdict, miss m, miss rad, ms, text)
         self.located_at: float | None = None  # when the robot's task frames were first in
-        self._flip = False  # the robot's valve frame taken half a turn about its axis (reach)
+        # the robot's valve frame turned about its axis by _flip_angle (rad): half a turn where
+        # the grasp from the handle's other side is the one in reach; stepped to _flip_goal in
+        # quarter-turn-halves so the wrist rolls the way with room
+        self._flip_angle = 0.0
+        self._flip_goal = 0.0
+        self._flip_next = -1e9
+        self._turn_checked = False  # the turn's room checked from the arm's joints near the handle
         self._scene_problem: str | None = None
         # (time, mode, reason word, reason text) on each change: the timeline with the words
         self.reasons: list[tuple[float, str, str, str]] = []
@@ -164,7 +170,8 @@ class EngineCore:
         self._mapper = None
         self._weights_mapper = None
         self._planner = None
-        self._flip = False
+        self._flip_angle = self._flip_goal = 0.0
+        self._turn_checked = False
         self._reach_checked_valve = None
         # frames that arrived before the model can be ordered now
         if self._robot_poses:
@@ -279,11 +286,11 @@ class EngineCore:
         names = list(poses)
         values = [np.asarray(p, dtype=float) for p in poses.values()]
         valve = self._valve_name()
-        if self._flip and valve in poses:
+        if self._flip_angle and valve in poses:
             from fathom.reach import turn_about_valve
 
             v = values[names.index(valve)]
-            values[names.index(valve)] = turn_about_valve(v, v, math.pi)
+            values[names.index(valve)] = turn_about_valve(v, v, self._flip_angle)
         try:
             frames = self._frames_from(names, values)
         except ValueError as exc:  # a pose that is not one (NaN, a zero quaternion)
@@ -466,6 +473,8 @@ class EngineCore:
             self._reconstruct(now)
         if self._reach_dirty:
             self._check_reach(now, out)
+        self._check_turn_room(now, out)
+        self._step_flip(now)
         blocked = self._blocked_by_scene()
         commands, self._commands = self._commands, []
         for cmd in commands:
@@ -607,14 +616,69 @@ class EngineCore:
         if before is None or before.verdict != report.verdict or before.text != report.text:
             out.events.append(f"reach: {report.text}")
             self._last_status = -1e9  # say it now, not at the next status period
-        if report.flip != self._flip and report.verdict in ("reachable", "near_limit"):
-            self._flip = report.flip  # the grasp from the handle's other side: re-make the frames
-            frames = self._robot_frames_from(self._robot_poses)
-            if frames is not None:
-                self._robot_frames = frames
-                self._mapper = None
-                self._planner = None
-                self._locator = None
+        self._turn_checked = False  # a new scene: check the turn's room again near the handle
+        if report.flip != (self._flip_goal != 0.0) and report.verdict in ("reachable", "near_limit"):
+            # the grasp from the handle's other side (before the arm is there: at once)
+            self._flip_angle = self._flip_goal = math.pi if report.flip else 0.0
+            self._remake_robot_frames()
+
+    def _remake_robot_frames(self) -> None:
+        frames = self._robot_frames_from(self._robot_poses)
+        if frames is not None:
+            self._robot_frames = frames
+            self._mapper = None
+            self._planner = None
+            self._locator = None
+            if self._auto is not None:
+                self._auto.plan = None  # plan again in the new frames at once
+
+    def _check_turn_room(self, now: float, out: EngineOutputs) -> None:
+        """Near the handle, before the grasp: can the wrist roll through the turn from the
+        joints the arm has? If not, and it can from the handle's other side, take the valve
+        frame half a turn about its axis (stepped, so the wrist rolls the way with room)."""
+        arm, c = self._arm, self.config
+        if self._turn_checked and arm is not None and not arm.grasped and self._planner is not None:
+            goal = self._planner.mu[-1]
+            if float(np.linalg.norm(np.asarray(arm.tool_pose[:3]) - goal[:3])) > 2.0 * c.turn_check_m:
+                self._turn_checked = False  # the tool left the handle: check again when it is back
+        if (self._turn_checked or arm is None or arm.grasped or self._reach_checker is None or not c.reach_check
+                or self._flip_angle != self._flip_goal):
+            return
+        goal = self._goal()
+        if goal is None or float(np.linalg.norm(np.asarray(arm.tool_pose[:3]) - goal[:3])) > c.turn_check_m:
+            return
+        tool_q = np.asarray(arm.tool_pose[3:], dtype=float)
+        off = min(float(quat.angle_between(tool_q, goal[3:])), float(quat.angle_between(tool_q, quat.mul(goal[3:], [0.0, 0.0, 0.0, 1.0]))))
+        if math.degrees(off) > c.turn_check_deg:
+            return  # not yet lined up with the handle (either side of the bar)
+        self._turn_checked = True  # again once the tool has left the handle (_rearm_turn_check)
+        from fathom.reach import turn_room
+
+        valve = self._robot_poses.get(self._valve_name())
+        room = turn_room(self._reach_checker.kin, arm.q, valve, math.radians(c.turn_angle_deg))
+        if room is None or room["as_is"]:
+            return
+        if room["flip"] is None:
+            text = (f"near a limit: turning from here takes the wrist roll to {math.degrees(room['end_rad']):.0f} deg, "
+                    "past its limit, from either side of the handle")
+            self._take_reach(now, ReachReport("near_limit", text, failing="turn_end"), out)
+            return
+        self._flip_goal = self._flip_angle + room["flip"]
+        self._flip_next = now
+        text = (f"near a limit: turning from here takes the wrist roll to {math.degrees(room['end_rad']):.0f} deg, past its limit: "
+                "grasping the handle from its other side")
+        self.reach_log.append((now, "near_limit", 0.0, 0.0, 0.0, text))
+        out.events.append(f"reach: {text}")
+
+    def _step_flip(self, now: float) -> None:
+        if self._flip_angle == self._flip_goal or now < self._flip_next:
+            return
+        d = self._flip_goal - self._flip_angle
+        self._flip_angle += math.copysign(min(abs(d), math.pi / 4), d)
+        if abs(self._flip_goal - self._flip_angle) < 1e-9:
+            self._flip_angle = self._flip_goal
+        self._flip_next = now + self.config.flip_step_s
+        self._remake_robot_frames()
 
     def _blocked_by_scene(self) -> tuple[Reason, str] | None:
         """Why the robot's scene stops the engine driving the arm (out of reach, unusable
@@ -631,7 +695,8 @@ class EngineCore:
         return None
 
     def _flip_note(self) -> str | None:
-        return " (grasping the handle from its other side: in reach)" if self._flip else None
+        turned = abs(math.remainder(self._flip_goal, 2 * math.pi)) > 1e-6
+        return " (grasping the handle from its other side: in reach)" if turned else None
 
     def _frames_wanted(self) -> str:
         missing = []

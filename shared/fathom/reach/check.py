@@ -300,5 +300,43 @@ def _better(a: list[KeyResult], b: list[KeyResult]) -> bool:
     return _score(a) < _score(b)
 
 
-__all__ = ["ReachChecker", "ReachConfig", "ReachReport", "KeyResult", "key_poses", "turn_about_valve",
+__all__ = ["ReachChecker", "ReachConfig", "ReachReport", "KeyResult", "key_poses", "turn_about_valve", "turn_room", "grasp_error",
            "REACHABLE", "NEAR_LIMIT", "UNREACHABLE"]
+
+
+def turn_room(kin: ArmKinematics, q, valve_pose, turn_rad: float, margin_rad: float = 0.05, data=None) -> dict | None:
+    """Whether the arm, holding the handle in joint configuration ``q``, can turn it by
+    ``turn_rad`` about the valve's axis with its last joint (the wrist roll, the way a Cartesian
+    impedance turns it), or after regrasping from the handle's other side (the roll half a turn
+    away, the way that stays inside the limits). None where the last joint's axis is not along
+    the valve's (the turn is not a roll). Else ``{"as_is": bool, "flip": +pi | -pi | None,
+    "end_rad": the roll at the turn's end as is}``: ``flip`` is the turn of the valve frame about
+    its axis that brings the roll to the side with room, None where neither side has it."""
+    import pinocchio as pin
+
+    data = data or kin.data()
+    q = np.asarray(q, dtype=float)
+    J = pin.computeFrameJacobian(kin.model, data, q, kin.tool_id, pin.LOCAL_WORLD_ALIGNED)
+    axis = quat.to_rotation_matrix(quat.normalize(np.asarray(valve_pose[3:], dtype=float)))[:, 2]
+    s = float(J[3:, -1] @ axis)  # the valve axis's rotation per unit of the last joint
+    if abs(s) < 0.7:
+        return None
+    lo, hi = kin.lower[-1] + margin_rad, kin.upper[-1] - margin_rad
+    end = q[-1] + turn_rad / s
+    out = {"as_is": bool(lo <= end <= hi), "flip": None, "end_rad": float(end), "roll_rad": float(q[-1])}
+    for alpha in (math.pi, -math.pi):
+        start = q[-1] + alpha / s
+        if lo <= start <= hi and lo <= start + turn_rad / s <= hi:
+            out["flip"] = alpha
+            break
+    return out
+
+
+def grasp_error(tool_pose, grasp_pose, valve_pose) -> tuple[float, float]:
+    """(position error m, orientation error deg) of a tool pose against a grasp of the handle,
+    from whichever side of the bar is nearer (the handle is the same after half a turn about
+    the valve's axis)."""
+    tool, grasp = np.asarray(tool_pose, dtype=float), np.asarray(grasp_pose, dtype=float)
+    other = turn_about_valve(grasp, np.asarray(valve_pose, dtype=float), math.pi)
+    rot = min(float(quat.angle_between(tool[3:], grasp[3:])), float(quat.angle_between(tool[3:], other[3:])))
+    return float(np.linalg.norm(tool[:3] - grasp[:3])), math.degrees(rot)

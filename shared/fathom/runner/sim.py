@@ -17,6 +17,7 @@ from collections.abc import Callable
 
 import numpy as np
 
+from fathom.reach import grasp_error
 from fathom.failure import RunTrace, classify, joint_margin, reach_summary
 from fathom.runner.result import (ScenarioResult, bandwidth_by_mode, display_error, reconstruction_error,
                                   summarize_bandwidth)
@@ -302,8 +303,7 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
         if observer is not None and i % n_engine == 0:
             observer(now, out, engine, link, operator)
         if out.grasped and grasp is None:
-            handle = scene.grasp_pose(robot_valve)
-            grasp = (now, float(np.linalg.norm(out.tool_pose[:3] - handle[:3])), float(np.degrees(quat.angle_between(out.tool_pose[3:], handle[3:]))))
+            grasp = (now, *grasp_error(out.tool_pose, scene.grasp_pose(robot_valve), robot_valve))  # either side of the bar
         if i % n_trace == 0:
             arm_trace.append((now, float(out.handle_pos_error), bool(out.grasped), float(np.degrees(out.valve_angle)),
                               *joint_margin(out.q, limits[:, 0], limits[:, 1])))

@@ -745,9 +745,9 @@ def _result(sc: Scenario, watch: _Watch, reason: str, link_stats: dict, wall: fl
     success = reason == "valve turned"
     grasp_err = (None, None)
     if watch.grasp is not None:
-        handle = scene.grasp_pose(sc.scene.robot_valve)
-        pose = watch.grasp[1]
-        grasp_err = (float(np.linalg.norm(pose[:3] - handle[:3])), float(np.degrees(quat.angle_between(pose[3:], handle[3:]))))
+        from fathom.reach import grasp_error
+
+        grasp_err = grasp_error(watch.grasp[1], scene.grasp_pose(sc.scene.robot_valve), sc.scene.robot_valve)  # either side of the bar
     modes = [(t - origin, m, why) for t, m, why in watch.modes]
     autonomous = any(m == "autonomous" for _, m, _ in modes)
     if success and sc.success.require_autonomous and not autonomous:
