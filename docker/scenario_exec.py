@@ -50,7 +50,8 @@ def scenario_flags(service: str, sc, ref: str) -> tuple[list[str], dict[str, str
                 sc.arm_downlink_env(direct))
     if service == "engine":
         return (["--restore-policy", sc.engine.restore_policy],
-                {"FATHOM_ENGINE_OPERATOR_TIMEOUT_S": str(sc.engine.operator_timeout_s)})
+                {"FATHOM_ENGINE_OPERATOR_TIMEOUT_S": str(sc.engine.operator_timeout_s),
+                 "FATHOM_ENGINE_REACH_CHECK": str(sc.engine.reach_check).lower()})
     if service == "operator":
         run_for = sc.time_limit_s + sc.operator.start_delay_s + OPERATOR_GRACE_S
         return ["--scenario", ref, "--run-for", f"{run_for:g}"], {}

@@ -78,7 +78,10 @@ def bench_engine(repeats: int = 400, progress=None) -> dict:
         t0 = time.perf_counter()
         eng2._located(planner)
         restarts.append(time.perf_counter() - t0)
+    say("the reach check of the key poses, once per located frame change (valves near, far and out of reach)")
+    reach = _bench_reach(model, max(20, repeats // 10))
     return {
+        **reach,
         "map_us": round(float(np.median(maps)) * 1e6, 2),
         "mixed_step_us": round(float(np.median(steps)) * 1e6, 2),
         "replan_ms": round(float(np.median(replans)) * 1e3, 3),
@@ -87,3 +90,39 @@ def bench_engine(repeats: int = 400, progress=None) -> dict:
         "locate_catch_up_ms_per_s": round(float(np.median(catchups)) * 1e3, 3),
         "locate_restart_ms": round(float(np.median(restarts)) * 1e3, 3),
     }
+
+
+def _bench_reach(model, repeats: int) -> dict:
+    """What the engine pays when the robot's valve is located or moves: the model's state means
+    in the robot's frames (Eqs. 4-5) and the reach check of the key poses (fathom.reach), over
+    valves moved 0-40 cm and turned 0-90 degrees from the stock one (the valve-discrepancy
+    sweep's range, fixed seed). Per verdict and overall: median, 90th percentile, max."""
+    from fathom.reach import ReachChecker
+    from fathom.services.arm.scene import BASE_POSE, DEFAULT_VALVE_POSE, HOME_Q
+    from fathom.services.engine.core import _reach_config
+    from fathom.services.engine.config import EngineConfig
+    from fathom.tphsmm import Frame
+    from fathom.tphsmm import quaternion as quat
+
+    checker = ReachChecker(config=_reach_config(EngineConfig()))
+    rng = np.random.default_rng(0)
+    times: dict[str, list[float]] = {}
+    for i in range(repeats):
+        d = rng.normal(size=3)
+        d *= (0.4 * i / max(1, repeats - 1)) / np.linalg.norm(d)
+        v = DEFAULT_VALVE_POSE.copy()
+        v[:3] += d
+        v[3:] = quat.mul(quat.from_axis_angle(rng.normal(size=3), np.radians(rng.uniform(0, 90))), v[3:])
+        t0 = time.perf_counter()
+        mu = model.gaussians_in([Frame.from_pose(BASE_POSE), Frame.from_pose(v)])[0]
+        report = checker.check(mu, v, HOME_Q)
+        times.setdefault(report.verdict, []).append(time.perf_counter() - t0)
+    every = [t for ts in times.values() for t in ts]
+    out = {"reach_check_ms": round(float(np.median(every)) * 1e3, 3),
+           "reach_check_ms_p90": round(float(np.percentile(every, 90)) * 1e3, 3),
+           "reach_check_ms_max": round(float(np.max(every)) * 1e3, 3),
+           "reach_checks": len(every)}
+    for verdict, ts in sorted(times.items()):
+        out[f"reach_check_ms_{verdict}"] = round(float(np.median(ts)) * 1e3, 3)
+        out[f"reach_checks_{verdict}"] = len(ts)
+    return out

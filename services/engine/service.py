@@ -219,11 +219,27 @@ class EngineService:
                 tel.close()
                 monitor.close()
                 self._write_stream()
+                self._write_reach()
                 for sub in subs:
                     sub.undeclare()
 
     def stop(self) -> None:
         self._stop.set()
+
+    def _write_reach(self) -> None:
+        """The engine's reach checks and reasons (``engine_reach.json``, its monotonic clock:
+        the judge's), for the run's failure class and how soon "unreachable" was said."""
+        from pathlib import Path
+
+        if self.settings.run_dir is None:
+            return
+        doc = {"located_at": self.core.located_at, "checks": [list(c) for c in self.core.reach_log],
+               "reasons": [list(r) for r in self.core.reasons[-1000:]]}
+        try:
+            Path(self.settings.run_dir).mkdir(parents=True, exist_ok=True)
+            (Path(self.settings.run_dir) / "engine_reach.json").write_text(json.dumps(doc))
+        except OSError as exc:
+            log.warning("cannot write engine_reach.json: %s", exc)
 
     def _write_stream(self) -> None:
         """The reconstructed operator stream and the decoder's counts (``engine_stream.json``),

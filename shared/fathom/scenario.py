@@ -165,6 +165,7 @@ class OperatorPlan(_Strict):
 class EnginePlan(_Strict):
     restore_policy: Literal["resume_mixed", "finish_autonomous"] = "resume_mixed"
     operator_timeout_s: float = Field(default=1.5, gt=0.0)
+    reach_check: bool = Field(default=True, description="the engine checks the task against the arm's reach (docs/failures.md)")
 
 
 class Success(_Strict):

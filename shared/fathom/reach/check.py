@@ -46,13 +46,15 @@ SEEDS = np.array([
 class ReachConfig(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True)
 
-    pos_tol_m: float = Field(default=0.005, gt=0.0, description="a key pose is reached within this (m)")
-    rot_tol_deg: float = Field(default=2.0, gt=0.0, description="... and this (degrees)")
+    pos_tol_m: float = Field(default=0.008, gt=0.0, description="the grasp and the turn are reached within this (m; inside the arm's grasp capture, 1 cm)")
+    rot_tol_deg: float = Field(default=4.0, gt=0.0, description="... and this (degrees; the capture: 5)")
+    approach_pos_tol_m: float = Field(default=0.03, gt=0.0, description="the approach, a way point, within this (m)")
+    approach_rot_tol_deg: float = Field(default=10.0, gt=0.0, description="... and this (degrees)")
     limit_margin_rad: float = Field(default=0.1, ge=0.0, description="reached with margin: every joint this far off its limits")
     min_manipulability: float = Field(default=0.001, ge=0.0, description="... and sqrt(det(J W J^T)) at least this (rotation weighted 0.3 m/rad)")
     approach_min_m: float = Field(default=0.05, gt=0.0, description="the approach: the last model state at least this far before the grasp")
     turn_deg: float = Field(default=90.0, gt=0.0, le=180.0, description="the turn's end: the grasp turned this much about the valve's axis")
-    turn_steps: int = Field(default=3, ge=1, le=12, description="the turn solved in this many steps from the grasp")
+    turn_steps: int = Field(default=2, ge=1, le=12, description="the turn solved in this many steps from the grasp")
     base_radius_m: float = Field(default=0.15, gt=0.0, description="a valve closer than this to the arm's base is inside it: a bad scene")
     try_flip: bool = Field(default=True, description="also try the grasp from the handle's other side")
     # the arm's own target limits (its ArmConfig.workspace_*): a tool target outside them is
@@ -182,7 +184,8 @@ class ReachChecker:
         singularity with every joint off its limits (the pose, not the configuration, is it)."""
         c = self.config
         for k in chain:
-            if k.verdict == UNREACHABLE and (self.kin.wrist_out_of_reach(k.pose) > c.pos_tol_m or self.workspace_miss(k.pose[:3]) > c.pos_tol_m):
+            tol = self._tol(k.name)[0]
+            if k.verdict == UNREACHABLE and (self.kin.wrist_out_of_reach(k.pose) > tol or self.workspace_miss(k.pose[:3]) > tol):
                 return False
         near = [k for k in chain if k.verdict == NEAR_LIMIT]
         if near and _verdict_of(chain) == NEAR_LIMIT and all(k.ik.limit_margin_rad >= c.limit_margin_rad for k in near):
@@ -209,7 +212,7 @@ class ReachChecker:
         out = []
         for name, pose in keys:
             outside = self.workspace_miss(pose[:3])
-            if outside > c.pos_tol_m:  # the arm clamps such a target: no joints can help
+            if outside > self._tol(name)[0]:  # the arm clamps such a target: no joints can help
                 r = IKResult(np.asarray(q, dtype=float), outside, 0.0, 0, 0.0, 0, 0.0)
                 out.append(KeyResult(name, pose, r, UNREACHABLE))
                 break
@@ -220,13 +223,13 @@ class ReachChecker:
                     frac = s / c.turn_steps
                     step_pose = _slerp_pose(grasp, pose, frac)
                     r = solve(self.kin, step_pose, q, self._data)
-                    if not r.reached(c.pos_tol_m, math.radians(c.rot_tol_deg)):
+                    if not r.reached(*self._tol(name)):
                         break
                     q = r.q
             else:
                 r = solve(self.kin, pose, q, self._data)
                 q = r.q
-            verdict = self._verdict(r)
+            verdict = self._verdict(r, name)
             if verdict == REACHABLE and outside > -c.workspace_margin_m:
                 verdict = NEAR_LIMIT  # at the edge of the arm's target shell
             out.append(KeyResult(name, pose, r, verdict))
@@ -234,9 +237,16 @@ class ReachChecker:
                 break  # the later poses depend on this one
         return out
 
-    def _verdict(self, r: IKResult) -> str:
+    def _tol(self, name: str) -> tuple[float, float]:
+        """(m, rad) within which a key pose counts as reached."""
         c = self.config
-        if not r.reached(c.pos_tol_m, math.radians(c.rot_tol_deg)):
+        if name == "approach":
+            return c.approach_pos_tol_m, math.radians(c.approach_rot_tol_deg)
+        return c.pos_tol_m, math.radians(c.rot_tol_deg)
+
+    def _verdict(self, r: IKResult, name: str = "grasp") -> str:
+        c = self.config
+        if not r.reached(*self._tol(name)):
             return UNREACHABLE
         if r.limit_margin_rad < c.limit_margin_rad or r.manipulability < c.min_manipulability:
             return NEAR_LIMIT
@@ -250,7 +260,7 @@ class ReachChecker:
             k = next(k for k in chain if k.verdict == UNREACHABLE)
             miss_m, miss_rad = k.ik.pos_error_m, k.ik.rot_error_rad
             shell = self.config.workspace_radius[1] if self.config.workspace_center is not None else self.kin.reach_m
-            outside = self.workspace_miss(k.pose[:3]) > self.config.pos_tol_m
+            outside = self.workspace_miss(k.pose[:3]) > self._tol(k.name)[0]
             where = "outside the arm's workspace" if outside else "out of the arm's reach"
             text = (f"unreachable: the {k.name.replace('_', ' ')} is {where} by {100 * miss_m:.1f} cm / "
                     f"{math.degrees(miss_rad):.1f} deg (valve {dist:.2f} m from the shoulder, reach {min(shell, self.kin.reach_m):.2f} m){side}")

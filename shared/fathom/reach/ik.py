@@ -38,7 +38,7 @@ def _rotation_matrix(q: np.ndarray) -> np.ndarray:
 
 
 def solve(kin: ArmKinematics, target, q0, data=None, *, rot_weight: float = 0.3, damping: float = 0.02,
-          max_iter: int = 60, max_step: float = 0.4, pos_tol: float = 1e-4, rot_tol: float = 1e-3) -> IKResult:
+          max_iter: int = 60, max_step: float = 0.4, pos_tol: float = 5e-4, rot_tol: float = 2e-3) -> IKResult:
     """IK of the tool to ``target`` (world pose) from ``q0``, within the joint limits."""
     import pinocchio as pin
 

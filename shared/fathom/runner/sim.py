@@ -105,7 +105,8 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
     robot_valve = np.asarray(sc.scene.robot_valve, dtype=float)
     arm = ArmCore(valve_pose=robot_valve.tolist(), dt=arm_dt, frame_noise_pos_std=sc.scene.perception_noise_m,
                   frame_bias_pos=sc.scene.perception_bias_m, seed=seed)
-    engine = EngineCore(EngineConfig(restore_policy=sc.engine.restore_policy, operator_timeout_s=sc.engine.operator_timeout_s), model)
+    engine = EngineCore(EngineConfig(restore_policy=sc.engine.restore_policy, operator_timeout_s=sc.engine.operator_timeout_s,
+                                     reach_check=sc.engine.reach_check), model)
     op_plan = sc.operator.model_copy(update={"seed": seed})
     codec = codec or sc.link.codec
     operator = OperatorCore(op_plan, model, sc.scene.operator_valve, robot_valve=robot_valve, codec=sc.link.codec_config(codec),

@@ -80,6 +80,14 @@ class _Watch:
         self.arm: ArmState | None = None
         self.grasp: tuple[float, np.ndarray] | None = None
         self.status: EngineStatus | None = None
+        # for the failure's class (fathom.failure): the engine's reasons and reach verdicts as
+        # heard, and the arm at 5 Hz; handle and joint limits are set by the supervisor
+        self.reasons: list[tuple[float, str, str, str]] = []
+        self.reach: list[tuple[float, str, float, float, str]] = []
+        self.unreachable_heard: float | None = None
+        self.arm_trace: list[tuple] = []
+        self.handle: np.ndarray | None = None
+        self.limits: tuple | None = None
         self.modes: list[tuple[float, str, str]] = []
         self.operator_start: float | None = None
         self.done_at: float | None = None
@@ -184,6 +192,12 @@ class _Watch:
                 self.hold_speed_max = max(self.hold_speed_max or 0.0, speed)
             if msg.grasped and self.grasp is None:
                 self.grasp = (now, np.asarray(msg.tool_pose))
+            if self.handle is not None and (not self.arm_trace or now - self.arm_trace[-1][0] >= 0.2):
+                from fathom.failure import joint_margin
+
+                margin = joint_margin(msg.q, *self.limits) if self.limits else (float("inf"), -1)
+                self.arm_trace.append((now, float(np.linalg.norm(np.asarray(msg.tool_pose[:3]) - self.handle[:3])), bool(msg.grasped),
+                                       float(np.degrees(msg.valve_angle)), *margin))
 
     def on_status(self, sample) -> None:
         payload = self._authentic(sample)
@@ -192,8 +206,15 @@ class _Watch:
         msg = decode(payload, EngineStatus)
         with self.lock:
             self.last_seen["engine"] = time.monotonic()
+            now = time.monotonic()
             if self.status is None or self.status.mode != msg.mode:
-                self.modes.append((time.monotonic(), msg.mode, msg.link_health))
+                self.modes.append((now, msg.mode, msg.link_health))
+            if not self.reasons or self.reasons[-1][1:] != (msg.mode, msg.reason, msg.reason_text):
+                self.reasons.append((now, msg.mode, msg.reason, msg.reason_text))
+            if not self.reach or self.reach[-1][1] != msg.reach:
+                self.reach.append((now, msg.reach, msg.reach_miss_m, msg.reach_miss_rad, msg.reason_text))
+            if msg.reach == "unreachable" and self.unreachable_heard is None:
+                self.unreachable_heard = now
             self.status = msg
 
     def on_operator(self, sample) -> None:
@@ -232,6 +253,14 @@ class Supervisor:
         self.on, self.off, self.key = onshore, offshore, key
         self.progress = progress
         self.watch = _Watch(key)
+        self.watch.handle = scene.grasp_pose(scenario.scene.robot_valve)
+        try:
+            from fathom.reach import ArmKinematics
+
+            kin = ArmKinematics.from_mjcf()
+            self.watch.limits = (kin.lower, kin.upper)
+        except (ValueError, OSError, ImportError):
+            self.watch.limits = None  # no joint margins in the failure's evidence
         self._named_silent: set[str] = set()  # silent services already named (silent_beyond)
         self.link_stats: dict = {}
         self.restarts: list = []
@@ -492,6 +521,9 @@ class Supervisor:
         if unkept:
             self.progress(f"[up] WARNING {unkept} more restarts heard than result.json keeps ({len(result.restarts_seen)})")
         result.hold_speed_max_m_s = self.watch.hold_speed_max
+        from fathom.runner.failures import judge_failure  # the failure's class, from what was seen
+
+        judge_failure(result, self.watch, self.sc, self.origin, Path(out_dir), crashed=reason if reason.startswith("service") else None)
         result.write(Path(out_dir) / "result.json")
         if stats_file is not None and stats_file.exists():
             from fathom.services.link.report import bandwidth_report
@@ -577,7 +609,8 @@ def run_up(scenario: Scenario, *, runs_dir: Path = Path("runs"), registry_dir: P
                     env=sc.arm_downlink_env(direct, person=operator == "console")),
         ServiceSpec("engine", ["engine", "--router", off, "--cache-dir", str(run / "engine-cache"),
                                "--restore-policy", sc.engine.restore_policy], ready_line="fathom engine ready",
-                    env={"FATHOM_ENGINE_OPERATOR_TIMEOUT_S": str(sc.engine.operator_timeout_s)}),
+                    env={"FATHOM_ENGINE_OPERATOR_TIMEOUT_S": str(sc.engine.operator_timeout_s),
+                         "FATHOM_ENGINE_REACH_CHECK": str(sc.engine.reach_check).lower()}),
         ServiceSpec("operator", ["operator", "--router", on, "--scenario", str(_scenario_file(sc, run))],
                     ready_line="fathom operator ready"),
     ]
