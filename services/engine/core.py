@@ -310,6 +310,8 @@ class EngineCore:
             self.timeline.append((now, mode, text))
             self.reasons.append((now, mode, reason.value, text))
             out.events.append(f"{mode}: {text}")
+        elif not self.reasons:
+            self.reasons.append((now, mode, reason.value, text))  # the first: the state it starts in
         self.mode, self.reason, self.reason_code = mode, text, reason
 
     def _operator_fresh(self, now: float) -> bool:

@@ -175,7 +175,7 @@ class EngineService:
             subs = [subscribe(session, k, inbox)[0] for k in (*_UPLINK, keys.ARM_STATE, keys.ARM_FRAMES)]
             monitor = LinkMonitor(session, self.key, "uplink", timeout_s=s.heartbeat_timeout_s, not_before=self.wall())
             tel = self.tel = Telemetry.for_service("engine", s)  # no-op outside a recorded run
-            self._scene_view, tel_mode = te.ModelView(tel), None
+            self._scene_view, tel_mode, tel_said = te.ModelView(tel), None, None
             try:
                 period = 1.0 / s.rate_hz
                 next_t = self.clock()
@@ -196,6 +196,8 @@ class EngineService:
                     if out.status is not None:
                         self._put_signed(session, keys.ENGINE_STATUS, encode(out.status))
                         tel_mode = te.engine_status(tel, out.status, tel_mode)
+                        base = None if self.core._reach_checker is None else self.core._reach_checker.kin.base_pose
+                        tel_said = te.status_reason(tel, out.status, tel_said, base)  # the engine's words, the pose out of reach
                     if out.prediction is not None:
                         self._put_signed(session, keys.ENGINE_PREDICTION, encode(out.prediction))
                         te.engine_prediction(tel, out.prediction)

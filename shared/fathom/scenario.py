@@ -166,6 +166,8 @@ class EnginePlan(_Strict):
     restore_policy: Literal["resume_mixed", "finish_autonomous"] = "resume_mixed"
     operator_timeout_s: float = Field(default=1.5, gt=0.0)
     reach_check: bool = Field(default=True, description="the engine checks the task against the arm's reach (docs/failures.md)")
+    preloaded_model: bool = Field(default=True, description="fathom sim: the engine starts with the model; False: it fetches it "
+                                  "across the link first, as fathom up's engine does from the registry")
 
 
 class Success(_Strict):

@@ -56,6 +56,8 @@ def run(args) -> int:
         result = run_sim(scenario, seed=args.seed, progress=progress, codec=args.codec)
     if args.out:
         result.write(args.out)
+    elif args.case is not None:
+        result.write(run_dir / "result.json")  # beside the case's recording
     verdict = "SUCCESS" if result.success else "FAILED"
     t = "-" if result.time_to_complete_s is None else f"{result.time_to_complete_s:.2f} s"
     print(f"[sim] {scenario.name}: {verdict} ({result.reason}); time to complete {t}; "

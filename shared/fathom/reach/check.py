@@ -215,7 +215,7 @@ class ReachChecker:
             if outside > self._tol(name)[0]:  # the arm clamps such a target: no joints can help
                 r = IKResult(np.asarray(q, dtype=float), outside, 0.0, 0, 0.0, 0, 0.0)
                 out.append(KeyResult(name, pose, r, UNREACHABLE))
-                break
+                continue  # the next key poses' misses too (the grasp's is the task's)
             if name == "turn_end":  # the turn in steps from the grasp: the way the arm goes
                 grasp = out[-1].pose if out and out[-1].name == "grasp" else pose
                 r = None
@@ -233,7 +233,7 @@ class ReachChecker:
             if verdict == REACHABLE and outside > -c.workspace_margin_m:
                 verdict = NEAR_LIMIT  # at the edge of the arm's target shell
             out.append(KeyResult(name, pose, r, verdict))
-            if out[-1].verdict == UNREACHABLE:
+            if out[-1].verdict == UNREACHABLE and outside <= self._tol(name)[0]:
                 break  # the later poses depend on this one
         return out
 
@@ -257,7 +257,7 @@ class ReachChecker:
         side = " (grasped from the handle's other side)" if flip else ""
         dist = float(np.linalg.norm(valve_pose[:3] - self.kin.shoulder))
         if verdict == UNREACHABLE:
-            k = next(k for k in chain if k.verdict == UNREACHABLE)
+            k = max((k for k in chain if k.verdict == UNREACHABLE), key=lambda k: k.ik.pos_error_m + 0.3 * k.ik.rot_error_rad)
             miss_m, miss_rad = k.ik.pos_error_m, k.ik.rot_error_rad
             shell = self.config.workspace_radius[1] if self.config.workspace_center is not None else self.kin.reach_m
             outside = self.workspace_miss(k.pose[:3]) > self._tol(k.name)[0]

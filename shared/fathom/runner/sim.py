@@ -106,7 +106,11 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
     arm = ArmCore(valve_pose=robot_valve.tolist(), dt=arm_dt, frame_noise_pos_std=sc.scene.perception_noise_m,
                   frame_bias_pos=sc.scene.perception_bias_m, seed=seed)
     engine = EngineCore(EngineConfig(restore_policy=sc.engine.restore_policy, operator_timeout_s=sc.engine.operator_timeout_s,
-                                     reach_check=sc.engine.reach_check), model)
+                                     reach_check=sc.engine.reach_check), model if sc.engine.preloaded_model else None)
+    # without a preloaded model the engine fetches it across the link (the registry's answer:
+    # the model file's bytes from the onshore registry, on the uplink), asked again every 3 s until it is in
+    model_bytes = len(scenario.path(scenario.model).read_bytes()) if not sc.engine.preloaded_model else 0
+    fetch = {"next": 0.0}
     op_plan = sc.operator.model_copy(update={"seed": seed})
     codec = codec or sc.link.codec
     operator = OperatorCore(op_plan, model, sc.scene.operator_valve, robot_valve=robot_valve, codec=sc.link.codec_config(codec),
@@ -199,6 +203,7 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
         ("uplink", keys.OPERATOR_STATE): operator_state,
         ("uplink", keys.OPERATOR_FRAMES): engine.on_operator_frames,
         ("uplink", keys.OPERATOR_COMMAND): engine.on_command,
+        ("uplink", keys.REGISTRY_GET): lambda t, msg: engine.model is None and engine.set_model(model),
         ("uplink", keys.LINK_HEARTBEAT_UP): heartbeat_up,
         ("downlink", keys.ENGINE_STATUS): engine_status,
         ("downlink", keys.ENGINE_PREDICTION): operator.on_prediction,
@@ -265,6 +270,9 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
             hb_age = now - getattr(engine, "last_heartbeat", -1e9)
             engine.on_link_health(now, "up" if hb_age <= 1.5 else "outage")
             e_out = engine.step(now)
+            if engine.model is None and now >= fetch["next"]:
+                fetch["next"] = now + 3.0
+                send(now, "uplink", keys.REGISTRY_GET, b"\0" * model_bytes)
             reconstruction(now)
             if e_out.target is not None:
                 target = _core_target(e_out.target)

@@ -78,6 +78,45 @@ def frames(tel: NullTelemetry, side: str, names, poses, t: float | None = None) 
 
 
 # ---------------------------------------------------------------------- engine
+REACH_CODES = {"unknown": -1, "reachable": 0, "near_limit": 1, "unreachable": 2}
+
+
+def engine_reason(tel: NullTelemetry, reason: str, text: str, reach: str, world_pose=None, t: float | None = None) -> None:
+    """``engine/reason`` (the engine's own words, on a change: WARN where the task is out of
+    reach or the scene unusable), ``engine/reach_code`` (-1 unknown, 0 reachable, 1 near a
+    limit, 2 unreachable) and, where unreachable, ``robot/unreachable_pose``: the key pose the
+    arm cannot take (world frame), drawn as red axes with the engine's words beside it."""
+    if not tel.enabled:
+        return
+    import rerun as rr
+
+    level = "WARN" if reason in ("unreachable", "bad_scene") or reach == "near_limit" else "INFO"
+    tel.text("engine/reason", f"[{reason}] {text}", level=level, t=t)
+    tel.scalar("engine/reach_code", REACH_CODES.get(reach, -1), t=t)
+    if reach == "unreachable" and world_pose is not None:
+        tel.pose("robot/unreachable_pose", world_pose, t=t, axis_length=0.12, label="unreachable")
+        tel.log("robot/unreachable_pose/mark", rr.Points3D([[0.0, 0.0, 0.0]], radii=0.02, colors=[230, 30, 30],
+                                                             labels=[text[:80]]), t=t)
+    else:
+        tel.log("robot/unreachable_pose/mark", rr.Clear(recursive=False), t=t)
+
+
+def status_reason(tel: NullTelemetry, msg, last: tuple | None, base_pose=None) -> tuple:
+    """An ``EngineStatus``'s reason and reach, logged when they change (:func:`engine_reason`;
+    ``base_pose``: the arm's base in the world, to draw ``reach_pose``). Returns what was
+    said, for the next call."""
+    said = (msg.reason, msg.reason_text, msg.reach)
+    if not tel.enabled or said == last:
+        return said
+    world = None
+    if msg.reach_pose is not None and base_pose is not None:
+        from fathom.tphsmm import quaternion as quat
+
+        world = quat.pose_compose(np.asarray(base_pose, dtype=float), np.asarray(msg.reach_pose, dtype=float))
+    engine_reason(tel, msg.reason, msg.reason_text, msg.reach, world, t=tel.now())
+    return said
+
+
 def engine_status(tel: NullTelemetry, msg, last_mode: str | None) -> str:
     """``engine/mode`` (text on a change), ``engine/mode_code``, ``engine/phase``,
     ``engine/distance_to_goal``, ``engine/link_up``. Returns the mode, for the next call."""

@@ -26,6 +26,7 @@ class SimRecorder:
         self.tel = Telemetry("sim", self.run_dir / "rerun" / "sim.rrd", recording_id=f"{name}-{uuid.uuid4().hex[:8]}",
                              start_time=0.0, flush_s=3600.0)
         self._mode = None
+        self._said = None
         self._n_op = 0
         self.every = every
         self._i = 0
@@ -52,6 +53,13 @@ class SimRecorder:
         if engine.mode != self._mode:
             self._mode = engine.mode
             tel.text("engine/mode", f"{engine.mode} ({engine.reason})", level="WARN" if engine.mode == "autonomous" else "INFO", t=now)
+        report = engine.reach_report
+        said = (engine.reason_code, engine.reason, None if report is None else report.text)
+        if said != self._said:  # the engine's own words, and the pose out of reach
+            self._said = said
+            reach = "unknown" if report is None or report.verdict == "bad_scene" else report.verdict
+            entities.engine_reason(tel, engine.reason_code.value, engine.reason, reach,
+                                   None if report is None else report.pose, t=now)
 
     def close(self) -> Path | None:
         self.tel.close()

@@ -167,6 +167,11 @@ def build_report(run_dir: str | Path, spec: SweepSpec | None = None, wall_s: flo
         plt.close(fig)
         lines += ["## Time to complete and grasp error", "", "![distributions](distributions.png)", ""]
 
+    if n and "failure_class" in rows[0]:  # the failure classes and the reach boundary (fathom.failure_map)
+        from fathom.failure_map import class_section
+
+        lines += class_section(rows, names, binned, spec.replay_command, run_dir, param_column)
+
     # the failed cases
     lines += ["## Failed cases", ""]
     if not failed and not errors:
@@ -181,6 +186,8 @@ def build_report(run_dir: str | Path, spec: SweepSpec | None = None, wall_s: flo
             where = f" (recorded: `{rec.relative_to(run_dir)}`)" if rec.exists() else ""
             vals = " | ".join(_fmt(r.get(param_column(k))) for k in names)
             what = ("error: " if r["status"] != "ok" else "") + str(r["reason"]).replace("|", "/")
+            if r.get("failure_class"):
+                what = f"`{r['failure_class']}`: " + str(r.get("failure_text") or r["reason"]).replace("|", "/")
             lines.append(f"| {r['case']} | {vals} | {what} | `{spec.replay_command(r['case'])}`{where} |")
         if len(failed) + len(errors) > MAX_LISTED:
             lines.append(f"\n({len(failed) + len(errors) - MAX_LISTED} more: `fathom sweep query {run_dir} \"SELECT * FROM cases WHERE NOT coalesce(success, false)\"`)")
@@ -190,7 +197,12 @@ def build_report(run_dir: str | Path, spec: SweepSpec | None = None, wall_s: flo
     lines += ["Query the rows: `fathom sweep query " + str(run_dir) + " \"SELECT ... FROM cases\"`.", ""]
     out = run_dir / "report.md"
     out.write_text("\n".join(lines))
-    (run_dir / "summary.json").write_text(json.dumps({"cases": n, "success": int(ok.sum()), "failed": len(failed), "errors": len(errors)}))
+    extra = {}
+    if n and "failure_class" in rows[0]:
+        from fathom.failure_map import summary
+
+        extra = summary(rows)
+    (run_dir / "summary.json").write_text(json.dumps({"cases": n, "success": int(ok.sum()), "failed": len(failed), "errors": len(errors), **extra}))
     return out
 
 

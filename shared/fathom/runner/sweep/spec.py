@@ -14,6 +14,10 @@ Parameters (each ``{grid: [...]}``, ``{choice: [...]}``, ``{uniform: [lo, hi]}``
   this distance in a direction, and turned by this angle about an axis, both drawn from the
   case's seed (the eval's discrepancy cases do the same); when either is varied the other
   defaults to 0, and the base scenario's own ``robot_valve`` is not used
+- ``valve_x_m``, ``valve_y_m``, ``valve_z_m``, ``valve_yaw_deg``, ``valve_pitch_deg``: the robot's
+  valve placed in the ROV frame (x forward, z up): at these coordinates (the others the
+  operator's valve's), facing the arm as the operator's does, then turned about the vertical
+  (yaw) and about the sideways axis (pitch); a map of the arm's reach (``sweeps/valve-reach.yaml``)
 - ``cut_at_fraction``: the link cut for good at this fraction of the operator's task
 - ``operator_seed``: the seed of the run (operator, perception noise, link); without it each
   case runs with its own case seed
@@ -90,6 +94,11 @@ KNOWN = {
     "link_profile": "link.profile (netem/<name>.yaml)",
     "valve_offset_m": "scene.robot_valve: the operator's valve moved this far (random direction)",
     "valve_rotation_deg": "scene.robot_valve: the operator's valve turned this much (random axis)",
+    "valve_x_m": "scene.robot_valve: its x in the ROV frame (m)",
+    "valve_y_m": "scene.robot_valve: its y (m)",
+    "valve_z_m": "scene.robot_valve: its z (m)",
+    "valve_yaw_deg": "scene.robot_valve: turned about the vertical (degrees)",
+    "valve_pitch_deg": "scene.robot_valve: turned about the sideways axis (degrees)",
     "cut_at_fraction": "link.cut_at_fraction",
     "operator_seed": "the run's seed",
     "operator_speed": "operator.speed",
@@ -236,7 +245,7 @@ def _apply(base: Scenario, params: dict, rng: np.random.Generator, spec_path: st
             doc["engine"]["restore_policy"] = v
         elif name == "codec":
             doc["link"]["codec"] = v
-        elif name in ("operator_seed", "valve_offset_m", "valve_rotation_deg"):
+        elif name in ("operator_seed", "valve_offset_m", "valve_rotation_deg") or name in _PLACEMENT:
             pass
         else:
             _set(doc, name, v, where)
@@ -247,8 +256,20 @@ def _apply(base: Scenario, params: dict, rng: np.random.Generator, spec_path: st
         axis = rng.normal(size=3)
         q = quat.mul(quat.from_axis_angle(axis, np.radians(float(params.get("valve_rotation_deg", 0.0)))), v[3:])
         doc["scene"]["robot_valve"] = np.concatenate([v[:3] + d, q]).tolist()
+    if any(k in params for k in _PLACEMENT):
+        v = np.asarray(base.scene.operator_valve, dtype=float)
+        p = v[:3].copy()
+        for axis, k in enumerate(("valve_x_m", "valve_y_m", "valve_z_m")):
+            if k in params:
+                p[axis] = float(params[k])
+        q = quat.mul(quat.from_axis_angle([0.0, 1.0, 0.0], np.radians(float(params.get("valve_pitch_deg", 0.0)))), v[3:])
+        q = quat.mul(quat.from_axis_angle([0.0, 0.0, 1.0], np.radians(float(params.get("valve_yaw_deg", 0.0)))), q)
+        doc["scene"]["robot_valve"] = np.concatenate([p, q]).tolist()
     sc = _validated(doc, where)
     return sc, list(sc.scene.robot_valve)
+
+
+_PLACEMENT = ("valve_x_m", "valve_y_m", "valve_z_m", "valve_yaw_deg", "valve_pitch_deg")
 
 
 def load_spec(path: str | Path) -> SweepSpec:
