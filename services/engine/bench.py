@@ -107,18 +107,25 @@ def _bench_reach(model, repeats: int) -> dict:
     checker = ReachChecker(config=_reach_config(EngineConfig()))
     rng = np.random.default_rng(0)
     times: dict[str, list[float]] = {}
+    best: list[float] = []
     for i in range(repeats):
         d = rng.normal(size=3)
         d *= (0.4 * i / max(1, repeats - 1)) / np.linalg.norm(d)
         v = DEFAULT_VALVE_POSE.copy()
         v[:3] += d
         v[3:] = quat.mul(quat.from_axis_angle(rng.normal(size=3), np.radians(rng.uniform(0, 90))), v[3:])
-        t0 = time.perf_counter()
-        mu = model.gaussians_in([Frame.from_pose(BASE_POSE), Frame.from_pose(v)])[0]
-        report = checker.check(mu, v, HOME_Q)
-        times.setdefault(report.verdict, []).append(time.perf_counter() - t0)
+        runs = []
+        for _ in range(3):  # the best of three: what the check costs, less what the machine's load adds
+            t0 = time.perf_counter()
+            mu = model.gaussians_in([Frame.from_pose(BASE_POSE), Frame.from_pose(v)])[0]
+            report = checker.check(mu, v, HOME_Q)
+            runs.append(time.perf_counter() - t0)
+        times.setdefault(report.verdict, []).append(runs[0])
+        best.append(min(runs))
     every = [t for ts in times.values() for t in ts]
     out = {"reach_check_ms": round(float(np.median(every)) * 1e3, 3),
+           "reach_check_ms_best_of_3": round(float(np.median(best)) * 1e3, 3),
+           "reach_check_ms_best_of_3_max": round(float(np.max(best)) * 1e3, 3),
            "reach_check_ms_p90": round(float(np.percentile(every, 90)) * 1e3, 3),
            "reach_check_ms_max": round(float(np.max(every)) * 1e3, 3),
            "reach_checks": len(every)}
