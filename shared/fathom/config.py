@@ -23,7 +23,7 @@ S = TypeVar("S", bound="ServiceSettings")
 
 
 # The sections a config file may hold: ``common`` plus one per service's settings class.
-SECTIONS = ("common", "registry", "link", "arm", "engine", "operator")
+SECTIONS = ("common", "registry", "link", "arm", "engine", "operator", "ros2")
 
 
 def _reject_unknown(path: Path, section: str, part: dict, fields: list[str]) -> None:

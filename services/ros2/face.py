@@ -1,0 +1,105 @@
+"""``fathom ros2 face``: fathom's offshore state as ROS 2 topics, the way rmw_zenoh puts them.
+
+A separate process on the offshore island (the arm's 1 kHz loop does nothing for it): it
+subscribes to the arm's state and perceived frames and to the engine's status (all signed,
+verified here like anywhere else), turns them into ROS 2 messages (:class:`fathom.ros2.face.FaceCore`)
+and puts them as CDR on rmw_zenoh's keys with rmw_zenoh's attachment, announcing the node and
+each publisher with liveliness tokens, so ``ros2 topic list`` / ``echo`` on a ROS 2 system using
+rmw_zenoh (its router bridged to this island) sees them.
+
+It publishes only: it declares no subscription on a ROS 2 topic, so nothing ROS 2 sends can
+reach the arm through it. The island's router lets it put only its own topics.
+"""
+
+from __future__ import annotations
+
+import logging
+import threading
+import time
+
+from fathom.bus import open_session, subscribe
+from fathom.bus.subscribe import Inbox
+from fathom.ros2 import face as fc
+from fathom.ros2.convert import FrameIds
+from fathom.wire import keys
+from fathom.wire.auth import Verifier, require_key
+from fathom.wire.codec import WireError, decode
+from fathom.wire.messages import ArmState, EngineStatus, PerceivedFrames
+
+from .node import RosNode
+from .settings import Ros2Settings
+
+log = logging.getLogger("fathom.ros2.face")
+
+_INPUTS = {keys.ARM_STATE: ArmState, keys.ARM_FRAMES: PerceivedFrames, keys.ENGINE_STATUS: EngineStatus}
+
+
+class Face:
+    def __init__(self, settings: Ros2Settings, session=None, stop: threading.Event | None = None):
+        self.settings = settings
+        self.key = require_key(settings)
+        self.verifier = Verifier(self.key, not_before=time.time())
+        self._own_session = session is None
+        self.session = session if session is not None else open_session(
+            connect=[settings.router], retry_s=settings.connect_wait_s, stop=stop, announce=log.info)
+        self.core = fc.FaceCore(settings.joint_names, FrameIds(settings.frame_world, settings.frame_base,
+                                                              settings.frame_tool, settings.frame_valve), settings.rate_hz)
+        self.node = RosNode(self.session, settings.node_name, settings.namespace, settings.domain_id)
+        self.pubs = {topic: self.node.publisher(topic, type_name, qos) for topic, type_name, qos in fc.TOPICS}
+        self.inbox = Inbox(maxsize=4096)
+        self._subs = [subscribe(self.session, k, self.inbox)[0] for k in _INPUTS]
+        self.dropped = 0  # inputs refused (unsigned, stale, malformed, wrong joint count)
+        self._next_static = 0.0
+
+    def step(self, timeout: float = 0.1) -> int:
+        """Wait for inputs (at most ``timeout``), publish what they become; the number put."""
+        item = self.inbox.get(timeout)
+        items = [] if item is None else [item, *self.inbox.drain()]
+        n = 0
+        for it in items:
+            cls = _INPUTS.get(it.key)
+            if cls is None or not self.verifier.verify(it.key, it.payload, it.attachment, time.time()):
+                self.dropped += 1
+                continue
+            try:
+                m = decode(it.payload, cls)
+                out = (self.core.on_arm_state(m) if cls is ArmState else
+                       self.core.on_frames(m) if cls is PerceivedFrames else self.core.on_status(m))
+            except (WireError, ValueError) as exc:
+                self.dropped += 1
+                log.warning("refused a message on %s: %s", it.key, exc)
+                continue
+            n += self._put(out)
+        now = time.monotonic()
+        if now >= self._next_static:
+            self._next_static = now + self.settings.static_period_s
+            n += self._put(self.core.static(time.time()))
+        return n
+
+    def _put(self, out) -> int:
+        for topic, message in out:
+            self.pubs[topic].publish(message)
+        return len(out)
+
+    def stats(self) -> dict:
+        return {"sent": {p.topic: p.sent for p in self.node.publishers}, "dropped": self.dropped,
+                "verifier": dict(self.verifier.counts), "overflow": self.inbox.overflow, "oversize": self.inbox.oversize}
+
+    def close(self) -> None:
+        for s in self._subs:
+            s.undeclare()
+        self.node.close()
+        if self._own_session:
+            self.session.close()
+
+
+def serve(settings: Ros2Settings, stop: threading.Event, ready=print) -> dict:
+    face = Face(settings, stop=stop)
+    try:
+        ready(f"fathom ros2 face ready: node {face.node.namespace.rstrip('/')}/{settings.node_name}, domain {settings.domain_id}, "
+              f"{len(face.pubs)} topics", flush=True)
+        while not stop.is_set():
+            face.step()
+        return face.stats()
+    finally:
+        face.close()

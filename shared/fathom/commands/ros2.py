@@ -1,0 +1,49 @@
+"""``fathom ros2 face``: the ROS 2 face on the offshore island (rmw_zenoh's conventions)."""
+
+from __future__ import annotations
+
+NAME = "ros2"
+HELP = "ROS 2 over Zenoh on the offshore island: 'face' publishes joint states, tf, tool pose and mode"
+
+
+def add_arguments(parser) -> None:
+    from fathom.commands._service import add_service_arguments
+
+    parser.add_argument("part", choices=["face"], help="face: fathom's state as ROS 2 topics")
+    add_service_arguments(parser, "ros2", "offshore Zenoh router endpoint (default tcp/127.0.0.1:7448)")
+    parser.add_argument("--domain-id", dest="domain_id", type=int, help="ROS_DOMAIN_ID (default 0)")
+    parser.add_argument("--namespace", help="ROS 2 namespace (default: the root)")
+    parser.add_argument("--rate", dest="rate_hz", type=float, help="joint states / tf rate, Hz (0: every arm state)")
+
+
+def run(args) -> int:
+    import json
+    import logging
+    import sys
+
+    from fathom.bus.session import StopRequested
+    from fathom.commands._service import StopOnSignal, common_overrides
+    from fathom.config import load_settings
+    from fathom.services.ros2.settings import Ros2Settings
+    from fathom.wire.auth import AuthConfigError
+
+    try:
+        settings = load_settings(Ros2Settings, args.config, domain_id=args.domain_id, namespace=args.namespace,
+                                 rate_hz=args.rate_hz, **common_overrides(args))
+    except ValueError as exc:
+        print(f"fathom ros2: error: {exc}", file=sys.stderr)
+        return 2
+    logging.basicConfig(level=settings.log_level, format="%(asctime)s %(name)s %(levelname)s %(message)s")
+    stopper = StopOnSignal()
+    try:
+        from fathom.services.ros2.face import serve
+
+        stats = serve(settings, stopper.event)
+    except StopRequested as exc:
+        print(f"fathom ros2: {exc}", file=sys.stderr)
+        return stopper.exit_code
+    except (ConnectionError, AuthConfigError) as exc:
+        print(f"fathom ros2: error: {exc}", file=sys.stderr)
+        return 1
+    print("fathom ros2 face: stopped " + json.dumps(stats), flush=True)
+    return 0
