@@ -167,6 +167,25 @@ class EnginePlan(_Strict):
     operator_timeout_s: float = Field(default=1.5, gt=0.0)
 
 
+class ArmPlan(_Strict):
+    backend: Literal["mujoco", "ros2"] = Field(default="mujoco", description="the arm the engine drives: fathom's MuJoCo arm, or an arm behind ros2_control on the offshore island (docs/ros2.md)")
+
+
+class Ros2Plan(_Strict):
+    """ROS 2 on the offshore island (rmw_zenoh's conventions; docs/ros2.md)."""
+
+    face: bool = Field(default=False, description="publish joint states, tf, the tool pose and the engine's mode as ROS 2 topics")
+    domain_id: int = Field(default=0, ge=0, le=232, description="ROS_DOMAIN_ID")
+    namespace: str = Field(default="", description="ROS 2 namespace ('' : the root)")
+    rate_hz: float = Field(default=0.0, ge=0.0, le=1000.0, description="the face's joint states / tf rate (0: at the arm's state rate)")
+    command: Literal["trajectory", "forward"] = Field(default="trajectory", description="ros2 backend: JointTrajectory (JointTrajectoryController) or Float64MultiArray (forward command controller)")
+
+    def env(self) -> dict[str, str]:
+        """The ROS 2 services' settings for this scenario (their FATHOM_ROS2_* environment)."""
+        return {"FATHOM_ROS2_DOMAIN_ID": str(self.domain_id), "FATHOM_ROS2_NAMESPACE": self.namespace,
+                "FATHOM_ROS2_RATE_HZ": repr(self.rate_hz), "FATHOM_ROS2_COMMAND": self.command}
+
+
 class Success(_Strict):
     pos_tol_m: float = Field(default=0.01, gt=0.0)
     rot_tol_deg: float = Field(default=5.0, gt=0.0)
@@ -181,9 +200,20 @@ class Scenario(_Strict):
     scene: ScenePlan = Field(default_factory=ScenePlan)
     operator: OperatorPlan = Field(default_factory=OperatorPlan)
     engine: EnginePlan = Field(default_factory=EnginePlan)
+    arm: ArmPlan = Field(default_factory=ArmPlan)
+    ros2: Ros2Plan = Field(default_factory=Ros2Plan)
     time_limit_s: float = Field(default=60.0, gt=0.0)
     success: Success = Field(default_factory=Success)
     model: str = Field(default="models/valve.tphsmm", description="example model seeded into an empty registry")
+
+    def with_ros2(self, face: bool = False, backend: str | None = None) -> "Scenario":
+        """This scenario with the ROS 2 face turned on and/or another arm backend (CLI flags)."""
+        out = self
+        if face:
+            out = out.model_copy(update={"ros2": out.ros2.model_copy(update={"face": True})})
+        if backend:
+            out = out.model_copy(update={"arm": ArmPlan(backend=backend)})
+        return out
 
     def arm_downlink_env(self, direct: bool, person: bool = False) -> dict[str, str]:
         """The arm service's downlink settings for this scenario (its FATHOM_ARM_* environment,

@@ -28,14 +28,24 @@ ENV_USER = "FATHOM_ZENOH_USER"  # this process's user in it
 
 ISLAND_USERS = {
     "onshore": ("operator", "registry", "link", "watch"),
-    "offshore": ("arm", "engine", "link", "watch"),
+    "offshore": ("arm", "engine", "link", "watch", "ros2", "robot"),
 }
 USERS = tuple(sorted({u for users in ISLAND_USERS.values() for u in users}))
 
 _LINK_OWN = (keys.LINK_HEARTBEAT + "/**", keys.LINK_STATS)
-# (keys, owner): only the owner may put them on that island
+# ROS 2 on the offshore island (rmw_zenoh's keys start with the domain id): only the ROS 2 face
+# ("ros2") may put what it publishes; /joint_states the face or the arm behind ros2_control
+# ("robot": the MuJoCo arm as a ROS 2 node stands in for it); only the arm backend ("arm") the
+# controller's commands. These keys never cross the link (it forwards fathom's own keys only).
+ROS2_FACE_PUTS = ("*/**/tf/**", "*/**/tf_static/**", "*/**/fathom/**")
+ROS2_STATE_PUTS = ("*/**/joint_states/**",)
+ROS2_COMMAND_PUTS = ("*/**/joint_trajectory/**", "*/**/commands/**")
+# (keys, owner or owners): only they may put them on that island
 PUT_OWNERS = {
     "offshore": [
+        (ROS2_FACE_PUTS, "ros2"),
+        (ROS2_STATE_PUTS, ("ros2", "robot")),
+        (ROS2_COMMAND_PUTS, "arm"),
         ((keys.ARM_TARGET,), "engine"),
         ((keys.ARM_STATE, keys.ARM_FRAMES, keys.ARM_STATE_DOWN, keys.ARM_CAMERA, keys.ARM_LOOP), "arm"),
         ((keys.ENGINE_STATUS, keys.ENGINE_PREDICTION), "engine"),
@@ -112,10 +122,11 @@ def acl_config(island: str) -> dict:
              ("token", ["liveliness_token"], TOKEN_OWNERS[island])]
     for kind, messages, table in owned:
         for n, (key_exprs, owner) in enumerate(table):
-            rid, sid = f"{kind}-{n}-{owner}-only", f"not-{owner}"
+            owners = (owner,) if isinstance(owner, str) else tuple(owner)
+            rid, sid = f"{kind}-{n}-{'-'.join(owners)}-only", f"not-{'-'.join(owners)}"
             rules.append({"id": rid, "messages": messages, "flows": ["ingress"], "permission": "deny",
                           "key_exprs": list(key_exprs)})
             if not any(s["id"] == sid for s in subjects):
-                subjects.append({"id": sid, "usernames": [u for u in users if u != owner] or ["-"]})
+                subjects.append({"id": sid, "usernames": [u for u in users if u not in owners] or ["-"]})
             policies.append({"id": f"policy-{rid}", "rules": [rid], "subjects": [sid]})
     return {"enabled": True, "default_permission": "allow", "rules": rules, "subjects": subjects, "policies": policies}

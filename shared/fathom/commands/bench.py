@@ -8,7 +8,7 @@ import sys
 from pathlib import Path
 
 NAME = "bench"
-HELP = "run a benchmark and print its figures: core, generalize, link, arm, engine, registry, telemetry, sim, console, security, chaos, memory, sweep"
+HELP = "run a benchmark and print its figures: core, generalize, link, arm, engine, registry, telemetry, sim, console, security, chaos, memory, sweep, ros2"
 
 # area -> (module, function)
 AREAS = {
@@ -25,6 +25,7 @@ AREAS = {
     "chaos": ("fathom.runner.chaos", "bench_chaos"),  # kill -9 each service mid-task (real processes)
     "memory": ("fathom.runner.memory", "bench_memory"),  # every service's RSS over a 10-minute run
     "sweep": ("fathom.runner.sweep.bench", "bench_sweep"),
+    "ros2": ("fathom.services.ros2.bench", "bench_ros2"),  # the ROS 2 face: CPU, added latency, arm loop on/off
 }
 
 

@@ -18,6 +18,9 @@ def add_arguments(parser) -> None:
     parser.add_argument("--operator", choices=("script", "console"), default="script",
                         help="who operates: the scripted stand-in (default) or a person at `fathom console` (no time limit)")
     parser.add_argument("--console-port", dest="console_port", type=int, default=None, help="the console page's port (default: a free one)")
+    parser.add_argument("--ros2-face", dest="ros2_face", action="store_true", help="also publish the offshore state as ROS 2 topics (the scenario's ros2.face)")
+    parser.add_argument("--arm-backend", dest="arm_backend", choices=("mujoco", "ros2"), default=None,
+                        help="the arm the engine drives (the scenario's arm.backend): ros2 drives the MuJoCo arm as a ROS 2 node through the ROS 2 backend")
 
 
 def run(args) -> int:
@@ -26,6 +29,7 @@ def run(args) -> int:
     from fathom.scenario import load_scenario
 
     scenario = load_scenario(args.scenario)
+    scenario = scenario.with_ros2(face=getattr(args, "ros2_face", False), backend=getattr(args, "arm_backend", None))
     result, run_dir = run_up(scenario, runs_dir=args.runs, registry_dir=args.registry_store, operator=args.operator,
                              console_port=args.console_port)
     verdict = "SUCCESS" if result.success else "FAILED"

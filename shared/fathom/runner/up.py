@@ -581,6 +581,9 @@ def run_up(scenario: Scenario, *, runs_dir: Path = Path("runs"), registry_dir: P
         ServiceSpec("operator", ["operator", "--router", on, "--scenario", str(_scenario_file(sc, run))],
                     ready_line="fathom operator ready"),
     ]
+    if sc.ros2.face:  # ROS 2 topics on the offshore island (docs/ros2.md); the user "ros2" at its router
+        specs.insert(len(specs) - 1, ServiceSpec("ros2-face", ["ros2", "face", "--router", off], ready_line="fathom ros2 face ready",
+                                 env=sc.ros2.env()))
     if operator == "console":  # a person in the browser instead of the scripted operator, no time limit
         port = console_port or free_port()
         specs[-1] = ServiceSpec("console", ["console", "--router", on, "--scenario", str(_scenario_file(sc, run)), "--port", str(port),
@@ -591,7 +594,8 @@ def run_up(scenario: Scenario, *, runs_dir: Path = Path("runs"), registry_dir: P
     reason = "interrupted"
     for spec in specs:  # each service logs in to its router as itself
         # (the console publishes what the operator would: it logs in as the operator)
-        spec.env[ENV_USER] = "router" if spec.name.startswith("router") else "operator" if spec.name == "console" else spec.name
+        spec.env[ENV_USER] = ("router" if spec.name.startswith("router") else "operator" if spec.name == "console"
+                              else "ros2" if spec.name == "ros2-face" else spec.name)
     # the supervisor's part of the recording opens at the first restart (none in a calm run)
     sup = Supervisor(sc, on, off, key, progress, time_limit=operator != "console", auth={"credentials": credentials, "user": "watch"},
                      open_recording=lambda: Telemetry.open("supervisor", run, env["FATHOM_RECORDING_ID"],

@@ -1,0 +1,176 @@
+"""``fathom bench ros2``: what the ROS 2 face costs, and how late its topics are.
+
+Three figures, one run, real processes on a real Zenoh router (loopback):
+
+- ``cpu_percent_100hz`` / ``cpu_percent_1khz``: the face process's CPU (user + system, percent
+  of one core) while it turns signed arm states arriving at 100 Hz and 1 kHz into
+  /joint_states, /tf and the tool pose;
+- ``added_latency_ms_median`` (and p99): per arm state, when its /joint_states arrives at a
+  subscriber minus when the arm state itself arrives at a subscriber in the same process
+  (same clock, same router): what the face adds on the wire. Goal: median <= 1 ms;
+- ``late_steps_face_off`` / ``late_steps_face_on``: the arm's own 1 kHz loop (``fathom arm``,
+  real time, publishing its state at 1 kHz) in alternating phases without and with the face
+  reading every one of those states. The same machine, the same run; the phases alternate so
+  a change of load during the run falls on both.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+
+def _wait_port(port: int, timeout: float = 30.0) -> None:
+    from fathom.launch import _port_open
+
+    deadline = time.monotonic() + timeout
+    while not _port_open(port):
+        if time.monotonic() > deadline:
+            raise RuntimeError("the bench's Zenoh router did not open its port within 30 s")
+        time.sleep(0.05)
+
+
+def _start_face(router: str, env: dict, log: Path) -> subprocess.Popen:
+    face = subprocess.Popen([sys.executable, "-m", "fathom", "ros2", "face", "--router", router], env=env,
+                            stdout=subprocess.PIPE, stderr=open(log, "a"), text=True)
+    line = face.stdout.readline()
+    if "ready" not in line:
+        face.kill()
+        raise RuntimeError(f"the ROS 2 face did not start: {line!r} (log {log})")
+    return face
+
+
+def _stop(p: subprocess.Popen) -> None:
+    if p.poll() is None:
+        p.terminate()
+        try:
+            p.wait(10.0)
+        except subprocess.TimeoutExpired:
+            p.kill()
+
+
+def _feed_phase(session, face_pid: int, rate_hz: float, seconds: float, signer, js_inbox, state_inbox) -> dict:
+    """Signed arm states at ``rate_hz`` for ``seconds``; the face's CPU and added latency."""
+    import psutil
+
+    from fathom.ros2 import convert
+    from fathom.wire import codec, keys
+    from fathom.wire.messages import ArmState
+
+    proc = psutil.Process(face_pid)
+    pub = session.declare_publisher(keys.ARM_STATE)
+    q = np.linspace(0.1, 0.6, 6)
+    js_inbox.drain(), state_inbox.drain()
+    c0, w0 = sum(proc.cpu_times()[:2]), time.monotonic()
+    n = int(rate_hz * seconds)
+    t_next = time.monotonic()
+    for i in range(n):
+        now = time.time()
+        m = ArmState(seq=i, stamp=now, q=q, dq=q, tool_pose=[0.9, 0.1, -0.1, 1.0, 0.0, 0.0, 0.0], tool_twist=[0.0] * 6,
+                     tau=q, grasped=False, valve_angle=0.0)
+        p = codec.encode(m)
+        pub.put(p, attachment=signer.sign(keys.ARM_STATE, p, now))
+        t_next += 1.0 / rate_hz
+        time.sleep(max(0.0, t_next - time.monotonic()))
+    time.sleep(0.3)
+    c1, w1 = sum(proc.cpu_times()[:2]), time.monotonic()
+    pub.undeclare()
+    # arrival of each arm state (by its stamp) and of the joint state made from it (header stamp)
+    from fathom.ros2 import types
+
+    arrived = {round(codec.decode(r.payload, ArmState).stamp, 6): r.t_recv for r in state_inbox.drain()}
+    lat = []
+    for r in js_inbox.drain():
+        js = types.deserialize(r.payload, convert.JOINT_STATE)
+        t = round(convert.seconds(js.header.stamp), 6)
+        if t in arrived:
+            lat.append((r.t_recv - arrived[t]) * 1e3)
+    return {"cpu_percent": 100.0 * (c1 - c0) / (w1 - w0), "sent": n, "received": len(lat),
+            "latency_ms": lat}
+
+
+def _arm_phase(router: str, env: dict, run: Path, seconds: float, face: bool, n: int) -> dict:
+    stats = run / f"arm_{n}.json"
+    face_p = _start_face(router, env, run / "face.log") if face else None
+    try:
+        arm = subprocess.run([sys.executable, "-m", "fathom", "arm", "--router", router, "--duration", str(seconds),
+                              "--state-rate", "1000", "--stats-file", str(stats)], env=env, capture_output=True, text=True,
+                             timeout=seconds + 120)
+    finally:
+        if face_p is not None:
+            _stop(face_p)
+    if arm.returncode != 0 or not stats.exists():
+        raise RuntimeError(f"fathom arm failed (exit {arm.returncode}): {arm.stderr[-600:]}")
+    return json.loads(stats.read_text())
+
+
+def bench_ros2(seconds: float = 6.0, arm_seconds: float = 8.0, arm_rounds: int = 2, progress=lambda m: None) -> dict:
+    from fathom.bus import free_port, open_session, subscribe
+    from fathom.bus.subscribe import Inbox
+    from fathom.ros2 import face as fc
+    from fathom.ros2 import names, types
+    from fathom.wire import keys
+    from fathom.wire.auth import Signer, write_key_file
+
+    out: dict = {"load_average_1m_at_start": round(os.getloadavg()[0], 2)}
+    with tempfile.TemporaryDirectory(prefix="fathom-bench-ros2-") as tmp:
+        run = Path(tmp)
+        key_file = write_key_file(run / "link.key")
+        key = key_file.read_text().strip().encode()
+        port = free_port()
+        router = f"tcp/127.0.0.1:{port}"
+        env = {**os.environ, "FATHOM_AUTH_KEY_FILE": str(key_file), "FATHOM_RUN_DIR": str(run), "FATHOM_TELEMETRY": "false",
+               "MUJOCO_GL": os.environ.get("MUJOCO_GL", "egl")}
+        router_p = subprocess.Popen([sys.executable, "-m", "fathom", "router", "--listen", router], env=env,
+                                    stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        try:
+            _wait_port(port)
+            js_key = names.topic_key(0, "/" + fc.JOINT_STATES, "sensor_msgs/msg/JointState",
+                                     types.type_info("sensor_msgs/msg/JointState").hash)
+            face = _start_face(router, env, run / "face.log")
+            try:
+                with open_session(connect=[router]) as session:
+                    _, js_inbox = subscribe(session, js_key, Inbox(max_bytes=4096))
+                    _, state_inbox = subscribe(session, keys.ARM_STATE)
+                    time.sleep(0.5)
+                    signer = Signer(key)
+                    for hz in (100, 1000):
+                        progress(f"face at {hz} Hz arm states for {seconds} s")
+                        r = _feed_phase(session, face.pid, hz, seconds, signer, js_inbox, state_inbox)
+                        tag = "100hz" if hz == 100 else "1khz"
+                        lat = np.asarray(r["latency_ms"]) if r["latency_ms"] else np.asarray([float("nan")])
+                        out[f"cpu_percent_{tag}"] = round(r["cpu_percent"], 1)
+                        out[f"joint_states_received_{tag}"] = f"{r['received']}/{r['sent']}"
+                        out[f"added_latency_ms_median_{tag}"] = round(float(np.median(lat)), 3)
+                        out[f"added_latency_ms_p99_{tag}"] = round(float(np.percentile(lat, 99)), 3)
+            finally:
+                _stop(face)
+            late = {False: [], True: []}
+            steps = {False: 0, True: 0}
+            max_late = {False: 0.0, True: 0.0}
+            for i in range(arm_rounds):
+                for on in (False, True) if i % 2 == 0 else (True, False):
+                    progress(f"arm loop {arm_seconds} s, face {'on' if on else 'off'} (round {i + 1}/{arm_rounds})")
+                    st = _arm_phase(router, env, run, arm_seconds, on, len(late[on]) * 2 + on)
+                    late[on].append(st["late_steps"])
+                    steps[on] += st["steps"]
+                    max_late[on] = max(max_late[on], st["max_late_ms"])
+        finally:
+            _stop(router_p)
+    for on, name in ((False, "off"), (True, "on")):
+        out[f"late_steps_face_{name}"] = sum(late[on])
+        out[f"late_steps_face_{name}_per_phase"] = late[on]
+        out[f"loop_steps_face_{name}"] = steps[on]
+        out[f"max_late_ms_face_{name}"] = round(max_late[on], 3)
+    out["added_latency_ms_median"] = max(out["added_latency_ms_median_100hz"], out["added_latency_ms_median_1khz"])
+    out["latency_ok"] = bool(out["added_latency_ms_median"] <= 1.0)
+    out["load_average_1m_at_end"] = round(os.getloadavg()[0], 2)
+    return out

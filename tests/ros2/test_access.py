@@ -1,0 +1,50 @@
+"""The offshore router's access control on ROS 2 keys: only the arm backend puts the controller's
+commands, only the face (or the arm behind ros2_control) /joint_states. Real router, real logins."""
+
+import time
+
+import pytest
+
+from fathom.bus import free_endpoint, open_session, subscribe
+from fathom.bus.access import write_credentials
+from fathom.ros2 import names, types
+from fathom.services.ros2.settings import DEFAULT_COMMAND_TOPIC
+
+pytestmark = pytest.mark.zenoh
+
+
+def _key(topic, type_name, domain=0):
+    return names.topic_key(domain, names.fully_qualified(topic), type_name, types.type_info(type_name).hash)
+
+
+TRAJ = _key(DEFAULT_COMMAND_TOPIC["trajectory"], "trajectory_msgs/msg/JointTrajectory")
+FWD = _key(DEFAULT_COMMAND_TOPIC["forward"], "std_msgs/msg/Float64MultiArray", domain=3)
+JS = _key("/rov1/joint_states", "sensor_msgs/msg/JointState")
+TF = _key("/tf", "tf2_msgs/msg/TFMessage")
+
+
+def _delivered(endpoint, creds, user, key) -> bool:
+    with open_session(endpoint, credentials=creds, user="watch") as w, open_session(endpoint, credentials=creds, user=user) as s:
+        _, inbox = subscribe(w, key, max_bytes=4096)
+        time.sleep(0.2)
+        for _ in range(3):
+            s.put(key, b"\x00\x01\x00\x00")
+            time.sleep(0.05)
+        deadline = time.monotonic() + 1.0
+        while time.monotonic() < deadline:
+            if inbox.get(0.1) is not None:
+                return True
+        return False
+
+
+def test_only_the_backend_puts_commands_and_only_the_face_or_robot_joint_states(tmp_path):
+    creds = write_credentials(tmp_path / "users.txt")
+    ep = free_endpoint()
+    with open_session(listen=[ep], mode="router", credentials=creds, island="offshore"):
+        for key in (TRAJ, FWD):
+            assert _delivered(ep, creds, "arm", key)
+            for intruder in ("engine", "ros2", "robot", "link", "watch"):
+                assert not _delivered(ep, creds, intruder, key), (intruder, key)
+        assert _delivered(ep, creds, "ros2", JS) and _delivered(ep, creds, "robot", JS)
+        assert not _delivered(ep, creds, "engine", JS) and not _delivered(ep, creds, "arm", JS)
+        assert _delivered(ep, creds, "ros2", TF) and not _delivered(ep, creds, "engine", TF)
