@@ -1,19 +1,22 @@
-"""``fathom ros2 face``: the ROS 2 face on the offshore island (rmw_zenoh's conventions)."""
+"""``fathom ros2 face``: the ROS 2 face on the offshore island (rmw_zenoh's conventions);
+``fathom ros2 record``: a run's ROS 2 messages into an MCAP file while it runs."""
 
 from __future__ import annotations
 
 NAME = "ros2"
-HELP = "ROS 2 over Zenoh on the offshore island: 'face' publishes joint states, tf, tool pose and mode"
+HELP = "ROS 2 over Zenoh on the offshore island: 'face' publishes joint states, tf, tool pose and mode; 'record' writes run.mcap"
 
 
 def add_arguments(parser) -> None:
     from fathom.commands._service import add_service_arguments
 
-    parser.add_argument("part", choices=["face"], help="face: fathom's state as ROS 2 topics")
+    parser.add_argument("part", choices=["face", "record"], help="face: fathom's state as ROS 2 topics; record: the run as MCAP")
     add_service_arguments(parser, "ros2", "offshore Zenoh router endpoint (default tcp/127.0.0.1:7448)")
     parser.add_argument("--domain-id", dest="domain_id", type=int, help="ROS_DOMAIN_ID (default 0)")
     parser.add_argument("--namespace", help="ROS 2 namespace (default: the root)")
     parser.add_argument("--rate", dest="rate_hz", type=float, help="joint states / tf rate, Hz (0: every arm state)")
+    parser.add_argument("--onshore", help="record: the onshore router's endpoint")
+    parser.add_argument("--out", help="record: the MCAP file to write (default RUN_DIR/run.mcap)")
 
 
 def run(args) -> int:
@@ -36,14 +39,24 @@ def run(args) -> int:
     logging.basicConfig(level=settings.log_level, format="%(asctime)s %(name)s %(levelname)s %(message)s")
     stopper = StopOnSignal()
     try:
-        from fathom.services.ros2.face import serve
+        if args.part == "face":
+            from fathom.services.ros2.face import serve
 
-        stats = serve(settings, stopper.event)
+            stats = serve(settings, stopper.event)
+        else:
+            from pathlib import Path
+
+            from fathom.services.ros2.record import serve
+
+            if not args.onshore:
+                print("fathom ros2 record: error: --onshore is required", file=sys.stderr)
+                return 2
+            stats = serve(settings, args.onshore, settings.router, Path(args.out or settings.run_dir / "run.mcap"), stopper.event)
     except StopRequested as exc:
         print(f"fathom ros2: {exc}", file=sys.stderr)
         return stopper.exit_code
     except (ConnectionError, AuthConfigError) as exc:
         print(f"fathom ros2: error: {exc}", file=sys.stderr)
         return 1
-    print("fathom ros2 face: stopped " + json.dumps(stats), flush=True)
+    print(f"fathom ros2 {args.part}: stopped " + json.dumps(stats), flush=True)
     return 0

@@ -581,6 +581,10 @@ def run_up(scenario: Scenario, *, runs_dir: Path = Path("runs"), registry_dir: P
         ServiceSpec("operator", ["operator", "--router", on, "--scenario", str(_scenario_file(sc, run))],
                     ready_line="fathom operator ready"),
     ]
+    # run.mcap: the run's ROS 2 messages, written while it runs (a watcher on both islands)
+    specs.insert(len(specs) - 1, ServiceSpec("mcap", ["ros2", "record", "--onshore", on, "--router", off,
+                                                      "--out", str(run / "run.mcap")], ready_line="fathom ros2 record ready",
+                                             env=sc.ros2.env()))
     if sc.ros2.face:  # ROS 2 topics on the offshore island (docs/ros2.md); the user "ros2" at its router
         specs.insert(len(specs) - 1, ServiceSpec("ros2-face", ["ros2", "face", "--router", off], ready_line="fathom ros2 face ready",
                                  env=sc.ros2.env()))
