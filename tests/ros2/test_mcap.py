@@ -1,16 +1,12 @@
 """run.mcap: written by the recorder from real Zenoh traffic, read back by readers fathom did not
 write (mcap's reader with mcap-ros2-support's decoder, rosbags' CDR), and by Rerun."""
 
-import json
 import subprocess
 import threading
 import time
 
 import numpy as np
 import pytest
-from mcap.reader import make_reader
-from mcap_ros2.decoder import DecoderFactory
-from rosbags.typesys import Stores, get_typestore
 
 from fathom.bus import free_endpoint, open_session
 from fathom.config import load_settings
@@ -23,7 +19,6 @@ from fathom.wire.auth import Signer
 from fathom.wire.messages import ArmState, EngineStatus, LinkStats, PerceivedFrames
 
 KEY = b"fathom-mcap-test-key-0123456789ab"
-ROSBAGS = get_typestore(Stores.ROS2_HUMBLE)
 BASE = [0.0, 0.0, 0.1, 1.0, 0.0, 0.0, 0.0]
 VALVE = [1.5, 0.0, -0.2, 0.7071067811865476, 0.0, -0.7071067811865476, 0.0]
 
@@ -35,19 +30,8 @@ def _link_body(t, up_bytes, down_bytes, drops):
     return {"elapsed_s": t, "state": "up", "directions": {"uplink": d(up_bytes, drops), "downlink": d(down_bytes, 0)}}
 
 
-def read_mcap(path):
-    """{topic: [(log_time_s, schema_name, rosbags message, mcap-ros2 message)]}"""
-    out = {}
-    with open(path, "rb") as fh:
-        reader = make_reader(fh, decoder_factories=[DecoderFactory()])
-        for schema, channel, message, decoded in reader.iter_decoded_messages():
-            rb = ROSBAGS.deserialize_cdr(message.data, schema.name)
-            out.setdefault(channel.topic, []).append((message.log_time * 1e-9, schema.name, rb, decoded))
-    return out
-
-
 @pytest.mark.zenoh
-def test_recorder_writes_every_topic_with_schemas(tmp_path, monkeypatch):
+def test_recorder_writes_every_topic_with_schemas(tmp_path, monkeypatch, read_mcap):
     monkeypatch.setenv("FATHOM_AUTH_KEY", KEY.decode())
     on, off = free_endpoint(), free_endpoint()
     signer = Signer(KEY)

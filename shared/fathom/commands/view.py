@@ -22,6 +22,8 @@ EXPECTED = ("operator/pose", "robot/tool", "robot/target", "engine/mode", "engin
 
 def add_arguments(parser) -> None:
     parser.add_argument("run", help="run folder, run id under ./runs, 'latest', or an .rrd file")
+    parser.add_argument("--mcap", action="store_true",
+                        help="show the run's run.mcap (its ROS 2 messages) instead of its Rerun recording, through Rerun's MCAP importer")
     parser.add_argument("--summary", action="store_true", help="print entities and row counts (headless)")
     parser.add_argument("--check", action="store_true", help="like --summary, and fail if expected entities are missing")
     parser.add_argument("--web", action="store_true",
@@ -60,6 +62,34 @@ def resolve(run: str, runs=None):
     return merged
 
 
+def resolve_mcap(run: str, runs=None):
+    """RUN's ``run.mcap`` as a Rerun recording: Rerun's own importer (``rerun mcap convert``)
+    turns it into ``run.mcap.rrd`` beside it (again when the MCAP file is newer)."""
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    runs = Path("runs") if runs is None else Path(runs)
+    path = Path(run)
+    if run == "latest":
+        done = sorted(p for p in runs.glob("*") if (p / "run.mcap").exists()) if runs.is_dir() else []
+        if not done:
+            raise ValueError(f"no run with a run.mcap under {runs}")
+        path = done[-1]
+    elif not path.exists() and (runs / run).exists():
+        path = runs / run
+    mcap = path if path.is_file() else path / "run.mcap"
+    if mcap.suffix != ".mcap" or not mcap.is_file():
+        raise ValueError(f"no run.mcap at {path}")
+    rrd = mcap.with_suffix(".mcap.rrd")
+    if not rrd.exists() or rrd.stat().st_mtime < mcap.stat().st_mtime:
+        r = subprocess.run([sys.executable, "-m", "rerun", "mcap", "convert", str(mcap), "-o", str(rrd)],
+                           capture_output=True, text=True)
+        if r.returncode != 0:
+            raise ValueError(f"Rerun could not import {mcap}: {(r.stderr.strip().splitlines() or ['?'])[-1]}")
+    return rrd
+
+
 def _print_summary(path, summary) -> None:
     print(f"{path}: {len(summary)} entities")
     width = max((len(n) for n in summary), default=10)
@@ -76,7 +106,7 @@ def run(args) -> int:
 
     from fathom.telemetry.readback import summarize
 
-    path = resolve(args.run)
+    path = resolve_mcap(args.run) if getattr(args, "mcap", False) else resolve(args.run)
     if args.summary or args.check:
         summary = summarize(path)
         _print_summary(path, summary)
