@@ -10,9 +10,9 @@ island only, it speaks ROS 2 with rmw_zenoh's conventions:
 - from the newest valid joint state it computes the tool pose and twist (Pinocchio, the arm's
   model) and puts them as the ArmState; a ``grasp_joint`` and a ``valve_joint`` in the
   message, where the arm reports them, become ``grasped`` and ``valve_angle``;
-- it turns the engine's Cartesian target into joint positions (one damped least-squares step
-  of differential inverse kinematics from the measured joints per command, each joint moving
-  at most ``max_joint_step_rad``, clipped to the joint limits) and sends them at
+- it turns the engine's Cartesian target into joint positions (damped least-squares inverse
+  kinematics on the arm's model, started from the measured joints, each joint moving at most
+  ``max_joint_step_rad`` from where it is per command, within the joint limits) and sends them at
   ``command_rate_hz`` as the controller expects: ``trajectory_msgs/JointTrajectory`` (a
   JointTrajectoryController) or ``std_msgs/Float64MultiArray`` (a forward command controller);
 - no valid ``/joint_states`` for ``state_timeout_s``: it sends no command (the controller keeps
@@ -46,6 +46,7 @@ from .settings import Ros2Settings
 log = logging.getLogger("fathom.ros2.backend")
 
 IK_DAMPING = 1e-2  # damped least squares: lambda^2 on J J^T (Nakamura & Hanafusa)
+IK_ITERATIONS = 8  # per command: the joint target is where the model reaches the Cartesian one
 
 
 class BackendCore:
@@ -83,10 +84,15 @@ class BackendCore:
         if self.reading is None or self.target is None or not self.state_fresh(now):
             return None
         q = self.reading.position
-        pose, J = self.kinematics(q)
         goal = np.asarray(self.target.pose, dtype=float)
-        err = np.concatenate([goal[:3] - np.asarray(pose[:3]), quat.rotation_error(goal[3:], np.asarray(pose[3:]))])
-        dq = J.T @ np.linalg.solve(J @ J.T + IK_DAMPING**2 * np.eye(6), err)
+        qi = np.array(q, dtype=float)
+        for _ in range(IK_ITERATIONS):  # damped least squares on the model, from the measured joints
+            pose, J = self.kinematics(qi)
+            err = np.concatenate([goal[:3] - np.asarray(pose[:3]), quat.rotation_error(goal[3:], np.asarray(pose[3:]))])
+            if np.linalg.norm(err) < 1e-6:
+                break
+            qi = np.clip(qi + J.T @ np.linalg.solve(J @ J.T + IK_DAMPING**2 * np.eye(6), err), self.lower, self.upper)
+        dq = qi - q
         biggest = np.max(np.abs(dq))
         if biggest > self.max_step:
             dq *= self.max_step / biggest

@@ -43,9 +43,11 @@ class Face:
         self.session = session if session is not None else open_session(
             connect=[settings.router], retry_s=settings.connect_wait_s, stop=stop, announce=log.info)
         self.core = fc.FaceCore(settings.joint_names, FrameIds(settings.frame_world, settings.frame_base,
-                                                              settings.frame_tool, settings.frame_valve), settings.rate_hz)
+                                                              settings.frame_tool, settings.frame_valve), settings.rate_hz,
+                                joint_states=settings.face_joint_states)
         self.node = RosNode(self.session, settings.node_name, settings.namespace, settings.domain_id)
-        self.pubs = {topic: self.node.publisher(topic, type_name, qos) for topic, type_name, qos in fc.TOPICS}
+        self.pubs = {topic: self.node.publisher(topic, type_name, qos) for topic, type_name, qos in fc.TOPICS
+                     if topic != fc.JOINT_STATES or settings.face_joint_states}
         self.inbox = Inbox(maxsize=4096)
         self._subs = [subscribe(self.session, k, self.inbox)[0] for k in _INPUTS]
         self.dropped = 0  # inputs refused (unsigned, stale, malformed, wrong joint count)

@@ -180,10 +180,12 @@ class Ros2Plan(_Strict):
     rate_hz: float = Field(default=0.0, ge=0.0, le=1000.0, description="the face's joint states / tf rate (0: at the arm's state rate)")
     command: Literal["trajectory", "forward"] = Field(default="trajectory", description="ros2 backend: JointTrajectory (JointTrajectoryController) or Float64MultiArray (forward command controller)")
 
-    def env(self) -> dict[str, str]:
-        """The ROS 2 services' settings for this scenario (their FATHOM_ROS2_* environment)."""
+    def env(self, backend: str = "mujoco") -> dict[str, str]:
+        """The ROS 2 services' settings for this scenario (their FATHOM_ROS2_* environment); with
+        the ros2 backend the arm publishes /joint_states itself, so the face does not."""
         return {"FATHOM_ROS2_DOMAIN_ID": str(self.domain_id), "FATHOM_ROS2_NAMESPACE": self.namespace,
-                "FATHOM_ROS2_RATE_HZ": repr(self.rate_hz), "FATHOM_ROS2_COMMAND": self.command}
+                "FATHOM_ROS2_RATE_HZ": repr(self.rate_hz), "FATHOM_ROS2_COMMAND": self.command,
+                "FATHOM_ROS2_FACE_JOINT_STATES": "false" if backend == "ros2" else "true"}
 
 
 class Success(_Strict):

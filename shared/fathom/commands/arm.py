@@ -35,6 +35,8 @@ def add_arguments(parser) -> None:
     parser.add_argument("--stats-file", help="write the final loop statistics (JSON) here")
     parser.add_argument("--rt-priority", dest="rt_priority", type=int, help="SCHED_FIFO priority of the loop (needs CAP_SYS_NICE; default 0: off)")
     parser.add_argument("--connect-wait", dest="connect_wait_s", type=float, help="seconds to wait for the router at start (default 30)")
+    parser.add_argument("--backend", choices=("mujoco", "ros2"), default="mujoco",
+                        help="mujoco: this process is the MuJoCo arm; ros2: drive an arm behind ros2_control over ROS 2 (settings: section 'ros2')")
     parser.add_argument("--log-level", dest="log_level")
 
 
@@ -65,6 +67,17 @@ def run(args) -> int:
     )
     logging.basicConfig(level=settings.log_level, format="%(asctime)s %(name)s %(levelname)s %(message)s")
     stopper = StopOnSignal()
+    if getattr(args, "backend", "mujoco") == "ros2":
+        from fathom.services.ros2.backend import serve as serve_ros2
+        from fathom.services.ros2.settings import Ros2Settings
+
+        try:
+            ros2 = load_settings(Ros2Settings, args.config, router=args.router, auth_key_file=args.auth_key_file,
+                                 insecure_dev=args.insecure_dev)
+        except ValueError as exc:
+            print(f"fathom arm: error: {exc}", file=sys.stderr)
+            return 2
+        serve = lambda s, stop: serve_ros2(s, ros2, stop)  # noqa: E731
     try:
         stats = serve(settings, stopper.event)
     except StopRequested as exc:  # a signal while waiting for the router: stop at once

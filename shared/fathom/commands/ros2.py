@@ -10,13 +10,16 @@ HELP = "ROS 2 over Zenoh on the offshore island: 'face' publishes joint states, 
 def add_arguments(parser) -> None:
     from fathom.commands._service import add_service_arguments
 
-    parser.add_argument("part", choices=["face", "record"], help="face: fathom's state as ROS 2 topics; record: the run as MCAP")
+    parser.add_argument("part", choices=["face", "record", "arm-node"],
+                        help="face: fathom's state as ROS 2 topics; record: the run as MCAP; "
+                             "arm-node: the MuJoCo arm as a ROS 2 node (a stand-in for an arm behind ros2_control)")
     add_service_arguments(parser, "ros2", "offshore Zenoh router endpoint (default tcp/127.0.0.1:7448)")
     parser.add_argument("--domain-id", dest="domain_id", type=int, help="ROS_DOMAIN_ID (default 0)")
     parser.add_argument("--namespace", help="ROS 2 namespace (default: the root)")
     parser.add_argument("--rate", dest="rate_hz", type=float, help="joint states / tf rate, Hz (0: every arm state)")
     parser.add_argument("--onshore", help="record: the onshore router's endpoint")
     parser.add_argument("--out", help="record: the MCAP file to write (default RUN_DIR/run.mcap)")
+    parser.add_argument("--valve-pose", help="arm-node: true valve pose 'x y z qw qx qy qz' in the ROV frame")
 
 
 def run(args) -> int:
@@ -43,6 +46,14 @@ def run(args) -> int:
             from fathom.services.ros2.face import serve
 
             stats = serve(settings, stopper.event)
+        elif args.part == "arm-node":
+            from fathom.commands.arm import _floats
+            from fathom.services.arm.settings import ArmSettings
+            from fathom.services.ros2.arm_node import serve
+
+            arm = load_settings(ArmSettings, args.config, router=args.router,
+                                valve_pose=_floats(args.valve_pose) if args.valve_pose else None)
+            stats = serve(arm, settings, stopper.event)
         else:
             from pathlib import Path
 

@@ -51,6 +51,7 @@ class FaceCore:
     joint_names: Sequence[str]
     frames: FrameIds = field(default_factory=FrameIds)
     rate_hz: float = 0.0  # 0: every arm state
+    joint_states: bool = True  # False where the arm behind ros2_control publishes /joint_states itself
     _next_t: float = float("-inf")  # the stamp from which the next arm state goes out
     _valve: tuple | None = None
     _base: tuple | None = None
@@ -70,8 +71,8 @@ class FaceCore:
                 self._next_t = t + period
         if len(state.q) != len(self.joint_names):
             raise ValueError(f"arm state has {len(state.q)} joints, the face is set for {len(self.joint_names)} ({', '.join(self.joint_names)})")
-        return [
-            (JOINT_STATES, convert.joint_state(t, self.joint_names, state.q, state.dq, state.tau, self.frames.base)),
+        out = [(JOINT_STATES, convert.joint_state(t, self.joint_names, state.q, state.dq, state.tau, self.frames.base))]
+        return (out if self.joint_states else []) + [
             (TF, convert.tf_dynamic(t, self.frames, state.tool_pose, self._valve)),
             (TOOL_POSE, convert.pose_stamped(t, self.frames.world, state.tool_pose)),
         ]

@@ -581,13 +581,22 @@ def run_up(scenario: Scenario, *, runs_dir: Path = Path("runs"), registry_dir: P
         ServiceSpec("operator", ["operator", "--router", on, "--scenario", str(_scenario_file(sc, run))],
                     ready_line="fathom operator ready"),
     ]
+    ros2_env = sc.ros2.env(sc.arm.backend)
+    if sc.arm.backend == "ros2":  # the engine drives the arm through ROS 2; the MuJoCo arm is a ROS 2 node ("robot")
+        i = next(n for n, spec in enumerate(specs) if spec.name == "arm")
+        arm = specs[i]
+        specs[i:i + 1] = [
+            ServiceSpec("robot", ["ros2", "arm-node", "--router", off, "--valve-pose", " ".join(map(str, sc.scene.robot_valve))],
+                        ready_line="fathom ros2 arm-node ready", env=dict(ros2_env)),
+            ServiceSpec("arm", [*arm.args, "--backend", "ros2"], ready_line="fathom arm ready", env={**arm.env, **ros2_env}),
+        ]
     # run.mcap: the run's ROS 2 messages, written while it runs (a watcher on both islands)
     specs.insert(len(specs) - 1, ServiceSpec("mcap", ["ros2", "record", "--onshore", on, "--router", off,
                                                       "--out", str(run / "run.mcap")], ready_line="fathom ros2 record ready",
-                                             env=sc.ros2.env()))
+                                             env=ros2_env))
     if sc.ros2.face:  # ROS 2 topics on the offshore island (docs/ros2.md); the user "ros2" at its router
         specs.insert(len(specs) - 1, ServiceSpec("ros2-face", ["ros2", "face", "--router", off], ready_line="fathom ros2 face ready",
-                                 env=sc.ros2.env()))
+                                 env=ros2_env))
     if operator == "console":  # a person in the browser instead of the scripted operator, no time limit
         port = console_port or free_port()
         specs[-1] = ServiceSpec("console", ["console", "--router", on, "--scenario", str(_scenario_file(sc, run)), "--port", str(port),
