@@ -11,7 +11,7 @@ driver would report from its gripper and which a real valve would not.
 
 Underneath it is fathom's MuJoCo arm (:class:`fathom.services.arm.core.ArmCore`, 1 kHz, real
 time): a commanded joint vector becomes the tool pose it puts the arm at (forward kinematics),
-which the arm's impedance loop tracks; so the joint command is followed as a stiff position
+and a trajectory's joint velocities the tool twist there, which the arm's impedance loop tracks; so the joint command is followed as a stiff position
 controller would, and grasping and turning the valve work as in the MuJoCo arm.
 """
 
@@ -61,13 +61,13 @@ class ArmNode:
 
         for it in self.sub.inbox.drain():
             try:
-                q = self.reader.read(it.payload, it.attachment)
+                q, v = self.reader.read_with_velocity(it.payload, it.attachment)
             except Refused as exc:
                 log.warning("refused a command on %s (%s: %s); refused so far: %d", self.sub.topic, exc.cause, exc,
                             sum(v for k, v in self.reader.counts.items() if k != "accepted"))
                 continue
-            pose = self.core.kinematics(q)[0]
-            self.target = Target.make(pose, mode="mixed")
+            pose, J, _ = self.core.kinematics(q)
+            self.target = Target.make(pose, twist=None if v is None else J @ v, mode="mixed")
 
     def run(self, stop: threading.Event, duration_s: float | None = None) -> dict:
         dt = self.core.dt

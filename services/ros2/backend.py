@@ -12,7 +12,8 @@ island only, it speaks ROS 2 with rmw_zenoh's conventions:
   message, where the arm reports them, become ``grasped`` and ``valve_angle``;
 - it turns the engine's Cartesian target into joint positions (damped least-squares inverse
   kinematics on the arm's model, started from the measured joints, each joint moving at most
-  ``max_joint_step_rad`` from where it is per command, within the joint limits) and sends them at
+  ``max_joint_step_rad`` from where it is per command, within the joint limits; a trajectory
+  point also carries the joint velocities of the target's feed-forward twist) and sends them at
   ``command_rate_hz`` as the controller expects: ``trajectory_msgs/JointTrajectory`` (a
   JointTrajectoryController) or ``std_msgs/Float64MultiArray`` (a forward command controller);
 - no valid ``/joint_states`` for ``state_timeout_s``: it sends no command (the controller keeps
@@ -81,6 +82,11 @@ class BackendCore:
 
     def command(self, now: float) -> np.ndarray | None:
         """Joint positions for the controller, or None (no fresh state, or no target yet)."""
+        out = self.command_with_velocity(now)
+        return None if out is None else out[0]
+
+    def command_with_velocity(self, now: float) -> tuple[np.ndarray, np.ndarray] | None:
+        """Joint positions and the joint velocities of the target's feed-forward twist there."""
         if self.reading is None or self.target is None or not self.state_fresh(now):
             return None
         q = self.reading.position
@@ -96,7 +102,10 @@ class BackendCore:
         biggest = np.max(np.abs(dq))
         if biggest > self.max_step:
             dq *= self.max_step / biggest
-        return np.clip(q + dq, self.lower, self.upper)
+        q_cmd = np.clip(q + dq, self.lower, self.upper)
+        _, J = self.kinematics(q_cmd)
+        v = J.T @ np.linalg.solve(J @ J.T + IK_DAMPING**2 * np.eye(6), np.asarray(self.target.twist, dtype=float))
+        return q_cmd, v
 
 
 class Ros2Backend:
@@ -174,10 +183,11 @@ class Ros2Backend:
                 self._said_silent = True
         if now >= self._next_cmd:
             self._next_cmd = now + 1.0 / self.settings.command_rate_hz
-            q = self.core.command(now)
-            if q is not None:
+            cmd = self.core.command_with_velocity(now)
+            if cmd is not None:
+                q, v = cmd
                 if self.settings.command == "trajectory":
-                    m = convert.joint_trajectory(self.wall(), self.joints, q, 1.0 / self.settings.command_rate_hz)
+                    m = convert.joint_trajectory(self.wall(), self.joints, q, 1.0 / self.settings.command_rate_hz, dq=v)
                 else:
                     m = convert.float_array(q)
                 self.cmd.publish(m)

@@ -95,11 +95,23 @@ class Face:
             self.session.close()
 
 
+def _renice(nice: int) -> str:
+    """The whole process (its Zenoh threads too) at ``nice`` where permitted; what it got."""
+    import os
+
+    try:
+        os.setpriority(os.PRIO_PROCESS, 0, nice)
+    except (PermissionError, OSError):
+        return f"nice {os.getpriority(os.PRIO_PROCESS, 0)} (could not set {nice})"
+    return f"nice {nice}"
+
+
 def serve(settings: Ros2Settings, stop: threading.Event, ready=print) -> dict:
+    priority = _renice(settings.nice) if settings.nice else "nice 0"
     face = Face(settings, stop=stop)
     try:
         ready(f"fathom ros2 face ready: node {face.node.namespace.rstrip('/')}/{settings.node_name}, domain {settings.domain_id}, "
-              f"{len(face.pubs)} topics", flush=True)
+              f"{len(face.pubs)} topics, {priority}", flush=True)
         while not stop.is_set():
             face.step()
         return face.stats()

@@ -48,3 +48,19 @@ def test_only_the_backend_puts_commands_and_only_the_face_or_robot_joint_states(
         assert _delivered(ep, creds, "ros2", JS) and _delivered(ep, creds, "robot", JS)
         assert not _delivered(ep, creds, "engine", JS) and not _delivered(ep, creds, "arm", JS)
         assert _delivered(ep, creds, "ros2", TF) and not _delivered(ep, creds, "engine", TF)
+
+
+def test_no_ros2_key_is_forwarded_over_the_link():
+    """The link forwards its configured keys only (defaults below, and their queryables): none
+    intersects a ROS 2 data key or a ROS 2 liveliness token, in any domain or namespace."""
+    import zenoh
+
+    from fathom.services.link.service import LinkSettings
+    from fathom.wire import keys
+
+    s = LinkSettings()
+    forwarded = [*s.uplink_keys, *s.downlink_keys, *keys.ONSHORE_QUERYABLES, *keys.OFFSHORE_QUERYABLES]
+    ros2 = [TRAJ, FWD, JS, TF, "@ros2_lv/**", *(f"{d}/**" for d in range(233))]  # every ROS_DOMAIN_ID
+    for f in forwarded:
+        for r in ros2:
+            assert not zenoh.KeyExpr(f).intersects(zenoh.KeyExpr(r)), (f, r)

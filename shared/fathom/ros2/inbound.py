@@ -48,6 +48,17 @@ def _decode(payload: bytes, att: bytes | None, type_name: str, max_bytes: int):
         raise Refused("malformed_cdr", f"not a valid CDR {type_name} ({type(exc).__name__}: {str(exc)[:80]})") from None
 
 
+def _counted(counts: Counter, read, payload: bytes, att: bytes | None):
+    """``read(payload, att)``, counted: ``accepted``, or the refusal's cause (then re-raised)."""
+    try:
+        out = read(payload, att)
+    except Refused as exc:
+        counts[exc.cause] += 1
+        raise
+    counts["accepted"] += 1
+    return out
+
+
 def _finite_within(name: str, values: np.ndarray, lower: np.ndarray | None, upper: np.ndarray | None, joints) -> None:
     if not np.all(np.isfinite(values)):
         bad = [j for j, v in zip(joints, values) if not np.isfinite(v)]
@@ -72,13 +83,7 @@ class JointStateReader:
     counts: Counter = field(default_factory=Counter)
 
     def read(self, payload: bytes, att: bytes | None = None) -> JointReading:
-        try:
-            out = self._read(payload, att)
-        except Refused as exc:
-            self.counts[exc.cause] += 1
-            raise
-        self.counts["accepted"] += 1
-        return out
+        return _counted(self.counts, self._read, payload, att)
 
     def _read(self, payload, att) -> JointReading:
         m = _decode(payload, att, convert.JOINT_STATE, self.max_bytes)
@@ -122,16 +127,15 @@ class CommandReader:
         return convert.JOINT_TRAJECTORY if self.kind == "trajectory" else convert.FLOAT64_MULTI_ARRAY
 
     def read(self, payload: bytes, att: bytes | None = None) -> np.ndarray:
-        try:
-            out = self._read(payload, att)
-        except Refused as exc:
-            self.counts[exc.cause] += 1
-            raise
-        self.counts["accepted"] += 1
-        return out
+        """The commanded positions (``read_with_velocity`` also gives a trajectory's velocities)."""
+        return self.read_with_velocity(payload, att)[0]
 
-    def _read(self, payload, att) -> np.ndarray:
+    def read_with_velocity(self, payload: bytes, att: bytes | None = None) -> tuple[np.ndarray, np.ndarray | None]:
+        return _counted(self.counts, self._read, payload, att)
+
+    def _read(self, payload, att) -> tuple[np.ndarray, np.ndarray | None]:
         m = _decode(payload, att, self.type_name, self.max_bytes)
+        v = None
         if self.kind == "trajectory":
             names = list(m.joint_names)
             if sorted(names) != sorted(self.joints):
@@ -141,10 +145,17 @@ class CommandReader:
             q = np.asarray(m.points[-1].positions, dtype=float)
             if len(q) != len(names):
                 raise Refused("joint_count", f"trajectory point has {len(q)} positions for {len(names)} joints")
-            q = q[[names.index(j) for j in self.joints]]
+            order = [names.index(j) for j in self.joints]
+            q = q[order]
+            v = np.asarray(m.points[-1].velocities, dtype=float)
+            if len(v) not in (0, len(names)):
+                raise Refused("joint_count", f"trajectory point has {len(v)} velocities for {len(names)} joints")
+            v = v[order] if len(v) else None
+            if v is not None and not np.all(np.isfinite(v)):
+                raise Refused("not_finite", "trajectory velocities not finite")
         else:
             q = np.asarray(m.data, dtype=float)
             if len(q) != len(self.joints):
                 raise Refused("joint_count", f"{len(q)} commands for {len(self.joints)} joints")
         _finite_within("command", q, self.lower, self.upper, self.joints)
-        return q
+        return q, v
