@@ -186,6 +186,22 @@ services:
       <<: *health
       test: ["CMD", "python", "/opt/fathom/docker/healthcheck.py", "connected", "2", "7447"]
 
+  # run.mcap: the run's ROS 2 messages, written while it runs by a watcher on both islands
+  # (docs/ros2.md); it puts nothing. SIGTERM at the stack's stop closes the file.
+  mcap:
+    <<: *fathom
+    entrypoint: *scenario_exec
+    command: ["ros2", "record", "--onshore", "tcp/router-onshore:7447", "--router", "tcp/router-offshore:7447",
+              "--out", "/data/runs/current/run.mcap"]
+    environment: {<<: *env, FATHOM_ZENOH_USER: watch}
+    networks: [onshore, offshore]
+    volumes: *volumes
+    depends_on:
+      link: {condition: service_healthy}
+    healthcheck:
+      <<: *health
+      test: ["CMD", "python", "/opt/fathom/docker/healthcheck.py", "connected", "2", "7447"]
+
   operator:
     <<: *fathom
     entrypoint: *scenario_exec
@@ -196,6 +212,7 @@ services:
       registry: {condition: service_healthy}
       engine: {condition: service_healthy}
       watch: {condition: service_healthy}
+      mcap: {condition: service_healthy}
     healthcheck:
       <<: *health
       test: ["CMD", "python", "/opt/fathom/docker/healthcheck.py", "sample", "tcp/router-onshore:7447", "fathom/operator/state"]

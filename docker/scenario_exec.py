@@ -54,8 +54,10 @@ def scenario_flags(service: str, sc, ref: str) -> tuple[list[str], dict[str, str
     if service == "operator":
         run_for = sc.time_limit_s + sc.operator.start_delay_s + OPERATOR_GRACE_S
         return ["--scenario", ref, "--run-for", f"{run_for:g}"], {}
+    if service == "ros2":  # the ROS 2 services (the MCAP recorder, the face): the scenario's ros2 section
+        return [], sc.ros2.env(sc.arm.backend)
     raise ValueError(f"no scenario settings for service {service!r} "
-                     "(expected registry, link, arm, engine or operator)")
+                     "(expected registry, link, arm, engine, operator or ros2)")
 
 
 def command(argv: list[str], environ: dict[str, str]) -> tuple[list[str], dict[str, str]]:

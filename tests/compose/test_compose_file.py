@@ -11,7 +11,7 @@ from fathom.scenario import SCENARIO_DIR, load_scenario
 
 from composetestlib import ROOT, load_script
 
-SERVICES = {"router-onshore", "router-offshore", "registry", "link", "arm", "engine", "operator", "watch"}
+SERVICES = {"router-onshore", "router-offshore", "registry", "link", "arm", "engine", "operator", "watch", "mcap"}
 ISLAND = {"router-onshore": "onshore", "registry": "onshore", "operator": "onshore",
           "router-offshore": "offshore", "arm": "offshore", "engine": "offshore"}
 SCENARIOS = sorted(p.stem for p in SCENARIO_DIR.glob("*.yaml"))
@@ -28,7 +28,7 @@ def test_services_and_islands(compose_doc):
     assert compose_doc["networks"]["onshore"]["internal"] and compose_doc["networks"]["offshore"]["internal"]
     for name, svc in services.items():
         nets = set(svc["networks"])
-        if name in ("link", "watch"):  # only the link (and the judge) see both islands
+        if name in ("link", "watch", "mcap"):  # only the link (and the judge and the MCAP recorder, who only listen) see both islands
             assert nets == {"onshore", "offshore"}, name
         else:
             assert nets == {ISLAND[name]}, name

@@ -16,7 +16,7 @@ from fathom.scenario import SCENARIO_DIR, load_scenario
 SCENARIOS = sorted(p.stem for p in SCENARIO_DIR.glob("*.yaml"))
 # Flags whose values differ by deployment on purpose: endpoints, paths in the run folder or
 # volumes, and how the operator is handed its scenario (a dumped file vs the name).
-PLACE = {"router", "onshore", "offshore", "listen", "run_dir", "stats_file", "store_dir", "cache_dir", "scenario", "state_file"}
+PLACE = {"router", "onshore", "offshore", "listen", "run_dir", "stats_file", "store_dir", "cache_dir", "scenario", "state_file", "out"}
 
 
 class _Recorder:

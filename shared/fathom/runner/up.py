@@ -608,7 +608,7 @@ def run_up(scenario: Scenario, *, runs_dir: Path = Path("runs"), registry_dir: P
     for spec in specs:  # each service logs in to its router as itself
         # (the console publishes what the operator would: it logs in as the operator)
         spec.env[ENV_USER] = ("router" if spec.name.startswith("router") else "operator" if spec.name == "console"
-                              else "ros2" if spec.name == "ros2-face" else spec.name)
+                              else "ros2" if spec.name == "ros2-face" else "watch" if spec.name == "mcap" else spec.name)
     # the supervisor's part of the recording opens at the first restart (none in a calm run)
     sup = Supervisor(sc, on, off, key, progress, time_limit=operator != "console", auth={"credentials": credentials, "user": "watch"},
                      open_recording=lambda: Telemetry.open("supervisor", run, env["FATHOM_RECORDING_ID"],
