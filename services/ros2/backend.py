@@ -1,7 +1,8 @@
 """``fathom arm --backend ros2``: the engine's arm is an arm behind ros2_control.
 
 To the engine this process is the arm: it takes the engine's signed ``ARM_TARGET`` and puts
-signed ``ARM_STATE`` and ``ARM_FRAMES``, as the MuJoCo arm does. Behind it, on the offshore
+signed ``ARM_STATE``, ``ARM_FRAMES`` and the operator's downlink copy ``ARM_STATE_DOWN`` (the
+full state at its rate, and in mixed mode the coded tool pose), as the MuJoCo arm does. Behind it, on the offshore
 island only, it speaks ROS 2 with rmw_zenoh's conventions:
 
 - it subscribes to ``/joint_states``; each sample is bounded, decoded and checked
@@ -34,6 +35,7 @@ import numpy as np
 
 from fathom.bus import open_session, subscribe
 from fathom.bus.subscribe import Inbox
+from fathom.linkcode import ARM_STREAM_TYPE, StreamEncoder
 from fathom.ros2 import convert
 from fathom.ros2.inbound import JointReading, JointStateReader, Refused
 from fathom.tphsmm import quaternion as quat
@@ -136,8 +138,17 @@ class Ros2Backend:
         self.targets = Inbox(maxsize=256)
         self._target_sub = subscribe(self.session, keys.ARM_TARGET, self.targets)[0]
         self.state_pub = self.session.declare_publisher(keys.ARM_STATE)
+        # the operator's copy for the downlink, as the MuJoCo arm sends it: the full state at
+        # state_down_rate_hz and, in mixed mode, the tool pose as a coded stream on the same key
+        self.down_pub = self.session.declare_publisher(keys.ARM_STATE_DOWN)
+        self.down_hz = arm_settings.state_down_rate_hz
+        coding = arm_settings.state_down_coding
+        self.down_encoder = (StreamEncoder(coding.codec_config(), type_id=ARM_STREAM_TYPE)
+                             if coding is not None and coding.codec != "raw" else None)
+        self.coded_hz = coding.sample_hz if self.down_encoder is not None else 0.0
+        self._next_down = self._next_coded = 0.0
         self.frames_pub = self.session.declare_publisher(keys.ARM_FRAMES)
-        self.seq = {"state": 0, "frames": 0}
+        self.seq = {"state": 0, "frames": 0, "state_down": 0, "coded": 0}
         self.refused_targets = 0
         self.commands = 0
         self._silent_since: float | None = self.clock()
@@ -160,7 +171,9 @@ class Ros2Backend:
                 continue
             st = self.core.on_joint_state(it.t_recv, reading)
             self.seq["state"] += 1
-            self._put(self.state_pub, keys.ARM_STATE, st.model_copy(update={"seq": self.seq["state"], "stamp": self.wall()}))
+            st = st.model_copy(update={"seq": self.seq["state"], "stamp": self.wall()})
+            self._put(self.state_pub, keys.ARM_STATE, st)
+            self._downlink(now, st)
             if self._said_silent:
                 log.info("/joint_states is back after %.1f s: driving the arm again", now - (self._silent_since or now))
             self._silent_since, self._said_silent = None, False
@@ -199,6 +212,18 @@ class Ros2Backend:
             self._put(self.frames_pub, keys.ARM_FRAMES, PerceivedFrames(seq=self.seq["frames"], stamp=self.wall(),
                                                                         names=names, poses=poses))
 
+    def _downlink(self, now: float, st: ArmState) -> None:
+        if self.down_hz > 0 and now >= self._next_down:
+            self._next_down = now + 1.0 / self.down_hz
+            self.seq["state_down"] += 1
+            self._put(self.down_pub, keys.ARM_STATE_DOWN, st.model_copy(update={"seq": self.seq["state_down"]}))
+        if self.down_encoder is not None and now >= self._next_coded:
+            self._next_coded = now + 1.0 / self.coded_hz
+            self.seq["coded"] += 1
+            packet = self.down_encoder.offer(st.stamp, self.seq["coded"], np.asarray(st.tool_pose), velocity=np.asarray(st.tool_twist))
+            if packet is not None:
+                self.down_pub.put(packet, attachment=self.signer.sign(keys.ARM_STATE_DOWN, packet, st.stamp, compact=True))
+
     def stats(self) -> dict:
         return {"joint_states": dict(self.reader.counts), "commands": self.commands, "refused_targets": self.refused_targets,
                 "targets_verified": dict(self.verifier.counts)}
@@ -206,6 +231,7 @@ class Ros2Backend:
     def close(self) -> None:
         self._target_sub.undeclare()
         self.state_pub.undeclare()
+        self.down_pub.undeclare()
         self.frames_pub.undeclare()
         self.node.close()
         if self._own:

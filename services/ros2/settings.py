@@ -43,7 +43,7 @@ class Ros2Settings(ServiceSettings):
     command_topic: str = Field(default="", description="the controller's command topic ('' : ros2_control's usual one for `command`)")
     command_rate_hz: float = Field(default=100.0, gt=0.0, le=1000.0, description="backend: joint targets sent this often")
     state_timeout_s: float = Field(default=0.5, gt=0.0, le=10.0, description="backend: no valid /joint_states for this long makes the engine hold")
-    max_joint_step_rad: float = Field(default=0.05, gt=0.0, le=1.0, description="backend: a target's joints move at most this far from the measured ones per command")
+    max_joint_step_rad: float = Field(default=0.2, gt=0.0, le=1.0, description="backend: a target's joints move at most this far from the measured ones per command")
     max_message_bytes: int = Field(default=4096, ge=256, le=1 << 20, description="the largest sample taken on a ROS 2 topic (bounded before decoding)")
     arm_node_name: str = Field(default="fathom_mujoco_arm", description="the MuJoCo arm's node name when it runs as a ROS 2 node")
     backend_node_name: str = Field(default="fathom_arm_backend", description="the arm backend's node name")
