@@ -186,8 +186,8 @@ def build_report(run_dir: str | Path, spec: SweepSpec | None = None, wall_s: flo
             where = f" (recorded: `{rec.relative_to(run_dir)}`)" if rec.exists() else ""
             vals = " | ".join(_fmt(r.get(param_column(k))) for k in names)
             what = ("error: " if r["status"] != "ok" else "") + str(r["reason"]).replace("|", "/")
-            if r.get("failure_class"):
-                what = f"`{r['failure_class']}`: " + str(r.get("failure_text") or r["reason"]).replace("|", "/")
+            if r.get("failure_class") and r["failure_class"] not in what:  # a row whose reason does not name its class
+                what = f"`{r['failure_class']}`: {what}"
             lines.append(f"| {r['case']} | {vals} | {what} | `{spec.replay_command(r['case'])}`{where} |")
         if len(failed) + len(errors) > MAX_LISTED:
             lines.append(f"\n({len(failed) + len(errors) - MAX_LISTED} more: `fathom sweep query {run_dir} \"SELECT * FROM cases WHERE NOT coalesce(success, false)\"`)")
