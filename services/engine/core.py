@@ -496,7 +496,7 @@ class EngineCore:
             phase = 1.0
         elif self._auto is not None and self._auto.plan is not None:
             k = min(int(round((now - self._auto.plan_t0) / self.model.dt)), len(self._auto.plan.x) - 1)
-            phase = float(self._auto.plan.states[k] + 1) / (self.model.n_states + 1)
+            phase = float(self._auto.plan.states[k] + 1) / (self.model.n_states_ + 1)
         return EngineStatus(
             seq=self._status_seq, stamp=now, mode=self.mode,
             model_id=self.model.short_id if self.model is not None else "",

@@ -179,10 +179,10 @@ def test_auto_states_choose_by_leave_one_out_and_keep_the_curve():
     errs = np.array([e for _, e in m.n_states_curve_])
     assert ks == [2, 3, 4, 5] and np.all(np.isfinite(errs)) and np.all(errs > 0)
     # the smallest K within 2 % of the best leave-one-out error
-    assert m.n_states == min(k for k, e in m.n_states_curve_ if e <= 1.02 * errs.min())
-    assert m.means_.shape[0] == m.n_states and m.get_params()["n_states"] == "auto"
+    assert m.n_states == "auto" and m.n_states_ == min(k for k, e in m.n_states_curve_ if e <= 1.02 * errs.min())
+    assert m.means_.shape[0] == m.n_states_ and m.get_params()["n_states"] == "auto"
     loaded = TPHSMM.from_bytes(m.to_bytes())
-    assert loaded.n_states == m.n_states and loaded.n_states_curve_ == m.n_states_curve_
+    assert loaded.n_states_ == m.n_states_ and loaded.n_states_curve_ == m.n_states_curve_
     # one state is a worse explanation of a reach-and-insert than several
     assert errs[0] > errs.min()
     with pytest.raises(ValueError, match="at least 3 demos"):

@@ -5,6 +5,8 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from fathom.tphsmm.dataset import load_dataset  # noqa: F401  (the command's reader, also used by benches)
+
 NAME = "learn"
 HELP = "learn a TP-HSMM from a demonstration set (fathom demos record) and write a model file"
 
@@ -34,29 +36,6 @@ def _states(text: str):
         raise argparse.ArgumentTypeError(f"--states takes a positive integer or 'auto', got {text!r}") from None
 
 
-def load_dataset(path: Path):
-    """(demos, frames, frame_names, dt) from a demonstration file, with clear errors."""
-    import numpy as np
-
-    from fathom.tphsmm import Frame
-
-    try:
-        d = np.load(path, allow_pickle=False)
-    except FileNotFoundError:
-        raise FileNotFoundError(f"demonstration set not found: {path}") from None
-    except (OSError, ValueError) as exc:
-        raise ValueError(f"{path} is not a demonstration set (.npz): {exc}") from None
-    for key in ("x", "frame_poses", "frame_names", "dt"):
-        if key not in d.files:
-            raise ValueError(f"{path}: demonstration set lacks '{key}'")
-    x, fp = d["x"], d["frame_poses"]
-    if x.ndim != 3 or fp.ndim != 3 or fp.shape[0] != x.shape[0] or fp.shape[2] != 7:
-        raise ValueError(f"{path}: x must be (M, T, D) and frame_poses (M, P, 7), got {x.shape} and {fp.shape}")
-    demos = [x[m] for m in range(x.shape[0])]
-    frames = [[Frame.from_pose(p) for p in fp[m]] for m in range(len(demos))]
-    return demos, frames, [str(n) for n in d["frame_names"]], float(d["dt"])
-
-
 def run(args) -> int:
     import sys
     import time
@@ -80,7 +59,7 @@ def run(args) -> int:
     if model.n_states_curve_ is not None:
         print("K  leave-one-demo-out reproduction error (whitened by the demos' spread)")
         for k, err in model.n_states_curve_:
-            print(f"{k:<2} {err:.4f}{'  <- chosen' if k == model.n_states else ''}")
+            print(f"{k:<2} {err:.4f}{'  <- chosen' if k == model.n_states_ else ''}")
     args.out.parent.mkdir(parents=True, exist_ok=True)
     model.save(args.out)
     print(f"learned {model!r} from {n} demos in {ms:.1f} ms ({model.n_iter_} EM iterations) -> {args.out}")

@@ -106,7 +106,7 @@ def figure(result: PlanarResult, path: Path) -> Path:
     ax = axes[1]
     ax.set_title("operator space (local, VR)")
     _draw_scene(ax, result.operator_scene, colors)
-    for k in range(model.n_states):
+    for k in range(model.n_states_):
         _ellipse(ax, mu[k], sigma[k], "tab:blue")
     ax.plot(result.operator_path[:, 0], result.operator_path[:, 1], "k-", lw=1.5, label="operator motion")
     ax.plot(result.plan_operator[:, 0], result.plan_operator[:, 1], "b--", lw=1.5, label="model prediction")
@@ -115,7 +115,7 @@ def figure(result: PlanarResult, path: Path) -> Path:
     ax.set_title("robot space (frames changed)")
     _draw_scene(ax, result.robot_scene, colors)
     mu_r, sigma_r = model.gaussians_in(result.robot_scene.frames)
-    for k in range(model.n_states):
+    for k in range(model.n_states_):
         _ellipse(ax, mu_r[k], sigma_r[k], "tab:red")
     ax.plot(result.mapped_path[:, 0], result.mapped_path[:, 1], "r-", lw=1.5, label="mapped operator motion (Eq. 15)")
     ax.plot(result.plan_robot[:, 0], result.plan_robot[:, 1], "b--", lw=1.5, label="autonomous reproduction")

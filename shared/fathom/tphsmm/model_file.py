@@ -1,5 +1,8 @@
 """The TP-HSMM model file: versioned, self-describing msgpack, strictly validated on load.
 
+It encodes and decodes a :class:`fathom.tphsmm.params.FittedParams` (what a fit learned); the
+estimator is built from that by :meth:`fathom.tphsmm.model.TPHSMM.from_params`.
+
 Layout (msgpack map, keys sorted so the bytes are canonical and ``model_id`` is stable):
     format   "fathom.tphsmm"
     version  FORMAT_VERSION
@@ -15,6 +18,7 @@ import numpy as np
 
 from fathom.tphsmm import hsmm
 from fathom.tphsmm.gaussian import is_spd
+from fathom.tphsmm.params import LAYOUTS, FittedParams, readonly
 from fathom.wire.keys import MODEL_FILE_MAX_BYTES
 
 FORMAT = "fathom.tphsmm"
@@ -125,31 +129,50 @@ def _unpack_array(name: str, spec) -> np.ndarray:
     return a
 
 
-def encode(model) -> bytes:
-    meta = dict(model.metadata)
-    meta["blocks"] = list(model.blocks_) if model.blocks_ else None
-    meta["d_max"] = model.d_max_
-    meta["n_iter"] = int(model.n_iter_)
-    meta["converged"] = bool(model.converged_)
-    if model.n_states_curve_ is not None:
-        meta["n_states_curve"] = [[int(k), float(e)] for k, e in model.n_states_curve_]
-    st = model.temporal_stats_
+def metadata(params: FittedParams) -> dict:
+    """The file's description of a model: what it is for and how it was learned."""
+    layout = ["x", "y", "z", "qw", "qx", "qy", "qz"] if params.layout == "pose" else [f"x{i}" for i in range(params.dim)]
+    return {
+        "task": params.task,
+        "frame_names": list(params.frame_names),
+        "layout": params.layout,
+        "state_layout": layout,
+        "n_states": params.n_states,
+        "n_frames": params.n_frames,
+        "dim": params.dim,
+        "n_demos": params.n_demos,
+        "dataset_hash": params.dataset_hash,
+        "hyperparameters": dict(params.hyperparameters),
+        "library_version": params.library_version,
+    }
+
+
+def encode(params: FittedParams) -> bytes:
+    """FittedParams -> the canonical model file bytes (this library's FORMAT_VERSION)."""
+    meta = metadata(params)
+    meta["blocks"] = list(params.blocks) if params.blocks else None
+    meta["d_max"] = int(params.d_max)
+    meta["n_iter"] = int(params.n_iter)
+    meta["converged"] = bool(params.converged)
+    if params.n_states_curve is not None:
+        meta["n_states_curve"] = [[int(k), float(e)] for k, e in params.n_states_curve]
+    st = params.temporal
     arrays = {
-        "priors": model.priors_,
-        "means": model.means_,
-        "covariances": model.covariances_,
+        "priors": params.priors,
+        "means": params.means,
+        "covariances": params.covariances,
         "transition_counts": st.transition_counts,
         "initial_counts": st.initial_counts,
         "duration_count": st.durations.count,
         "duration_mean": st.durations.mean,
         "duration_m2": st.durations.m2,
-        "log_likelihood": model.log_likelihood_,
-        "control_weights": model.control_weights_,
+        "log_likelihood": params.log_likelihood,
+        "control_weights": params.control_weights,
     }
-    if model.quat_refs_ is not None:
-        arrays["quat_refs"] = model.quat_refs_
-    if getattr(model, "entry_fractions_", None) is not None:
-        arrays["entry_fractions"] = model.entry_fractions_
+    if params.quat_refs is not None:
+        arrays["quat_refs"] = params.quat_refs
+    if params.entry_fractions is not None:
+        arrays["entry_fractions"] = params.entry_fractions
     doc = {
         "format": FORMAT,
         "version": FORMAT_VERSION,
@@ -178,8 +201,8 @@ def _require(meta: dict, key: str, kind, check=None):
     return value
 
 
-def decode(data: bytes):
-    """Bytes -> fitted TPHSMM, or ModelFileError naming what is wrong (and nothing else)."""
+def decode(data: bytes) -> FittedParams:
+    """Bytes -> the fitted parameters, or ModelFileError naming what is wrong (and nothing else)."""
     if not isinstance(data, (bytes, bytearray, memoryview)):
         raise ModelFileError(f"model data must be bytes, got {type(data).__name__}")
     if len(data) > MAX_FILE_BYTES:
@@ -194,9 +217,7 @@ def decode(data: bytes):
         raise ModelFileError(f"malformed model file ({type(exc).__name__}: {exc})") from None
 
 
-def _decode(data: bytes):
-    from fathom.tphsmm.model import LAYOUTS, TPHSMM, _readonly
-
+def _decode(data: bytes) -> FittedParams:
     try:
         doc = msgpack.unpackb(bytes(data), raw=False, strict_map_key=True)
     except Exception as exc:  # msgpack raises several types for malformed input
@@ -307,51 +328,52 @@ def _decode(data: bytes):
                 or np.any(entry_fractions < 0) or np.any(entry_fractions > 1) or np.any(np.diff(entry_fractions, axis=1) < 0)):
             raise ModelFileError(f"array 'entry_fractions' must be (demos, {K}) non-decreasing fractions in [0, 1]")
 
-    model = TPHSMM.__new__(TPHSMM)
     params = dict(hyper)
     if version == 1:
+        # what version 1 meant without saying: the paper's fit and per-state infinite-horizon gains
         params.setdefault("method", "paper")
         params.setdefault("horizon", "infinite")
         params.setdefault("shrinkage", 0.0)
-    try:
-        TPHSMM.__init__(model, **params, task=task, frame_names=names)
-    except TypeError as exc:
-        raise ModelFileError(f"hyperparameters are not understood: {exc}") from None
-    except ValueError as exc:
-        raise ModelFileError(f"hyperparameters are invalid: {exc}") from None
-    model.layout_ = layout
-    model.blocks_ = tuple(blocks) if blocks else None
-    model.n_frames_ = P
-    model.dim_ = D
-    model.priors_ = _readonly(priors)
-    model.means_ = _readonly(got["means"])
-    model.covariances_ = _readonly(got["covariances"])
-    model.quat_refs_ = None if quat_refs is None else _readonly(quat_refs)
-    model.temporal_stats_ = hsmm.TemporalStats(
-        got["transition_counts"], got["initial_counts"],
-        hsmm.DurationStats(got["duration_count"], got["duration_mean"], got["duration_m2"]),
-    )
-    model.log_likelihood_ = _readonly(ll)
-    model.control_weights_ = _readonly(control_weights)
-    model.entry_fractions_ = None if entry_fractions is None else _readonly(entry_fractions)
-    model.n_states = K
     curve = meta.get("n_states_curve")
     if curve is not None:
         if not isinstance(curve, list) or not all(isinstance(c, list) and len(c) == 2 for c in curve):
             raise ModelFileError("metadata 'n_states_curve' must be a list of [K, error] pairs")
-        model.n_states_curve_ = tuple((int(k), float(e)) for k, e in curve)
-    model.n_iter_ = int(meta.get("n_iter", 0))
-    model.converged_ = bool(meta.get("converged", False))
-    model.dataset_hash_ = dataset_hash
-    model.n_demos_ = n_demos
-    model.d_max = hyper.get("d_max")
-    model._finish_temporal()
-    model.d_max_ = d_max
-    model._fitted = True
-    if version < FORMAT_VERSION:
+        curve = tuple((int(k), float(e)) for k, e in curve)
+    library_version = meta.get("library_version", "")
+    if not isinstance(library_version, str) or len(library_version) > MAX_TEXT:
+        raise ModelFileError("metadata 'library_version' must be a short string")
+    fitted = FittedParams(
+        task=task,
+        frame_names=tuple(names),
+        layout=layout,
+        blocks=tuple(blocks) if blocks else None,
+        n_states=K,
+        n_frames=P,
+        dim=D,
+        n_demos=n_demos,
+        dataset_hash=dataset_hash,
+        hyperparameters=params,
+        library_version=library_version,
+        priors=readonly(priors),
+        means=readonly(got["means"]),
+        covariances=readonly(got["covariances"]),
+        temporal=hsmm.TemporalStats(
+            got["transition_counts"], got["initial_counts"],
+            hsmm.DurationStats(got["duration_count"], got["duration_mean"], got["duration_m2"]),
+        ),
+        log_likelihood=readonly(ll),
+        control_weights=readonly(control_weights),
+        d_max=d_max,
+        n_iter=int(meta.get("n_iter", 0)),
+        converged=bool(meta.get("converged", False)),
+        quat_refs=None if quat_refs is None else readonly(quat_refs),
+        entry_fractions=None if entry_fractions is None else readonly(entry_fractions),
+        n_states_curve=curve,
+        version=version,
         # an old file keeps its bytes, so its model_id (the file's hash) is unchanged
-        model.__dict__["model_bytes"] = bytes(data)
-    elif bytes(data) != model.model_bytes:
+        source=bytes(data) if version < FORMAT_VERSION else None,
+    )
+    if version == FORMAT_VERSION and bytes(data) != encode(fitted):
         # Re-encoding must give the same bytes, else model_id would not be the file's hash.
         raise ModelFileError("model file is not in canonical form (re-encoding differs)")
-    return model
+    return fitted

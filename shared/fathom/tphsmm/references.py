@@ -21,7 +21,7 @@ import numpy as np
 from fathom.tphsmm import quaternion as quat
 from fathom.tphsmm.frames import Frame
 from fathom.tphsmm.gaussian import product
-from fathom.tphsmm.model import _align_local_quaternions
+from fathom.tphsmm.fitting import align_local_quaternions as _align_local_quaternions
 from fathom.tphsmm.tpgmm import _log_component_densities, _m_step, floor_per_axis, initial_responsibilities, outer_products
 
 

@@ -1,0 +1,125 @@
+"""What a TP-HSMM fit learned, as a plain frozen value: what the model file encodes and decodes.
+
+:class:`FittedParams` holds the learned arrays (read-only numpy arrays) and the metadata that
+describe them. The estimator (:class:`fathom.tphsmm.model.TPHSMM`) wraps one; the model file
+(:mod:`fathom.tphsmm.model_file`) turns one into bytes and back. Neither needs the other's
+internals: a new field is added here, in the file's encoder and decoder, and read by the
+estimator's properties.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass, field
+from types import MappingProxyType
+
+import numpy as np
+
+from fathom.tphsmm import hsmm
+
+LAYOUTS = ("euclidean", "pose")
+POSITION = slice(0, 3)
+ORIENTATION = slice(3, 7)
+
+
+def readonly(a) -> np.ndarray:
+    """A read-only float copy."""
+    a = np.array(a, dtype=float, copy=True)
+    a.setflags(write=False)
+    return a
+
+
+@dataclass(frozen=True)
+class FitDiagnostic:
+    """How well a fit explains its own demonstrations (what ``fathom learn`` prints).
+
+    Per state: the mean duration (steps) and the fewest steps any demo spent in it. Per demo:
+    the RMS position error of the model's plan in that demo's own frames from its first state
+    over its length, and the distance between the plan's end and the demo's end (m, or data
+    units for Euclidean models).
+    """
+
+    duration_mean: np.ndarray  # (K,) steps
+    min_occupancy: np.ndarray  # (K,) fewest steps of any demo in each state
+    own_rmse: np.ndarray  # (M,)
+    own_final_error: np.ndarray  # (M,)
+    floor: int  # the fewest steps a state must hold in every demo to count as not collapsed
+
+    def collapsed_states(self) -> list[int]:
+        return [int(k) for k in np.flatnonzero(self.min_occupancy < self.floor)]
+
+
+@dataclass(frozen=True)
+class FittedParams:
+    """The learned parameters of a TP-HSMM and what they mean (immutable)."""
+
+    task: str
+    frame_names: tuple[str, ...]
+    layout: str  # "euclidean" | "pose"
+    blocks: tuple[int, ...] | None  # diagonal blocks of each covariance, None = full
+    n_states: int  # K (the chosen K when the estimator's n_states is "auto")
+    n_frames: int  # P
+    dim: int  # D
+    n_demos: int
+    dataset_hash: str
+    hyperparameters: MappingProxyType  # the estimator's get_params() (file "hyperparameters")
+    library_version: str
+    priors: np.ndarray  # (K,)
+    means: np.ndarray  # (K, P, D)
+    covariances: np.ndarray  # (K, P, D, D)
+    temporal: hsmm.TemporalStats  # transition, initial and duration statistics
+    log_likelihood: np.ndarray  # per EM iteration
+    control_weights: np.ndarray  # (D,) W in R = r W
+    d_max: int  # longest duration the forward variable represents (steps)
+    n_iter: int
+    converged: bool
+    quat_refs: np.ndarray | None = None  # (P, 4) hemisphere of each frame's local quaternions
+    entry_fractions: np.ndarray | None = None  # (M, K) where each demo entered each state
+    n_states_curve: tuple[tuple[int, float], ...] | None = None  # (K, error) of a K search
+    variance_floor_used: float | None = None
+    diagnostic: FitDiagnostic | None = field(default=None, compare=False)
+    # the file version these were read from, and for an older version its bytes (so that its
+    # model_id, the hash of the file, stays what it was)
+    version: int | None = field(default=None, compare=False)
+    source: bytes | None = field(default=None, compare=False, repr=False)
+
+    def __post_init__(self):
+        if not isinstance(self.hyperparameters, MappingProxyType):
+            object.__setattr__(self, "hyperparameters", MappingProxyType(dict(self.hyperparameters)))
+
+    def replace(self, **changes) -> "FittedParams":
+        """A copy with some fields changed (a new fit's values: no source bytes, no version)."""
+        changes.setdefault("source", None)
+        changes.setdefault("version", None)
+        return dataclasses.replace(self, **changes)
+
+
+@dataclass(frozen=True)
+class TemporalModel:
+    """The HSMM's temporal parameters derived from the counted statistics (Sect. 3.1)."""
+
+    transitions: np.ndarray  # (K, K)
+    initial: np.ndarray  # (K,)
+    duration_mean: np.ndarray  # (K,) steps
+    duration_var: np.ndarray  # (K,) steps^2
+    duration_pmf: np.ndarray  # (K, d_max)
+
+
+def temporal_model(stats: hsmm.TemporalStats, duration_floor: float, d_max: int) -> TemporalModel:
+    init = stats.initial_counts
+    mean = readonly(np.where(stats.durations.count > 0, stats.durations.mean, 1.0))
+    var = readonly(stats.durations.variance(duration_floor))
+    return TemporalModel(
+        transitions=readonly(hsmm.transition_matrix(stats.transition_counts)),
+        initial=readonly(init / init.sum()),
+        duration_mean=mean,
+        duration_var=var,
+        duration_pmf=readonly(hsmm.duration_pmf(mean, var, d_max)),
+    )
+
+
+def default_d_max(stats: hsmm.TemporalStats, duration_floor: float) -> int:
+    """Mean + 4 sd of the longest state, at least 8 steps."""
+    mean = np.where(stats.durations.count > 0, stats.durations.mean, 1.0)
+    var = stats.durations.variance(duration_floor)
+    return int(max(8, np.ceil(float(np.max(mean + 4.0 * np.sqrt(var))))))

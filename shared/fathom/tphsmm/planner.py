@@ -1,0 +1,267 @@
+"""Reproduction in fixed frames: the products of Gaussians, the LQT plan and the online locator
+(paper Sect. 3.2-3.4).
+
+A :class:`Planner` is per-run state beside a fitted model (whatever has the fitted
+:class:`fathom.tphsmm.model.TPHSMM`'s attributes): the states' Gaussians in the new frames and
+their LQT gains, computed once. A :class:`Locator` filters where in the task a robot is.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from fathom.tphsmm import hsmm, lqt
+from fathom.tphsmm import quaternion as quat
+from fathom.tphsmm.gaussian import whitening
+from fathom.tphsmm.params import ORIENTATION
+
+
+@dataclass(frozen=True)
+class Plan:
+    """A reproduction: the LQT trajectory and what the arm needs to track it (Sect. 3.4)."""
+
+    x: np.ndarray  # (T, D) planned states (unit quaternions for pose states)
+    dx: np.ndarray  # (T, D) planned velocities
+    states: np.ndarray  # (T,) HSMM state sequence (argmax of the forward variable)
+    alpha: np.ndarray  # (T, K) forward variable
+    stiffness: np.ndarray  # (T, D, D) LQT feedback on position, per unit mass
+    damping: np.ndarray  # (T, D, D) LQT feedback on velocity, per unit mass
+    mu: np.ndarray  # (K, D) product-of-Gaussians means in the new frames (Eq. 5)
+    sigma: np.ndarray  # (K, D, D)
+    dt: float
+
+
+class Planner:
+    """Replanning state for one model in fixed frames: products, gains and closed loops per state."""
+
+    def __init__(self, model, frames: list):
+        self.model = model
+        self.frames = frames
+        self.mu, self.sigma = model.gaussians_in(frames)
+        self.gains = model.lqt_gains(self.sigma)
+        D = model.dim_
+        F, g = zip(*(lqt.closed_loop(gn, m, model.dt) for gn, m in zip(self.gains, self.mu)))
+        self.F = np.stack(F)
+        self.g = np.stack(g)
+        self.stiffness = np.stack([gn.stiffness for gn in self.gains])  # (K, D, D)
+        self.damping = np.stack([gn.damping for gn in self.gains])
+        L_inv, lognorm = whitening(self.sigma)
+        self._L_inv, self._lognorm = L_inv, lognorm
+        self._D = D
+        self._order = hsmm.topological_order(model.transitions_)
+        self._powers = lqt.ClosedLoopPowers(self.F, self.g)
+        lam = np.linalg.inv(self.sigma)
+        self._precision = 0.5 * (lam + np.swapaxes(lam, -1, -2))
+        self._R = model.control_cost * np.diag(model.control_weights_)
+
+    def _align(self, x: np.ndarray) -> np.ndarray:
+        """Observed quaternions onto the hemisphere the states' means live on."""
+        if self.model.layout_ != "pose":
+            return x
+        x = np.array(x, dtype=float, copy=True)
+        x[..., ORIENTATION] = quat.align_hemisphere(quat.normalize(x[..., ORIENTATION]), self.mu[0, ORIENTATION])
+        return x
+
+    def log_observation(self, x: np.ndarray) -> np.ndarray:
+        """log N(x_s | mu_i, Sigma_i) for each sample and state, (T, K)."""
+        z = np.einsum("kij,tkj->tki", self._L_inv, x[:, None, :] - self.mu[None])
+        return self._lognorm[None] - 0.5 * np.einsum("tki,tki->tk", z, z)
+
+    def locator(self, observed=None) -> "Locator":
+        """An online :class:`Locator` for this planner, started on ``observed`` (or nothing)."""
+        return Locator(self, observed)
+
+    def locate(self, observed) -> hsmm.ForwardResult:
+        m = self.model
+        x = self._align(m._check_state(observed, "observed"))
+        x = np.atleast_2d(x)
+        return hsmm.forward(m.transitions_, m.duration_pmf_, len(x), initial=m.initial_, log_obs=self.log_observation(x))
+
+    def plan(self, x0, n_steps: int = 200, *, dx0=None, observed=None, located=None, time_scale: float = 1.0) -> Plan:
+        """``time_scale`` stretches every state's duration (2.0: the task at half the pace);
+        ``located``: a :meth:`locate` result to continue from (instead of ``observed``)."""
+        m = self.model
+        check_steps(n_steps)
+        x0, dx0 = check_start(m, x0, dx0)
+        if not (np.isfinite(time_scale) and time_scale > 0):
+            raise ValueError(f"time_scale must be a positive number, got {time_scale!r}")
+        pmf = m.duration_pmf_
+        if time_scale != 1.0:
+            if observed is not None or located is not None:
+                raise ValueError("time_scale applies to a plan from the start, not to a continuation")
+            d_max = int(np.ceil(m.d_max_ * time_scale)) + 1
+            pmf = hsmm.duration_pmf(m.duration_mean_ * time_scale, m.duration_var_ * time_scale**2, d_max)
+        if observed is not None and located is None:
+            located = self.locate(observed)
+        if located is not None:
+            fw = hsmm.generative(m.transitions_, pmf, n_steps, joint0=located.joint, order=self._order)
+        else:
+            fw = hsmm.generative(m.transitions_, pmf, n_steps, initial=m.initial_, order=self._order)
+        states = np.argmax(fw.alpha, axis=1)
+        xi0 = np.concatenate([self._align(x0[None])[0], dx0])
+        if m.horizon == "finite":
+            xi, stiffness, damping = lqt.finite_horizon_rollout(states, self.mu, None, xi0, m.dt, self._R, self._precision)
+        else:
+            xi = self._powers.rollout(states, xi0)
+            stiffness, damping = self.stiffness[states], self.damping[states]
+        D = m.dim_
+        x = xi[:, :D]
+        if m.layout_ == "pose":
+            x = x.copy()
+            x[:, ORIENTATION] /= np.linalg.norm(x[:, ORIENTATION], axis=1, keepdims=True)
+        return Plan(
+            x=x, dx=xi[:, D:], states=states, alpha=fw.alpha,
+            stiffness=stiffness, damping=damping,
+            mu=self.mu, sigma=self.sigma, dt=m.dt,
+        )
+
+
+    def expected(self, x0, n_steps: int = 200, *, dx0=None) -> tuple[np.ndarray, np.ndarray]:
+        """The model's expected motion over the demonstrated timings: (x (T, D), dx (T, D)).
+
+        :meth:`plan` follows the chain at the mean durations, one sharp motion at one pace. A
+        new demonstration has a pace of its own, which the frames do not tell; the motion that
+        is closest to it on average (in squared error at each step) is the mean over the paces
+        the demonstrations had. This is that mean: the LQT plan (same gains and states) along
+        each training demo's own state timing (``entry_fractions_``, stretched to ``n_steps``),
+        averaged. It is what a time-indexed error compares with time-driven GMR's regression
+        (which averages over the paces too); the arm executes :meth:`plan`.
+        """
+        m = self.model
+        fractions = getattr(m, "entry_fractions_", None)
+        if fractions is None:
+            raise ValueError("expected motion needs a left-right model fitted by this library (its demos' state timings)")
+        check_steps(n_steps)
+        x0, dx0 = check_start(m, x0, dx0)
+        xi0 = np.concatenate([self._align(x0[None])[0], dx0])
+        steps = np.arange(n_steps)
+        total = np.zeros((n_steps, 2 * m.dim_))
+        for row in fractions:
+            entries = np.round(row * n_steps)
+            states = np.clip(np.searchsorted(entries, steps, side="right") - 1, 0, m.n_states_ - 1)
+            if m.horizon == "finite":
+                xi = lqt.finite_horizon_rollout(states, self.mu, None, xi0, m.dt, self._R, self._precision)[0]
+            else:
+                xi = self._powers.rollout(states, xi0)
+            total += xi
+        xi = total / len(fractions)
+        D = m.dim_
+        x = xi[:, :D].copy()
+        if m.layout_ == "pose":
+            x[:, ORIENTATION] /= np.linalg.norm(x[:, ORIENTATION], axis=1, keepdims=True)
+        return x, xi[:, D:]
+
+
+    def activations(self, n_steps: int = 200, *, source: str = "timings") -> np.ndarray:
+        """h (T, K): how likely each state is at each step of a new reproduction, from nothing
+        but the start.
+
+        ``source="durations"``: the HSMM's own generative forward variable from the initial
+        state with the learned duration Gaussians (Eq. 20 without observations).
+        ``source="timings"``: the fraction of the training demos that were in each state at
+        that step (their ``entry_fractions_`` stretched to ``n_steps``), which keeps how a
+        demo's pace carries through the whole task (a slow start, a slow end) where
+        independent duration Gaussians spread each later state's timing further.
+        """
+        m = self.model
+        check_steps(n_steps)
+        if source == "durations":
+            return hsmm.generative(m.transitions_, m.duration_pmf_, n_steps, initial=m.initial_, order=self._order).alpha
+        if source != "timings":
+            raise ValueError(f"source must be 'timings' or 'durations', got {source!r}")
+        fractions = getattr(m, "entry_fractions_", None)
+        if fractions is None:
+            raise ValueError("activations over the demonstrated timings need a left-right model fitted by this library")
+        steps = np.arange(n_steps)
+        h = np.zeros((n_steps, m.n_states_))
+        for row in fractions:
+            states = np.clip(np.searchsorted(np.round(row * n_steps), steps, side="right") - 1, 0, m.n_states_ - 1)
+            h[steps, states] += 1.0
+        return h / len(fractions)
+
+    def retrieve(self, n_steps: int = 200, *, source: str = "timings", x0=None, dx0=None) -> tuple[np.ndarray, np.ndarray]:
+        """The model's prediction of a new reproduction at each step: (x (T, D), sigma (T, D, D)).
+
+        Per step, the mixture of the states' Gaussians in these frames weighted by
+        :meth:`activations` (its mean and covariance: the states' spread plus the spread of
+        their means). It is the time-indexed prediction for evaluation, what time-driven GMR's
+        regression is; the arm executes :meth:`plan`. With ``x0`` the mean is tracked by the
+        finite-horizon LQT from x0 (precision: the mixture's inverse covariance) instead of
+        returned as it is.
+        """
+        m = self.model
+        h = self.activations(n_steps, source=source)
+        mean = h @ self.mu
+        dev = self.mu[None] - mean[:, None]
+        sigma = np.einsum("tk,kij->tij", h, self.sigma) + np.einsum("tk,tki,tkj->tij", h, dev, dev)
+        D = m.dim_
+        if x0 is not None:
+            x0, dx0 = check_start(m, x0, dx0)
+            lam = np.linalg.inv(sigma)
+            lam = 0.5 * (lam + np.swapaxes(lam, -1, -2))
+            xi0 = np.concatenate([self._align(x0[None])[0], dx0])
+            mean = lqt.finite_horizon_rollout(np.arange(n_steps), mean, None, xi0, m.dt, self._R, lam)[0][:, :D].copy()
+        if m.layout_ == "pose":
+            mean[:, ORIENTATION] /= np.linalg.norm(mean[:, ORIENTATION], axis=1, keepdims=True)
+        return mean, sigma
+
+
+class Locator:
+    """Where in the task a robot is, filtered online from its observed states.
+
+    Per-run state beside a :class:`Planner` (whose frames fix the state Gaussians): the forward
+    variable (Eq. 20) over everything observed since it was started, continued with the new
+    samples instead of refiltering a whole history at each replan.
+    """
+
+    def __init__(self, planner: Planner, observed=None):
+        self.planner = planner
+        m = planner.model
+        start = None
+        n = 0
+        if observed is not None:
+            observed = np.atleast_2d(m._check_state(observed, "observed"))
+            if len(observed):
+                start, n = planner.locate(observed), len(observed)
+        self._filter = hsmm.ForwardFilter(m.transitions_, m.duration_pmf_, m.initial_, start=start, n_start=n)
+
+    @property
+    def n_observed(self) -> int:
+        return self._filter.n
+
+    def update(self, x) -> np.ndarray:
+        """One more observed state (D,); returns P(state | everything observed) (K,)."""
+        m = self.planner.model
+        v = np.asarray(x, dtype=float)
+        if v.shape != (m.dim_,) or not np.isfinite(v).all():
+            raise ValueError(f"observed state must be {m.dim_} finite numbers, got {x!r}")
+        if m.layout_ == "pose" and np.linalg.norm(v[ORIENTATION]) < 1e-12:
+            raise ValueError(f"observed state has a zero quaternion: {x!r}")
+        self.extend(v[None])
+        return self._filter.alpha
+
+    def extend(self, observed) -> None:
+        """Several more observed states (T, D) at once (cheaper per sample than :meth:`update`)."""
+        pl = self.planner
+        x = np.atleast_2d(pl._align(pl.model._check_state(observed, "observed")))
+        self._filter.extend(pl.log_observation(x))
+
+    @property
+    def located(self) -> hsmm.ForwardResult | None:
+        """What :meth:`Planner.plan` continues from (None before any observation)."""
+        return None if self._filter.joint is None else self._filter.result()
+
+
+def check_steps(n_steps) -> None:
+    if not isinstance(n_steps, (int, np.integer)) or n_steps < 1:
+        raise ValueError(f"n_steps must be a positive integer, got {n_steps!r}")
+
+
+def check_start(model, x0, dx0) -> tuple[np.ndarray, np.ndarray]:
+    """The start state and velocity of a plan or a tracked retrieval, checked (dx0: 0 if None)."""
+    x0 = model._check_state(x0, "x0")
+    if x0.ndim != 1:
+        raise ValueError(f"x0 must be one state ({model.dim_},), got shape {x0.shape}")
+    return x0, (np.zeros(model.dim_) if dx0 is None else model._check_state(dx0, "dx0"))
