@@ -7,6 +7,7 @@ the holder of the hyper-parameters; nothing here keeps state.
 
 from __future__ import annotations
 
+import dataclasses
 import hashlib
 import warnings
 from typing import NamedTuple
@@ -19,6 +20,19 @@ from fathom.tphsmm import quaternion as quat
 from fathom.tphsmm.frames import Frame, as_frames
 from fathom.tphsmm.params import ORIENTATION, POSITION, FittedParams, default_d_max, readonly
 from fathom.tphsmm.tpgmm import _log_component_densities, fit_em, initial_responsibilities
+
+
+# a left-right state whose expected occupancy in some demo is under this many times the
+# minimum duration (and under 2 steps) is re-initialised from its longer neighbour; with the
+# minimum duration in the forward-backward this only acts when min_duration is ~0
+RESEED_BELOW = 1.0
+
+
+# restarts of a left-right EM: each start runs this many iterations before one is continued
+PROBE_ITER = 4
+# starts whose log-likelihood is within this many nats per sample of the best are compared by
+# how consistently they segment the demos
+LL_MARGIN = 0.05
 
 
 class FitWarning(UserWarning):
@@ -97,8 +111,9 @@ def continuous(demos: list[np.ndarray], layout: str) -> list[np.ndarray]:
     return [np.concatenate([x[:, :3], quat.make_continuous(quat.normalize(x[:, 3:]))], axis=1) for x in demos]
 
 
-def fit_params(est, demos, frames, K: int) -> FittedParams:
-    """Learn K states from checked demos (list of (T_m, D)) seen in frames (per demo, P Frames)."""
+def fit_params(est, demos, frames, K: int) -> tuple[FittedParams, list[np.ndarray]]:
+    """Learn K states from checked demos (list of (T_m, D)) seen in frames (per demo, P Frames):
+    (the parameters, each demo's state labels)."""
     M = len(demos)
     D = demos[0].shape[1]
     P = len(frames[0])
@@ -128,7 +143,7 @@ def fit_params(est, demos, frames, K: int) -> FittedParams:
     fit = (fit_paper if est.method == "paper" else fit_em_hsmm)(est, K, X, lengths, blocks, M)
     covs = _shrink(fit.covariances, blocks or (D,), est.shrinkage)
     d_max = default_d_max(fit.stats, est.duration_floor) if est.d_max is None else int(est.d_max)
-    return FittedParams(
+    params = FittedParams(
         task=est.task,
         frame_names=tuple(est.frame_names or [f"frame{j}" for j in range(P)]),
         layout=layout,
@@ -155,6 +170,7 @@ def fit_params(est, demos, frames, K: int) -> FittedParams:
         entry_fractions=readonly(entry_fractions(fit.labels, K)) if est.topology == "left-right" else None,
         variance_floor_used=float(fit.floor_used),
     )
+    return params, fit.labels
 
 
 def fit_paper(est, K, X, lengths, blocks, M):
@@ -205,12 +221,66 @@ def fit_paper(est, K, X, lengths, blocks, M):
     return _Fit(res.priors[perm], res.means[perm], res.covariances[perm], stats, res.log_likelihood, res.n_iter, res.converged, labels, floor_used)
 
 
+def min_duration_steps(est, lengths, K: int) -> int:
+    """The shortest segment the EM allows (steps): ``min_duration`` of the shortest demo's
+    length per state, at least 1."""
+    return max(1, int(np.floor(est.min_duration * min(lengths) / K)))
+
+
+def _time_slices(lengths: list[int], K: int, bounds: np.ndarray) -> np.ndarray:
+    """Hard assignments (N, K): state k from bounds[k] to bounds[k + 1] of each demo's time."""
+    resp = np.zeros((sum(lengths), K))
+    start = 0
+    for T in lengths:
+        labels = np.clip(np.searchsorted(bounds[1:-1], (np.arange(T) + 0.5) / T, side="right"), 0, K - 1)
+        resp[start + np.arange(T), labels] = 1.0
+        start += T
+    return resp
+
+
+def _starts(lengths: list[int], K: int, n_init: int, rng) -> list[np.ndarray]:
+    """Left-right starts: equal time slices, then slices with jittered boundaries (the same
+    in every demo's normalised time, so each start is a chain every demo shares)."""
+    equal = np.linspace(0.0, 1.0, K + 1)
+    out = [equal]
+    for _ in range(n_init - 1):
+        inner = equal[1:-1] + rng.uniform(-0.35, 0.35, K - 1) / K
+        out.append(np.concatenate([[0.0], np.sort(np.clip(inner, 0.0, 1.0)), [1.0]]))
+    return [_time_slices(lengths, K, b) for b in out]
+
+
+def inconsistency(posteriors: np.ndarray, lengths: list[int], K: int) -> float:
+    """How differently the demos are segmented: the spread (sd over demos) of the normalised
+    time at which each state is entered, averaged over the states after the first."""
+    fractions = entry_fractions(_split(np.argmax(posteriors, axis=1), lengths), K)
+    return float(np.mean(fractions[:, 1:].std(axis=0))) if K > 1 else 0.0
+
+
 def fit_em_hsmm(est, K, X, lengths, blocks, M):
-    """The full TP-HSMM EM (:mod:`fathom.tphsmm.hsmm_em`)."""
+    """The full TP-HSMM EM (:mod:`fathom.tphsmm.hsmm_em`), no segment under the minimum
+    duration. A left-right fit runs ``n_init`` starts for PROBE_ITER iterations each and
+    continues the one chosen by likelihood and consistency (:func:`choose_start`)."""
     trans0 = init0 = None
+    d_min = min_duration_steps(est, lengths, K)
+    kw = dict(
+        topology=est.topology, variance_floor=est.variance_floor, blocks=blocks, duration_floor=est.duration_floor,
+        tol=est.tol_, d_min=d_min, reseed_below=max(RESEED_BELOW * d_min, 2.0),
+        max_reseeds=K if est.topology == "left-right" else 0,
+    )
     if est.topology == "left-right":
-        # equal time slices: the chain's order is the task's, from the first pass on
-        resp0 = initial_responsibilities(X, lengths, K, "time", np.random.default_rng(est.seed))
+        # time slices: the chain's order is the task's, from the first pass on
+        starts = _starts(lengths, K, max(1, est.n_init), np.random.default_rng(est.seed))
+        if len(starts) == 1 or est.max_iter <= PROBE_ITER:
+            res = hsmm_em.fit_hsmm_em(X, lengths, K, starts[0], max_iter=est.max_iter, **kw)
+        else:
+            probes = [hsmm_em.fit_hsmm_em(X, lengths, K, r, max_iter=PROBE_ITER, **kw) for r in starts]
+            best = probes[choose_start(probes, lengths, K)]
+            res = best
+            if not best.converged:
+                more = hsmm_em.fit_hsmm_em(X, lengths, K, best.posteriors, max_iter=est.max_iter - best.n_iter,
+                                           durations0=(best.duration_mean, best.duration_var), **kw)
+                res = dataclasses.replace(more, n_iter=best.n_iter + more.n_iter,
+                                          log_likelihood=np.concatenate([best.log_likelihood, more.log_likelihood]))
     else:
         # a cycle has no time order: start from the paper's fit (TP-GMM labels, counts)
         paper = fit_paper(est, K, X, lengths, blocks, M)
@@ -218,17 +288,24 @@ def fit_em_hsmm(est, K, X, lengths, blocks, M):
         logp = np.log(priors)[None] + _log_component_densities(X, means, covs)[0]
         resp0 = np.eye(K)[np.argmax(logp, axis=1)]
         trans0, init0 = stats.transition_counts, stats.initial_counts
-    res = hsmm_em.fit_hsmm_em(
-        X, lengths, K, resp0, topology=est.topology,
-        transition_counts0=trans0, initial_counts0=init0,
-        variance_floor=est.variance_floor, blocks=blocks, duration_floor=est.duration_floor,
-        max_iter=est.max_iter, tol=est.tol_,
-    )
+        res = hsmm_em.fit_hsmm_em(X, lengths, K, resp0, transition_counts0=trans0, initial_counts0=init0,
+                                  max_iter=est.max_iter, **kw)
     count = res.duration_count
     m2 = res.duration_var * np.maximum(count - 1.0, 0.0)  # so DurationStats.variance gives it back
     stats = hsmm.TemporalStats(res.transition_counts, res.initial_counts, hsmm.DurationStats(count, res.duration_mean, m2))
     labels = _split(np.argmax(res.posteriors, axis=1), lengths)
     return _Fit(res.priors, res.means, res.covariances, stats, res.log_likelihood, res.n_iter, res.converged, labels, est.variance_floor)
+
+
+def choose_start(results, lengths: list[int], K: int) -> int:
+    """Among EM runs from different starts: the most consistent segmentation across demos
+    (:func:`inconsistency`) among those whose log-likelihood is within LL_MARGIN nats per
+    sample of the best."""
+    N = sum(lengths)
+    ll = np.array([r.log_likelihood[-1] / N if len(r.log_likelihood) else -np.inf for r in results])
+    near = np.flatnonzero(ll >= ll.max() - LL_MARGIN)
+    spread = [inconsistency(results[i].posteriors, lengths, K) for i in near]
+    return int(near[int(np.argmin(spread))])
 
 
 def entry_fractions(labels: list[np.ndarray], K: int) -> np.ndarray:

@@ -169,11 +169,25 @@ def _forward_backward(obs, trans, initial, pmf, end_in_last, support):
     return loglik, gamma, durations, transitions, first
 
 
-def _truncated_pmf(mean, var, support):
-    """Gaussian durations on 1..support[i], zero beyond, each row normalised."""
+def _truncated_pmf(mean, var, support, d_min: int = 1):
+    """Gaussian durations on d_min..support[i], zero elsewhere, each row normalised."""
     pmf = duration_pmf(mean, var, int(support.max()))
     pmf[np.arange(pmf.shape[1])[None, :] >= support[:, None]] = 0.0
-    return pmf / pmf.sum(axis=1, keepdims=True)
+    return _at_least(pmf, d_min)
+
+
+def _at_least(pmf: np.ndarray, d_min: int) -> np.ndarray:
+    """Durations shorter than d_min steps made impossible (rows renormalised; a row with no mass
+    left at d_min or beyond gets it all at the shortest allowed duration)."""
+    pmf = pmf.copy()
+    if d_min > 1:
+        pmf[:, : d_min - 1] = 0.0
+    total = pmf.sum(axis=1, keepdims=True)
+    empty = total[:, 0] <= 0.0
+    if np.any(empty):
+        pmf[empty, min(d_min, pmf.shape[1]) - 1] = 1.0
+        total = pmf.sum(axis=1, keepdims=True)
+    return pmf / total
 
 
 def _scaled_obs(log_dens: np.ndarray) -> tuple[np.ndarray, float]:
@@ -192,6 +206,26 @@ def _durations_m_step(counts: np.ndarray, floor: float):
     return n, np.where(n > 0, mean, 1.0), np.maximum(var, floor)
 
 
+def _reseed(gamma: np.ndarray, starts: np.ndarray, k: int) -> np.ndarray:
+    """Hard assignments in which state k takes the half of its longer neighbour's segment
+    next to it, in every demo (a left-right chain keeps its order)."""
+    N, K = gamma.shape
+    out = np.zeros_like(gamma)
+    for a, b in zip(starts[:-1], starts[1:]):
+        lab = np.maximum.accumulate(np.argmax(gamma[a:b], axis=1))
+        segs = [np.flatnonzero(lab == j) for j in range(K)]
+        left = len(segs[k - 1]) if k > 0 else -1
+        right = len(segs[k + 1]) if k + 1 < K else -1
+        if right >= left and right >= 2:
+            idx = segs[k + 1]
+            lab[idx[: len(idx) // 2]] = k
+        elif left >= 2:
+            idx = segs[k - 1]
+            lab[idx[len(idx) - len(idx) // 2:]] = k
+        out[a + np.arange(b - a), lab] = 1.0
+    return out
+
+
 def fit_hsmm_em(
     X: np.ndarray,
     lengths: list[int],
@@ -206,9 +240,21 @@ def fit_hsmm_em(
     duration_floor: float = 1.0,
     max_iter: int = 100,
     tol: float = 1e-4,
+    d_min: int = 1,
+    durations0: tuple[np.ndarray, np.ndarray] | None = None,
+    reseed_below: float = 0.0,
+    max_reseeds: int = 0,
 ) -> HSMMResult:
     """EM for the TP-HSMM. X (N, P, D) data seen from each frame; ``resp0`` (N, K) the state
-    assignments to start from (time slices for a left-right task, a TP-GMM fit otherwise)."""
+    assignments to start from (time slices for a left-right task, a TP-GMM fit otherwise).
+
+    ``d_min``: no segment lasts fewer steps (the forward-backward gives shorter durations no
+    mass), so no state can be entered and left in one step. ``durations0``: (mean, var) to
+    start the durations from (a continued fit) instead of the broad guess from ``resp0``.
+    ``reseed_below``: a left-right state whose expected occupancy in some demo is under this
+    many steps is re-initialised (up to ``max_reseeds`` times in all) by giving it half of its
+    longer neighbour's segment in every demo; the log-likelihood history restarts there.
+    """
     if topology not in TOPOLOGIES:
         raise ValueError(f"topology must be one of {TOPOLOGIES}, got {topology!r}")
     N, P, D = X.shape
@@ -225,6 +271,8 @@ def fit_hsmm_em(
     occupancy = np.array([[resp0[a:b, k].sum() for k in range(K)] for a, b in zip(starts[:-1], starts[1:])])
     dur_mean = np.maximum(occupancy.mean(axis=0), 1.0)
     dur_var = np.maximum((0.5 * dur_mean) ** 2, duration_floor)
+    if durations0 is not None:
+        dur_mean, dur_var = (np.array(a, dtype=float) for a in durations0)
     if topology == "left-right":
         trans = np.eye(K, k=1)
         initial = np.eye(K)[0]
@@ -241,12 +289,13 @@ def fit_hsmm_em(
     converged = False
     gamma = resp0
     stats = None
+    reseeds = 0
     it = 0
     for it in range(1, max_iter + 1):
         log_dens, lam = _log_component_densities(X, means, covs, outer)
-        support = duration_support(dur_mean, dur_var, T_max)
+        support = np.maximum(duration_support(dur_mean, dur_var, T_max), min(d_min, T_max))
         d_max = int(support.max())
-        pmf = _truncated_pmf(dur_mean, dur_var, support)
+        pmf = _truncated_pmf(dur_mean, dur_var, support, d_min)
         total = 0.0
         gamma = np.empty((N, K))
         dur_counts = np.zeros((K, pmf.shape[1]))
@@ -258,7 +307,7 @@ def fit_hsmm_em(
             ll, g, dc, tc, fs = forward_backward(obs, trans, initial, pmf, end_in_last, support)
             if not np.isfinite(ll) and d_max < T_max:
                 # the truncated support cannot place this demo's segments: use all of it
-                pmf_full = duration_pmf(dur_mean, dur_var, T_max)
+                pmf_full = _at_least(duration_pmf(dur_mean, dur_var, T_max), d_min)
                 full = np.full(K, T_max, dtype=np.int64)
                 ll, g, dc_full, tc, fs = forward_backward(obs, trans, initial, pmf_full, end_in_last, full)
                 if np.isfinite(ll):
@@ -285,7 +334,19 @@ def fit_hsmm_em(
         objective = total - 0.5 * float(np.sum(_trace_weighted_inverse(lam, floor_lambda)))
         history.append(objective)
         stats = (trans_counts, first, dur_counts)
-        if it > 1 and abs(history[-1] - history[-2]) <= tol * N:  # nats per sample
+        if reseeds < max_reseeds and topology == "left-right" and it < max_iter:
+            occ = np.add.reduceat(gamma, starts[:-1], axis=0)  # (M, K) expected steps per demo
+            thin = np.flatnonzero(occ.min(axis=0) < reseed_below)
+            if len(thin):
+                reseeds += 1
+                gamma = _reseed(gamma, starts, int(thin[0]))
+                history = []  # a new start: the objective before it is not comparable
+                priors, means, covs = _m_step(X, gamma, floor_lambda, mask, outer)
+                occupancy = np.add.reduceat(gamma, starts[:-1], axis=0)
+                dur_mean = np.maximum(occupancy.mean(axis=0), float(d_min))
+                dur_var = np.maximum((0.5 * dur_mean) ** 2, duration_floor)
+                continue
+        if len(history) > 1 and abs(history[-1] - history[-2]) <= tol * N:  # nats per sample
             converged = True
             break
         # M-step: spatial part from the HSMM posteriors (Eqs. 17-19), then durations and

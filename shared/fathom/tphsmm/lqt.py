@@ -185,13 +185,15 @@ def batch_lqt(
 
 
 @njit(cache=True)
-def _finite_horizon(h, R, lam, mu, states, xi0):
+def _finite_horizon(h, R, lam, mu, states, xi0, term_x, term_v, term_mu):
     """Backward Riccati recursion over the state sequence, then the forward rollout, in the
     double integrator's D x D blocks (xi = [x, dx], A = [[I, hI], [0, I]], B = [a I; h I]).
 
     Reference r_t = [mu_q, 0], Q_t = blkdiag(Lambda_q, 0), q = states[t]:
         S = R + B'P B,  [Kx Kv] = S^-1 B'P A,  P <- Q + A'P A - (B'P A)' S^-1 (B'P A)
         v <- (A - B K)' v + Q r,  u_t = -[Kx Kv] xi_t + S^-1 B' v_{t+1}
+    The last step adds a terminal cost: position precision ``term_x`` about ``term_mu`` and
+    velocity precision ``term_v`` about 0 (zeros: none).
     Returns xi (T, 2D), stiffness Kx (T, D, D), damping Kv (T, D, D)."""
     T = states.shape[0]
     D = mu.shape[1]
@@ -203,10 +205,10 @@ def _finite_horizon(h, R, lam, mu, states, xi0):
             for j in range(D):
                 lm[k, i] += lam[k, i, j] * mu[k, j]
     last = states[T - 1]
-    P11 = lam[last].copy()
+    P11 = lam[last] + term_x
     P12 = np.zeros((D, D))
-    P22 = np.zeros((D, D))
-    v1 = lm[last].copy()
+    P22 = term_v.copy()
+    v1 = lm[last] + term_x @ term_mu
     v2 = np.zeros(D)
     Kx = np.zeros((T, D, D))
     Kv = np.zeros((T, D, D))
@@ -313,14 +315,20 @@ def _finite_horizon(h, R, lam, mu, states, xi0):
     return xi, Kx, Kv
 
 
-def finite_horizon_rollout(states, mu, sigma, xi0, dt: float, R: np.ndarray, precision=None):
+def finite_horizon_rollout(states, mu, sigma, xi0, dt: float, R: np.ndarray, precision=None, terminal=None):
     """The plan of a finite-horizon LQT over the whole state sequence (Sect. 3.3 with the
     plan's horizon, Eq. 7 summed to T): it anticipates each next state instead of lagging
     behind it. states (T,), mu (K, D), sigma (K, D, D) (or its inverse as ``precision``),
     R (D, D) -> (xi (T, 2D), stiffness (T, D, D), damping (T, D, D)), the time-varying
-    feedback per unit mass. Equal to :func:`batch_lqt` to rounding, in O(T D^3)."""
+    feedback per unit mass. Equal to :func:`batch_lqt` to rounding, in O(T D^3).
+
+    ``terminal``: (goal (D,), position precision (D, D), velocity precision (D, D)), a cost on
+    the last step's state beside the tracking cost: the plan ends at the goal, at rest."""
     if precision is None:
         precision = np.linalg.inv(sigma)
         precision = 0.5 * (precision + np.swapaxes(precision, -1, -2))
     c = lambda x: np.ascontiguousarray(x, dtype=float)  # noqa: E731
-    return _finite_horizon(float(dt), c(R), c(precision), c(mu), np.ascontiguousarray(states, dtype=np.int64), c(xi0))
+    D = mu.shape[1]
+    goal, term_x, term_v = terminal if terminal is not None else (np.zeros(D), np.zeros((D, D)), np.zeros((D, D)))
+    return _finite_horizon(float(dt), c(R), c(precision), c(mu), np.ascontiguousarray(states, dtype=np.int64), c(xi0),
+                           c(term_x), c(term_v), c(goal))

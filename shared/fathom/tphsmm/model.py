@@ -23,18 +23,29 @@ from fathom.tphsmm.fitting import (
     demo_hash,
     entry_fractions,
     fit_params,
+    min_duration_steps,
 )
+from fathom.tphsmm.diagnostic import diagnose
 from fathom.tphsmm.frames import Frame, as_frames
 from fathom.tphsmm.gaussian import product
 from fathom.tphsmm.mapping import FrameMapper
-from fathom.tphsmm.params import LAYOUTS, ORIENTATION, FittedParams, default_d_max, readonly, temporal_model
-from fathom.tphsmm.planner import Locator, Plan, Planner
+from fathom.tphsmm.params import (
+    LAYOUTS,
+    ORIENTATION,
+    FittedParams,
+    default_d_max,
+    estimator_hyperparameters,
+    readonly,
+    temporal_model,
+)
+from fathom.tphsmm.planner import Locator, Plan, Planner, PlanWarning
 from fathom.tphsmm.selection import StateCountSearch
 from fathom.tphsmm.tpgmm import _log_component_densities
 
 METHODS = ("em", "paper")
+TERMINAL_COST = 10.0
 TOPOLOGIES = hsmm_em.TOPOLOGIES
-__all__ = ["TPHSMM", "FitWarning", "Locator", "Plan", "Planner", "LAYOUTS", "METHODS", "TOPOLOGIES"]
+__all__ = ["TPHSMM", "FitWarning", "Locator", "Plan", "Planner", "PlanWarning", "LAYOUTS", "METHODS", "TOPOLOGIES"]
 
 
 def _learned(name: str, doc: str):
@@ -90,7 +101,13 @@ class TPHSMM:
     horizon: "finite" (the LQT over the whole plan: a backward Riccati pass along the state
         sequence, which anticipates the next state) or "infinite" (per-state gains from the
         algebraic Riccati equation, Appendix III, which lag behind each switch).
+    terminal_cost: the finite-horizon plan's cost on its last step: the last state's precision
+        times this (with rest), so the plan ends at the goal (None: TERMINAL_COST; files
+        written before it existed plan without one, as they did).
     d_max: longest duration the forward variable represents (None: from the data).
+    min_duration: for method "em", the shortest segment the forward-backward allows, as a
+        fraction of the shortest demo's length per state (T / K): 0.25 at T = 200, K = 5 means no
+        state lasts under 10 steps in any demo, so none can be entered and left in one step.
     duration_floor: minimum duration variance (steps^2).
     """
 
@@ -116,6 +133,8 @@ class TPHSMM:
         tol: float | None = None,
         n_init: int = 3,
         min_segment: int = hsmm.MIN_SEGMENT,
+        min_duration: float = 0.25,
+        terminal_cost: float | None = None,
         task: str = "task",
         frame_names: list[str] | None = None,
     ):
@@ -167,6 +186,15 @@ class TPHSMM:
         self.tol_ = float(tol) if tol is not None else (1e-4 if method == "paper" else 1e-3)
         self.n_init = int(n_init)
         self.min_segment = int(min_segment)
+        if not (np.isfinite(min_duration) and 0.0 <= min_duration < 1.0):
+            raise ValueError(f"min_duration must be in [0, 1), got {min_duration!r}")
+        self.min_duration = float(min_duration)
+        if terminal_cost is not None and not (np.isfinite(terminal_cost) and terminal_cost >= 0):
+            raise ValueError(f"terminal_cost must be a non-negative number, got {terminal_cost!r}")
+        self.terminal_cost = None if terminal_cost is None else float(terminal_cost)
+        # a finite-horizon plan's cost on ending away from the last state's Gaussian, relative
+        # to that state's own tracking weight
+        self.terminal_cost_ = TERMINAL_COST if terminal_cost is None else float(terminal_cost)
         self.task = task
         self.frame_names = list(frame_names) if frame_names is not None else None
         self._params: FittedParams | None = None
@@ -194,6 +222,8 @@ class TPHSMM:
             "tol": self.tol,
             "n_init": self.n_init,
             "min_segment": self.min_segment,
+            "min_duration": self.min_duration,
+            "terminal_cost": self.terminal_cost,
         }
 
 
@@ -210,7 +240,11 @@ class TPHSMM:
             search = StateCountSearch(self, states_range=self.states_range).fit(demos, frames)
             best = search.best_estimator_.params_
             return self._set_params(best.replace(hyperparameters=self.get_params(), n_states_curve=search.curve_))
-        return self._set_params(fit_params(self, demos, frames, self.n_states))
+        params, labels = fit_params(self, demos, frames, self.n_states)
+        self._set_params(params)
+        floor = min_duration_steps(self, [len(x) for x in demos], self.n_states) if self.method == "em" else self.min_segment
+        diag = diagnose(self, continuous(demos, params.layout), frames, labels, max(2, floor))
+        return self._set_params(params.replace(diagnostic=diag))
 
     def _set_params(self, params: FittedParams) -> "TPHSMM":
         self._params = params
@@ -221,7 +255,7 @@ class TPHSMM:
     @classmethod
     def from_params(cls, params: FittedParams) -> "TPHSMM":
         """The fitted estimator for decoded parameters (its hyper-parameters from them)."""
-        model = cls(**params.hyperparameters, task=params.task, frame_names=list(params.frame_names))
+        model = cls(**estimator_hyperparameters(params), task=params.task, frame_names=list(params.frame_names))
         return model._set_params(params)
 
     def _fitted_params(self) -> FittedParams:
@@ -374,13 +408,14 @@ class TPHSMM:
         """Everything for replanning in fixed frames, computed once (gains per state)."""
         return Planner(self, self._frames(frames))
 
-    def reproduce(self, new_frames, x0, n_steps: int = 200, *, dx0=None, observed=None) -> Plan:
-        """Generate a motion for new frames from x0 (Sect. 3.2-3.3).
+    def reproduce(self, new_frames, x0, n_steps: int | None = None, *, dx0=None, observed=None, warn: bool = True) -> Plan:
+        """Generate a motion for new frames from x0 (Sect. 3.2-3.3), :meth:`Planner.plan`.
 
-        ``observed`` (T_obs, D): the trajectory so far; the forward variable is then conditioned
-        on it (where in the task the robot is) and the plan continues from its last state.
+        ``n_steps``: None for what the learned durations take to the task's end. ``observed``
+        (T_obs, D): the trajectory so far; the forward variable is then conditioned on it
+        (where in the task the robot is) and the plan continues from its last state.
         """
-        return self.planner(new_frames).plan(x0, n_steps, dx0=dx0, observed=observed)
+        return self.planner(new_frames).plan(x0, n_steps, dx0=dx0, observed=observed, warn=warn)
 
     def expected(self, new_frames, x0, n_steps: int = 200, *, dx0=None) -> tuple[np.ndarray, np.ndarray]:
         """:meth:`Planner.expected`: the mean motion over the demonstrated timings."""

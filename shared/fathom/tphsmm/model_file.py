@@ -56,6 +56,7 @@ _HYPER_RANGES = {
     "control_cost": (1e-12, 1e6), "d_max": (1, MAX_D_MAX), "duration_floor": (1e-6, MAX_D_MAX ** 2),
     "max_iter": (0, MAX_ITER), "tol": (0.0, 1e6), "n_init": (1, 1000), "min_segment": (1, MAX_D_MAX),
     "seed": (0, 2 ** 63 - 1), "states_range": (1, MAX_STATES), "shrinkage": (0.0, 1.0),
+    "min_duration": (0.0, 1.0), "terminal_cost": (0.0, 1e6),
 }
 MAX_HYPER_LIST = 8  # a hyperparameter may be a short list of numbers (states_range: lowest, highest)
 
@@ -328,12 +329,6 @@ def _decode(data: bytes) -> FittedParams:
                 or np.any(entry_fractions < 0) or np.any(entry_fractions > 1) or np.any(np.diff(entry_fractions, axis=1) < 0)):
             raise ModelFileError(f"array 'entry_fractions' must be (demos, {K}) non-decreasing fractions in [0, 1]")
 
-    params = dict(hyper)
-    if version == 1:
-        # what version 1 meant without saying: the paper's fit and per-state infinite-horizon gains
-        params.setdefault("method", "paper")
-        params.setdefault("horizon", "infinite")
-        params.setdefault("shrinkage", 0.0)
     curve = meta.get("n_states_curve")
     if curve is not None:
         if not isinstance(curve, list) or not all(isinstance(c, list) and len(c) == 2 for c in curve):
@@ -352,7 +347,7 @@ def _decode(data: bytes) -> FittedParams:
         dim=D,
         n_demos=n_demos,
         dataset_hash=dataset_hash,
-        hyperparameters=params,
+        hyperparameters=hyper,
         library_version=library_version,
         priors=readonly(priors),
         means=readonly(got["means"]),

@@ -94,6 +94,20 @@ class FittedParams:
         return dataclasses.replace(self, **changes)
 
 
+def estimator_hyperparameters(params: FittedParams) -> dict:
+    """The estimator's hyper-parameters for these parameters: what the file says, with what
+    older files meant without saying it."""
+    hyper = dict(params.hyperparameters)
+    if params.version == 1:
+        # version 1: the paper's fit and per-state infinite-horizon gains
+        hyper.setdefault("method", "paper")
+        hyper.setdefault("horizon", "infinite")
+        hyper.setdefault("shrinkage", 0.0)
+    # files written before the terminal cost plan without one, as they did
+    hyper.setdefault("terminal_cost", 0.0)
+    return hyper
+
+
 @dataclass(frozen=True)
 class TemporalModel:
     """The HSMM's temporal parameters derived from the counted statistics (Sect. 3.1)."""

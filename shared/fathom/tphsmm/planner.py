@@ -8,6 +8,7 @@ their LQT gains, computed once. A :class:`Locator` filters where in the task a r
 
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass
 
 import numpy as np
@@ -16,6 +17,15 @@ from fathom.tphsmm import hsmm, lqt
 from fathom.tphsmm import quaternion as quat
 from fathom.tphsmm.gaussian import whitening
 from fathom.tphsmm.params import ORIENTATION
+
+
+class PlanWarning(UserWarning):
+    """A plan that cannot reach the task's last state in the steps it was given."""
+
+
+# the terminal cost's velocity weight: a velocity v at the end costs as much as a position
+# error of v times this many seconds
+TERMINAL_SETTLE_S = 0.1
 
 
 @dataclass(frozen=True)
@@ -64,6 +74,16 @@ class Planner:
         x[..., ORIENTATION] = quat.align_hemisphere(quat.normalize(x[..., ORIENTATION]), self.mu[0, ORIENTATION])
         return x
 
+    def _terminal(self):
+        """The finite-horizon LQT's terminal cost: the last state's Gaussian (its precision on
+        position, weighted by the model's ``terminal_cost``) and rest, or None."""
+        w = float(getattr(self.model, "terminal_cost_", 0.0) or 0.0)
+        last = self.last_state
+        if w <= 0.0 or last is None:
+            return None
+        lam = w * self._precision[last]
+        return self.mu[last], lam, lam * TERMINAL_SETTLE_S**2
+
     def log_observation(self, x: np.ndarray) -> np.ndarray:
         """log N(x_s | mu_i, Sigma_i) for each sample and state, (T, K)."""
         z = np.einsum("kij,tkj->tki", self._L_inv, x[:, None, :] - self.mu[None])
@@ -79,11 +99,34 @@ class Planner:
         x = np.atleast_2d(x)
         return hsmm.forward(m.transitions_, m.duration_pmf_, len(x), initial=m.initial_, log_obs=self.log_observation(x))
 
-    def plan(self, x0, n_steps: int = 200, *, dx0=None, observed=None, located=None, time_scale: float = 1.0) -> Plan:
-        """``time_scale`` stretches every state's duration (2.0: the task at half the pace);
-        ``located``: a :meth:`locate` result to continue from (instead of ``observed``)."""
+    @property
+    def last_state(self) -> int | None:
+        """The state the task ends in (the chain's last), or None when it has no one end."""
+        order = self._order
+        if order is None:
+            return None
+        last = int(order[-1])
+        return last if self.model.transitions_[last, last] >= 1.0 - 1e-12 else None
+
+    def steps_to_end(self, located=None, time_scale: float = 1.0) -> int:
+        """How many steps the learned mean durations take from the start (or from the state
+        ``located`` ends in) to the end of the task's last state."""
         m = self.model
-        check_steps(n_steps)
+        order = self._order if self._order is not None else list(range(m.n_states_))
+        k = 0 if located is None else order.index(int(np.argmax(located.alpha[-1])))
+        return max(1, int(np.ceil(time_scale * float(np.sum(m.duration_mean_[list(order[k:])])))))
+
+    def plan(self, x0, n_steps: int | None = None, *, dx0=None, observed=None, located=None, time_scale: float = 1.0,
+             warn: bool = True) -> Plan:
+        """The plan from x0 (Sect. 3.2-3.3). ``n_steps``: its length (None: what the learned
+        durations take to the task's end, :meth:`steps_to_end`); ``time_scale`` stretches every
+        state's duration (2.0: the task at half the pace); ``located``: a :meth:`locate` result
+        to continue from (instead of ``observed``). A plan whose state sequence does not reach
+        the task's last state in ``n_steps`` raises a :class:`PlanWarning` with the numbers
+        (``warn=False``: not)."""
+        m = self.model
+        if n_steps is not None:
+            check_steps(n_steps)
         x0, dx0 = check_start(m, x0, dx0)
         if not (np.isfinite(time_scale) and time_scale > 0):
             raise ValueError(f"time_scale must be a positive number, got {time_scale!r}")
@@ -95,14 +138,24 @@ class Planner:
             pmf = hsmm.duration_pmf(m.duration_mean_ * time_scale, m.duration_var_ * time_scale**2, d_max)
         if observed is not None and located is None:
             located = self.locate(observed)
+        if n_steps is None:
+            n_steps = self.steps_to_end(located, time_scale)
         if located is not None:
             fw = hsmm.generative(m.transitions_, pmf, n_steps, joint0=located.joint, order=self._order)
         else:
             fw = hsmm.generative(m.transitions_, pmf, n_steps, initial=m.initial_, order=self._order)
         states = np.argmax(fw.alpha, axis=1)
+        last = self.last_state
+        if warn and last is not None and states[-1] != last:
+            need = self.steps_to_end(located, time_scale)
+            warnings.warn(
+                f"the plan of {n_steps} steps ends in state {int(states[-1])}, not in the task's last state {last}: "
+                f"the learned durations take about {need} steps to the end ({need * m.dt:.2f} s); "
+                f"give n_steps >= {need} or leave it out", PlanWarning, stacklevel=2)
         xi0 = np.concatenate([self._align(x0[None])[0], dx0])
         if m.horizon == "finite":
-            xi, stiffness, damping = lqt.finite_horizon_rollout(states, self.mu, None, xi0, m.dt, self._R, self._precision)
+            xi, stiffness, damping = lqt.finite_horizon_rollout(states, self.mu, None, xi0, m.dt, self._R, self._precision,
+                                                                terminal=self._terminal())
         else:
             xi = self._powers.rollout(states, xi0)
             stiffness, damping = self.stiffness[states], self.damping[states]
