@@ -109,15 +109,20 @@ def test_timings_survive_the_file_and_version_2_files_load_as_before():
     np.testing.assert_array_equal(back.entry_fractions_, m.entry_fractions_)
     assert back.model_id == m.model_id
     np.testing.assert_array_equal(back.expected(frames[1], demos[1][0], 100)[0], m.expected(frames[1], demos[1][0], 100)[0])
-    doc = msgpack.unpackb(m.to_bytes(), raw=False)
-    assert doc["version"] == 3
+    # a version 2 file (no timings, no end Gaussian, no terminal cost) plans as a model without
+    # a terminal cost does
+    m0 = TPHSMM(n_states=5, terminal_cost=0.0).fit(demos, frames)
+    doc = msgpack.unpackb(m0.to_bytes(), raw=False)
+    assert doc["version"] == 4
     doc["version"] = 2
-    del doc["arrays"]["entry_fractions"]
+    for name in ("entry_fractions", "end_means", "end_covariances"):
+        del doc["arrays"][name]
+    del doc["metadata"]["hyperparameters"]["terminal_cost"]
     old = msgpack.packb(doc, use_bin_type=True)
     v2 = TPHSMM.from_bytes(old)
     assert v2.entry_fractions_ is None
     assert v2.to_bytes() == old and v2.model_id == hashlib.sha256(old).hexdigest()
-    np.testing.assert_array_equal(v2.reproduce(frames[1], demos[1][0], 100).x, m.reproduce(frames[1], demos[1][0], 100).x)
+    np.testing.assert_array_equal(v2.reproduce(frames[1], demos[1][0], 100).x, m0.reproduce(frames[1], demos[1][0], 100).x)
     with pytest.raises(ValueError, match="needs a left-right model"):
         v2.expected(frames[1], demos[1][0], 100)
     bad = msgpack.unpackb(m.to_bytes(), raw=False)

@@ -78,8 +78,10 @@ def _draw_spec(rng) -> _Spec:
     via = up / np.linalg.norm(up) * rng.uniform(0.12, 0.18)  # "lift about 15 cm" in that frame
     end = rng.normal(size=3)
     end = end / np.linalg.norm(end) * rng.uniform(0.02, 0.05)
-    to_via, to_end = rng.uniform(0.25, 0.38), rng.uniform(0.3, 0.42)
-    phases = np.array([to_via, to_end, 1.0 - to_via - to_end])
+    # the motion may end with a hold at the goal or arrive at its last step
+    to_via, to_end = rng.uniform(0.3, 0.5), rng.uniform(0.4, 0.6)
+    scale = min(1.0, 1.0 / (to_via + to_end))
+    phases = np.array([to_via * scale, to_end * scale, max(0.0, 1.0 - (to_via + to_end) * scale)])
     return _Spec(start, goal, via_frame, via, end, _turn(rng, 0.3), phases)
 
 

@@ -19,7 +19,7 @@ from fathom.tphsmm import hsmm, hsmm_em
 from fathom.tphsmm import quaternion as quat
 from fathom.tphsmm.frames import Frame, as_frames
 from fathom.tphsmm.params import ORIENTATION, POSITION, FittedParams, default_d_max, readonly
-from fathom.tphsmm.tpgmm import _log_component_densities, fit_em, initial_responsibilities
+from fathom.tphsmm.tpgmm import _log_component_densities, block_mask, fit_em, initial_responsibilities
 
 
 # a left-right state whose expected occupancy in some demo is under this many times the
@@ -33,6 +33,10 @@ PROBE_ITER = 4
 # starts whose log-likelihood is within this many nats per sample of the best are compared by
 # how consistently they segment the demos
 LL_MARGIN = 0.05
+
+
+# the end Gaussian's share of the last state's covariance (its regulariser)
+END_SHAPE = 0.01
 
 
 class FitWarning(UserWarning):
@@ -143,6 +147,7 @@ def fit_params(est, demos, frames, K: int) -> tuple[FittedParams, list[np.ndarra
     fit = (fit_paper if est.method == "paper" else fit_em_hsmm)(est, K, X, lengths, blocks, M)
     covs = _shrink(fit.covariances, blocks or (D,), est.shrinkage)
     d_max = default_d_max(fit.stats, est.duration_floor) if est.d_max is None else int(est.d_max)
+    end_means, end_covs = end_gaussians(X, lengths, covs[-1], blocks)
     params = FittedParams(
         task=est.task,
         frame_names=tuple(est.frame_names or [f"frame{j}" for j in range(P)]),
@@ -169,6 +174,8 @@ def fit_params(est, demos, frames, K: int) -> tuple[FittedParams, list[np.ndarra
         # Planner.expected averages over (none for an ergodic model: it has no one chain)
         entry_fractions=readonly(entry_fractions(fit.labels, K)) if est.topology == "left-right" else None,
         variance_floor_used=float(fit.floor_used),
+        end_means=readonly(end_means),
+        end_covariances=readonly(end_covs),
     )
     return params, fit.labels
 
@@ -306,6 +313,20 @@ def choose_start(results, lengths: list[int], K: int) -> int:
     near = np.flatnonzero(ll >= ll.max() - LL_MARGIN)
     spread = [inconsistency(results[i].posteriors, lengths, K) for i in near]
     return int(near[int(np.argmin(spread))])
+
+
+def end_gaussians(X: np.ndarray, lengths: list[int], last_covs: np.ndarray, blocks) -> tuple[np.ndarray, np.ndarray]:
+    """Per frame, the Gaussian of where the demos ended: the mean of their last samples and
+    their covariance (kept to the covariance blocks), plus END_SHAPE of the last state's
+    covariance in that frame so that it is never singular. (P, D), (P, D, D)."""
+    ends = X[np.cumsum(lengths) - 1]  # (M, P, D)
+    mean = ends.mean(axis=0)
+    dev = ends - mean[None]
+    cov = np.einsum("mpi,mpj->pij", dev, dev) / max(len(lengths) - 1, 1)
+    mask = block_mask(X.shape[2], blocks)
+    if mask is not None:
+        cov = cov * mask[None]
+    return mean, cov + END_SHAPE * last_covs
 
 
 def entry_fractions(labels: list[np.ndarray], K: int) -> np.ndarray:

@@ -331,13 +331,16 @@ class TPHSMM:
 
     def decode(self, demo, frames) -> np.ndarray:
         """The state sequence (T,) of a demonstration seen in its frames: the argmax of the
-        HSMM's smoothed state posteriors (forward-backward over the whole demo)."""
+        HSMM's smoothed state posteriors (forward-backward over the whole demo, with the fit's
+        minimum duration relative to this demo's length)."""
         x, _, X = self._one_demo(demo, frames)
         obs, _ = hsmm_em._scaled_obs(_log_component_densities(X, self.means_, self.covariances_)[0])
         chain = self.method == "em" and self.topology == "left-right"
         trans = np.eye(self.n_states_, k=1) if chain else self.transitions_ * (1.0 - np.eye(self.n_states_))
         d_max = max(len(x), self.d_max_)
         pmf = hsmm.duration_pmf(self.duration_mean_, self.duration_var_, d_max)
+        if self.method == "em":
+            pmf = hsmm_em._at_least(pmf, min_duration_steps(self, [len(x)], self.n_states_))
         ll, gamma, *_ = hsmm_em.forward_backward(obs, trans, self.initial_, pmf, chain)
         if not np.isfinite(ll):
             raise ValueError("the demonstration cannot be segmented by this model")
@@ -372,11 +375,24 @@ class TPHSMM:
     # ------------------------------------------------------------------ reproduction
     def gaussians_in(self, frames) -> tuple[np.ndarray, np.ndarray]:
         """Eqs. 4-5: each state's product of Gaussians in the given frames, (K, D), (K, D, D)."""
+        return self._products(self.means_, self.covariances_, self._frames(frames))
+
+    def end_gaussian_in(self, frames) -> tuple[np.ndarray, np.ndarray] | None:
+        """Where the demonstrations ended, as a product of Gaussians in the given frames
+        ((D,), (D, D)), on the states' hemisphere; None for a file that does not hold it."""
+        p = self.params_
+        if p.end_means is None:
+            return None
         fs = self._frames(frames)
+        ref = self._products(self.means_[:1], self.covariances_[:1], fs)[0][0]
+        mu, sigma = self._products(p.end_means[None], p.end_covariances[None], fs, ref)
+        return mu[0], sigma[0]
+
+    def _products(self, means, covs, fs, ref_state=None) -> tuple[np.ndarray, np.ndarray]:
         A = np.stack([f.A for f in fs])  # (P, D, D)
         b = np.stack([f.b for f in fs])
-        mus = np.einsum("pij,kpj->kpi", A, self.means_) + b[None]  # Eq. 4
-        sigmas = A[None] @ self.covariances_ @ np.swapaxes(A, -1, -2)[None]
+        mus = np.einsum("pij,kpj->kpi", A, means) + b[None]  # Eq. 4
+        sigmas = A[None] @ covs @ np.swapaxes(A, -1, -2)[None]
         if self.layout_ == "pose":
             # the same rotation seen through different frames may come back as q or -q
             ref = mus[:, 0, ORIENTATION]
@@ -387,7 +403,7 @@ class TPHSMM:
             mus = mus * flip
             sigmas = sigmas * flip[..., :, None] * flip[..., None, :]
             # keep all states on one hemisphere so the LQT never swings through q -> -q
-            ref0 = mus[0, 0, ORIENTATION]
+            ref0 = mus[0, 0, ORIENTATION] if ref_state is None else ref_state[ORIENTATION]
             s = np.sign(mus[:, 0, ORIENTATION] @ ref0)
             s[s == 0] = 1.0
             flip = np.ones(mus.shape)

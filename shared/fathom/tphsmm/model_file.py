@@ -22,12 +22,14 @@ from fathom.tphsmm.params import LAYOUTS, FittedParams, readonly
 from fathom.wire.keys import MODEL_FILE_MAX_BYTES
 
 FORMAT = "fathom.tphsmm"
-FORMAT_VERSION = 3
+FORMAT_VERSION = 4
+# Version 3 (before the plan's terminal cost): no 'end_means' / 'end_covariances' and no
+# 'terminal_cost' hyperparameter; read, planned as before (no terminal cost).
 # Version 2 (before the demonstrated timings): no 'entry_fractions'; read, planned as before,
 # without Planner.expected. Version 1 (before the full EM): no 'control_weights' (the control cost was absolute) and
 # hyper-parameters without 'method' / 'topology' / 'horizon' (always the paper's fit and
 # per-state infinite-horizon gains). Still read, and planned as before.
-READABLE_VERSIONS = (1, 2, 3)
+READABLE_VERSIONS = (1, 2, 3, 4)
 
 
 class ModelFileError(ValueError):
@@ -174,6 +176,9 @@ def encode(params: FittedParams) -> bytes:
         arrays["quat_refs"] = params.quat_refs
     if params.entry_fractions is not None:
         arrays["entry_fractions"] = params.entry_fractions
+    if params.end_means is not None:
+        arrays["end_means"] = params.end_means
+        arrays["end_covariances"] = params.end_covariances
     doc = {
         "format": FORMAT,
         "version": FORMAT_VERSION,
@@ -322,6 +327,17 @@ def _decode(data: bytes) -> FittedParams:
     else:
         control_weights = np.ones(D)
 
+    end_means = end_covs = None
+    if version >= 4 and ("end_means" in arrays or "end_covariances" in arrays):
+        end_means = _unpack_array("end_means", arrays.get("end_means"))
+        end_covs = _unpack_array("end_covariances", arrays.get("end_covariances"))
+        if end_means.shape != (P, D) or end_covs.shape != (P, D, D):
+            raise ModelFileError(f"arrays 'end_means' / 'end_covariances' must be {(P, D)} / {(P, D, D)}")
+        if np.any(np.abs(end_means) > MAX_ABS_VALUE) or np.any(np.abs(end_covs) > MAX_ABS_VALUE):
+            raise ModelFileError(f"arrays 'end_means' / 'end_covariances' have values beyond {MAX_ABS_VALUE:g}")
+        for j in range(P):
+            if not is_spd(end_covs[j]):
+                raise ModelFileError(f"end covariance in frame {j} is not symmetric positive definite")
     entry_fractions = None
     if version >= 3 and "entry_fractions" in arrays:
         entry_fractions = _unpack_array("entry_fractions", arrays["entry_fractions"])
@@ -364,6 +380,8 @@ def _decode(data: bytes) -> FittedParams:
         quat_refs=None if quat_refs is None else readonly(quat_refs),
         entry_fractions=None if entry_fractions is None else readonly(entry_fractions),
         n_states_curve=curve,
+        end_means=None if end_means is None else readonly(end_means),
+        end_covariances=None if end_covs is None else readonly(end_covs),
         version=version,
         # an old file keeps its bytes, so its model_id (the file's hash) is unchanged
         source=bytes(data) if version < FORMAT_VERSION else None,

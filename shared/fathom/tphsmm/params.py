@@ -77,6 +77,9 @@ class FittedParams:
     entry_fractions: np.ndarray | None = None  # (M, K) where each demo entered each state
     n_states_curve: tuple[tuple[int, float], ...] | None = None  # (K, error) of a K search
     variance_floor_used: float | None = None
+    # where the demos ended, per frame: the plan's terminal cost (none in files before it)
+    end_means: np.ndarray | None = None  # (P, D)
+    end_covariances: np.ndarray | None = None  # (P, D, D)
     diagnostic: FitDiagnostic | None = field(default=None, compare=False)
     # the file version these were read from, and for an older version its bytes (so that its
     # model_id, the hash of the file, stays what it was)

@@ -50,6 +50,8 @@ class Planner:
         self.model = model
         self.frames = frames
         self.mu, self.sigma = model.gaussians_in(frames)
+        end = getattr(model, "end_gaussian_in", None)
+        self.end = end(frames) if end is not None else None  # where the demos ended, or None
         self.gains = model.lqt_gains(self.sigma)
         D = model.dim_
         F, g = zip(*(lqt.closed_loop(gn, m, model.dt) for gn, m in zip(self.gains, self.mu)))
@@ -75,14 +77,20 @@ class Planner:
         return x
 
     def _terminal(self):
-        """The finite-horizon LQT's terminal cost: the last state's Gaussian (its precision on
-        position, weighted by the model's ``terminal_cost``) and rest, or None."""
+        """The finite-horizon LQT's terminal cost, or None: the last state's Gaussian centred
+        where the demos ended (:meth:`TPHSMM.end_gaussian_in`; the last state's own for a file
+        without it), its precision weighted by the model's ``terminal_cost_``, and rest."""
         w = float(getattr(self.model, "terminal_cost_", 0.0) or 0.0)
         last = self.last_state
         if w <= 0.0 or last is None:
             return None
-        lam = w * self._precision[last]
-        return self.mu[last], lam, lam * TERMINAL_SETTLE_S**2
+        if self.end is None:
+            lam = w * self._precision[last]
+            return self.mu[last], lam, lam * TERMINAL_SETTLE_S**2
+        mu, sigma = self.end
+        lam = np.linalg.inv(sigma)
+        lam = w * 0.5 * (lam + lam.T)
+        return mu, lam, lam * TERMINAL_SETTLE_S**2
 
     def log_observation(self, x: np.ndarray) -> np.ndarray:
         """log N(x_s | mu_i, Sigma_i) for each sample and state, (T, K)."""
