@@ -56,6 +56,15 @@ def run(args) -> int:
     ms = (time.perf_counter() - t0) * 1e3
     for w in caught:
         print(f"warning: {w.message}", file=sys.stderr)
+    from fathom.tphsmm.diagnostic import report_lines, warnings_for
+
+    diag = model.diagnostic_
+    if diag is not None:
+        print("fit check on the training demonstrations:")
+        for line in report_lines(diag, pose=model.layout_ == "pose"):
+            print("  " + line)
+        for text in warnings_for(diag, pose=model.layout_ == "pose"):
+            print(f"warning: {text}", file=sys.stderr)
     if model.n_states_curve_ is not None:
         print("K  leave-one-demo-out reproduction error (whitened by the demos' spread)")
         for k, err in model.n_states_curve_:

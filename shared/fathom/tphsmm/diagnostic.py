@@ -38,8 +38,16 @@ def diagnose(model, demos, frames, labels, floor: int) -> FitDiagnostic:
     )
 
 
-def warnings_for(diag: FitDiagnostic, *, goal_miss: float = GOAL_MISS_M) -> list[str]:
-    """Plain-word warnings: a collapsed state, a demo whose replay misses where it ended."""
+def _length(value: float, pose: bool) -> str:
+    return f"{value * 100:.1f} cm" if pose else f"{value:.3g}"
+
+
+def warnings_for(diag: FitDiagnostic, *, pose: bool = True, goal_miss: float | None = None) -> list[str]:
+    """Plain-word warnings: a collapsed state, a demo whose replay misses where it ended
+    (by more than ``goal_miss``: GOAL_MISS_M for poses, 5 % of the largest own-frame RMSE
+    scale otherwise)."""
+    if goal_miss is None:
+        goal_miss = GOAL_MISS_M if pose else 0.05 * max(float(np.max(diag.own_rmse)), 1e-12) * 10
     out = []
     for k in diag.collapsed_states():
         out.append(f"state {k} is collapsed: some demonstration spends only {diag.min_occupancy[k]:.0f} step(s) in it "
@@ -48,18 +56,19 @@ def warnings_for(diag: FitDiagnostic, *, goal_miss: float = GOAL_MISS_M) -> list
     if len(missed):
         worst = int(missed[np.argmax(diag.own_final_error[missed])])
         out.append(f"the model replays {len(missed)} of its {len(diag.own_final_error)} demonstrations in their own frames "
-                   f"ending more than {goal_miss * 100:.1f} cm from where they ended (worst: demo {worst}, "
-                   f"{diag.own_final_error[worst] * 100:.1f} cm): the goal is not learned well; check the demonstrations "
-                   "end at the same place in the goal frame, or try another number of states")
+                   f"ending more than {_length(goal_miss, pose)} from where they ended (worst: demo {worst}, "
+                   f"{_length(diag.own_final_error[worst], pose)}): the goal is not learned well; check that the "
+                   "demonstrations end at the same place in the goal frame, or try another number of states")
     return out
 
 
-def report_lines(diag: FitDiagnostic) -> list[str]:
-    """The diagnostic as a small table for a terminal."""
+def report_lines(diag: FitDiagnostic, *, pose: bool = True) -> list[str]:
+    """The diagnostic as a small table for a terminal (lengths in cm for poses)."""
     lines = ["state  mean duration (steps)  fewest steps in a demo"]
     for k, (d, o) in enumerate(zip(diag.duration_mean, diag.min_occupancy)):
         lines.append(f"{k:<6} {d:>21.1f}  {o:>22.0f}{'  collapsed' if o < diag.floor else ''}")
-    lines.append("demo   own-frame RMSE  final error")
+    unit, scale = ("cm", 100.0) if pose else ("", 1.0)
+    lines.append(f"demo   own-frame RMSE{' (' + unit + ')' if unit else ''}  final error{' (' + unit + ')' if unit else ''}")
     for m, (r, f) in enumerate(zip(diag.own_rmse, diag.own_final_error)):
-        lines.append(f"{m:<6} {r * 100:>11.2f} cm  {f * 100:>8.2f} cm")
+        lines.append(f"{m:<6} {r * scale:>19.2f}  {f * scale:>16.2f}")
     return lines

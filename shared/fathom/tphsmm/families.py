@@ -36,6 +36,7 @@ class PoseTask:
     references: list  # [(T, 7)] the noise-free motion in each training demo's frames
     test_frames: list  # [[start Frame, goal Frame]] new frames no demo had
     test_references: list  # [(T, 7)] the noise-free motion in each test pair of frames
+    frame_poses: np.ndarray  # (M, 2, 7) the training frames as poses (a demonstration set's)
 
 
 def _mj(s):
@@ -122,9 +123,10 @@ def pose_task(seed: int, n_demos: int = 6, n_steps: int = 200, n_test: int = 4, 
         s, g = _moved(rng, spec.start, move, turn), _moved(rng, spec.goal, move, turn)
         return s, g, [Frame.from_pose(s), Frame.from_pose(g)]
 
-    demos, frames, refs = [], [], []
+    demos, frames, refs, poses = [], [], [], []
     for _ in range(n_demos):
         s, g, fs = frames_pair()
+        poses.append([s, g])
         d = rng.normal(size=3)
         demos.append(_motion(spec, s, g, n_steps, warp=rng.uniform(-warp, warp),
                              offset=d / np.linalg.norm(d) * offset, rng=rng, jitter=jitter))
@@ -135,4 +137,4 @@ def pose_task(seed: int, n_demos: int = 6, n_steps: int = 200, n_test: int = 4, 
         s, g, fs = frames_pair()
         tests.append(fs)
         test_refs.append(_motion(spec, s, g, n_steps))
-    return PoseTask(seed, spec.via_frame, demos, frames, refs, tests, test_refs)
+    return PoseTask(seed, spec.via_frame, demos, frames, refs, tests, test_refs, np.array(poses))

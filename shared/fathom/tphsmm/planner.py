@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import warnings
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -52,21 +53,45 @@ class Planner:
         self.mu, self.sigma = model.gaussians_in(frames)
         end = getattr(model, "end_gaussian_in", None)
         self.end = end(frames) if end is not None else None  # where the demos ended, or None
-        self.gains = model.lqt_gains(self.sigma)
-        D = model.dim_
-        F, g = zip(*(lqt.closed_loop(gn, m, model.dt) for gn, m in zip(self.gains, self.mu)))
-        self.F = np.stack(F)
-        self.g = np.stack(g)
-        self.stiffness = np.stack([gn.stiffness for gn in self.gains])  # (K, D, D)
-        self.damping = np.stack([gn.damping for gn in self.gains])
         L_inv, lognorm = whitening(self.sigma)
         self._L_inv, self._lognorm = L_inv, lognorm
-        self._D = D
+        self._D = model.dim_
         self._order = hsmm.topological_order(model.transitions_)
-        self._powers = lqt.ClosedLoopPowers(self.F, self.g)
         lam = np.linalg.inv(self.sigma)
         self._precision = 0.5 * (lam + np.swapaxes(lam, -1, -2))
         self._R = model.control_cost * np.diag(model.control_weights_)
+
+    # the per-state infinite-horizon gains (Appendix III): computed when first asked for (an
+    # infinite-horizon plan, or a caller that reads them), not for every finite-horizon planner
+    @cached_property
+    def gains(self) -> list[lqt.Gains]:
+        return self.model.lqt_gains(self.sigma)
+
+    @cached_property
+    def _closed_loops(self) -> tuple[np.ndarray, np.ndarray]:
+        F, g = zip(*(lqt.closed_loop(gn, m, self.model.dt) for gn, m in zip(self.gains, self.mu)))
+        return np.stack(F), np.stack(g)
+
+    @property
+    def F(self) -> np.ndarray:
+        return self._closed_loops[0]
+
+    @property
+    def g(self) -> np.ndarray:
+        return self._closed_loops[1]
+
+    @cached_property
+    def stiffness(self) -> np.ndarray:
+        """(K, D, D) per-state infinite-horizon feedback on position, per unit mass."""
+        return np.stack([gn.stiffness for gn in self.gains])
+
+    @cached_property
+    def damping(self) -> np.ndarray:
+        return np.stack([gn.damping for gn in self.gains])
+
+    @cached_property
+    def _powers(self) -> lqt.ClosedLoopPowers:
+        return lqt.ClosedLoopPowers(self.F, self.g)
 
     def _align(self, x: np.ndarray) -> np.ndarray:
         """Observed quaternions onto the hemisphere the states' means live on."""
