@@ -1,7 +1,8 @@
 """Benchmark of the learning core: ``fathom bench core``.
 
 Medians over repeated runs on the seeded synthetic valve-reach set (P=2 frames, M=6 demos,
-T=200, D=7 pose, K=5), the configuration the paper quotes ~3 s for. The fit is the default
+T=200, D=7 pose, K=5), the configuration the paper quotes ~3 s for; ``fit_ms_family`` is the
+same fit on a task of the pose-task family (tuning seed 0), which needs more EM iterations. The fit is the default
 full TP-HSMM EM (left-right); ``fit_ms_paper`` is the paper's method (TP-GMM EM, then counts).
 """
 
@@ -35,6 +36,14 @@ def bench_core(repeats: int = 20, progress=None) -> dict:
     fit_paper_ms = _median_ms(fit_paper, max(5, repeats // 2))
     new_frames = frames[7]
     x0 = demos[7][0]
+
+    say("fit on a pose-task family task")
+    from fathom.tphsmm.families import TUNING_SEEDS, pose_task
+
+    task = pose_task(TUNING_SEEDS[0])
+    fit_family = lambda: TPHSMM(n_states=5, seed=0).fit(task.demos, task.frames)  # noqa: E731
+    fit_family_ms = _median_ms(fit_family, max(5, repeats // 2))
+    family_model = fit_family()
 
     say("product of Gaussians")
     product_us = _median_ms(lambda: model.gaussians_in(new_frames), repeats * 10) * 1e3
@@ -75,6 +84,8 @@ def bench_core(repeats: int = 20, progress=None) -> dict:
         "fit_ms": round(fit_ms, 3),
         "fit_em_iterations": int(model.n_iter_),
         "fit_ms_paper": round(fit_paper_ms, 3),
+        "fit_ms_family": round(fit_family_ms, 3),
+        "fit_em_iterations_family": int(family_model.n_iter_),
         "product_us": round(product_us, 2),
         "forward_ms_T200": round(forward200, 3),
         "forward_ms_T2000": round(forward2000, 3),

@@ -27,6 +27,7 @@ from pathlib import Path
 import numpy as np
 
 from fathom.tphsmm import quaternion as quat
+from fathom.tphsmm.families import REPORT_SEEDS as REPORT_SEEDS_FAMILIES
 from fathom.tphsmm.frames import Frame
 
 TUNING_SEEDS = (0, 1, 2)
@@ -342,6 +343,11 @@ def bench_generalize(quick: bool = False, out: Path | None = None, progress=None
     res["letters"] = letters(keep=letter_keep, only="S" if quick else None)
     for name, cases in letter_keep.items():
         kept[f"letter_{name}"] = cases
+    say("pose-task families")
+    from fathom.tphsmm.bench_families import families
+
+    res["families"] = families(seeds=REPORT_SEEDS_FAMILIES[:2] if quick else REPORT_SEEDS_FAMILIES,
+                               ks=(3, 5, 8) if quick else tuple(range(3, 11)), progress=say)
     say("valve demos leave-one-out")
     kept["valve"] = []
     res["valve"] = valve(keep=kept["valve"])
@@ -382,5 +388,9 @@ def report_lines(r: dict) -> list[str]:
     lines += ["", f"(c) Valve demos, leave-one-out ({v['n_demos']} demos), position RMSE / final (m) / orientation RMSE (rad):", "",
               "| " + " | ".join(names[m] for m in METHODS) + " |", "|" + "---:|" * len(METHODS),
               "| " + " | ".join(f"{v[m]['rmse']:.3f} / {v[m]['final']:.4f} / {v[m]['rot_rmse']:.3f}" for m in METHODS) + " |", ""]
+    if "families" in r:
+        from fathom.tphsmm.bench_families import report_lines as family_lines
+
+        lines += family_lines(r["families"])
     lines += [f"![{p.rsplit('/', 1)[-1]}]({p.rsplit('/', 1)[-1]})" for p in r.get("plots", [])] + [""]
     return lines

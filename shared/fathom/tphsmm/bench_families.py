@@ -1,0 +1,105 @@
+"""The pose-task families in ``fathom bench generalize`` (:mod:`fathom.tphsmm.families`).
+
+For each number of states K in 3..10 and each report seed: the TP-HSMM fitted with its
+defaults on the task's six demonstrations, its plan for each held-out pair of frames from the
+reference's start, against the noise-free reference motion; beside it the time-aligned
+per-step product (the oracle, which knows the time index) and time-driven TP-GMR with K
+components, on the same splits. The figures are medians over seeds of the per-seed medians;
+``targets`` sets each against the goal it is measured for.
+"""
+
+from __future__ import annotations
+
+import time
+import warnings
+
+import numpy as np
+
+from fathom.tphsmm import quaternion as quat
+from fathom.tphsmm.families import REPORT_SEEDS, TUNING_SEEDS, pose_task
+
+KS = tuple(range(3, 11))
+TARGETS = {"rmse_vs_oracle": 1.2, "final_m": 0.01, "rot_rad": 0.15, "k_spread": 1.5, "fit_ms_k5": 100.0}
+
+
+def _errors(x, y) -> dict:
+    return {"rmse": float(np.sqrt(np.mean(np.sum((x[:, :3] - y[:, :3]) ** 2, axis=1)))),
+            "final": float(np.linalg.norm(x[-1, :3] - y[-1, :3])),
+            "rot_rmse": float(np.sqrt(np.mean(quat.angle_between(x[:, 3:], y[:, 3:]) ** 2)))}
+
+
+def _median(rows: list[dict]) -> dict:
+    return {k: float(np.median([r[k] for r in rows])) for k in rows[0]}
+
+
+def families(seeds=REPORT_SEEDS, ks=KS, progress=None) -> dict:
+    from fathom.tphsmm import TPHSMM
+    from fathom.tphsmm.references import TimeGMR, per_step_product
+
+    say = progress or (lambda msg: None)
+    by_k = {}
+    for K in ks:
+        say(f"families K={K}")
+        per_seed = {"tphsmm": [], "oracle": [], "gmr": []}
+        fit_ms, iters, collapsed = [], [], 0
+        for seed in seeds:
+            task = pose_task(seed)
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")
+                t0 = time.perf_counter()
+                model = TPHSMM(n_states=K).fit(task.demos, task.frames)
+                fit_ms.append((time.perf_counter() - t0) * 1e3)
+            iters.append(model.n_iter_)
+            collapsed += len(model.diagnostic_.collapsed_states())
+            gmr = TimeGMR(n_states=K).fit(task.demos, task.frames)
+            rows = {"tphsmm": [], "oracle": [], "gmr": []}
+            for fs, ref in zip(task.test_frames, task.test_references):
+                rows["tphsmm"].append(_errors(model.reproduce(fs, ref[0], len(ref), warn=False).x, ref))
+                rows["oracle"].append(_errors(per_step_product(task.demos, task.frames, fs), ref))
+                rows["gmr"].append(_errors(gmr.predict(fs, len(ref)), ref))
+            for name, r in rows.items():
+                per_seed[name].append(_median(r))
+        by_k[str(K)] = {name: _median(r) for name, r in per_seed.items()}
+        by_k[str(K)].update(fit_ms_median=float(np.median(fit_ms)), em_iterations_median=float(np.median(iters)),
+                            collapsed_states=int(collapsed))
+    return {"seeds": list(seeds), "tuning_seeds": list(TUNING_SEEDS), "by_k": by_k, "targets": targets(by_k)}
+
+
+def targets(by_k: dict) -> dict:
+    """Each goal with its measured figure and whether it is met."""
+    rmse = {k: v["tphsmm"]["rmse"] for k, v in by_k.items()}
+    best = min(rmse.values())
+    worst_ratio = max(v["tphsmm"]["rmse"] / v["oracle"]["rmse"] for v in by_k.values())
+    final = max(v["tphsmm"]["final"] for v in by_k.values())
+    rot = max(v["tphsmm"]["rot_rmse"] for v in by_k.values())
+    spread = max(rmse.values()) / best
+    out = {
+        "rmse_vs_oracle": {"measured": worst_ratio, "target": TARGETS["rmse_vs_oracle"], "met": worst_ratio <= TARGETS["rmse_vs_oracle"]},
+        "final_m": {"measured": final, "target": TARGETS["final_m"], "met": final <= TARGETS["final_m"]},
+        "rot_rad": {"measured": rot, "target": TARGETS["rot_rad"], "met": rot <= TARGETS["rot_rad"]},
+        "k_spread": {"measured": spread, "target": TARGETS["k_spread"], "met": spread <= TARGETS["k_spread"],
+                     "outside": [k for k, e in rmse.items() if e > TARGETS["k_spread"] * best]},
+        "collapsed_states": {"measured": sum(v["collapsed_states"] for v in by_k.values()), "target": 0},
+    }
+    out["collapsed_states"]["met"] = out["collapsed_states"]["measured"] == 0
+    if "5" in by_k:
+        ms = by_k["5"]["fit_ms_median"]
+        out["fit_ms_k5"] = {"measured": ms, "target": TARGETS["fit_ms_k5"], "met": ms <= TARGETS["fit_ms_k5"],
+                            "em_iterations": by_k["5"]["em_iterations_median"]}
+    return out
+
+
+def report_lines(r: dict) -> list[str]:
+    lines = [f"(d) Pose-task families (fathom.tphsmm.families), report seeds {r['seeds']} (defaults chosen on "
+             f"{r['tuning_seeds']}), six demos each, plans for held-out frames against the noise-free reference. "
+             "Position RMSE / final error (m) / orientation RMSE (rad):", "",
+             "| K | TP-HSMM (EM) plan | time-aligned oracle | TP-GMR (K) | fit (ms, median) | EM iterations | collapsed states |",
+             "|---|---:|---:|---:|---:|---:|---:|"]
+    cell = lambda e: f"{e['rmse']:.4f} / {e['final']:.4f} / {e['rot_rmse']:.3f}"  # noqa: E731
+    for k, v in r["by_k"].items():
+        lines.append(f"| {k} | {cell(v['tphsmm'])} | {cell(v['oracle'])} | {cell(v['gmr'])} | {v['fit_ms_median']:.0f} | "
+                     f"{v['em_iterations_median']:.0f} | {v['collapsed_states']} |")
+    lines += ["", "| goal | measured | target | met |", "|---|---:|---:|---|"]
+    for name, t in r["targets"].items():
+        lines.append(f"| {name} | {t['measured']:.4g} | {t['target']:g} | {'yes' if t['met'] else 'no'} |")
+    return lines + [""]
