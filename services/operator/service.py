@@ -38,7 +38,11 @@ _DOWN = {keys.ENGINE_STATUS: EngineStatus, keys.ENGINE_PREDICTION: EnginePredict
 
 
 def fetch_model(session, settings: OperatorSettings, key, stop: threading.Event) -> TPHSMM | None:
+    """The model the operator runs: its file, or the registry's task@ref, waited for while the
+    registry is not up or the task not yet seeded; a task without the alias is said at once
+    (with the aliases it has and the command that fixes it), since waiting will not add it."""
     from fathom.services.registry.client import RegistryClient
+    from fathom.services.registry.errors import NotFoundError
 
     if settings.model_file is not None:
         return TPHSMM.load(settings.model_file)
@@ -46,6 +50,12 @@ def fetch_model(session, settings: OperatorSettings, key, stop: threading.Event)
     while not stop.is_set():
         try:
             return TPHSMM.from_bytes(client.get(settings.task, settings.model_ref))
+        except NotFoundError as exc:
+            if "has no alias" in str(exc):
+                log.error("model %s@%s: %s", settings.task, settings.model_ref, exc)
+                return None
+            log.warning("model %s@%s not available yet: %s", settings.task, settings.model_ref, exc)
+            stop.wait(1.0)
         except (TimeoutError, ValueError) as exc:
             log.warning("model %s@%s not available yet: %s", settings.task, settings.model_ref, exc)
             stop.wait(1.0)

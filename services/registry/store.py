@@ -512,7 +512,11 @@ class Store:
             if row is None:
                 if not self._task_exists(task):
                     raise NotFoundError(f"no task {task!r} in the registry")
-                raise NotFoundError(f"task {task!r} has no alias {ref!r}")
+                have = self.aliases(task)
+                latest = have.get(LATEST)
+                listed = ", ".join(f"{a} -> v{v}" for a, v in have.items())
+                raise NotFoundError(f"task {task!r} has no alias {ref!r} (it has {listed}); "
+                                    f"fix: fathom model promote {task} {latest} {ref}")
             return self._get_version(task, row[0])
 
     def resolve_id(self, model_id: str) -> VersionInfo:

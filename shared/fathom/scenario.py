@@ -206,7 +206,11 @@ class Scenario(_Strict):
     ros2: Ros2Plan = Field(default_factory=Ros2Plan)
     time_limit_s: float = Field(default=60.0, gt=0.0)
     success: Success = Field(default_factory=Success)
-    model: str = Field(default="models/valve.tphsmm", description="example model seeded into an empty registry")
+    model: str = Field(default="models/valve.tphsmm", description=(
+        "the task model file. fathom sim and fathom eval run this file; fathom up and compose publish it into "
+        "the registry (alias 'active') only while its task has no version there, and the services then run "
+        "the registry's task@active: a registry that already holds the task keeps its own model and this "
+        "file is not used (fathom model publish FILE --alias active to run it)"))
 
     def with_ros2(self, face: bool = False, backend: str | None = None) -> "Scenario":
         """This scenario with the ROS 2 face turned on and/or another arm backend (CLI flags)."""

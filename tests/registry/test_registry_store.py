@@ -240,3 +240,15 @@ def test_split_task_ref():
         split_task_ref("@3")
     with pytest.raises(BadRequestError, match="bad model reference"):
         split_task_ref("valve@not a ref")
+
+
+def test_a_missing_alias_names_the_aliases_there_are_and_the_fix(store):
+    """The services ask for task@alias: a store that has the task but not the alias says what
+    it has and the command that adds it, so a run can fail at once instead of waiting."""
+    store.publish(standin_model(seed=1), by="alice", now=1.0, alias="production")
+    store.publish(standin_model(seed=2), by="alice", now=2.0)
+    with pytest.raises(NotFoundError) as err:
+        store.resolve("valve", "active")
+    text = str(err.value)
+    assert "no alias 'active'" in text and "production -> v1" in text and "latest -> v2" in text
+    assert text.endswith("fix: fathom model promote valve 2 active")
