@@ -32,6 +32,7 @@ from fathom.tphsmm.mapping import FrameMapper
 from fathom.tphsmm.params import (
     LAYOUTS,
     ORIENTATION,
+    FitDiagnostic,
     FittedParams,
     default_d_max,
     estimator_hyperparameters,
@@ -199,6 +200,8 @@ class TPHSMM:
         self.frame_names = list(frame_names) if frame_names is not None else None
         self._params: FittedParams | None = None
         self._bytes: bytes | None = None
+        self._check_inputs = None
+        self._diagnostic: FitDiagnostic | None = None
 
     # ------------------------------------------------------------------ hyper-parameters
     def get_params(self) -> dict:
@@ -238,19 +241,34 @@ class TPHSMM:
         demos, frames = check_demos(demos, frames)
         if self.n_states == "auto":
             search = StateCountSearch(self, states_range=self.states_range).fit(demos, frames)
-            best = search.best_estimator_.params_
-            return self._set_params(best.replace(hyperparameters=self.get_params(), n_states_curve=search.curve_))
+            best = search.best_estimator_
+            self._set_params(best.params_.replace(hyperparameters=self.get_params(), n_states_curve=search.curve_))
+            self._check_inputs = best._check_inputs
+            return self
         params, labels = fit_params(self, demos, frames, self.n_states)
         self._set_params(params)
         floor = min_duration_steps(self, [len(x) for x in demos], self.n_states) if self.method == "em" else self.min_segment
-        diag = diagnose(self, continuous(demos, params.layout), frames, labels, max(2, floor))
-        return self._set_params(params.replace(diagnostic=diag))
+        # what the fit check (diagnostic_) needs: it replays every demo, so it runs when asked for
+        self._check_inputs = (continuous(demos, params.layout), frames, labels, max(2, floor))
+        return self
 
     def _set_params(self, params: FittedParams) -> "TPHSMM":
         self._params = params
         self._temporal = temporal_model(params.temporal, self.duration_floor, params.d_max)
         self._bytes = params.source
+        self._check_inputs = None
+        self._diagnostic = None
         return self
+
+    @property
+    def diagnostic_(self) -> FitDiagnostic | None:
+        """The fit's own check on its training demos (:class:`fathom.tphsmm.params.FitDiagnostic`),
+        computed when first asked for; None for a model loaded from a file or grown by add_demo."""
+        self._fitted_params()
+        if self._diagnostic is None and self._check_inputs is not None:
+            self._diagnostic = diagnose(self, *self._check_inputs)
+            self._check_inputs = None
+        return self._diagnostic
 
     @classmethod
     def from_params(cls, params: FittedParams) -> "TPHSMM":
@@ -287,7 +305,6 @@ class TPHSMM:
     entry_fractions_ = _learned("entry_fractions", "(M, K) where each demo entered each state")
     n_states_curve_ = _learned("n_states_curve", "(K, error) pairs of an 'auto' search")
     variance_floor_used_ = _learned("variance_floor_used", "the covariance floor the fit used")
-    diagnostic_ = _learned("diagnostic", "the fit's own check, :class:`fathom.tphsmm.params.FitDiagnostic`")
     d_max_ = _learned("d_max", "longest duration the forward variable represents (steps)")
     transitions_ = _derived("transitions", "(K, K) transition matrix")
     initial_ = _derived("initial", "(K,) initial state distribution")
@@ -326,7 +343,7 @@ class TPHSMM:
         h.update(demo_hash([x], fs).encode())
         d_max = default_d_max(stats, self.duration_floor) if self.d_max is None else int(self.d_max)
         new = p.replace(temporal=stats, entry_fractions=fractions, n_demos=p.n_demos + 1, dataset_hash=h.hexdigest(),
-                        d_max=d_max, hyperparameters=self.get_params(), diagnostic=None)
+                        d_max=d_max, hyperparameters=self.get_params())
         return self.clone()._set_params(new)
 
     def decode(self, demo, frames) -> np.ndarray:

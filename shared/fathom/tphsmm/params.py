@@ -80,7 +80,6 @@ class FittedParams:
     # where the demos ended, per frame: the plan's terminal cost (none in files before it)
     end_means: np.ndarray | None = None  # (P, D)
     end_covariances: np.ndarray | None = None  # (P, D, D)
-    diagnostic: FitDiagnostic | None = field(default=None, compare=False)
     # the file version these were read from, and for an older version its bytes (so that its
     # model_id, the hash of the file, stays what it was)
     version: int | None = field(default=None, compare=False)
