@@ -79,7 +79,7 @@ def check_tcp(address: str) -> None:
 
 def check_registry(router: str, task: str = "valve") -> None:
     from fathom.bus import open_session
-    from fathom.services.registry.client import RegistryClient
+    from fathom.registry.client import RegistryClient
 
     with open_session(router) as session:
         ref = RegistryClient(session, key=_key(), timeout=3.0).resolve(task, "active")

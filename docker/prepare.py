@@ -111,7 +111,7 @@ def complete_from_link(run: Path) -> None:
         if result_file.exists():
             result = json.loads(result_file.read_text())
             if not result.get("bandwidth"):
-                from fathom.runner.result import summarize_bandwidth
+                from fathom.orchestration.runner.result import summarize_bandwidth
 
                 result["bandwidth"] = summarize_bandwidth(stats)
                 result_file.write_text(json.dumps(result, indent=2))

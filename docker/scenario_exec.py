@@ -3,7 +3,7 @@
 compose.yaml uses this as the entrypoint of the services whose settings come from the scenario
 (registry, link, arm, engine, operator), so ``FATHOM_SCENARIO=cut-midway docker compose up``
 runs any scenario, with the same flags ``fathom up`` gives the same services
-(fathom.runner.up.run_up). The scenario's flags go first; the flags compose.yaml gives (routers,
+(fathom.orchestration.runner.up.run_up). The scenario's flags go first; the flags compose.yaml gives (routers,
 paths) follow and so win. Then it execs ``fathom SERVICE ...``: the service is the container's
 main process, signals reach it directly.
 

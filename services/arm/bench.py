@@ -22,7 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
-from . import scene
+from fathom import scene
 from .core import ArmCore, Target
 from .headless import run_headless
 

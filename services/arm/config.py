@@ -10,7 +10,7 @@ from typing import Literal
 
 from pydantic import BaseModel, ConfigDict, Field, field_validator
 
-from .scene import ARM_LINKS, DEFAULT_VALVE_POSE, HOME_Q, as_pose, buoyancy_map
+from fathom.scene import ARM_LINKS, DEFAULT_VALVE_POSE, HOME_Q, as_pose, buoyancy_map
 
 
 def _floats(v, n: int, name: str, positive: bool = False) -> list[float]:

@@ -22,9 +22,10 @@ import numpy as np
 import pinocchio as pin
 from pydantic import ValidationError
 
+from fathom import scene
 from fathom.tphsmm import quaternion as quat
 
-from . import impedance, scene
+from . import impedance
 from .config import ArmConfig
 from .impedance import WrenchLimits, arm_torques
 from .perception import FramePerception

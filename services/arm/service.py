@@ -44,7 +44,7 @@ from fathom.wire import codec, keys
 from fathom.wire.auth import Signer, Verifier, require_key
 from fathom.wire.messages import ArmLoopTiming, ArmTarget
 
-from . import scene
+from fathom import scene
 from .config import ArmConfig
 from .core import ArmCore
 from .loop import LoopStats, RealtimeSchedule, VirtualSchedule

@@ -16,7 +16,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from fathom.services.arm.scene import BASE_POSE
+from fathom.scene import BASE_POSE
 from fathom.services.operator.core import OperatorOutputs, frames_due, frames_message
 from fathom.services.operator.script import HOME_TOOL_POSE
 from fathom.tphsmm import TPHSMM, Frame

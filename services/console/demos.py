@@ -15,7 +15,7 @@ import math
 
 import numpy as np
 
-from fathom.services.arm import scene
+from fathom import scene
 from fathom.services.arm.core import ArmCore, Target
 from fathom.services.demos.recorder import EXPERT_DAMPING, EXPERT_STIFFNESS, TARGET_PERIOD_STEPS, ValveRange, sample_valve_pose
 from fathom.tphsmm import quaternion as Q

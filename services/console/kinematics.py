@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from fathom.services.arm import scene
+from fathom import scene
 
 _GEOM_TYPES = {2: "sphere", 3: "capsule", 5: "cylinder", 6: "box"}  # mjtGeom values used in models/
 

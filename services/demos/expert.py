@@ -20,7 +20,7 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 
-from fathom.services.arm import scene
+from fathom import scene
 from fathom.tphsmm import quaternion as Q
 
 

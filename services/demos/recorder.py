@@ -25,7 +25,7 @@ from typing import Callable
 
 import numpy as np
 
-from fathom.services.arm import scene
+from fathom import scene
 from fathom.services.arm.core import ArmCore, Target
 from fathom.tphsmm import quaternion as Q
 

@@ -13,7 +13,7 @@ import numpy as np
 
 def bench_engine(repeats: int = 400, progress=None) -> dict:
     from fathom.scenario import load_scenario
-    from fathom.services.arm.scene import BASE_POSE
+    from fathom.scene import BASE_POSE
     from fathom.services.engine.config import EngineConfig
     from fathom.services.engine.core import EngineCore
     from fathom.services.operator.script import HOME_TOOL_POSE, TaskScript

@@ -68,7 +68,7 @@ class EngineService:
 
     def _fetch(self, session, model_id: str | None) -> None:
         """Fetch a model in the background (a GEO link takes seconds for tens of kB)."""
-        from fathom.services.registry.client import RegistryClient
+        from fathom.registry.client import RegistryClient
 
         def work():
             try:

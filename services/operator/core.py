@@ -13,7 +13,7 @@ import numpy as np
 
 from fathom.linkcode import ArmDisplay, CodecConfig, StreamEncoder
 from fathom.scenario import OperatorPlan
-from fathom.services.arm.scene import BASE_POSE
+from fathom.scene import BASE_POSE
 from fathom.tphsmm import TPHSMM, Frame
 from fathom.wire.messages import ArmState, EnginePrediction, EngineStatus, OperatorCommand, OperatorFrames, OperatorState
 

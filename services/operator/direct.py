@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from fathom.services.arm import scene
+from fathom import scene
 from fathom.tphsmm import quaternion as quat
 
 from .script import minimum_jerk

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from fathom.services.arm import scene
+from fathom import scene
 from fathom.tphsmm import quaternion as quat
 
 #: the arm's tool pose at its home configuration (ROV frame); the operator starts there too.

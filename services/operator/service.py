@@ -38,7 +38,7 @@ _DOWN = {keys.ENGINE_STATUS: EngineStatus, keys.ENGINE_PREDICTION: EnginePredict
 
 
 def fetch_model(session, settings: OperatorSettings, key, stop: threading.Event) -> TPHSMM | None:
-    from fathom.services.registry.client import RegistryClient
+    from fathom.registry.client import RegistryClient
 
     if settings.model_file is not None:
         return TPHSMM.load(settings.model_file)

@@ -38,7 +38,7 @@ def _ms(samples: list[float]) -> tuple[float, float]:
 
 def bench_registry(n_publish: int = 20, n_get: int = 200) -> dict:
     from fathom.bus import free_endpoint, open_session
-    from fathom.services.registry.client import RegistryClient
+    from fathom.registry.client import RegistryClient
     from fathom.services.registry.service import serve
     from fathom.services.registry.settings import RegistrySettings
     from fathom.services.registry.store import Store

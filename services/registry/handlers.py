@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from fathom.services.registry.errors import BadRequestError, RegistryError, UnauthorizedError
+from fathom.registry.errors import BadRequestError, RegistryError, UnauthorizedError
 from fathom.services.registry.store import LATEST, Store, VersionInfo
 from fathom.wire import registry as wire
 from fathom.wire.auth import Signer, Verifier

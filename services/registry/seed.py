@@ -9,7 +9,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
-from fathom.services.registry.errors import InvalidModelError
+from fathom.registry.errors import InvalidModelError
 from fathom.services.registry.store import PublishResult, Store
 
 

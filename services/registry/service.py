@@ -16,7 +16,7 @@ import time
 from collections.abc import Callable
 
 from fathom.bus import declare_token, open_session
-from fathom.services.registry.errors import RegistryError
+from fathom.registry.errors import RegistryError
 from fathom.services.registry.handlers import REPLY_KEYS, RegistryHandler, error_reply
 from fathom.services.registry.seed import seed_store
 from fathom.services.registry.settings import RegistrySettings

@@ -33,7 +33,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from fathom.services.registry.errors import (
+from fathom.registry.errors import (
     BadRequestError,
     CorruptBlobError,
     InvalidModelError,

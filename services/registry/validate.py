@@ -12,7 +12,7 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
-from fathom.services.registry.errors import InvalidModelError
+from fathom.registry.errors import InvalidModelError
 
 
 @dataclass(frozen=True)

@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from fathom.services.arm import scene
+from fathom import scene
 from fathom.services.arm.config import ArmConfig
 from fathom.services.arm.core import ArmCore, Target
 from fathom.services.arm.headless import run_headless

@@ -6,7 +6,7 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
-from fathom.services.arm import scene
+from fathom import scene
 from fathom.services.arm.core import ArmCore, Target
 from fathom.tphsmm.quaternion import conj as quat_conj
 from fathom.tphsmm.quaternion import from_axis_angle as quat_about_axis

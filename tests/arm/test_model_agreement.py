@@ -5,7 +5,7 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
-from fathom.services.arm import scene
+from fathom import scene
 
 
 def _random_qs(n, seed):

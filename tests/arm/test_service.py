@@ -11,7 +11,7 @@ import pytest
 
 from fathom.bus import free_endpoint, open_session, subscribe
 from fathom.config import load_settings
-from fathom.services.arm import scene
+from fathom import scene
 from fathom.services.arm.core import Target
 from fathom.services.arm.service import ArmService
 from fathom.services.arm.settings import ArmSettings

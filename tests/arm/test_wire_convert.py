@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from fathom.services.arm import scene
+from fathom import scene
 from fathom.services.arm.core import ArmCore, Target
 from fathom.services.arm.wire_convert import frames_to_wire, state_to_wire, target_from_wire, target_to_wire
 from fathom.wire import codec

@@ -7,7 +7,7 @@ import json
 import numpy as np
 import pytest
 
-from fathom.runner.up import RESTARTS_HEARD, run_up
+from fathom.orchestration.runner.up import RESTARTS_HEARD, run_up
 from fathom.scenario import load_scenario
 
 pytestmark = [pytest.mark.zenoh, pytest.mark.slow, pytest.mark.timeout(400)]

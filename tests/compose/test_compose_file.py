@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pytest
 
-from fathom.cli import build_parser
+from fathom.orchestration.cli import build_parser
 from fathom.scenario import SCENARIO_DIR, load_scenario
 
 from composetestlib import ROOT, load_script

@@ -1,4 +1,4 @@
-"""The judge's end of a run (fathom.runner.up.Supervisor, used by `fathom watch`): the link's
+"""The judge's end of a run (fathom.orchestration.runner.up.Supervisor, used by `fathom watch`): the link's
 final accounting with its timeline, a bounded wait when the link does not answer, a silent
 service named, the arm loop's timing in result.json."""
 
@@ -8,7 +8,7 @@ import time
 import pytest
 
 from fathom.bus import free_endpoint, open_session
-from fathom.runner import up
+from fathom.orchestration.runner import up
 from fathom.scenario import load_scenario
 from fathom.services.link.profile import parse_profile
 from fathom.services.link.service import LinkService, LinkSettings

@@ -1,6 +1,6 @@
 """compose runs each service as `fathom up` does: the same scenario-derived flags and settings.
 
-`fathom up`'s launch list is captured from fathom.runner.up.run_up itself, with its process
+`fathom up`'s launch list is captured from fathom.orchestration.runner.up.run_up itself, with its process
 launcher and supervisor replaced by recorders (nothing starts), and compared with what
 compose.yaml plus docker/scenario_exec.py give each container.
 """
@@ -9,8 +9,8 @@ import pytest
 
 from composetestlib import ROOT, load_script
 
-import fathom.runner.up as up
-from fathom.cli import build_parser
+import fathom.orchestration.runner.up as up
+from fathom.orchestration.cli import build_parser
 from fathom.scenario import SCENARIO_DIR, load_scenario
 
 SCENARIOS = sorted(p.stem for p in SCENARIO_DIR.glob("*.yaml"))

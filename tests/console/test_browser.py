@@ -20,7 +20,7 @@ import pytest
 
 from fathom.bus import free_port
 from fathom.scenario import load_scenario
-from fathom.services.arm import scene
+from fathom import scene
 
 from fathom.services.console import browser
 

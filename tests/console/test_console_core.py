@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from fathom.scenario import load_scenario
-from fathom.services.arm import scene
+from fathom import scene
 from fathom.services.console.core import ConsoleCore, explain_mode
 from fathom.services.console.workspace import PoseRefused, Workspace, validate_pose
 from fathom.services.engine.core import EngineCore

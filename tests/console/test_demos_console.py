@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 from fathom.bus import free_port
-from fathom.services.arm import scene
+from fathom import scene
 from fathom.services.console import browser
 from fathom.services.console.demos import PersonDemoRecorder, resample
 from fathom.services.demos.recorder import load_dataset

@@ -8,7 +8,7 @@ import sys
 import numpy as np
 import pytest
 
-from fathom.services.arm import scene
+from fathom import scene
 from fathom.tphsmm.quaternion import pose_compose, pose_inverse
 from fathom.services.demos.recorder import DatasetError, load_dataset, record_dataset, sample_valve_pose, save_dataset
 from fathom.tphsmm import quaternion as Q

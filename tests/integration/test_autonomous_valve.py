@@ -16,7 +16,7 @@ import pytest
 
 from fathom.bus import free_port, open_session
 from fathom.launch import Deployment, ServiceSpec
-from fathom.services.arm import scene
+from fathom import scene
 from fathom.tphsmm import quaternion as quat
 from fathom.wire import keys
 from fathom.wire.auth import Signer, Verifier

@@ -12,7 +12,7 @@ import time
 import pytest
 
 from fathom.bus import free_endpoint, open_session
-from fathom.cli import main
+from fathom.orchestration.cli import main
 from fathom.services.link.core import LinkCore
 from fathom.services.link.profile import parse_profile
 from fathom.services.link.report import ReportError, bandwidth_report

@@ -17,7 +17,7 @@ import threading
 
 import numpy as np
 
-from fathom.services.registry.errors import InvalidModelError
+from fathom.registry.errors import InvalidModelError
 from fathom.services.registry.service import READY_LINE
 from fathom.services.registry.validate import CheckedModel
 

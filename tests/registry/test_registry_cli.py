@@ -7,7 +7,7 @@ import json
 import pytest
 from registry_testlib import have_tphsmm, real_model, snapshot
 
-from fathom.cli import main
+from fathom.orchestration.cli import main
 
 pytestmark = pytest.mark.skipif(not have_tphsmm(), reason="fathom.tphsmm not available yet")
 

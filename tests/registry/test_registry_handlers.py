@@ -6,7 +6,7 @@ import msgpack
 import pytest
 from registry_testlib import standin_model
 
-from fathom.services.registry.errors import BadRequestError, NotFoundError, UnauthorizedError
+from fathom.registry.errors import BadRequestError, NotFoundError, UnauthorizedError
 from fathom.services.registry.handlers import RegistryHandler, error_reply
 from fathom.services.registry.store import sha256_hex
 from fathom.wire import registry as wire

@@ -13,8 +13,8 @@ from fathom.services.link.profile import load_profile
 from registry_testlib import KEY, RegistryProcess, standin_model, standin_validator
 
 from fathom.bus import free_endpoint, open_session
-from fathom.services.registry.client import RegistryClient
-from fathom.services.registry.errors import NotFoundError
+from fathom.registry.client import RegistryClient
+from fathom.registry.errors import NotFoundError
 from fathom.services.registry.store import Store, sha256_hex
 
 pytestmark = [pytest.mark.zenoh, pytest.mark.slow]

@@ -8,8 +8,8 @@ import pytest
 from registry_testlib import KEY, RegistryProcess, have_tphsmm, real_model, standin_model, standin_validator
 
 from fathom.bus import free_endpoint, open_session
-from fathom.services.registry.client import RegistryClient
-from fathom.services.registry.errors import (
+from fathom.registry.client import RegistryClient
+from fathom.registry.errors import (
     BadRequestError,
     CorruptBlobError,
     InvalidModelError,
@@ -197,7 +197,7 @@ def test_remote_publish_and_seed_with_real_models(router, tmp_path):
 def test_model_cli_remote_list_show_get(service, router, capsys, monkeypatch, tmp_path):
     import json
 
-    from fathom.cli import main
+    from fathom.orchestration.cli import main
 
     _, _, _, models = service
     monkeypatch.setenv("FATHOM_AUTH_KEY", KEY)

@@ -10,7 +10,7 @@ from hypothesis import settings, strategies as st
 from hypothesis.stateful import RuleBasedStateMachine, initialize, invariant, rule
 from registry_testlib import standin_model, standin_validator
 
-from fathom.services.registry.errors import NotFoundError
+from fathom.registry.errors import NotFoundError
 from fathom.services.registry.store import Store, sha256_hex
 
 TASKS = ("valve", "lever")

@@ -9,7 +9,7 @@ import threading
 import pytest
 from registry_testlib import debris, snapshot, standin_model, standin_validator
 
-from fathom.services.registry.errors import (
+from fathom.registry.errors import (
     BadRequestError,
     CorruptBlobError,
     InvalidModelError,

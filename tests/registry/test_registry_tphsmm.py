@@ -6,7 +6,7 @@ import msgpack
 import pytest
 from registry_testlib import have_tphsmm, real_model, set_array, snapshot, tamper
 
-from fathom.services.registry.errors import InvalidModelError
+from fathom.registry.errors import InvalidModelError
 from fathom.services.registry.store import Store, sha256_hex
 from fathom.services.registry.validate import tphsmm_validator
 

@@ -1,9 +1,9 @@
-"""Attacks on real processes on loopback (fathom.runner.attack): the CI-sized counts; ``fathom
+"""Attacks on real processes on loopback (fathom.orchestration.runner.attack): the CI-sized counts; ``fathom
 bench security`` runs the full ones (10^4 messages) and prints the figures."""
 
 import pytest
 
-from fathom.runner import attack
+from fathom.orchestration.runner import attack
 
 pytestmark = [pytest.mark.zenoh, pytest.mark.timeout(300)]
 

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from fathom.scenario import ROOT
-from fathom.services.registry.errors import InvalidModelError
+from fathom.registry.errors import InvalidModelError
 from fathom.services.registry.validate import tphsmm_validator
 from fathom.tphsmm import TPHSMM, ModelFileError
 

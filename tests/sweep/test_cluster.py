@@ -1,9 +1,9 @@
 """The multi-node path on this machine: a two-node Ray cluster (Ray's cluster utilities) runs a
 sweep through ``--address``; its cases land on both nodes and its rows are a one-worker run's."""
 
-from fathom.runner.sweep.execute import run_sweep
-from fathom.runner.sweep.spec import SweepSpec
-from fathom.runner.sweep.store import MACHINERY, read_results
+from fathom.orchestration.runner.sweep.execute import run_sweep
+from fathom.orchestration.runner.sweep.spec import SweepSpec
+from fathom.orchestration.runner.sweep.store import MACHINERY, read_results
 
 SPEC = SweepSpec(name="two-nodes", base="mixed-geo", cases=6, seed=2,
                  parameters={"valve_offset_m": {"uniform": [0.0, 0.3]}, "valve_rotation_deg": {"uniform": [0, 70]},

@@ -7,12 +7,12 @@ import sys
 
 import pytest
 
-from fathom.runner.sim import run_sim
-from fathom.runner.sweep.execute import run_sweep
-from fathom.runner.sweep.query import query
-from fathom.runner.sweep.report import build_report
-from fathom.runner.sweep.spec import load_spec
-from fathom.runner.sweep.store import read_results
+from fathom.orchestration.runner.sim import run_sim
+from fathom.orchestration.runner.sweep.execute import run_sweep
+from fathom.orchestration.runner.sweep.query import query
+from fathom.orchestration.runner.sweep.report import build_report
+from fathom.orchestration.runner.sweep.spec import load_spec
+from fathom.orchestration.runner.sweep.store import read_results
 
 SPEC = """
 description: CI's sweep

@@ -9,10 +9,10 @@ import time
 
 import pytest
 
-from fathom.runner.sweep.case import CaseRunner
-from fathom.runner.sweep.execute import run_sweep
-from fathom.runner.sweep.spec import load_spec
-from fathom.runner.sweep.store import MACHINERY, read_results, schema
+from fathom.orchestration.runner.sweep.case import CaseRunner
+from fathom.orchestration.runner.sweep.execute import run_sweep
+from fathom.orchestration.runner.sweep.spec import load_spec
+from fathom.orchestration.runner.sweep.store import MACHINERY, read_results, schema
 
 SPEC = """
 base: mixed-geo
@@ -111,7 +111,7 @@ cases: 4
         else:
             assert r["status"] == "ok" and r["success"] is True and r["error"] is None
     assert "(0 failed, 2 errors)" in lines[-1]
-    from fathom.runner.sweep.report import build_report
+    from fathom.orchestration.runner.sweep.report import build_report
 
     text = build_report(tmp_path / "run", spec).read_text()
     assert "| errors (crashed) | 2 |" in text and "Traceback" in text

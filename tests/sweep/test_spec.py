@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from fathom.runner.sweep.spec import SweepSpec, is_spec, load_spec
+from fathom.orchestration.runner.sweep.spec import SweepSpec, is_spec, load_spec
 from fathom.scenario import ROOT
 from fathom.tphsmm import quaternion as quat
 

@@ -4,8 +4,8 @@ keeps each case once, in order; a run folder refuses another spec."""
 import pyarrow.parquet as pq
 import pytest
 
-from fathom.runner.sweep.spec import SweepSpec
-from fathom.runner.sweep.store import Store, read_results
+from fathom.orchestration.runner.sweep.spec import SweepSpec
+from fathom.orchestration.runner.sweep.store import Store, read_results
 
 
 def spec(cases=5, seed=0):

@@ -13,7 +13,7 @@ from pathlib import Path
 
 import pytest
 
-from fathom.cli import main
+from fathom.orchestration.cli import main
 from fathom.config import load_settings
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -46,7 +46,7 @@ def test_up_with_a_missing_link_profile_says_so_at_once(tmp_path):
 
 
 def test_preflight_checks_the_model_file_too(tmp_path):
-    from fathom.runner.up import preflight
+    from fathom.orchestration.runner.up import preflight
     from fathom.scenario import Scenario
 
     with pytest.raises(FileNotFoundError, match="model file not found"):
@@ -118,7 +118,7 @@ def test_a_closed_pipe_is_not_a_traceback(tmp_path):
 
 
 def test_eval_gives_verdicts_only_for_stated_targets():
-    from fathom.runner.evaluate import TARGETS, checks, verdicts
+    from fathom.orchestration.runner.evaluate import TARGETS, checks, verdicts
 
     r = {"rmse": {"test_pos_m": 0.047, "test_rot_rad": 0.088}, "discrepancy": {"success_rate": 1.0},
          "cut": {"completion_rate": 0.98}, "teleop": {"speedup": 5.8},
@@ -131,7 +131,7 @@ def test_eval_gives_verdicts_only_for_stated_targets():
 
 
 def test_eval_exit_status_follows_the_targets(monkeypatch, capsys):
-    import fathom.runner.evaluate as ev
+    import fathom.orchestration.runner.evaluate as ev
 
     missed = {"rmse": {"test_pos_m": 0.047, "test_rot_rad": 0.088}, "discrepancy": {"success_rate": 1.0},
               "cut": {"completion_rate": 1.0}, "teleop": {"speedup": 5.8}, "wall_s": 1.0}
@@ -148,7 +148,7 @@ def test_eval_exit_status_follows_the_targets(monkeypatch, capsys):
 def test_output_folders_follow_the_current_directory(tmp_path, monkeypatch):
     """One rule: runs/, eval/ and the registry store are under the current directory, as the
     help says, so `fathom model list` run where `fathom up` ran finds its store."""
-    from fathom.cli import build_parser
+    from fathom.orchestration.cli import build_parser
 
     p = build_parser()
     up = p.parse_args(["up"])

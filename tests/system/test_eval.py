@@ -4,7 +4,7 @@ import json
 
 import pytest
 
-from fathom.runner.evaluate import run_eval
+from fathom.orchestration.runner.evaluate import run_eval
 
 pytestmark = [pytest.mark.slow, pytest.mark.timeout(900)]
 

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from fathom.runner.evaluate import time_aligned_rmse
+from fathom.orchestration.runner.evaluate import time_aligned_rmse
 
 
 def test_time_aligned_rmse_ignores_pace_but_not_shape():
@@ -21,7 +21,7 @@ def test_time_aligned_rmse_ignores_pace_but_not_shape():
 
 
 def test_bandwidth_by_mode_splits_the_link_timeline_at_the_mode_changes():
-    from fathom.runner.result import bandwidth_by_mode
+    from fathom.orchestration.runner.result import bandwidth_by_mode
 
     # 0.1 s bins: 1 kB per bin up for 2 s, then 0.1 kB; 10 kB in one bin down at 2.55 s
     up = [[round(0.1 * i, 10), 1000.0 if i < 20 else 100.0, 1, 0] for i in range(40)]

@@ -27,7 +27,7 @@ def test_fathom_home_points_at_another_project_root(tmp_path):
     home = tmp_path / "site"
     shutil.copytree(ROOT / "scenarios", home / "scenarios")
     (home / "scenarios" / "only-here.yaml").write_text((ROOT / "scenarios" / "mixed-geo.yaml").read_text())
-    code = ("from fathom.scenario import ROOT, load_scenario; from fathom.services.arm.scene import models_dir; "
+    code = ("from fathom.scenario import ROOT, load_scenario; from fathom.scene import models_dir; "
             "print(ROOT); print(load_scenario('only-here').name); print(models_dir())")
     env = {**os.environ, "FATHOM_HOME": str(home)}
     out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True).stdout.split()

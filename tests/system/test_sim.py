@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from fathom.runner.sim import run_sim
+from fathom.orchestration.runner.sim import run_sim
 from fathom.scenario import load_scenario
 
 pytestmark = pytest.mark.timeout(300)
@@ -43,7 +43,7 @@ def test_scenarios_succeed_in_sim(name):
 
 
 def test_direction_changes_of_known_paths():
-    from fathom.runner.sim import direction_changes
+    from fathom.orchestration.runner.sim import direction_changes
 
     line = [np.array([0.001 * i, 0.0, 0.0]) for i in range(200)]
     assert direction_changes(line) == pytest.approx(0.0, abs=1e-9)

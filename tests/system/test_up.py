@@ -10,7 +10,7 @@ from pathlib import Path
 import psutil
 import pytest
 
-from fathom.runner.sim import run_sim
+from fathom.orchestration.runner.sim import run_sim
 from fathom.scenario import load_scenario
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -118,7 +118,7 @@ def test_bandwidth_mixed_uplink_vs_direct_video(mixed, direct, runs):
     ~500 kbit/s of 25 fps 320x240 JPEGs); the predictive codec (issue 12) sends ~5 % of the
     samples. Asserted: the video dwarfs the mixed uplink >= 8x.
     """
-    from fathom.runner.compare import _kbps, compare_markdown
+    from fathom.orchestration.runner.compare import _kbps, compare_markdown
 
     rc, result, run_dir, out = direct
     assert rc == 0, out[-3000:]

@@ -45,7 +45,7 @@ def test_every_view_matches_what_the_entity_functions_log(tmp_path):
     import numpy as np
 
     from fathom.scenario import ROOT
-    from fathom.services.arm import scene
+    from fathom import scene
     from fathom.services.arm.core import ArmCore
     from fathom.services.arm.wire_convert import state_to_wire
     from fathom.telemetry import Telemetry

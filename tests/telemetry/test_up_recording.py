@@ -15,7 +15,7 @@ pytestmark = pytest.mark.slow
 
 @pytest.fixture(scope="module")
 def cut_midway_run(tmp_path_factory):
-    from fathom.runner.up import run_up
+    from fathom.orchestration.runner.up import run_up
 
     base = tmp_path_factory.mktemp("runs")
     result, run = run_up(load_scenario("cut-midway"), runs_dir=base, registry_dir=base / "registry", progress=lambda _: None)

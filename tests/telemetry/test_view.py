@@ -3,8 +3,8 @@
 from __future__ import annotations
 
 
-from fathom.cli import main
-from fathom.commands.view import EXPECTED
+from fathom.orchestration.cli import main
+from fathom.orchestration.commands.view import EXPECTED
 from fathom.telemetry import Telemetry
 
 

@@ -192,7 +192,7 @@ def test_auto_states_choose_by_leave_one_out_and_keep_the_curve():
 
 
 def test_learn_command_prints_the_states_curve(tmp_path, capsys):
-    from fathom.commands import learn
+    from fathom.orchestration.commands import learn
 
     demos, frames, valves = pose_reach(4, 120, seed=7)
     base = np.array([0, 0, 0, 1.0, 0, 0, 0])

@@ -282,7 +282,7 @@ def choose_letter_k(grid=LETTER_GRID, letter: str = "C") -> dict:
 
 
 def valve(n_states: int = 5, keep: list | None = None) -> dict:
-    from fathom.commands.learn import load_dataset
+    from fathom.dataset import load_dataset
     from fathom.scenario import project_root
 
     demos, frames, _, dt = load_dataset(project_root() / "models" / "valve_demos.npz")

@@ -1,0 +1,1 @@
+"""Benchmarks that start services or compose several of them (``fathom bench ...``)."""

@@ -1,1 +1,0 @@
-"""CLI commands, one module each (discovered by :mod:`fathom.cli`)."""
