@@ -16,9 +16,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from fathom.scene import BASE_POSE
-from fathom.services.operator.core import OperatorOutputs, frames_due, frames_message
-from fathom.services.operator.script import HOME_TOOL_POSE
+from fathom.scene import BASE_POSE, HOME_TOOL_POSE
+from fathom.services.operator.api import OperatorOutputs, frames_due, frames_message
 from fathom.tphsmm import TPHSMM, Frame
 from fathom.wire.messages import EngineStatus, OperatorCommand, OperatorState
 

@@ -16,8 +16,8 @@ import math
 import numpy as np
 
 from fathom import scene
-from fathom.services.arm.core import ArmCore, Target
-from fathom.services.demos.recorder import EXPERT_DAMPING, EXPERT_STIFFNESS, TARGET_PERIOD_STEPS, ValveRange, sample_valve_pose
+from fathom.services.arm.api import ArmCore, Target
+from fathom.services.demos.api import EXPERT_DAMPING, EXPERT_STIFFNESS, TARGET_PERIOD_STEPS, ValveRange, sample_valve_pose
 from fathom.tphsmm import quaternion as Q
 
 MIN_DEMO_S = 0.5
@@ -114,7 +114,7 @@ class PersonDemoRecorder:
         """The dataset arrays in the format of services/demos/recorder.py."""
         import json
 
-        from fathom.services.demos.recorder import FORMAT, FRAME_NAMES
+        from fathom.services.demos.api import FORMAT, FRAME_NAMES
 
         if not self.xs:
             raise ValueError("no demonstration was recorded")

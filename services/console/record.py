@@ -24,7 +24,7 @@ log = logging.getLogger("fathom.console.demos")
 def record_with_console(recorder: PersonDemoRecorder, out: Path, *, host: str = "127.0.0.1", port: int = 8765,
                         web_dir: Path | None = None, progress=print, stop: threading.Event | None = None,
                         loop_hz: float = 500.0, view_hz: float = 30.0) -> Path | None:
-    from fathom.services.demos.recorder import save_dataset
+    from fathom.services.demos.api import save_dataset
 
     stop = stop or threading.Event()
     if threading.current_thread() is threading.main_thread():

@@ -95,7 +95,7 @@ def main(settings: ConsoleSettings) -> int:
         print(f"fathom console: {exc}", flush=True)
         return 1
     with session:
-        from fathom.services.operator.service import fetch_model
+        from fathom.registry.client import fetch_model
 
         model = fetch_model(session, settings, key, stop)
         if model is None:
@@ -302,7 +302,7 @@ class Station:
             raise ValueError(f"link control {op!r}: the console offers cut and restore")
 
         def ask():
-            from fathom.services.link.control import ControlError, request_link
+            from fathom.services.link.api import ControlError, request_link
 
             try:
                 reply = request_link(self.session, op, key=self.key, timeout_s=3.0)

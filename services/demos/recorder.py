@@ -26,7 +26,7 @@ from typing import Callable
 import numpy as np
 
 from fathom import scene
-from fathom.services.arm.core import ArmCore, Target
+from fathom.services.arm.api import ArmCore, Target
 from fathom.tphsmm import quaternion as Q
 
 from .expert import draw_style, reference, reference_twist

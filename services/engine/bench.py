@@ -13,10 +13,10 @@ import numpy as np
 
 def bench_engine(repeats: int = 400, progress=None) -> dict:
     from fathom.scenario import load_scenario
-    from fathom.scene import BASE_POSE
+    from fathom.scene import BASE_POSE, HOME_TOOL_POSE
     from fathom.services.engine.config import EngineConfig
     from fathom.services.engine.core import EngineCore
-    from fathom.services.operator.script import HOME_TOOL_POSE, TaskScript
+    from fathom.services.operator.api import TaskScript
     from fathom.tphsmm import TPHSMM, Frame
     from fathom.wire.messages import ArmState, OperatorCommand, OperatorFrames, OperatorState, PerceivedFrames
 

@@ -14,10 +14,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from fathom import scene
+from fathom.scene import HOME_TOOL_POSE
 from fathom.tphsmm import quaternion as quat
-
-#: the arm's tool pose at its home configuration (ROV frame); the operator starts there too.
-HOME_TOOL_POSE = np.array([1.218, 0.0, -0.1534, 0.0, 0.7071067811865476, 0.0, 0.7071067811865476])
 
 
 def minimum_jerk(s):

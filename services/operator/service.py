@@ -16,11 +16,11 @@ import time
 from fathom.bus import open_session
 from fathom.bus.subscribe import Inbox, subscribe
 from fathom.linkcode import is_stream_packet
+from fathom.registry.client import fetch_model
 from fathom.scenario import load_scenario
 from fathom.spool import RowSpool, save_run_file
 from fathom.telemetry import Telemetry
 from fathom.telemetry import entities as te
-from fathom.tphsmm import TPHSMM
 from fathom.wire import keys
 from fathom.wire.auth import Signer, Verifier, require_key
 from fathom.wire.codec import WireError, decode, encode
@@ -35,21 +35,6 @@ READY_LINE = "fathom operator ready"
 DISPLAY_SAMPLE_S = 0.02  # the arm display's error is sampled at 50 Hz
 _DOWN = {keys.ENGINE_STATUS: EngineStatus, keys.ENGINE_PREDICTION: EnginePrediction, keys.ARM_STATE_DOWN: ArmState,
          keys.ARM_CAMERA: CameraFrame}
-
-
-def fetch_model(session, settings: OperatorSettings, key, stop: threading.Event) -> TPHSMM | None:
-    from fathom.registry.client import RegistryClient
-
-    if settings.model_file is not None:
-        return TPHSMM.load(settings.model_file)
-    client = RegistryClient(session, key=key, timeout=5.0)
-    while not stop.is_set():
-        try:
-            return TPHSMM.from_bytes(client.get(settings.task, settings.model_ref))
-        except (TimeoutError, ValueError) as exc:
-            log.warning("model %s@%s not available yet: %s", settings.task, settings.model_ref, exc)
-            stop.wait(1.0)
-    return None
 
 
 def main(settings: OperatorSettings) -> int:

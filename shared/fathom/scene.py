@@ -39,6 +39,8 @@ DEFAULT_VALVE_POSE = np.array([1.5, 0.0, -0.2, 0.7071067811865476, 0.0, -0.70710
 BASE_POSE = np.array([0.65, 0.0, -0.2, 1.0, 0.0, 0.0, 0.0])
 #: a retracted start configuration with the tool ~0.3 m in front of the default valve.
 HOME_Q = np.array([0.0, -1.2, 2.4, 0.0, -1.2, 0.0])
+#: the arm's tool pose at its home configuration (ROV frame); the operator starts there too.
+HOME_TOOL_POSE = np.array([1.218, 0.0, -0.1534, 0.0, 0.7071067811865476, 0.0, 0.7071067811865476])
 
 
 def models_dir() -> Path:

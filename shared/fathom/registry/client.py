@@ -9,6 +9,7 @@ sha256 the registry sent (and the id asked for) before they are returned.
 from __future__ import annotations
 
 import hashlib
+import logging
 import threading
 import time
 from collections.abc import Callable
@@ -22,6 +23,8 @@ from fathom.registry.errors import (
 from fathom.wire import registry as wire
 from fathom.wire.auth import Signer, Verifier
 from fathom.wire.codec import WireError
+
+log = logging.getLogger("fathom.registry.client")
 
 DEFAULT_TIMEOUT_S = 10.0  # GEO: ~0.6 s RTT plus tens of kB at a few hundred kbit/s
 
@@ -122,3 +125,22 @@ class RegistryClient:
     ) -> wire.PublishReply:
         request = wire.PublishRequest(data=bytes(data), by=by, task=task, alias=alias, note=note)
         return wire.decode(self._query(wire.REGISTRY_PUBLISH, request, timeout), wire.PublishReply)
+
+
+def fetch_model(session, settings, key: bytes | None, stop: threading.Event):
+    """The TP-HSMM a station plans with: ``settings.model_file`` when given, else
+    ``settings.task`` at ``settings.model_ref`` from the registry, asked again every second
+    until it answers or ``stop`` is set (then None). ``settings``: the operator's or the
+    console's settings (``model_file``, ``task``, ``model_ref``)."""
+    from fathom.tphsmm import TPHSMM
+
+    if settings.model_file is not None:
+        return TPHSMM.load(settings.model_file)
+    client = RegistryClient(session, key=key, timeout=5.0)
+    while not stop.is_set():
+        try:
+            return TPHSMM.from_bytes(client.get(settings.task, settings.model_ref))
+        except (TimeoutError, ValueError) as exc:
+            log.warning("model %s@%s not available yet: %s", settings.task, settings.model_ref, exc)
+            stop.wait(1.0)
+    return None
