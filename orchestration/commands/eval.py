@@ -1,6 +1,6 @@
 """``fathom eval [--quick]``: reproduce the paper's evaluations; writes eval/<id>/report.md.
 
-Exit status: 0 when every stated target (``TARGETS`` in :mod:`fathom.orchestration.runner.evaluate`, also in
+Exit status: 0 when every stated target (``TARGETS`` in :mod:`fathom.orchestration.runner.eval_verdicts`, also in
 results.json) is met, 1 when one is missed (``--allow-missed``: 0 anyway, e.g. to only
 regenerate the report), 130 on Ctrl-C.
 """

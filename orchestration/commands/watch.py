@@ -44,7 +44,7 @@ def run(args) -> int:
     import time
 
     from fathom.config import ServiceSettings, load_settings
-    from fathom.orchestration.runner.up import Supervisor
+    from fathom.orchestration.runner.judge import Supervisor
     from fathom.scenario import load_scenario
     from fathom.telemetry import Telemetry
     from fathom.telemetry.recording import run_start as recording_start

@@ -50,7 +50,7 @@ def run_trials(services=SERVICES, n: int = 20, seed: int = 0, scenario: str = "m
 def bench_chaos(n: int | None = None, progress=None, services=SERVICES, seed: int = 0) -> dict:
     """``n`` kills (default 20) of each of ``services``; per service: tasks completed, restarts
     recorded, the fastest tool speed while the arm held, and each failure's reason."""
-    from fathom.orchestration.runner.up import RESTARTS_HEARD
+    from fathom.orchestration.runner.judge import RESTARTS_HEARD
 
     n = 20 if n is None else n
     trials = run_trials(services=services, n=n, seed=seed, progress=progress)

@@ -40,7 +40,7 @@ class ScenarioResult:
     # since the operator's start
     restarts: list = field(default_factory=list)
     # restarts as the judge hears them on the wire, under fathom up and compose alike
-    # (fathom.orchestration.runner.up.RESTARTS_HEARD): a new sender id on a service's signed stream (arm,
+    # (fathom.orchestration.runner.judge.RESTARTS_HEARD): a new sender id on a service's signed stream (arm,
     # engine, operator, link), a new id on the registry's liveliness token, a router's new Zenoh id.
     # {service, heard_at: run time of the new process's first message, silent_s: since the old
     # one's last, boot: 2 for its first restart, sender: the new id, hex}

@@ -7,7 +7,8 @@ import json
 import numpy as np
 import pytest
 
-from fathom.orchestration.runner.up import RESTARTS_HEARD, run_up
+from fathom.orchestration.runner.judge import RESTARTS_HEARD
+from fathom.orchestration.runner.up import run_up
 from fathom.scenario import load_scenario
 
 pytestmark = [pytest.mark.zenoh, pytest.mark.slow, pytest.mark.timeout(400)]

@@ -1,4 +1,4 @@
-"""The judge's end of a run (fathom.orchestration.runner.up.Supervisor, used by `fathom watch`): the link's
+"""The judge's end of a run (fathom.orchestration.runner.judge.Supervisor, used by `fathom watch`): the link's
 final accounting with its timeline, a bounded wait when the link does not answer, a silent
 service named, the arm loop's timing in result.json."""
 
@@ -8,7 +8,7 @@ import time
 import pytest
 
 from fathom.bus import free_endpoint, open_session
-from fathom.orchestration.runner import up
+from fathom.orchestration.runner import judge, up_result
 from fathom.scenario import load_scenario
 from fathom.services.link.profile import parse_profile
 from fathom.services.link.service import LinkService, LinkSettings
@@ -29,7 +29,7 @@ def test_final_accounting_comes_from_the_link_with_its_timeline(islands, tmp_pat
     settings = LinkSettings(onshore=on, offshore=off, run_dir=tmp_path, stats_file=tmp_path / "link_stats.json")
     said = []
     with LinkService(settings, parse_profile({"name": "lab", "uplink": {"bandwidth_kbps": 64}}), KEY):
-        with up.Supervisor(load_scenario("mixed-geo"), on, off, KEY, progress=said.append) as sup:
+        with judge.Supervisor(load_scenario("mixed-geo"), on, off, KEY, progress=said.append) as sup:
             sup.attach(timeout_s=10)
             time.sleep(1.2)
             stats = sup.final_accounting(5.0, tmp_path / "link_stats.json")
@@ -50,7 +50,7 @@ def test_final_accounting_comes_from_the_link_with_its_timeline(islands, tmp_pat
 def test_no_link_the_wait_is_bounded_and_said(islands, tmp_path):
     on, off = islands
     said = []
-    with up.Supervisor(load_scenario("mixed-geo"), on, off, KEY, progress=said.append) as sup:
+    with judge.Supervisor(load_scenario("mixed-geo"), on, off, KEY, progress=said.append) as sup:
         sup.attach(timeout_s=10)
         t0 = time.monotonic()
         assert sup.final_accounting(2.0, tmp_path / "link_stats.json") == {}
@@ -63,13 +63,13 @@ def test_a_stats_file_written_by_the_link_is_taken(islands, tmp_path):
     on, off = islands
     doc = {"directions": {}, "elapsed_s": 3.0}
     (tmp_path / "link_stats.json").write_text(json.dumps(doc))
-    with up.Supervisor(load_scenario("mixed-geo"), on, off, KEY, progress=lambda m: None) as sup:
+    with judge.Supervisor(load_scenario("mixed-geo"), on, off, KEY, progress=lambda m: None) as sup:
         sup.attach(timeout_s=10)
         assert sup.final_accounting(5.0, tmp_path / "link_stats.json") == doc
 
 
 def test_a_silent_stream_names_its_service():
-    sup = up.Supervisor(load_scenario("mixed-geo"), "tcp/127.0.0.1:1", "tcp/127.0.0.1:2", KEY)
+    sup = judge.Supervisor(load_scenario("mixed-geo"), "tcp/127.0.0.1:1", "tcp/127.0.0.1:2", KEY)
     now = time.monotonic()
     sup.watch.last_seen = {"arm": now - 0.2, "engine": now - 5.0}
     assert [s.split()[0] for s in sup.silent()] == ["engine"] and "silent for 5.0 s" in sup.silent()[0]
@@ -82,19 +82,19 @@ def test_a_silent_stream_names_its_service():
 def test_loop_timing_prefers_the_arms_final_figures(tmp_path):
     latest = ArmLoopTiming(seq=3, stamp=1.0, steps=3000, late_steps=3, skipped=0, max_late_ms=0.5,
                            step_us_p99=90.0, step_us_max=400.0, priority="nice -10")
-    got = up._loop_timing(latest, tmp_path / "missing.json")
+    got = up_result.loop_timing(latest, tmp_path / "missing.json")
     assert got["late_steps"] == 3 and got["late_fraction"] == pytest.approx(1e-3) and got["priority"] == "nice -10"
     (tmp_path / "arm_stats.json").write_text(json.dumps(
         {"steps": 4000, "late_steps": 2, "skipped": 1, "max_late_ms": 1.5, "step_us_p99": 80.0, "step_us_max": 900.0,
          "priority": "SCHED_FIFO 10", "camera": 0}))
-    got = up._loop_timing(latest, tmp_path / "arm_stats.json")
+    got = up_result.loop_timing(latest, tmp_path / "arm_stats.json")
     assert got["steps"] == 4000 and got["late_fraction"] == pytest.approx(2 / 4001) and "camera" not in got
-    assert up._loop_timing(None, None) == {}
+    assert up_result.loop_timing(None, None) == {}
 
 
 def test_a_silent_service_is_named_at_once_and_ends_the_run_after_the_restart_grace():
     said = []
-    sup = up.Supervisor(load_scenario("mixed-geo"), "tcp/127.0.0.1:1", "tcp/127.0.0.1:2", KEY, progress=said.append)
+    sup = judge.Supervisor(load_scenario("mixed-geo"), "tcp/127.0.0.1:1", "tcp/127.0.0.1:2", KEY, progress=said.append)
     now = time.monotonic()
     sup.watch.last_seen = {"arm": now - 3.5, "engine": now - 0.5}
     assert sup.silent_beyond(30.0) == [] and len(said) == 1 and "WARNING arm silent for 3.5 s" in said[0]
@@ -153,7 +153,7 @@ def test_a_new_sender_id_on_a_services_stream_is_its_restart(tmp_path):
     from fathom.wire.auth import Signer
 
     said, tel = [], _Tel()
-    sup = up.Supervisor(load_scenario("mixed-geo"), "tcp/127.0.0.1:1", "tcp/127.0.0.1:2", KEY, progress=said.append,
+    sup = judge.Supervisor(load_scenario("mixed-geo"), "tcp/127.0.0.1:1", "tcp/127.0.0.1:2", KEY, progress=said.append,
                         open_recording=lambda: tel)
     w = sup.watch
     boot1, boot2 = Signer(KEY), Signer(KEY)  # the engine's first process, then its restart
@@ -195,11 +195,11 @@ def test_a_new_sender_id_on_a_services_stream_is_its_restart(tmp_path):
 
 
 def test_the_restarts_kept_are_bounded():
-    w = up._Watch(KEY)
-    for i in range(up.MAX_RESTARTS_SEEN + 45):  # a new process every second, forever
+    w = judge._Watch(KEY)
+    for i in range(judge.MAX_RESTARTS_SEEN + 45):  # a new process every second, forever
         w.heard_from("link", i.to_bytes(4, "big"), float(i))
-    assert len(w.restarts_seen) == up.MAX_RESTARTS_SEEN and w.restarts_unkept == 44  # the first id is no restart
-    assert len(w.boots["link"]) == up.MAX_BOOTS and w.boot["link"] == ((up.MAX_RESTARTS_SEEN + 44).to_bytes(4, "big"), 300.0)
+    assert len(w.restarts_seen) == judge.MAX_RESTARTS_SEEN and w.restarts_unkept == 44  # the first id is no restart
+    assert len(w.boots["link"]) == judge.MAX_BOOTS and w.boot["link"] == ((judge.MAX_RESTARTS_SEEN + 44).to_bytes(4, "big"), 300.0)
 
 
 def test_fathom_watch_runs_and_stops_on_sigterm_with_its_verdict_on_the_run_clock(islands, tmp_path):
