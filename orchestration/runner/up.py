@@ -65,7 +65,7 @@ def preflight(sc: Scenario) -> None:
     from fathom.services.arm.settings import ArmSettings
     from fathom.services.engine.settings import EngineSettings
     from fathom.services.link.profile import load_profile
-    from fathom.services.link.service import LinkSettings
+    from fathom.services.link.settings import LinkSettings
     from fathom.services.operator.settings import OperatorSettings
     from fathom.services.registry.settings import RegistrySettings
 
