@@ -22,9 +22,7 @@ from __future__ import annotations
 
 import argparse
 import shutil
-import signal
 import sys
-import threading
 import time
 from datetime import datetime, timezone
 from pathlib import Path
@@ -125,9 +123,9 @@ def serve(run: Path, merge_wait_s: float) -> int:
     sys.path.insert(0, str(Path(__file__).resolve().parent))
     from healthcheck import PREPARED, mark
 
-    stop = threading.Event()
-    for sig in (signal.SIGTERM, signal.SIGINT):
-        signal.signal(sig, lambda *_: stop.set())
+    from fathom.signals import StopOnSignal
+
+    stop = StopOnSignal().event
     mark(PREPARED)
     print("fathom prepare: ready; the recording is merged when the stack stops", flush=True)
     stop.wait()

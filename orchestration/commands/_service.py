@@ -17,25 +17,3 @@ def common_overrides(args) -> dict:
     """The shared arguments as settings overrides (None: not given, keep env/YAML/default)."""
     return {"router": args.router, "auth_key_file": args.auth_key_file, "insecure_dev": args.insecure_dev,
             "log_level": args.log_level}
-
-
-class StopOnSignal:
-    """SIGINT and SIGTERM set ``event`` (a service's loop, or its wait for a router, ends at
-    once); ``exit_code`` is the shell's convention for the signal that came (130, 143)."""
-
-    def __init__(self):
-        import signal
-        import threading
-
-        self.event = threading.Event()
-        self.signum: int | None = None
-        for sig in (signal.SIGINT, signal.SIGTERM):
-            signal.signal(sig, self._handle)
-
-    def _handle(self, signum, _frame) -> None:
-        self.signum = signum
-        self.event.set()
-
-    @property
-    def exit_code(self) -> int:
-        return 128 + self.signum if self.signum else 130

@@ -48,8 +48,8 @@ def run(args) -> int:
     os.environ.setdefault("MUJOCO_GL", "egl")
 
     from fathom.bus.session import StopRequested
-    from fathom.orchestration.commands._service import StopOnSignal
     from fathom.config import load_settings
+    from fathom.signals import StopOnSignal
     from fathom.services.arm.service import serve
     from fathom.services.arm.settings import ArmSettings
     from fathom.wire.auth import AuthConfigError

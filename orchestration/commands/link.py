@@ -30,8 +30,8 @@ def run(args) -> int:
     import sys
 
     from fathom.bus.session import StopRequested
-    from fathom.orchestration.commands._service import StopOnSignal
     from fathom.config import load_settings
+    from fathom.signals import StopOnSignal
     from fathom.services.link.profile import load_profile
     from fathom.services.link.service import LinkSettings, serve
     from fathom.wire.auth import require_key

@@ -39,13 +39,12 @@ def add_arguments(parser) -> None:
 
 def run(args) -> int:
     import os
-    import signal
-    import threading
     import time
 
     from fathom.config import ServiceSettings, load_settings
     from fathom.orchestration.runner.judge import Supervisor
     from fathom.scenario import load_scenario
+    from fathom.signals import StopOnSignal
     from fathom.telemetry import Telemetry
     from fathom.telemetry.recording import run_start as recording_start
     from fathom.wire.auth import load_key
@@ -54,9 +53,7 @@ def run(args) -> int:
     key = load_key(args.key_file or os.environ.get("FATHOM_AUTH_KEY_FILE"))
     if key is None:
         raise ValueError("fathom watch needs the link's pre-shared key (--key-file or $FATHOM_AUTH_KEY)")
-    stop = threading.Event()
-    for sig in (signal.SIGINT, signal.SIGTERM):
-        signal.signal(sig, lambda *_: stop.set())
+    stop = StopOnSignal().event
     t0 = time.perf_counter()
     args.out.mkdir(parents=True, exist_ok=True)
     # The run's clock and recording: the common settings the services read too (env

@@ -23,6 +23,7 @@ from fathom.launch import Deployment, ServiceSpec
 from fathom.orchestration.runner.judge import Supervisor
 from fathom.orchestration.runner.result import ScenarioResult
 from fathom.scenario import Scenario
+from fathom.signals import StopOnSignal
 from fathom.telemetry import Telemetry
 from fathom.wire.auth import write_key_file
 
@@ -123,7 +124,7 @@ def run_up(scenario: Scenario, *, runs_dir: Path = Path("runs"), registry_dir: P
                                             "--stats-file", str(run / "console_stats.json")], ready_line="fathom console ready")
         progress(f"[up] operator station: http://127.0.0.1:{port}/ (run folder {run})")
     stop = threading.Event()
-    previous = {s: signal.signal(s, lambda *_: stop.set()) for s in (signal.SIGINT, signal.SIGTERM)}
+    stopper = StopOnSignal(stop)
     reason = "interrupted"
     for spec in specs:  # each service logs in to its router as itself
         # (the console publishes what the operator would: it logs in as the operator)
@@ -157,8 +158,7 @@ def run_up(scenario: Scenario, *, runs_dir: Path = Path("runs"), registry_dir: P
                                                      if not r.alive and r.spec.name != "operator"],
                                  restart=lambda name: dep.start(by_name[name], wait_ready=False))
     finally:
-        for s, h in previous.items():
-            signal.signal(s, h)
+        stopper.restore()
     try:  # the services' parts (run/rerun/*.rrd) -> run/recording.rrd, for `fathom view RUN`
         from fathom.telemetry import merge_run
 

@@ -146,13 +146,10 @@ class CameraProcess:
 
 def _run(shm_name: str) -> int:
     """The camera process: render the shared state at ``rate_hz`` and publish JPEG frames."""
-    import signal
-    import threading
+    from fathom.signals import StopOnSignal
 
     model, cfg = pickle.loads(sys.stdin.buffer.read())
-    stop = threading.Event()
-    signal.signal(signal.SIGTERM, lambda *_: stop.set())
-    signal.signal(signal.SIGINT, lambda *_: stop.set())
+    stop = StopOnSignal().event
     try:  # below the loop: a frame can wait, a step cannot
         os.sched_setscheduler(0, os.SCHED_OTHER, os.sched_param(0))  # never inherit real-time scheduling
         if os.getpriority(os.PRIO_PROCESS, 0) < int(cfg["nice"]):  # nor the loop's raised nice value

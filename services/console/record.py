@@ -5,7 +5,6 @@ time, and "record" / "stop" on the page bound each demonstration."""
 from __future__ import annotations
 
 import logging
-import signal
 import threading
 import time
 from pathlib import Path
@@ -25,11 +24,10 @@ def record_with_console(recorder: PersonDemoRecorder, out: Path, *, host: str = 
                         web_dir: Path | None = None, progress=print, stop: threading.Event | None = None,
                         loop_hz: float = 500.0, view_hz: float = 30.0) -> Path | None:
     from fathom.services.demos.api import save_dataset
+    from fathom.signals import StopOnSignal
 
     stop = stop or threading.Event()
-    if threading.current_thread() is threading.main_thread():
-        for sig in (signal.SIGINT, signal.SIGTERM):
-            signal.signal(sig, lambda *_: stop.set())
+    StopOnSignal(stop)
     workspace = Workspace()
     state = {"kin": ArmKinematics(recorder.valve), "pose": np.asarray(recorder.out.tool_pose, dtype=float), "notice": ""}
     pages = PageServer(web_dir or WEB_DIR, host, port)

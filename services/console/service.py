@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import json
 import logging
-import signal
 import threading
 import time
 from collections import deque
@@ -23,6 +22,7 @@ from fathom.bus import open_session
 from fathom.bus.subscribe import Inbox, subscribe
 from fathom.linkcode import ArmDisplay, is_stream_packet
 from fathom.scenario import load_scenario
+from fathom.signals import StopOnSignal
 from fathom.telemetry import Telemetry
 from fathom.telemetry import entities as te
 from fathom.tphsmm import Frame
@@ -84,9 +84,7 @@ def main(settings: ConsoleSettings) -> int:
     logging.basicConfig(level=settings.log_level.upper(), format="%(asctime)s %(name)s %(levelname)s %(message)s")
     key = require_key(settings)
     scenario = load_scenario(settings.scenario)
-    stop = threading.Event()
-    for sig in (signal.SIGINT, signal.SIGTERM):
-        signal.signal(sig, lambda *_: stop.set())
+    stop = StopOnSignal().event
     try:
         pages = PageServer(settings.web_dir or WEB_DIR, settings.host, settings.port)
         session = open_session(settings.router)

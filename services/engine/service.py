@@ -12,13 +12,13 @@ from __future__ import annotations
 import json
 import logging
 import os
-import signal
 import threading
 import time
 
 from fathom.bus import open_session
 from fathom.bus.health import LinkMonitor
 from fathom.bus.subscribe import Inbox, subscribe
+from fathom.signals import StopOnSignal
 from fathom.linkcode import is_stream_packet
 from fathom.spool import RowSpool, save_run_file
 from fathom.telemetry import NullTelemetry, Telemetry
@@ -239,8 +239,7 @@ class EngineService:
 def main(settings: EngineSettings) -> int:
     logging.basicConfig(level=settings.log_level.upper(), format="%(asctime)s %(name)s %(levelname)s %(message)s")
     service = EngineService(settings)
-    for sig in (signal.SIGINT, signal.SIGTERM):
-        signal.signal(sig, lambda *_: service.stop())
+    StopOnSignal(then=service.stop)
     try:
         service.serve(on_ready=lambda: print(READY_LINE, flush=True))
     except ConnectionError as exc:

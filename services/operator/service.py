@@ -9,8 +9,6 @@ would show, Sect. 5.6), and in direct mode the arm state and camera frames it cl
 from __future__ import annotations
 
 import logging
-import signal
-import threading
 import time
 
 from fathom.bus import open_session
@@ -18,6 +16,7 @@ from fathom.bus.subscribe import Inbox, subscribe
 from fathom.linkcode import is_stream_packet
 from fathom.registry.client import fetch_model
 from fathom.scenario import load_scenario
+from fathom.signals import StopOnSignal
 from fathom.spool import RowSpool, save_run_file
 from fathom.telemetry import Telemetry
 from fathom.telemetry import entities as te
@@ -41,9 +40,7 @@ def main(settings: OperatorSettings) -> int:
     logging.basicConfig(level=settings.log_level.upper(), format="%(asctime)s %(name)s %(levelname)s %(message)s")
     key = require_key(settings)
     scenario = load_scenario(settings.scenario)
-    stop = threading.Event()
-    for sig in (signal.SIGINT, signal.SIGTERM):
-        signal.signal(sig, lambda *_: stop.set())
+    stop = StopOnSignal().event
     signer, verifier = Signer(key), Verifier(key, not_before=time.time())  # no replays from before this start
     counts = {"video_frames": 0, "video_bytes": 0, "status": 0, "predictions": 0, "arm_packets": 0, "rejected": 0}
     try:

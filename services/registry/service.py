@@ -10,13 +10,13 @@ from __future__ import annotations
 
 import logging
 import queue
-import signal
 import threading
 import time
 from collections.abc import Callable
 
 from fathom.bus import declare_token, open_session
 from fathom.registry.errors import RegistryError
+from fathom.signals import StopOnSignal
 from fathom.services.registry.handlers import REPLY_KEYS, RegistryHandler, error_reply
 from fathom.services.registry.seed import seed_store
 from fathom.services.registry.settings import RegistrySettings
@@ -120,9 +120,7 @@ def serve(
 
 def main(settings: RegistrySettings) -> int:
     logging.basicConfig(level=settings.log_level.upper(), format="%(asctime)s %(name)s %(levelname)s %(message)s")
-    stop = threading.Event()
-    for sig in (signal.SIGINT, signal.SIGTERM):
-        signal.signal(sig, lambda *_: stop.set())
+    stop = StopOnSignal().event
     try:
         serve(settings, stop, on_ready=lambda: print(READY_LINE, flush=True))
     except ConnectionError as exc:  # no router: not bad input, but nothing to serve on either
