@@ -18,7 +18,6 @@ subscriber on the offshore island live in this process.
 
 from __future__ import annotations
 
-import os
 import subprocess
 import sys
 import tempfile
@@ -31,6 +30,7 @@ import psutil
 import yaml
 
 from fathom.bus import free_endpoint, open_session
+from fathom.environment import child_env
 from fathom.orchestration.bench.coding import bench_coding
 
 KEY = "fathom/operator/state"
@@ -56,7 +56,7 @@ def bench_link(n_latency: int = 1000, burst_s: float = 2.0, cpu_s: float = 3.0) 
     tmp = Path(tempfile.mkdtemp(prefix="fathom-bench-link-"))
     profile = tmp / "bench.yaml"
     profile.write_text(yaml.safe_dump({"name": "bench", "uplink": {"queue_bytes": 50_000_000}}))
-    env = dict(os.environ, FATHOM_AUTH_KEY="bench-key-0123456789abcdef")
+    env = child_env({"FATHOM_AUTH_KEY": "bench-key-0123456789abcdef"})
     with open_session(listen=[on], mode="router"), open_session(listen=[off], mode="router"):
         proc = subprocess.Popen(
             [sys.executable, "-m", "fathom", "link", "--onshore", on, "--offshore", off, "--profile", str(profile),

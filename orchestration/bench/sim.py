@@ -9,15 +9,15 @@ it, so the target (issue 6: >= 20x on this machine) is read on the mixed-mode sc
 
 from __future__ import annotations
 
-import os
-
 import numpy as np
+
+from fathom.environment import library_default
 
 SCENARIOS = ("mixed-geo", "cut-midway", "flapping-leo", "direct-geo")
 
 
 def bench_sim(repeats: int = 3, progress=None) -> dict:
-    os.environ.setdefault("MUJOCO_GL", "egl")
+    library_default("MUJOCO_GL", "egl")
     from fathom.orchestration.runner.sim import run_sim
     from fathom.scenario import load_scenario
 

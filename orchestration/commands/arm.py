@@ -41,11 +41,12 @@ def add_arguments(parser) -> None:
 def run(args) -> int:
     import json
     import logging
-    import os
     import sys
 
     # the camera renders offscreen; the GL backend is chosen when mujoco is first imported
-    os.environ.setdefault("MUJOCO_GL", "egl")
+    from fathom.environment import library_default
+
+    library_default("MUJOCO_GL", "egl")
 
     from fathom.bus.session import StopRequested
     from fathom.config import load_settings

@@ -87,11 +87,12 @@ def _open_store(args, *, create: bool):
 
 def _who(given: str | None) -> str:
     import getpass
-    import os
+
+    from fathom.environment import environment
 
     if given:
         return given
-    return os.environ.get("FATHOM_USER") or getpass.getuser()
+    return environment().user or getpass.getuser()
 
 
 def _print_json(obj) -> None:

@@ -24,9 +24,10 @@ def add_arguments(parser) -> None:
 
 
 def run(args) -> int:
-    import os
 
-    os.environ.setdefault("MUJOCO_GL", "egl")
+    from fathom.environment import library_default
+
+    library_default("MUJOCO_GL", "egl")
     from fathom.orchestration.runner.sim import run_sim
     from fathom.scenario import ROOT, load_scenario
 

@@ -70,7 +70,6 @@ def _print_summary(path, summary) -> None:
 
 
 def run(args) -> int:
-    import os
     import subprocess
     import sys
 
@@ -108,7 +107,9 @@ def run(args) -> int:
             print(f"Rerun web viewer for {path}: {url}  (Ctrl-C stops it)", flush=True)
             while True:
                 time.sleep(3600)
-    if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")) and sys.platform.startswith("linux"):
+    from fathom.environment import has_display
+
+    if not has_display() and sys.platform.startswith("linux"):
         print(f"no display here: use `fathom view {path} --web` (the web viewer, served on 127.0.0.1), "
               f"or copy {path} to a machine with one and run `fathom view` there, or use --summary", file=sys.stderr)
         return 1

@@ -38,7 +38,6 @@ def add_arguments(parser) -> None:
 
 
 def run(args) -> int:
-    import os
     import time
 
     from fathom.config import ServiceSettings, load_settings
@@ -50,18 +49,18 @@ def run(args) -> int:
     from fathom.wire.auth import load_key
 
     scenario = load_scenario(args.scenario)
-    key = load_key(args.key_file or os.environ.get("FATHOM_AUTH_KEY_FILE"))
+    # The run's clock, recording and key: the common settings the services read too (env
+    # FATHOM_RUN_START, FATHOM_RECORDING_ID, FATHOM_TELEMETRY, FATHOM_AUTH_KEY_FILE).
+    common = load_settings(ServiceSettings, None)
+    key = load_key(args.key_file or common.auth_key_file)
     if key is None:
         raise ValueError("fathom watch needs the link's pre-shared key (--key-file or $FATHOM_AUTH_KEY)")
     stop = StopOnSignal().event
     t0 = time.perf_counter()
     args.out.mkdir(parents=True, exist_ok=True)
-    # The run's clock and recording: the common settings the services read too (env
-    # FATHOM_RUN_START, FATHOM_RECORDING_ID, FATHOM_TELEMETRY). Without a run start, in a recorded
-    # run (compose sets a recording id), the recording's zero, which the run's first service
-    # wrote into the run folder; so result.json's run times are the recording's run_time
-    # (without either: this start)
-    common = load_settings(ServiceSettings, None)
+    # Without a run start, in a recorded run (compose sets a recording id), the recording's
+    # zero, which the run's first service wrote into the run folder; so result.json's run times
+    # are the recording's run_time (without either: this start)
     run_start = common.run_start
     if run_start is None and common.recording_id:
         (args.out / "rerun").mkdir(exist_ok=True)

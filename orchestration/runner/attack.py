@@ -28,6 +28,7 @@ import numpy as np
 from fathom.bus import free_port, open_session, subscribe
 from fathom.bus.session import blocking_publisher
 from fathom.bus.access import ENV_CREDENTIALS, write_credentials
+from fathom.environment import child_env
 from fathom.wire import keys
 from fathom.wire.auth import Signer, write_key_file
 from fathom.wire.codec import decode, encode
@@ -37,7 +38,7 @@ from fathom.wire.messages import ArmState, ArmTarget, OperatorState
 @contextlib.contextmanager
 def _proc(args: list[str], env: dict, log: Path):
     with open(log, "ab") as out:
-        p = subprocess.Popen([sys.executable, "-m", "fathom", *args], env={**os.environ, **env, "PYTHONUNBUFFERED": "1"},
+        p = subprocess.Popen([sys.executable, "-m", "fathom", *args], env=child_env({**env, "PYTHONUNBUFFERED": "1"}),
                              stdout=out, stderr=subprocess.STDOUT, start_new_session=True)
     try:
         yield p

@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import json
 import multiprocessing
-import os
 import time
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import asdict
@@ -20,6 +19,7 @@ from pathlib import Path
 import numpy as np
 from numba import njit
 
+from fathom.environment import library_default
 from fathom.scenario import ROOT, Scenario, load_scenario
 
 from .eval_verdicts import TARGETS, checks, codec_checks, verdicts  # noqa: F401 (the eval's public names)
@@ -129,7 +129,7 @@ def _moved_valve(rng: np.random.Generator, base: list[float], max_m: float, max_
 
 
 def _run_case(args) -> dict:
-    os.environ.setdefault("MUJOCO_GL", "egl")
+    library_default("MUJOCO_GL", "egl")
     from fathom.orchestration.runner.sim import run_sim
 
     scenario_json, seed, video = args
@@ -146,7 +146,7 @@ def _run_cases(scenarios: list[tuple[Scenario, int]], workers: int, progress, vi
     results = []
     # fresh interpreters, not forks: a fork of a process that holds GL or Zenoh threads can
     # crash (EGL) or deadlock in the child
-    os.environ.setdefault("MUJOCO_GL", "egl")
+    library_default("MUJOCO_GL", "egl")
     with ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn")) as pool:
         for i, r in enumerate(pool.map(_run_case, jobs), 1):
             results.append(r)
@@ -439,7 +439,7 @@ def display_comparison(workers: int, progress, seeds: list[int], quick: bool = F
 
 # ---------------------------------------------------------------- the whole evaluation
 def run_eval(quick: bool = False, out_base: Path = ROOT / "eval", workers: int = 2, progress=print, seed: int = 0) -> tuple[dict, Path]:
-    os.environ.setdefault("MUJOCO_GL", "egl")
+    library_default("MUJOCO_GL", "egl")
     from fathom.tphsmm.bench import bench_core
 
     t0 = time.perf_counter()

@@ -503,13 +503,11 @@ def _control(session, key: bytes, op: str, timeout_s: float = 5.0, **args) -> di
 
 
 def run_start_epoch(given: float | None = None) -> float:
-    """The run's start instant (epoch s): ``given``, else env FATHOM_RUN_START, else now."""
-    import os
+    """The run's start instant (epoch s): ``given``, else the common setting ``run_start``
+    (env FATHOM_RUN_START, the config file's ``common:``), else now."""
+    from fathom.config import ServiceSettings, load_settings
 
     if given is not None:
         return float(given)
-    env = os.environ.get("FATHOM_RUN_START")
-    try:
-        return float(env) if env else time.time()
-    except ValueError:
-        raise ValueError(f"FATHOM_RUN_START must be seconds since the epoch, got {env!r}") from None
+    start = load_settings(ServiceSettings, None).run_start
+    return time.time() if start is None else float(start)

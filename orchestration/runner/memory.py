@@ -40,10 +40,10 @@ def _sample(stop: threading.Event, samples: dict, period_s: float, t0: float) ->
 def bench_memory(duration_s: float = 600.0, warmup_s: float = 60.0, progress=None, telemetry: bool = True) -> dict:
     """``telemetry=False``: the services record nothing (env FATHOM_TELEMETRY=off), to tell the
     recording's share of the growth from the services' own."""
-    import os
+    from fathom.environment import set_for_children
 
     if not telemetry:
-        os.environ["FATHOM_TELEMETRY"] = "off"
+        set_for_children("FATHOM_TELEMETRY", "off")
     from fathom.orchestration.runner.up import run_up
     from fathom.scenario import load_scenario
 

@@ -86,6 +86,7 @@ def bench_arm_loaded(seconds: float = 15.0, camera_hz: float = 25.0, burners: in
     import uuid
 
     from fathom.bus import free_port, open_session
+    from fathom.environment import child_env, library_default
     from fathom.launch import _port_open
     from fathom.wire import codec, keys
     from fathom.wire.auth import write_key_file
@@ -97,9 +98,9 @@ def bench_arm_loaded(seconds: float = 15.0, camera_hz: float = 25.0, burners: in
         key_file = write_key_file(run / "link.key")
         port = free_port()
         router = f"tcp/127.0.0.1:{port}"
-        env = {**os.environ, "FATHOM_AUTH_KEY_FILE": str(key_file), "FATHOM_RUN_DIR": str(run),
-               "FATHOM_RECORDING_ID": str(uuid.uuid4()), "FATHOM_RUN_START": repr(time.time()),
-               "MUJOCO_GL": os.environ.get("MUJOCO_GL", "egl")}
+        library_default("MUJOCO_GL", "egl")
+        env = child_env({"FATHOM_AUTH_KEY_FILE": str(key_file), "FATHOM_RUN_DIR": str(run),
+                         "FATHOM_RECORDING_ID": str(uuid.uuid4()), "FATHOM_RUN_START": repr(time.time())})
         procs = [subprocess.Popen([sys.executable, "-m", "fathom", "router", "--listen", router], env=env,
                                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)]
         try:

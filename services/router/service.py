@@ -6,11 +6,10 @@ Runs until SIGINT or SIGTERM, then closes the session and exits 0.
 from __future__ import annotations
 
 import logging
-import os
 import threading
 
 from fathom.bus import open_session
-from fathom.bus.access import ENV_CREDENTIALS
+from fathom.environment import environment
 from fathom.signals import StopOnSignal
 
 log = logging.getLogger("fathom.router")
@@ -22,7 +21,7 @@ def serve(listen: list[str], connect: list[str] | None = None, stop: threading.E
     with StopOnSignal(stop):
         with open_session(connect=connect, listen=listen, mode="router", credentials=credentials, island=island) as session:
             log.info("router %s listening on %s", session.zid(), ", ".join(listen))
-            if credentials or os.environ.get(ENV_CREDENTIALS):
+            if credentials or environment().zenoh_credentials:
                 log.info("only the deployment's users may connect%s", f"; {island} access control on" if island else "")
             print(f"fathom router: listening on {', '.join(listen)}", flush=True)
             while not stop.wait(0.2):

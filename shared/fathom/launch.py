@@ -17,6 +17,8 @@ import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from fathom.environment import child_env
+
 
 @dataclass
 class ServiceSpec:
@@ -58,7 +60,7 @@ class Deployment:
     def __init__(self, run_dir: Path, env: dict[str, str] | None = None):
         self.run_dir = Path(run_dir)
         (self.run_dir / "logs").mkdir(parents=True, exist_ok=True)
-        self.env = {**os.environ, **(env or {})}
+        self.env = child_env(env)
         self.running: list[Running] = []
 
     def start(self, spec: ServiceSpec, timeout: float = 60.0, wait_ready: bool = True) -> Running:

@@ -6,7 +6,6 @@ process, virtual clock), so a scenario's verdict can be compared between them.
 
 from __future__ import annotations
 
-import os
 from pathlib import Path
 from typing import Literal
 
@@ -20,9 +19,11 @@ from fathom.yamlio import read_mapping
 def project_root() -> Path:
     """Where ``scenarios/``, ``models/`` and ``netem/`` live: $FATHOM_HOME, else the checkout
     this package runs from (an editable install), else the current directory."""
-    env = os.environ.get("FATHOM_HOME")
-    if env:
-        return Path(env).expanduser().resolve()
+    from fathom.environment import environment
+
+    home = environment().home
+    if home is not None:
+        return home.expanduser().resolve()
     checkout = Path(__file__).resolve().parents[2]
     if (checkout / "scenarios").is_dir():
         return checkout

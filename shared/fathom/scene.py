@@ -12,7 +12,6 @@ the jaws' x along the bar. Turning the valve by an angle a rotates that grasp ab
 
 from __future__ import annotations
 
-import os
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Mapping
@@ -46,10 +45,12 @@ HOME_TOOL_POSE = np.array([1.218, 0.0, -0.1534, 0.0, 0.7071067811865476, 0.0, 0.
 def models_dir() -> Path:
     """Folder with the MJCF files: $FATHOM_MODELS_DIR, else models/ of the project root
     ($FATHOM_HOME or the checkout, see :func:`fathom.scenario.project_root`)."""
-    env = os.environ.get("FATHOM_MODELS_DIR")
-    if env:
-        return Path(env)
+    from fathom.environment import environment
     from fathom.scenario import project_root
+
+    given = environment().models_dir
+    if given is not None:
+        return given
 
     return project_root() / "models"
 

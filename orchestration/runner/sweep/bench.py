@@ -27,6 +27,8 @@ import time
 
 import numpy as np
 
+from fathom.environment import library_default
+
 CASES = 24
 REPEATS = 2
 _POOL_RUNNER = None  # a pool process's CaseRunner (set by _pool_warm)
@@ -70,7 +72,7 @@ def plain_processes(spec, workers: int) -> float:
 
 
 def bench_sweep(cases: int = CASES, repeats: int = REPEATS, progress=None) -> dict:
-    os.environ.setdefault("MUJOCO_GL", "egl")
+    library_default("MUJOCO_GL", "egl")
     from fathom.orchestration.runner.sim import run_sim
     from fathom.orchestration.runner.sweep.execute import run_sweep
     from fathom.orchestration.runner.sweep.store import read_results

@@ -10,6 +10,7 @@ import os
 import time
 import traceback
 
+from fathom.environment import library_default
 from fathom.orchestration.runner.sweep.spec import SweepSpec
 from fathom.orchestration.runner.sweep.store import RESULT_FIELDS, param_column
 
@@ -18,7 +19,7 @@ class CaseRunner:
     """Runs cases of one spec; keeps the base scenario and loaded models between cases."""
 
     def __init__(self, spec: SweepSpec, node_id: str = ""):
-        os.environ.setdefault("MUJOCO_GL", "egl")
+        library_default("MUJOCO_GL", "egl")
         self.spec = spec
         self.node_id = node_id
         self._base = None

@@ -18,6 +18,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from fathom.environment import library_default
 from fathom.orchestration.runner.sweep.case import CaseRunner, error_row
 from fathom.orchestration.runner.sweep.spec import SweepSpec
 from fathom.orchestration.runner.sweep.store import Store
@@ -35,7 +36,7 @@ def ray_init(address: str | None = None, num_cpus: int | None = None):
 
     if ray.is_initialized():
         return False
-    os.environ.setdefault("RAY_DEDUP_LOGS", "0")
+    library_default("RAY_DEDUP_LOGS", "0")
     common = dict(include_dashboard=False, log_to_driver=False, logging_level=logging.WARNING,
                   configure_logging=True)
     if address:

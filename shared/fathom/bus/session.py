@@ -9,7 +9,6 @@ and every connection is an explicit endpoint.
 from __future__ import annotations
 
 import json
-import os
 import re
 import socket
 import threading
@@ -21,6 +20,7 @@ from typing import Literal
 import zenoh
 
 from fathom.bus import access
+from fathom.environment import environment
 from fathom.wire import keys
 
 Mode = Literal["client", "router", "peer"]
@@ -91,7 +91,8 @@ def session_config(
     # a 10 MB put reached a subscriber whose bound was 64 kB; with shared memory off, none did).
     # Nothing here is large enough to need it, and compose's containers share no memory anyway.
     cfg.insert_json5("transport/shared_memory/enabled", "false")
-    credentials = credentials or os.environ.get(access.ENV_CREDENTIALS) or None
+    env = environment()
+    credentials = credentials or env.zenoh_credentials or None
     if credentials is not None:
         if mode == "router":
             access.read_credentials(credentials)  # a clear error here rather than a silent open router
@@ -99,7 +100,7 @@ def session_config(
             if island is not None:
                 cfg.insert_json5("access_control", json.dumps(access.acl_config(island)))
         else:
-            user = user or os.environ.get(access.ENV_USER)
+            user = user or env.zenoh_user
             if not user:
                 raise access.CredentialsError(f"Zenoh credentials given but no user: set ${access.ENV_USER}")
             name, password = access.client_login(credentials, user)

@@ -13,7 +13,6 @@ from __future__ import annotations
 import base64
 import contextlib
 import json
-import os
 import shutil
 import socket
 import subprocess
@@ -22,6 +21,8 @@ import tempfile
 import time
 import urllib.request
 from pathlib import Path
+
+from fathom.environment import child_env
 
 CHROMIUM_NAMES = ("chromium", "chromium-browser", "google-chrome", "google-chrome-stable")
 
@@ -56,7 +57,7 @@ def serve(rrd: Path, web_port: int | None = None, grpc_port: int | None = None, 
     web_port, grpc_port = web_port or _free_port(), grpc_port or _free_port()
     cmd = [sys.executable, "-m", "rerun", "--serve-web", "--bind", "127.0.0.1", "--web-viewer-port", str(web_port),
            "--port", str(grpc_port), str(rrd)] + ([str(layout)] if layout.exists() else [])
-    env = {**os.environ, "RERUN_ANALYTICS": "0"}
+    env = child_env({"RERUN_ANALYTICS": "0"})
     out = subprocess.DEVNULL if quiet else None
     proc = subprocess.Popen(cmd, stdout=out, stderr=out, env=env)
     try:

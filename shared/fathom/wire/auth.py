@@ -91,7 +91,6 @@ def load_key(
     auth_key_file: str | Path | None = None, environ: Mapping[str, str] | None = None
 ) -> bytes | None:
     """The pre-shared key: the file's content (surrounding whitespace stripped), else the env var."""
-    environ = os.environ if environ is None else environ
     if auth_key_file is not None:
         path = Path(auth_key_file)
         try:
@@ -99,7 +98,12 @@ def load_key(
         except OSError as exc:
             raise AuthConfigError(f"cannot read auth key file {path}: {exc.strerror or exc}") from None
         return _check_key(key, f"file {path}")
-    value = environ.get(ENV_KEY)
+    if environ is None:
+        from fathom.environment import environment
+
+        value = environment().auth_key
+    else:
+        value = environ.get(ENV_KEY)
     if value:
         return _check_key(value.encode(), f"${ENV_KEY}")
     return None
