@@ -15,12 +15,12 @@ AREAS = {
     "core": ("fathom.tphsmm.bench", "bench_core"),
     "generalize": ("fathom.tphsmm.generalize", "bench_generalize"),
     "link": ("fathom.orchestration.bench.link", "bench_link"),
-    "arm": ("fathom.services.arm.bench", "bench_arm"),
+    "arm": ("fathom.orchestration.bench.arm", "bench_arm"),
     "engine": ("fathom.services.engine.bench", "bench_engine"),
     "registry": ("fathom.services.registry.bench", "bench_registry"),
     "telemetry": ("fathom.telemetry.bench", "bench_telemetry"),
     "sim": ("fathom.orchestration.bench.sim", "bench_sim"),
-    "console": ("fathom.services.console.bench", "bench_console"),
+    "console": ("fathom.orchestration.bench.console", "bench_console"),
     "security": ("fathom.orchestration.runner.attack", "bench_security"),  # forged/replayed/oversized/flood/rogue router
     "chaos": ("fathom.orchestration.runner.chaos", "bench_chaos"),  # kill -9 each service mid-task (real processes)
     "memory": ("fathom.orchestration.runner.memory", "bench_memory"),  # every service's RSS over a 10-minute run

@@ -24,7 +24,7 @@ def bench_console(fps_seconds: float = 15.0, drag_seconds: float = 12.0, progres
     from fathom.bus import free_port
     from fathom.scenario import ROOT
 
-    from . import browser
+    from fathom.services.console import browser
 
     say = progress or (lambda m: None)
     why = browser.missing()

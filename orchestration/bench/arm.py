@@ -23,8 +23,8 @@ from pathlib import Path
 import numpy as np
 
 from fathom import scene
-from .core import ArmCore, Target
-from .headless import run_headless
+from fathom.services.arm.core import ArmCore, Target
+from fathom.services.arm.headless import run_headless
 
 
 def _scenario(core: ArmCore, seconds: float, period_steps: int = 5) -> list[Target]:
@@ -51,8 +51,8 @@ def loop_floor(seconds: float = 5.0, rt_priority: int = 10, nice: int = -10) -> 
     machine itself wakes a thread up, the reference for the loaded figures."""
     import threading
 
-    from .loop import LoopStats, RealtimeSchedule
-    from .service import _raise_priority
+    from fathom.services.arm.loop import LoopStats, RealtimeSchedule
+    from fathom.services.arm.service import _raise_priority
 
     out: dict = {}
 
