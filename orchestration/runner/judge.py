@@ -30,7 +30,6 @@ from fathom.wire.codec import decode
 from fathom.wire.messages import ArmLoopTiming, ArmState, EngineStatus, OperatorState
 
 
-
 # The stream whose signer names each watched service's process: a Signer draws its 4 B sender
 # id at random when the process starts (fathom.wire.auth), so a new id on that stream is a new
 # process, a restart, whether or not the judge sees processes (compose's does not).

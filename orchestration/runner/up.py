@@ -28,7 +28,6 @@ from fathom.telemetry import Telemetry
 from fathom.wire.auth import write_key_file
 
 
-
 def new_run_dir(scenario: Scenario, base: Path) -> Path:
     stamp = datetime.now(timezone.utc).strftime("%Y%m%dT%H%M%S")
     run = Path(base) / f"{stamp}-{scenario.name}"

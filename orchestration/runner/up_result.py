@@ -16,7 +16,6 @@ from fathom.tphsmm import quaternion as quat
 from fathom.wire.messages import ArmLoopTiming
 
 
-
 def loop_timing(latest: ArmLoopTiming | None, arm_stats_file: Path | None) -> dict:
     """The arm loop's timing for result.json: the arm's final figures when it wrote them (fathom
     up, after the stop), else the last ones it published (compose: <= 1 s before the end)."""
@@ -74,8 +73,9 @@ def display_coding(run: Path) -> dict:
 
 
 def watched_result(sc: Scenario, watch, reason: str, link_stats: dict, wall: float, origin: float,
-            origin_epoch: float, link_changes=()) -> ScenarioResult:
-    """The verdict, every time on the run clock (seconds since ``origin``, a monotonic instant)."""
+                   origin_epoch: float, link_changes=()) -> ScenarioResult:
+    """The verdict from what the judge's ``watch`` (:class:`~.judge._Watch`) saw, every time on
+    the run clock (seconds since ``origin``, a monotonic instant)."""
     t0 = watch.operator_start
     arm = watch.arm
     angle = float(np.degrees(arm.valve_angle)) if arm is not None else 0.0
