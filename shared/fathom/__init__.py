@@ -1,8 +1,10 @@
 """fathom: semi-autonomous teleoperation of an underwater ROV arm over a satellite link.
 
-The library every service imports. Sub-packages tell where they sit in the picture
-(see ARCHITECTURE in the docs): ``tphsmm`` (learning and reproduction), ``wire`` (messages,
-codec, authentication, key expressions), ``bus`` (Zenoh sessions), ``commands`` (the CLI).
+The library every service imports; it imports no service (docs/layers.md). Sub-packages tell
+where they sit in the picture (see ARCHITECTURE in the docs): ``tphsmm`` (learning and
+reproduction), ``wire`` (messages, codec, authentication, key expressions), ``bus`` (Zenoh
+sessions). The services are :mod:`fathom.services`, the CLI and the runners that compose them
+:mod:`fathom.orchestration`.
 """
 
 import os as _os
