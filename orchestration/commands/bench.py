@@ -25,7 +25,7 @@ AREAS = {
     "chaos": ("fathom.orchestration.runner.chaos", "bench_chaos"),  # kill -9 each service mid-task (real processes)
     "memory": ("fathom.orchestration.runner.memory", "bench_memory"),  # every service's RSS over a 10-minute run
     "sweep": ("fathom.orchestration.runner.sweep.bench", "bench_sweep"),
-    "ros2": ("fathom.services.ros2.bench", "bench_ros2"),  # the ROS 2 face: CPU, added latency, arm loop on/off
+    "ros2": ("fathom.orchestration.bench.ros2", "bench_ros2"),  # the ROS 2 face: CPU, added latency, arm loop on/off
 }
 
 
