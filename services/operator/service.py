@@ -9,18 +9,17 @@ would show, Sect. 5.6), and in direct mode the arm state and camera frames it cl
 from __future__ import annotations
 
 import logging
-import signal
-import threading
 import time
 
 from fathom.bus import open_session
 from fathom.bus.subscribe import Inbox, subscribe
 from fathom.linkcode import is_stream_packet
+from fathom.registry.client import fetch_model
 from fathom.scenario import load_scenario
+from fathom.signals import StopOnSignal
 from fathom.spool import RowSpool, save_run_file
 from fathom.telemetry import Telemetry
 from fathom.telemetry import entities as te
-from fathom.tphsmm import TPHSMM
 from fathom.wire import keys
 from fathom.wire.auth import Signer, Verifier, require_key
 from fathom.wire.codec import WireError, decode, encode
@@ -37,38 +36,11 @@ _DOWN = {keys.ENGINE_STATUS: EngineStatus, keys.ENGINE_PREDICTION: EnginePredict
          keys.ARM_CAMERA: CameraFrame}
 
 
-def fetch_model(session, settings: OperatorSettings, key, stop: threading.Event) -> TPHSMM | None:
-    """The model the operator runs: its file, or the registry's task@ref, waited for while the
-    registry is not up or the task not yet seeded; a task without the alias is said at once
-    (with the aliases it has and the command that fixes it), since waiting will not add it."""
-    from fathom.services.registry.client import RegistryClient
-    from fathom.services.registry.errors import NotFoundError
-
-    if settings.model_file is not None:
-        return TPHSMM.load(settings.model_file)
-    client = RegistryClient(session, key=key, timeout=5.0)
-    while not stop.is_set():
-        try:
-            return TPHSMM.from_bytes(client.get(settings.task, settings.model_ref))
-        except NotFoundError as exc:
-            if "has no alias" in str(exc):
-                log.error("model %s@%s: %s", settings.task, settings.model_ref, exc)
-                return None
-            log.warning("model %s@%s not available yet: %s", settings.task, settings.model_ref, exc)
-            stop.wait(1.0)
-        except (TimeoutError, ValueError) as exc:
-            log.warning("model %s@%s not available yet: %s", settings.task, settings.model_ref, exc)
-            stop.wait(1.0)
-    return None
-
-
 def main(settings: OperatorSettings) -> int:
     logging.basicConfig(level=settings.log_level.upper(), format="%(asctime)s %(name)s %(levelname)s %(message)s")
     key = require_key(settings)
     scenario = load_scenario(settings.scenario)
-    stop = threading.Event()
-    for sig in (signal.SIGINT, signal.SIGTERM):
-        signal.signal(sig, lambda *_: stop.set())
+    stop = StopOnSignal().event
     signer, verifier = Signer(key), Verifier(key, not_before=time.time())  # no replays from before this start
     counts = {"video_frames": 0, "video_bytes": 0, "status": 0, "predictions": 0, "arm_packets": 0, "rejected": 0}
     try:

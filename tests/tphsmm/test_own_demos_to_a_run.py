@@ -7,10 +7,10 @@ import argparse
 import numpy as np
 import pytest
 
-from fathom.commands import learn
-from fathom.runner.sim import run_sim
+from fathom.orchestration.commands import learn
+from fathom.orchestration.runner.sim import run_sim
 from fathom.scenario import load_scenario, project_root
-from fathom.services.registry.errors import NotFoundError
+from fathom.registry.errors import NotFoundError
 from fathom.services.registry.store import Store
 from fathom.tphsmm import TPHSMM
 
