@@ -22,9 +22,7 @@ from __future__ import annotations
 
 import argparse
 import shutil
-import signal
 import sys
-import threading
 import time
 from datetime import datetime, timezone
 from pathlib import Path
@@ -111,7 +109,7 @@ def complete_from_link(run: Path) -> None:
         if result_file.exists():
             result = json.loads(result_file.read_text())
             if not result.get("bandwidth"):
-                from fathom.runner.result import summarize_bandwidth
+                from fathom.orchestration.runner.result import summarize_bandwidth
 
                 result["bandwidth"] = summarize_bandwidth(stats)
                 result_file.write_text(json.dumps(result, indent=2))
@@ -125,9 +123,9 @@ def serve(run: Path, merge_wait_s: float) -> int:
     sys.path.insert(0, str(Path(__file__).resolve().parent))
     from healthcheck import PREPARED, mark
 
-    stop = threading.Event()
-    for sig in (signal.SIGTERM, signal.SIGINT):
-        signal.signal(sig, lambda *_: stop.set())
+    from fathom.signals import StopOnSignal
+
+    stop = StopOnSignal().event
     mark(PREPARED)
     print("fathom prepare: ready; the recording is merged when the stack stops", flush=True)
     stop.wait()

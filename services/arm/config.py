@@ -10,7 +10,8 @@ from typing import Literal
 
 from pydantic import BaseModel, ConfigDict, Field, field_validator
 
-from .scene import ARM_LINKS, DEFAULT_VALVE_POSE, HOME_Q, as_pose, buoyancy_map
+from fathom.scene import (ARM_LINKS, DEFAULT_VALVE_POSE, HOME_Q, WORKSPACE_CENTER, WORKSPACE_MAX, WORKSPACE_MIN, WORKSPACE_RADIUS,
+                          as_pose, buoyancy_map)
 
 
 def _floats(v, n: int, name: str, positive: bool = False) -> list[float]:
@@ -43,10 +44,10 @@ class ArmConfig(BaseModel):
     torque_limit: list[float] = Field(default_factory=lambda: [80.0, 80.0, 60.0, 20.0, 20.0, 20.0], description="N m per joint")
     joint_velocity_limit: list[float] = Field(default_factory=lambda: [1.5, 1.5, 2.0, 3.0, 3.0, 3.0], description="rad/s per joint")
     velocity_limit_gain: float = Field(default=40.0, ge=0.0, description="N m s/rad of braking beyond the velocity limit")
-    workspace_min: list[float] = Field(default_factory=lambda: [0.75, -0.9, -1.0], description="target box, ROV frame (m)")
-    workspace_max: list[float] = Field(default_factory=lambda: [1.9, 0.9, 0.7])
-    workspace_center: list[float] = Field(default_factory=lambda: [0.73, 0.0, -0.2], description="shoulder; reach shell centre (m)")
-    workspace_radius: list[float] = Field(default_factory=lambda: [0.25, 0.98], description="[min, max] reach from the shoulder (m)")
+    workspace_min: list[float] = Field(default_factory=lambda: list(WORKSPACE_MIN), description="target box, ROV frame (m)")
+    workspace_max: list[float] = Field(default_factory=lambda: list(WORKSPACE_MAX))
+    workspace_center: list[float] = Field(default_factory=lambda: list(WORKSPACE_CENTER), description="shoulder; reach shell centre (m)")
+    workspace_radius: list[float] = Field(default_factory=lambda: list(WORKSPACE_RADIUS), description="[min, max] reach from the shoulder (m)")
 
     grasp: Literal["auto", "manual", "off"] = Field(default="auto", description="auto: weld when at the handle; manual: only when requested")
     grasp_pos_tol: float = Field(default=0.01, gt=0.0, description="m")

@@ -724,7 +724,7 @@ class EngineCore:
             phase = 1.0
         elif self._auto is not None and self._auto.plan is not None:
             k = min(int(round((now - self._auto.plan_t0) / self.model.dt)), len(self._auto.plan.x) - 1)
-            phase = float(self._auto.plan.states[k] + 1) / (self.model.n_states + 1)
+            phase = float(self._auto.plan.states[k] + 1) / (self.model.n_states_ + 1)
         r = self.reach_report
         reach, miss_m, miss_rad, pose, text = "unknown", 0.0, 0.0, None, self.reason
         if r is not None and r.verdict in ("reachable", "near_limit", "unreachable"):
@@ -752,12 +752,11 @@ _JITTER_COS_HALF = math.cos(math.radians(0.2) / 2.0)
 def _reach_config(config: EngineConfig):
     """The reach check's settings: the engine's turn, and the arm's own target limits (the arm
     clamps a target outside them)."""
+    from fathom import scene
     from fathom.reach import ReachConfig
-    from fathom.services.arm.config import ArmConfig
 
-    arm = ArmConfig()
-    return ReachConfig(turn_deg=config.turn_angle_deg, workspace_min=tuple(arm.workspace_min), workspace_max=tuple(arm.workspace_max),
-                       workspace_center=tuple(arm.workspace_center), workspace_radius=tuple(arm.workspace_radius))
+    return ReachConfig(turn_deg=config.turn_angle_deg, workspace_min=scene.WORKSPACE_MIN, workspace_max=scene.WORKSPACE_MAX,
+                       workspace_center=scene.WORKSPACE_CENTER, workspace_radius=scene.WORKSPACE_RADIUS)
 
 
 def _within(a: np.ndarray, b: np.ndarray, pos_m: float, rot_deg: float) -> bool:

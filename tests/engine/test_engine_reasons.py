@@ -4,7 +4,7 @@ the miss in numbers, where the task is out of reach."""
 
 import numpy as np
 
-from fathom.services.arm import scene
+from fathom import scene
 from fathom.services.engine.config import EngineConfig
 from fathom.services.engine.core import AUTONOMOUS, HOLD, MIXED, EngineCore
 from fathom.tphsmm import quaternion as quat

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from fathom.reach import ArmKinematics, ReachChecker, grasp_error, solve, turn_about_valve, turn_room
-from fathom.services.arm import scene
+from fathom import scene
 from fathom.services.engine.config import EngineConfig
 from fathom.services.engine.core import _reach_config
 from fathom.tphsmm import TPHSMM, Frame

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from fathom.ros2.inbound import JointReading
-from fathom.services.arm import scene
+from fathom import scene
 from fathom.services.arm.core import ArmCore
 from fathom.services.ros2.backend import BackendCore
 from fathom.wire.messages import ArmTarget

@@ -3,7 +3,7 @@ node through ROS 2 topics, and the valve turns, with the link up and with it cut
 
 import pytest
 
-from fathom.runner.up import run_up
+from fathom.orchestration.runner.up import run_up
 from fathom.scenario import load_scenario
 
 pytestmark = [pytest.mark.zenoh, pytest.mark.slow]

@@ -4,8 +4,8 @@ reach checks, the arm's samples, the link's states)."""
 
 import pytest
 
-from fathom.runner.sim import run_sim
-from fathom.runner.sweep.spec import load_spec
+from fathom.orchestration.runner.sim import run_sim
+from fathom.orchestration.runner.sweep.spec import load_spec
 from fathom.scenario import load_scenario
 
 
