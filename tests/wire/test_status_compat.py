@@ -30,9 +30,11 @@ def test_an_older_engines_status_decodes_with_the_reason_unknown():
 
 
 def test_a_newer_engines_extra_trailing_field_is_ignored_but_a_short_message_is_not():
-    st = EngineStatus(**BASE, reason="task_done", reason_text="task done")
+    st = EngineStatus(**BASE, reason="unreachable", reason_text="out of reach", reach="unreachable", reach_miss_m=0.1,
+                      reach_pose=(0.9, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0))
     fields = list(msgpack.unpackb(encode(st)[HEADER.size:]))
-    assert decode(_body(st, fields + ["something new"]), EngineStatus).reason == "task_done"
+    assert len(fields) == len(EngineStatus.model_fields)  # every field on the wire: none at its default at the end
+    assert decode(_body(st, fields + ["something new"]), EngineStatus).reason == "unreachable"
     with pytest.raises(WireError):
         decode(_body(st, fields[:5]), EngineStatus)
 
@@ -44,3 +46,10 @@ def test_the_words_are_bounded_and_documented():
         EngineStatus(**BASE, reach="far")
     assert len(clip_text("word " * 100)) == MAX_REASON_TEXT
     assert all(len(r.value) <= 32 for r in Reason) and "unreachable" in REASONS and REACH_VALUES >= {"unknown", "unreachable"}
+
+
+def test_trailing_defaults_stay_off_the_wire_and_decode_as_defaults():
+    plain = EngineStatus(**BASE, reason="operator_in_control", reason_text="operator in control", reach="reachable")
+    data = encode(plain)
+    assert len(msgpack.unpackb(data[HEADER.size:])) == len(EngineStatus.model_fields) - 3  # no miss, no pose
+    assert decode(data, EngineStatus) == plain

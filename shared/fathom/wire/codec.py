@@ -95,6 +95,12 @@ def _encode_generic(msg: WireMessage) -> bytes:
         elif name in msg.WIRE_POSES:
             value = _f32_block(value)  # (n, 7) -> one block of 7n floats
         values.append(value)
+    if msg.WIRE_EXTENSIBLE:  # trailing fields at their defaults stay off the wire (decoded as defaults)
+        fields = type(msg).model_fields
+        names = list(fields)
+        while len(values) > 1 and not fields[names[len(values) - 1]].is_required() \
+                and getattr(msg, names[len(values) - 1]) == fields[names[len(values) - 1]].default:
+            values.pop()
     try:
         return msgpack.packb(values, use_bin_type=True)
     except (TypeError, ValueError, OverflowError) as exc:  # e.g. a LinkStats body that is not JSON-like

@@ -195,7 +195,8 @@ class EngineStatus(WireMessage):
     ``reason_text`` in plain words), and the reach check of the task's key poses in the robot's
     scene (``reach``; the pose that fails, robot base frame, and by how much). The reason and
     reach fields trail the others with defaults: a status from an older engine decodes to
-    ``unknown``, and a receiver ignores trailing fields it does not know (``WIRE_EXTENSIBLE``)."""
+    ``unknown``, and a receiver ignores trailing fields it does not know (``WIRE_EXTENSIBLE``).
+    Trailing fields at their defaults are left off the wire (a reachable task: no miss, no pose)."""
 
     seq: Seq
     stamp: Stamp
