@@ -43,14 +43,18 @@ def bench_console(fps_seconds: float = 15.0, drag_seconds: float = 12.0, progres
     out: dict = {}
     try:
         deadline = time.monotonic() + 90
+        url = None
         while time.monotonic() < deadline:
             line = console.stdout.readline()
             if "fathom console ready" in line:
+                url = line.split("ready:", 1)[1].strip()
                 break
             if not line and console.poll() is not None:
                 raise ValueError("fathom console did not start")
+        if url is None:
+            raise ValueError("fathom console did not get ready in 90 s")
         driver = browser.open_chromium(1280, 760)
-        driver.get(f"http://127.0.0.1:{wport}/")
+        driver.get(url)
         _wait(driver, "return window.fathomConsole && window.fathomConsole.built", 60)
         say("warm-up (the render scale settles)")
         time.sleep(6.0)

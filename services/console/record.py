@@ -58,6 +58,8 @@ def record_with_console(recorder: PersonDemoRecorder, out: Path, *, host: str = 
                     m = pages.inbox.get_nowait()
                 except Exception:
                     break
+                if not m.control:  # a viewer's page does not record
+                    continue
                 if m.body is None or m.error:
                     state["notice"] = m.error or state["notice"]
                     continue

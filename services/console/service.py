@@ -80,6 +80,62 @@ class LinkMeter:
         self.at = now
 
 
+def page_token(settings: ConsoleSettings) -> str | None:
+    """The page's token from ``token_file`` (None: the page server makes a new one). Also
+    refuses a non-loopback host without ``allow_remote`` (ValueError, one line)."""
+    from .access import is_loopback
+
+    if not is_loopback(settings.host):
+        if not settings.allow_remote:
+            raise ValueError(f"--host {settings.host} would serve the console to the network: add --allow-remote to mean it")
+        log.warning("the console page is served on %s, beyond this machine: anyone who can reach it still needs the token",
+                    settings.host)
+    if settings.token_file is None:
+        return None
+    try:
+        raw = Path(settings.token_file).read_bytes()[:4096]
+    except OSError as exc:
+        raise ValueError(f"console token file {settings.token_file}: {exc.strerror}") from None
+    token = raw.decode("ascii", "replace").strip()
+    if not 16 <= len(token) <= 128 or not token.replace("-", "").replace("_", "").isalnum():
+        raise ValueError(f"console token file {settings.token_file}: expected 16 to 128 URL-safe characters")
+    return token
+
+
+def engine_reason(status: EngineStatus) -> dict:
+    """The engine's own account of its mode, where its status carries one (older engines'
+    do not): the reason, its text, the arm's reach and the key pose it cannot reach, that pose
+    in the page's world frame (the status gives it in the robot's base frame)."""
+    out: dict = {}
+    for name in ("reason", "reason_text", "reach", "reach_miss_m", "reach_miss_rad"):
+        value = getattr(status, name, None)
+        if value is not None:
+            out[name] = value if not isinstance(value, str) else value[:200]
+    pose = getattr(status, "reach_pose", None)
+    if pose is not None:
+        try:
+            p = np.asarray(pose, dtype=float).reshape(7)
+        except (TypeError, ValueError):
+            p = None
+        if p is not None and np.all(np.isfinite(p)):
+            out["reach_pose"] = p.tolist()
+            out["reach_pose_world"] = base_to_world(p).tolist()
+    return out
+
+
+def base_to_world(pose) -> np.ndarray:
+    """A pose (position, quaternion w x y z) in the robot's base frame, in the world frame."""
+    from scipy.spatial.transform import Rotation
+
+    from fathom.services.arm.scene import BASE_POSE
+
+    b = np.asarray(BASE_POSE, dtype=float)
+    rb = Rotation.from_quat(b[[4, 5, 6, 3]])
+    r = rb * Rotation.from_quat(np.asarray(pose)[[4, 5, 6, 3]])
+    q = r.as_quat()
+    return np.concatenate([b[:3] + rb.apply(np.asarray(pose)[:3]), [q[3], q[0], q[1], q[2]]])
+
+
 def main(settings: ConsoleSettings) -> int:
     logging.basicConfig(level=settings.log_level.upper(), format="%(asctime)s %(name)s %(levelname)s %(message)s")
     key = require_key(settings)
@@ -88,9 +144,10 @@ def main(settings: ConsoleSettings) -> int:
     for sig in (signal.SIGINT, signal.SIGTERM):
         signal.signal(sig, lambda *_: stop.set())
     try:
-        pages = PageServer(settings.web_dir or WEB_DIR, settings.host, settings.port)
+        pages = PageServer(settings.web_dir or WEB_DIR, settings.host, settings.port, token=page_token(settings),
+                           origins=tuple(settings.origins))
         session = open_session(settings.router)
-    except (FileNotFoundError, ConnectionError) as exc:
+    except (FileNotFoundError, ConnectionError, ValueError) as exc:
         log.error("%s", exc)
         print(f"fathom console: {exc}", flush=True)
         return 1
@@ -144,7 +201,7 @@ class Station:
         self.last_command: str | None = None
         self.notice = ""
         self.counts = {"states": 0, "frames": 0, "commands": 0, "refused": 0, "clamped": 0, "rejected_downlink": 0,
-                       "video_frames": 0, "page_messages": 0, "page_errors": 0, "pages_gone": 0}
+                       "video_frames": 0, "page_messages": 0, "page_errors": 0, "pages_gone": 0, "viewer_refused": 0}
         self.latencies_ms: deque = deque(maxlen=20_000)
         self.latency_parts: deque = deque(maxlen=20_000)
         self._pose_timing: tuple = (None, None)
@@ -252,16 +309,25 @@ class Station:
             except Exception:
                 return
             if m.body is None:
-                if self.pages.clients == 0:
+                if m.control:
                     self.counts["pages_gone"] += 1
                     self.core.on_page_gone()
-                    log.warning("the page went away: the operator state stream stops")
+                    log.warning("the page in control went away: the operator state stream stops")
                 continue
             self.counts["page_messages"] += 1
             if m.error:
                 self._refuse(m.error)
                 continue
             kind = m.body.get("type")
+            if kind == "control":
+                self.notice = str(m.body.get("note", ""))
+                log.info("page %d: %s", m.client, self.notice)
+                continue
+            if not m.control:
+                if kind != "hb":  # a viewer sees, it does not drive (nor keep the stream alive)
+                    self.counts["viewer_refused"] += 1
+                    log.warning("page %d is a viewer: its %s refused", m.client, str(kind)[:32])
+                continue
             try:
                 if kind == "pose":
                     stamp = m.body.get("t")
@@ -344,12 +410,15 @@ class Station:
             "frame_names": self.frame_names, "streaming": c.streaming,
             "ghost": None if self.arm is None else {"q": ghost_q, "valve_angle": self.arm.valve_angle,
                                                     "grasped": self.arm.grasped, "age_s": ghost_age},
-            "engine": None if st is None else {"mode": st.mode, "why": explain_mode(st, self.last_command, status_age),
+            "engine": None if st is None else {"mode": st.mode, "why": (getattr(st, "reason_text", None) or
+                                                                        explain_mode(st, self.last_command, status_age)),
                                                "h": list(st.h), "link_health": st.link_health, "link_up": st.link_up,
-                                               "phase": st.phase, "distance": st.distance_to_goal, "age_s": status_age},
+                                               "phase": st.phase, "distance": st.distance_to_goal, "age_s": status_age,
+                                               **engine_reason(st)},
             "link": {"state": self.meter.state, "up_kbit_s": self.meter.kbit_s.get("uplink", 0.0),
                      "down_kbit_s": self.meter.kbit_s.get("downlink", 0.0), "heartbeat_age_s": hb_age},
             "console": {"publish_hz": rate, "states": self.counts["states"], "refused": self.counts["refused"],
+                        "refused_pages": self.pages.refused, "viewer_refused": self.counts["viewer_refused"],
                         "clamped": self.counts["clamped"], "notice": self.notice,
                         "latency_ms_median": None if lat is None else float(np.median(lat)),
                         "latency_ms_p95": None if lat is None else float(np.percentile(lat, 95))},
@@ -359,7 +428,7 @@ class Station:
         lat = np.array(self.latencies_ms)
         fps = np.array(self.page_fps)
         parts = np.array(self.latency_parts).reshape(-1, 3)
-        return {"counts": self.counts,
+        return {"counts": self.counts, "refused_pages": self.pages.refused,
                 "latency_parts_ms_median": {} if not len(parts) else dict(zip(("in_page", "page_to_console", "console_to_publish"),
                                                                              np.median(parts, axis=0).round(2).tolist())),
                 "latency_ms": {} if not len(lat) else {"n": int(len(lat)), "median": float(np.median(lat)),

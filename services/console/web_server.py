@@ -1,7 +1,12 @@
 """The page's transport: one port serving the built page over HTTP and a WebSocket at /ws
 (the ``websockets`` library on its own asyncio thread). Messages from the page go into a
 thread-safe queue with their arrival time; the service's loop drains it. Everything the page
-sends is bounded (8 KiB a message) and decoded by the service, never trusted."""
+sends is bounded (8 KiB a message, 4 KiB a header) and decoded by the service, never trusted.
+
+Admission (:mod:`.access`): the run's token, its cookie, the console's own Host and Origin;
+a refused request gets 401/403 and one line, and is counted. Of the pages let in, one is in
+control (the first, or the one handed control); the others are viewers: they see everything,
+and what they send to drive the arm or the link is refused."""
 
 from __future__ import annotations
 
@@ -14,7 +19,10 @@ from dataclasses import dataclass
 from http import HTTPStatus
 from pathlib import Path
 
+from .access import Access
+
 MAX_MESSAGE_BYTES = 8 * 1024
+MAX_PAGES = 8  # pages connected at once (the operator's, and a few viewers)
 _TYPES = {".html": "text/html; charset=utf-8", ".js": "text/javascript; charset=utf-8", ".css": "text/css"}
 
 
@@ -38,12 +46,16 @@ class PageMessage:
     body: dict | None  # None: the page went away
     error: str = ""
     wall_ms: float = 0.0  # epoch ms at arrival (the page stamps its inputs on the same clock)
+    control: bool = True  # from the page in control (False: a viewer)
 
 
 class PageServer:
-    def __init__(self, web_dir: Path, host: str = "127.0.0.1", port: int = 0):
+    def __init__(self, web_dir: Path, host: str = "127.0.0.1", port: int = 0, *, token: str | None = None,
+                 origins: tuple[str, ...] = ()):
         self.files = page_files(Path(web_dir))
         self.host, self.port = host, port
+        self.access = Access(port, host, origins=tuple(origins)) if token is None else Access(port, host, token, tuple(origins))
+        self.controller: int | None = None  # the page in control
         self.inbox: queue.Queue[PageMessage] = queue.Queue(10_000)
         self.on_connect = None  # called (in the server thread) with a client id: returns the first message to send
         self._clients: dict[int, object] = {}
@@ -56,7 +68,13 @@ class PageServer:
 
     @property
     def url(self) -> str:
-        return f"http://{self.host}:{self.port}/"
+        """The page's URL with this run's token (what the operator opens)."""
+        return self.access.url
+
+    @property
+    def refused(self) -> dict[str, int]:
+        """Refused requests and handshakes by reason (host, origin, no_token, wrong_token, too_many_pages)."""
+        return dict(self.access.refused)
 
     @property
     def clients(self) -> int:
@@ -113,6 +131,7 @@ class PageServer:
         async with serve(self._handler, self.host, self.port, process_request=self._http, max_size=MAX_MESSAGE_BYTES,
                          ping_interval=None, compression=None) as server:
             self.port = server.sockets[0].getsockname()[1]
+            self.access.bind(self.port)
             self._ready.set()
             await self._stop.wait()
 
@@ -120,25 +139,75 @@ class PageServer:
         from websockets.datastructures import Headers
         from websockets.http11 import Response
 
-        path = request.path.split("?", 1)[0]
+        path, _, query = request.path.partition("?")
         if path == "/ws":
+            verdict = self.access.check_socket(query, request.headers)
+            if not verdict.ok:
+                return connection.respond(HTTPStatus.FORBIDDEN, verdict.message + "\n")
+            if len(self._clients) >= MAX_PAGES:
+                self.access.refused["too_many_pages"] += 1
+                return connection.respond(HTTPStatus.SERVICE_UNAVAILABLE, f"{MAX_PAGES} pages are open already\n")
             return None  # the WebSocket handshake goes on
         f = self.files.get(path)
         if f is None:
-            return connection.respond(HTTPStatus.NOT_FOUND, f"no such page: {path}\n")
+            return connection.respond(HTTPStatus.NOT_FOUND, "no such page\n")
+        verdict = self.access.check_page(path, query, request.headers)
+        if not verdict.ok:
+            status = HTTPStatus.UNAUTHORIZED if verdict.reason == "no_token" else HTTPStatus.FORBIDDEN
+            return connection.respond(status, verdict.message + "\n")
+        common = [("Cache-Control", "no-store"), ("Connection", "close"), ("X-Frame-Options", "DENY"),
+                  ("Referrer-Policy", "no-referrer"), ("X-Content-Type-Options", "nosniff")]
+        if verdict.set_cookie is not None:  # the token's exchange: the cookie, and the token out of the address bar
+            headers = Headers([("Location", path), ("Set-Cookie", verdict.set_cookie), ("Content-Length", "0"), *common])
+            return Response(303, "See Other", headers, b"")
         body = f.read_bytes()
         headers = Headers([("Content-Type", _TYPES.get(f.suffix, "application/octet-stream")),
-                           ("Content-Length", str(len(body))), ("Cache-Control", "no-store"),
-                           ("Connection", "close")])
+                           ("Content-Length", str(len(body))), *common])
         return Response(200, "OK", headers, body)
+
+    # ------------------------------------------------------------------ control: one page at a time
+    def _role(self, cid: int) -> str:
+        return "control" if cid == self.controller else "viewer"
+
+    async def _tell_roles(self) -> None:
+        for cid, ws in list(self._clients.items()):
+            await self._send(ws, json.dumps({"type": "role", "role": self._role(cid), "pages": len(self._clients),
+                                             "free": self.controller is None}))
+
+    async def _control(self, cid: int, op) -> str:
+        """A page asks to take control (granted when no page has it) or hands it to the next page."""
+        if op == "take":
+            if self.controller is None:
+                self.controller = cid
+                note = "control taken"
+            elif self.controller == cid:
+                note = "in control"
+            else:
+                note = "refused: another page is in control (it can hand control over)"
+        elif op == "hand":
+            others = [c for c in self._clients if c != cid]
+            if self.controller != cid:
+                note = "refused: only the page in control can hand it over"
+            elif not others:
+                note = "no other page to hand control to"
+            else:
+                self.controller = others[0]
+                note = f"control handed to page {others[0]}"
+        else:
+            note = f"refused: control op {str(op)[:32]!r}: take or hand"
+        await self._tell_roles()
+        return note
 
     async def _handler(self, ws) -> None:
         self._next_id += 1
         cid = self._next_id
         self._clients[cid] = ws
+        if self.controller is None:
+            self.controller = cid  # the first page (or the first after the one in control left) drives
         try:
             if self.on_connect is not None:
                 await ws.send(json.dumps(self.on_connect(cid), separators=(",", ":")))
+            await self._tell_roles()
             async for raw in ws:
                 now, wall_ms = time.monotonic(), time.time() * 1000.0
                 if isinstance(raw, bytes):
@@ -149,14 +218,23 @@ class PageServer:
                     if not isinstance(body, dict):
                         raise ValueError("a message must be a JSON object")
                 except ValueError as exc:
-                    self._put(PageMessage(cid, now, {}, f"bad message from the page: {exc}"))
+                    self._put(PageMessage(cid, now, {}, f"bad message from the page: {exc}", control=cid == self.controller))
                     continue
-                self._put(PageMessage(cid, now, body, wall_ms=wall_ms))
+                if body.get("type") == "control":
+                    body = {"type": "control", "note": await self._control(cid, body.get("op"))}
+                self._put(PageMessage(cid, now, body, wall_ms=wall_ms, control=cid == self.controller))
         except Exception:  # a page that vanished mid-message (closed tab, killed browser)
             pass
         finally:
             self._clients.pop(cid, None)
-            self._put(PageMessage(cid, time.monotonic(), None))
+            was_control = self.controller == cid
+            if was_control:
+                self.controller = None
+            self._put(PageMessage(cid, time.monotonic(), None, control=was_control))
+            try:
+                await self._tell_roles()
+            except Exception:  # the server is closing
+                pass
 
     def _put(self, msg: PageMessage) -> None:
         try:

@@ -12,6 +12,7 @@ import subprocess
 import sys
 import threading
 import time
+import urllib.error
 import urllib.request
 from pathlib import Path
 
@@ -23,6 +24,8 @@ from fathom.scenario import load_scenario
 from fathom.services.arm import scene
 
 from fathom.services.console import browser
+
+from .pages import url_in
 
 ROOT = Path(__file__).resolve().parents[2]
 pytestmark = [pytest.mark.zenoh, pytest.mark.slow, pytest.mark.timeout(420),
@@ -39,7 +42,7 @@ class Up:
                                       "--console-port", str(self.port), "--runs", str(runs)], cwd=ROOT,
                                      stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
         threading.Thread(target=self._read, daemon=True).start()
-        self.url = f"http://127.0.0.1:{self.port}/"
+        self.page = f"http://127.0.0.1:{self.port}/"
 
     def _read(self):
         for line in self.proc.stdout:
@@ -48,6 +51,14 @@ class Up:
     @property
     def output(self) -> str:
         return "\n".join(self.lines)
+
+    @property
+    def url(self) -> str:
+        """The operator station's URL as `fathom up` printed it (with the run's token)."""
+        for line in self.lines:
+            if "operator station:" in line:
+                return url_in(line)
+        raise AssertionError(f"no operator station URL printed:\n{self.output}")
 
     def run_dir(self) -> Path:
         for line in self.lines:
@@ -61,12 +72,15 @@ class Up:
         while time.monotonic() < deadline:
             assert self.proc.poll() is None, f"fathom up exited early:\n{self.output[-3000:]}"
             try:
-                with urllib.request.urlopen(self.url, timeout=2) as r:
+                with urllib.request.urlopen(self.page, timeout=2) as r:
                     if r.status == 200:
                         return
+            except urllib.error.HTTPError as exc:  # 401 without the token: the page is up
+                if exc.code == 401:
+                    return
             except OSError:
                 time.sleep(0.5)
-        raise AssertionError(f"the console page never came up at {self.url}:\n{self.output[-3000:]}")
+        raise AssertionError(f"the console page never came up at {self.page}:\n{self.output[-3000:]}")
 
     def stop(self):
         if self.proc.poll() is None:

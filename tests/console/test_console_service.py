@@ -20,6 +20,8 @@ from fathom.wire.auth import Signer, Verifier, write_key_file
 from fathom.wire.codec import decode, encode
 from fathom.wire.messages import CameraFrame, OperatorState
 
+from .pages import url_in, ws_connect
+
 ROOT = Path(__file__).resolve().parents[2]
 pytestmark = [pytest.mark.zenoh, pytest.mark.slow, pytest.mark.timeout(180)]
 
@@ -36,8 +38,6 @@ def _wait_line(proc, text: str, timeout: float = 90.0) -> str:
 
 
 def test_bad_page_input_is_refused_and_a_vanished_page_stops_the_stream(tmp_path):
-    from websockets.sync.client import connect
-
     rport, wport = free_port(), free_port()
     router = subprocess.Popen([sys.executable, "-m", "fathom", "router", "--listen", f"tcp/127.0.0.1:{rport}"], cwd=ROOT,
                               stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
@@ -50,7 +50,7 @@ def test_bad_page_input_is_refused_and_a_vanished_page_stops_the_stream(tmp_path
     got: list[tuple[float, OperatorState]] = []
     unsigned: list[bytes] = []
     try:
-        _wait_line(console, "fathom console ready")
+        url = url_in(_wait_line(console, "fathom console ready"))
         with open_session(f"tcp/127.0.0.1:{rport}", retry_s=10.0) as session, contextlib.ExitStack() as stack:
             verifier = Verifier(key)
 
@@ -62,7 +62,7 @@ def test_bad_page_input_is_refused_and_a_vanished_page_stops_the_stream(tmp_path
                 got.append((time.monotonic(), decode(payload, OperatorState)))
 
             session.declare_subscriber(keys.OPERATOR_STATE, on_state)
-            ws = stack.enter_context(connect(f"ws://127.0.0.1:{wport}/ws", max_size=None))
+            ws = stack.enter_context(ws_connect(url))
             scene = json.loads(ws.recv(timeout=10))
             assert scene["type"] == "scene" and scene["geometry"] and len(scene["ellipsoids"]) == 5
             # the wrist camera (direct mode): a signed frame reaches the page, an unsigned one does not
@@ -107,7 +107,7 @@ def test_bad_page_input_is_refused_and_a_vanished_page_stops_the_stream(tmp_path
             assert len(got) == n_after_gone, "the stream goes on after the page vanished"
             assert console.poll() is None, "the console died"
             # a new page is served and streams again
-            ws2 = stack.enter_context(connect(f"ws://127.0.0.1:{wport}/ws", max_size=None))
+            ws2 = stack.enter_context(ws_connect(url))
             ws2.recv(timeout=10)
             for _ in range(10):
                 ws2.send(json.dumps({"type": "hb"}))
@@ -135,8 +135,6 @@ def test_bad_page_input_is_refused_and_a_vanished_page_stops_the_stream(tmp_path
 
 
 def test_the_page_cuts_and_restores_the_link_through_its_control_api(tmp_path):
-    from websockets.sync.client import connect
-
     on, off, wport = free_port(), free_port(), free_port()
     key_file = write_key_file(tmp_path / "link.key")
     procs = [subprocess.Popen([sys.executable, "-m", "fathom", "router", "--listen", f"tcp/127.0.0.1:{p}"], cwd=ROOT,
@@ -152,8 +150,8 @@ def test_the_page_cuts_and_restores_the_link_through_its_control_api(tmp_path):
                                     f"tcp/127.0.0.1:{on}", "--model-file", str(ROOT / "models" / "valve.tphsmm"),
                                     "--port", str(wport)], cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
         procs.append(console)
-        _wait_line(console, "fathom console ready")
-        with connect(f"ws://127.0.0.1:{wport}/ws", max_size=None) as ws:
+        url = url_in(_wait_line(console, "fathom console ready"))
+        with ws_connect(url) as ws:
             ws.recv(timeout=10)
 
             def notice_after(op: str) -> str:

@@ -17,6 +17,7 @@ from fathom.services.console import browser
 from fathom.services.console.demos import PersonDemoRecorder, resample
 from fathom.services.demos.recorder import load_dataset
 
+from .pages import url_in
 from .test_browser import drag_tool, wait_for
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -65,7 +66,7 @@ def test_a_person_records_a_demonstration_at_the_page(tmp_path):
             assert line or proc.poll() is None, "fathom demos record --console did not start"
             line = proc.stdout.readline()
         driver = browser.open_chromium()
-        driver.get(f"http://127.0.0.1:{port}/")
+        driver.get(url_in(line))
         wait_for(driver, "return window.fathomConsole && window.fathomConsole.built", 60, "the page's scene")
         driver.find_element(By.ID, "b-record").click()
         time.sleep(0.3)

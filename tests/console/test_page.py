@@ -14,6 +14,7 @@ import pytest
 from fathom.bus import free_port
 from fathom.services.console import browser
 
+from .pages import url_in
 from .test_browser import wait_for
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -34,7 +35,7 @@ def console_url():
         while "fathom console ready" not in line:
             assert line or console.poll() is None, "fathom console did not start"
             line = console.stdout.readline()
-        yield f"http://127.0.0.1:{wport}/"
+        yield url_in(line)
     finally:
         console.terminate()
         console.wait(20)

@@ -14,6 +14,11 @@ def add_arguments(parser) -> None:
     parser.add_argument("--model-file", dest="model_file", help="use this model instead of the registry's")
     parser.add_argument("--host", help="address to serve the page on (default 127.0.0.1)")
     parser.add_argument("--port", type=int, help="page port (default 8765; 0: a free one)")
+    parser.add_argument("--allow-remote", dest="allow_remote", action="store_const", const=True,
+                        help="allow --host beyond loopback (the page is then reachable from the network; a warning is logged)")
+    parser.add_argument("--token-file", dest="token_file", help="the page's secret token (default: a new one at each start)")
+    parser.add_argument("--origin", dest="origins", action="append",
+                        help="the page's origin as the browser sees it (scheme://host:port; repeatable), e.g. a published container port")
     parser.add_argument("--stats-file", dest="stats_file", help="write counters and input-to-publish latencies here on exit")
     parser.add_argument("--run-for", dest="run_for_s", type=float, help="stop after this many seconds (default: no limit)")
 
@@ -26,6 +31,7 @@ def run(args) -> int:
 
     settings = load_settings(
         ConsoleSettings, args.config, scenario=args.scenario, model_file=args.model_file, host=args.host, port=args.port,
+        allow_remote=args.allow_remote, token_file=args.token_file, origins=args.origins,
         stats_file=args.stats_file, run_for_s=args.run_for_s, **common_overrides(args),
     )
     return main(settings)

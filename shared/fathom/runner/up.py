@@ -582,10 +582,15 @@ def run_up(scenario: Scenario, *, runs_dir: Path = Path("runs"), registry_dir: P
                     ready_line="fathom operator ready"),
     ]
     if operator == "console":  # a person in the browser instead of the scripted operator, no time limit
+        from fathom.services.console.access import write_token_file
+
         port = console_port or free_port()
+        # the page's token, one per run (a restarted console keeps it): only in the printed URL
+        token = write_token_file(run / "console.token")
         specs[-1] = ServiceSpec("console", ["console", "--router", on, "--scenario", str(_scenario_file(sc, run)), "--port", str(port),
+                                            "--token-file", str(run / "console.token"),
                                             "--stats-file", str(run / "console_stats.json")], ready_line="fathom console ready")
-        progress(f"[up] operator station: http://127.0.0.1:{port}/ (run folder {run})")
+        progress(f"[up] operator station: http://127.0.0.1:{port}/?token={token} (run folder {run})")
     stop = threading.Event()
     previous = {s: signal.signal(s, lambda *_: stop.set()) for s in (signal.SIGINT, signal.SIGTERM)}
     reason = "interrupted"

@@ -146,12 +146,24 @@ function connect() {
     if (msg.type === 'scene' && !built) buildScene(msg);
     else if (msg.type === 'reload') location.reload(); // a new scene (the next demonstration's valve)
     else if (msg.type === 'view') onView(msg);
+    else if (msg.type === 'role') onRole(msg);
   };
+}
+// one page drives: the others are viewers (the console refuses what they send to drive)
+let role = 'viewer';
+function onRole(msg) {
+  role = msg.role;
+  $('role').textContent = role === 'control' ? 'in control' : `viewer${msg.free ? ': no page is in control' : ''}`;
+  $('role').className = role;
+  $('b-take').style.display = role === 'control' ? 'none' : 'inline-block';
+  $('b-hand').style.display = role === 'control' && msg.pages > 1 ? 'inline-block' : 'none';
+  gizmo.enabled = role === 'control';
 }
 function send(obj) { if (ws && ws.readyState === 1) { ws.send(JSON.stringify(obj)); latest.sent++; } }
 function nowEpochMs() { return performance.timeOrigin + performance.now(); }
 
 function sendPose(ts) {
+  if (role !== 'control') return; // a viewer's tool follows the page in control
   const p = tool.position, q = tool.quaternion;
   send({ type: 'pose', pose: [p.x, p.y, p.z, q.w, q.x, q.y, q.z], t: ts, s: nowEpochMs() });
   lastLocalInput = performance.now();
@@ -177,6 +189,7 @@ gizmo.addEventListener('dragging-changed', (e) => { dragging = e.value; });
 // ---------------------------------------------------------------- keyboard nudges
 const turnAbout = (axis, rad) => { tool.quaternion.premultiply(new THREE.Quaternion().setFromAxisAngle(axis, rad)); };
 window.addEventListener('keydown', (e) => {
+  if (role !== 'control') return;
   const step = e.shiftKey ? 0.001 : 0.005, turn = (e.shiftKey ? 0.5 : 3) * Math.PI / 180;
   const k = e.key.toLowerCase();
   const moves = { arrowup: [step, 0, 0], w: [step, 0, 0], arrowdown: [-step, 0, 0], s: [-step, 0, 0],
@@ -270,8 +283,9 @@ function onView(msg) {
     g.visible = !!showGhost;
     if (showGhost && msg.ghost_bodies[name]) setPose(g, msg.ghost_bodies[name]);
   }
-  // the held pose: snap the tool to it when the person is not moving it (a clamp moved it)
-  if (!dragging && performance.now() - lastLocalInput > 400) {
+  // the held pose: snap the tool to it when the person is not moving it (a clamp moved it,
+  // or another page drives)
+  if (role !== 'control' || (!dragging && performance.now() - lastLocalInput > 400)) {
     const p = msg.pose;
     if (Math.hypot(p[0] - tool.position.x, p[1] - tool.position.y, p[2] - tool.position.z) > 5e-4) setPose(tool, p);
   }
@@ -280,6 +294,7 @@ function onView(msg) {
   $('mode').textContent = mode;
   $('mode').className = mode;
   $('why').textContent = e ? e.why : 'waiting for the engine\'s status (it comes down the link)';
+  showReach(e);
   (msg.h || []).forEach((v, i) => setBar(i, 0, v));
   hbarEls.forEach((_, i) => setBar(i, 1, e && e.h ? e.h[i] : undefined));
   const l = msg.link;
@@ -306,7 +321,29 @@ function showVideo(blob) {
   $('novideo').style.display = 'none';
 }
 
+// the key pose the arm cannot reach (the engine's own account, robot base frame -> world
+// by the console), drawn while the engine says unreachable
+let reachMarker = null;
+function showReach(e) {
+  const pose = e && e.reach === 'unreachable' ? e.reach_pose_world : null;
+  if (!pose) { if (reachMarker) reachMarker.visible = false; $('reach').textContent = e && e.reach && e.reach !== 'unknown' ? e.reach : ''; return; }
+  if (!reachMarker) {
+    reachMarker = new THREE.Group();
+    reachMarker.add(new THREE.Mesh(new THREE.SphereGeometry(0.03, 16, 10),
+      new THREE.MeshBasicMaterial({ color: 0xff3b30, transparent: true, opacity: 0.6, depthTest: false })));
+    reachMarker.add(new THREE.AxesHelper(0.12));
+    reachMarker.renderOrder = 20;
+    scene.add(reachMarker);
+  }
+  setPose(reachMarker, pose);
+  reachMarker.visible = true;
+  const miss = typeof e.reach_miss_m === 'number' ? ` by ${(e.reach_miss_m * 1000).toFixed(0)} mm` : '';
+  $('reach').textContent = `unreachable${miss}: the red marker is the key pose the arm cannot reach`;
+}
+
 // ---------------------------------------------------------------- buttons
+$('b-take').onclick = () => send({ type: 'control', op: 'take' });
+$('b-hand').onclick = () => send({ type: 'control', op: 'hand' });
 for (const name of ['mixed', 'direct', 'autonomous', 'abort']) $('b-' + name).onclick = () => send({ type: 'button', name });
 $('b-cut').onclick = () => send({ type: 'link', op: 'cut' });
 $('b-restore').onclick = () => send({ type: 'link', op: 'restore' });
@@ -362,6 +399,8 @@ window.fathomConsole = {
   get inputCounts() { return inputCounts; },
   debug: { scene, renderer, gizmo },
   get built() { return built; },
+  get role() { return role; },
+  get reachShown() { return !!(reachMarker && reachMarker.visible); },
   get gamepad() { return gamepadSeen; },
   get xr() { return !!renderer.xr.enabled; },
 };
