@@ -123,3 +123,121 @@ def _drag_for(driver, seconds: float) -> None:
         ab.perform()
         ActionChains(driver).send_keys("r" if sign > 0 else "f").perform()
         sign = -sign
+
+
+def bench_console_person(quick: bool = False, progress=None) -> dict:
+    """``fathom bench console-person``: a person's motion through the page, over GEO and LEO.
+
+    For each recorded human-like path (``services/console/paths``: several speeds,
+    hesitations, tremor, corrections; ``human_path``, seeded) and each link (``mixed-geo``, and
+    the same scenario over ``netem/leo.yaml``), starts ``fathom up SCENARIO --operator console``
+    (real processes), opens the printed URL in Chromium, waits for mixed mode and replays the
+    path as the page's own input, then stops the run and reads its ``result.json``: uplink and
+    downlink kbit/s while mixed, the engine's reconstruction of the console's coded stream
+    (RMS, max) and, from the console's true stream, the worst single lost packet
+    (``fathom.linkcode.loss_probe``, 0.3 s delay). ``quick``: the first path over GEO only."""
+    from fathom.scenario import SCENARIO_DIR
+
+    from . import browser
+    from .human_path import PATHS_DIR
+
+    say = progress or (lambda m: None)
+    why = browser.missing()
+    if why:
+        raise ValueError(f"bench console-person needs a real browser: {why}")
+    tmp = Path(tempfile.mkdtemp(prefix="fathom-bench-person-"))
+    leo = tmp / "mixed-leo.yaml"
+    leo.write_text((SCENARIO_DIR / "mixed-geo.yaml").read_text().replace("profile: netem/geo-vsat.yaml", "profile: netem/leo.yaml")
+                   .replace("description: mixed teleop over GEO", "description: mixed teleop over LEO"))
+    links = {"geo": str(SCENARIO_DIR / "mixed-geo.yaml"), "leo": str(leo)}
+    paths = sorted(PATHS_DIR.glob("person-*.json"))
+    if quick:
+        paths, links = paths[:1], {"geo": links["geo"]}
+    out: dict = {}
+    for name, scenario in links.items():
+        for path in paths:
+            say(f"{path.stem} over {name.upper()}")
+            out[f"{name}/{path.stem}"] = _person_run(scenario, path, tmp / f"{name}-{path.stem}", say)
+    out.update(load_average_1min=round(os.getloadavg()[0], 2), cpus=os.cpu_count())
+    return out
+
+
+def _person_run(scenario: str, path: Path, runs: Path, say) -> dict:
+    import re
+    import threading
+
+    from fathom.bus import free_port
+    from fathom.linkcode.loss_probe import probe_single_losses
+    from fathom.scenario import load_scenario
+    from fathom.services.arm.scene import BASE_POSE
+    from fathom.tphsmm import TPHSMM, Frame
+
+    from . import browser
+    from .human_path import load_path
+
+    port = free_port()
+    proc = subprocess.Popen([sys.executable, "-m", "fathom", "up", scenario, "--operator", "console", "--console-port", str(port),
+                             "--runs", str(runs)], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    lines: list[str] = []
+    threading.Thread(target=lambda: lines.extend(ln.rstrip() for ln in proc.stdout), daemon=True).start()
+    driver = None
+    try:
+        url = run = None
+        deadline = time.monotonic() + 150
+        while time.monotonic() < deadline and url is None:
+            for ln in list(lines):
+                m = re.search(r"operator station: (\S+) \(run folder (.+)\)$", ln)
+                if m:
+                    url, run = m.group(1), Path(m.group(2))
+            if proc.poll() is not None:
+                raise ValueError("fathom up exited early:\n" + "\n".join(lines[-20:]))
+            time.sleep(0.3)
+        if url is None:
+            raise ValueError("fathom up printed no operator station")
+        while time.monotonic() < deadline and not any("[up] starting console" in ln for ln in lines):
+            time.sleep(0.3)
+        driver = None
+        while time.monotonic() < deadline:  # the console serves its page once it has the model
+            try:
+                driver = driver or browser.open_chromium(1280, 760)
+                driver.get(url)
+                _wait(driver, "return window.fathomConsole && window.fathomConsole.built", 20)
+                break
+            except ValueError:
+                time.sleep(1.0)
+        _wait(driver, "const v = window.fathomConsole.view; return v && v.engine && v.engine.mode === 'mixed'", 90)
+        t, poses = load_path(path)
+        driver.execute_script("return window.fathomConsole.replay(arguments[0], arguments[1])", t.tolist(), poses.tolist())
+        time.sleep(float(t[-1]) + 1.0)
+        _wait(driver, "return !window.fathomConsole.replaying", 30)
+        time.sleep(2.0)  # the last packets cross the link
+        fps = driver.execute_script("return window.fathomConsole.fps")
+    finally:
+        if driver is not None:
+            driver.quit()
+        if proc.poll() is None:
+            proc.terminate()
+        proc.wait(120)
+    result = json.loads((run / "result.json").read_text())
+    mixed = result.get("bandwidth_by_mode", {}).get("mixed", {})
+    coding = result.get("link_coding", {})
+    rec = coding.get("reconstruction") or {}
+    sent = json.loads((run / "operator_stream.json").read_text())
+    stream = np.asarray(sent["stream"], dtype=float)
+    sc = load_scenario(scenario)
+    model = TPHSMM.load(sc.path(sc.model))
+    mapper = model.mapper([Frame.from_pose(np.asarray(BASE_POSE, dtype=float)), Frame.from_pose(np.asarray(sc.scene.operator_valve))])
+    keep = np.concatenate([[True], np.diff(stream[:, 0]) > 0])
+    stream = stream[keep]
+    probe = probe_single_losses(sc.link.codec_config(), stream[:, 0], stream[:, 1:8], mapper.importance(stream[:, 1:8]),
+                                weights=mapper.importance, delay_s=0.3).summary()
+    console = json.loads((run / "console_stats.json").read_text())
+    return {"mixed_s": round(mixed.get("seconds", 0.0), 1), "uplink_kbit_s": round(mixed.get("uplink_kbit_s", float("nan")), 2),
+            "downlink_kbit_s": round(mixed.get("downlink_kbit_s", float("nan")), 2),
+            "states": sent["samples"], "packets": sent["packets"],
+            "reconstruction": {k: (round(v, 4) if isinstance(v, float) else v) for k, v in rec.items()},
+            "missed": coding.get("missed"), "waited_s": coding.get("waited_s"),
+            "one_lost_pos_max_mm": round(probe["one_lost_pos_max_mm"], 2), "one_lost_rot_max_deg": round(probe["one_lost_rot_max_deg"], 2),
+            "lossless_pos_rms_mm_probe": round(probe["lossless_pos_rms_mm"], 2),
+            "input_to_publish_ms_median": round(console.get("latency_ms", {}).get("median", float("nan")), 2),
+            "page_fps": round(float(fps), 1), "run": str(run)}

@@ -3,7 +3,8 @@
 The page gives tool poses and button presses; the core turns them into exactly what the
 scripted operator (services/operator) sends: an ``OperatorState`` at the scenario's rate
 (50 Hz) with h_t from the synchronized model (Eqs. 11-12, the same ``mapper.importance`` call
-on the same operator frames), the operator frames every 2 s, and ``OperatorCommand``s. The
+on the same operator frames), coded with the scenario's codec by the operator's own encoder
+(``out.packet``), the operator frames every 2 s, and ``OperatorCommand``s. The
 engine cannot tell the two apart. The person's input is bounded: a pose outside the workspace
 is clamped onto it, a non-finite one refused (the last valid pose stays), and when the page has
 been silent for ``page_timeout_s`` the state stream stops, so the engine sees a stale stream
@@ -17,7 +18,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from fathom.services.arm.scene import BASE_POSE
-from fathom.services.operator.core import OperatorOutputs, frames_due, frames_message
+from fathom.linkcode import CodecConfig
+from fathom.services.operator.core import OperatorOutputs, coded_state, frames_due, frames_message, state_encoder
 from fathom.services.operator.script import HOME_TOOL_POSE
 from fathom.tphsmm import TPHSMM, Frame
 from fathom.wire.messages import EngineStatus, OperatorCommand, OperatorState
@@ -38,7 +40,8 @@ class InputVerdict:
 
 class ConsoleCore:
     def __init__(self, model: TPHSMM, operator_valve, *, rate_hz: float = 50.0, page_timeout_s: float = 0.5,
-                 workspace: Workspace | None = None, base_pose=BASE_POSE, start_pose=HOME_TOOL_POSE):
+                 workspace: Workspace | None = None, base_pose=BASE_POSE, start_pose=HOME_TOOL_POSE,
+                 codec: CodecConfig | None = None):
         if rate_hz <= 0:
             raise ValueError("rate_hz must be positive")
         self.model = model
@@ -51,6 +54,8 @@ class ConsoleCore:
         self.pose = np.asarray(start_pose, dtype=float).copy()
         self.direct = False
         self.h = np.asarray(self.mapper.importance(self.pose), dtype=float)
+        # the scenario's coded stream, exactly as the scripted operator's (its encoder and packets)
+        self.encoder = state_encoder(codec, model, self.mapper)
         self._period = 1.0 / rate_hz
         self._next = -1e9
         self._seq = 0
@@ -149,6 +154,7 @@ class ConsoleCore:
         self.published_input_stamp = self.input_stamp
         out.state = OperatorState(seq=self._seq, stamp=now, model_id=self.model.short_id, pose=self.pose.tolist(),
                                   h=h.tolist(), direct=self.direct)
+        out.packet = coded_state(self.encoder, out.state)
         return out
 
 

@@ -23,12 +23,14 @@ from fathom.bus import open_session
 from fathom.bus.subscribe import Inbox, subscribe
 from fathom.linkcode import ArmDisplay, is_stream_packet
 from fathom.scenario import load_scenario
+from fathom.services.operator.service import publish, write_stream
+from fathom.spool import RowSpool
 from fathom.telemetry import Telemetry
 from fathom.telemetry import entities as te
 from fathom.tphsmm import Frame
 from fathom.wire import keys
 from fathom.wire.auth import Signer, Verifier, require_key
-from fathom.wire.codec import WireError, decode, encode
+from fathom.wire.codec import WireError, decode
 from fathom.wire.messages import ArmState, CameraFrame, EnginePrediction, EngineStatus, LinkStats
 
 from .core import ConsoleCore, explain_mode
@@ -178,8 +180,11 @@ class Station:
     def __init__(self, settings: ConsoleSettings, scenario, model, session, key: bytes, pages: PageServer):
         self.settings, self.session, self.key, self.pages = settings, session, key, pages
         self.clock = time.monotonic
+        self.codec = settings.codec or scenario.link.codec
         self.core = ConsoleCore(model, scenario.scene.operator_valve, rate_hz=scenario.operator.rate_hz,
-                                page_timeout_s=settings.page_timeout_s)
+                                page_timeout_s=settings.page_timeout_s, codec=scenario.link.codec_config(self.codec))
+        # (stamp, pose) of every state: what the engine's reconstruction is measured against (on disk)
+        self.true_stream = RowSpool(8) if self.core.encoder is not None else None
         self.core.direct = scenario.operator.mode == "direct"  # a direct-mode scenario starts direct (the page switches)
         self.kin = ArmKinematics(scenario.scene.operator_valve)
         self.kin.solve(self.core.pose)
@@ -201,7 +206,8 @@ class Station:
         self.last_command: str | None = None
         self.notice = ""
         self.counts = {"states": 0, "frames": 0, "commands": 0, "refused": 0, "clamped": 0, "rejected_downlink": 0,
-                       "video_frames": 0, "page_messages": 0, "page_errors": 0, "pages_gone": 0, "viewer_refused": 0}
+                       "video_frames": 0, "page_messages": 0, "page_errors": 0, "pages_gone": 0, "viewer_refused": 0,
+                       "packets": 0}
         self.latencies_ms: deque = deque(maxlen=20_000)
         self.latency_parts: deque = deque(maxlen=20_000)
         self._pose_timing: tuple = (None, None)
@@ -235,12 +241,12 @@ class Station:
             out = self.core.step(now)
             for event in out.events:
                 log.info("%s", event)
-            for k, msg in ((keys.OPERATOR_FRAMES, out.frames), (keys.OPERATOR_STATE, out.state), (keys.OPERATOR_COMMAND, out.command)):
-                if msg is not None:
-                    payload = encode(msg)
-                    self.session.put(k, payload, attachment=self.signer.sign(k, payload, time.time()))
+            publish(self.session, self.signer, out, coded=self.core.encoder is not None)  # the operator's own path
             if out.state is not None:
                 self.counts["states"] += 1
+                if self.true_stream is not None:
+                    self.true_stream.append([out.state.stamp, *out.state.pose])
+                    self.counts["packets"] += out.packet is not None
                 self.publish_times.append(now)
                 stamp = self.core.published_input_stamp
                 if stamp is not None and stamp != self._last_lat_stamp:
@@ -428,7 +434,7 @@ class Station:
         lat = np.array(self.latencies_ms)
         fps = np.array(self.page_fps)
         parts = np.array(self.latency_parts).reshape(-1, 3)
-        return {"counts": self.counts, "refused_pages": self.pages.refused,
+        return {"counts": self.counts, "refused_pages": self.pages.refused, "codec": self.codec,
                 "latency_parts_ms_median": {} if not len(parts) else dict(zip(("in_page", "page_to_console", "console_to_publish"),
                                                                              np.median(parts, axis=0).round(2).tolist())),
                 "latency_ms": {} if not len(lat) else {"n": int(len(lat)), "median": float(np.median(lat)),
@@ -437,6 +443,8 @@ class Station:
                 "publish_hz": self.view_message(self.clock())["console"]["publish_hz"]}
 
     def close(self) -> None:
+        if self.true_stream is not None:  # the run's reconstruction error and accounting (result.json's link_coding)
+            write_stream(self.settings.run_dir, self.codec, self.core.encoder, self.true_stream)
         summary = self.summary()
         if self.settings.stats_file is not None:
             Path(self.settings.stats_file).write_text(json.dumps(summary, indent=1))

@@ -14,6 +14,7 @@ class ConsoleSettings(ServiceSettings):
     section: str = Field(default="console", exclude=True)
     router: str = Field(default="tcp/127.0.0.1:7447", description="the onshore island's router")
     scenario: str = Field(default="mixed-geo", description="scenario name or file: the operator's scene and state rate")
+    codec: str | None = Field(default=None, description="operator stream coding (raw, deadband, predictive); default: the scenario's link.codec")
     task: str = Field(default="valve")
     model_ref: str = Field(default="active")
     model_file: Path | None = Field(default=None, description="use this model instead of the registry's")

@@ -31,12 +31,28 @@ class PageNotBuilt(FileNotFoundError):
 
 
 def page_files(web_dir: Path) -> dict[str, Path]:
+    """The page's files. The bundle ships with fathom (a checkout, the wheel and the sdist);
+    when it is missing, the one command that brings it back."""
     files = {"/": web_dir / "index.html", "/console.js": web_dir / "dist" / "console.js"}
     missing = [str(p) for p in files.values() if not p.exists()]
     if missing:
-        raise PageNotBuilt(f"the console page is not built ({', '.join(missing)} missing): run "
-                           f"`npm --prefix {web_dir} ci && npm --prefix {web_dir} run build`")
+        raise PageNotBuilt(f"the console page is missing ({', '.join(missing)}): {restore_command(web_dir)}")
     return files
+
+
+def restore_command(web_dir: Path) -> str:
+    """The single command that gives this install its page back."""
+    import shutil
+    import subprocess
+
+    root = web_dir.resolve().parents[2]  # services/console/web -> the checkout
+    if (root / ".git").exists() and shutil.which("git"):
+        tracked = subprocess.run(["git", "-C", str(root), "ls-files", "--error-unmatch", "services/console/web/dist/console.js"],
+                                 capture_output=True).returncode == 0
+        if tracked:
+            return f"run `git -C {root} checkout -- services/console/web/dist/console.js`"
+        return f"run `npm --prefix {web_dir} ci && npm --prefix {web_dir} run build`"
+    return "run `pip install --force-reinstall --no-deps fathom` (the wheel and the sdist carry the page)"
 
 
 @dataclass

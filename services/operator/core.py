@@ -37,6 +37,23 @@ def frames_due(now: float, frames_at: float, status: EngineStatus | None, status
 def frames_message(seq: int, now: float, frame_poses: dict) -> OperatorFrames:
     names = list(frame_poses)
     return OperatorFrames(seq=seq, stamp=now, names=names, poses=[tuple(frame_poses[n]) for n in names])
+def state_encoder(codec: CodecConfig | None, model: TPHSMM, mapper) -> StreamEncoder | None:
+    """The coded operator stream's encoder (None: raw states): the receiver's predictor beside
+    the truth; h_t of a predicted pose from the model on this side's frames, as the engine
+    computes it on the frames it got. The scripted operator and the console both code with it."""
+    if codec is None:
+        return None
+    return StreamEncoder(codec, bytes.fromhex(model.short_id), weights=mapper.importance)
+
+
+def coded_state(encoder: StreamEncoder | None, state: OperatorState) -> bytes | None:
+    """What goes on the state key for ``state`` with a codec: a packet, or None (the receiver
+    predicts it well enough)."""
+    if encoder is None:
+        return None
+    return encoder.offer(state.stamp, state.seq, state.pose, state.h, direct=state.direct)
+
+
 HAND_OVER_AFTER_S = 2.0  # finished locally, robot not done for this long: ask for autonomy
 
 
@@ -84,11 +101,7 @@ class OperatorCore:
         self.keep_pose_log = keep_pose_log
         self.pose_log: list[tuple[float, np.ndarray, np.ndarray]] = []
         self._ahead: dict[float, tuple[np.ndarray, np.ndarray]] = {}  # tick time -> (pose, h)
-        # the coded stream: the receiver's predictor beside the truth; h_t of a predicted pose
-        # from the model on this side's frames, as the engine computes it on the frames it got
-        self.encoder = None
-        if codec is not None:
-            self.encoder = StreamEncoder(codec, bytes.fromhex(model.short_id), weights=self.mapper.importance)
+        self.encoder = state_encoder(codec, model, self.mapper)
 
     def start_at(self, start_time: float) -> None:
         """Start the performance's clock at ``start_time`` (a shell that built the core
@@ -185,6 +198,5 @@ class OperatorCore:
             self.pose_log.append((now, pose, h))
         out.state = OperatorState(seq=self._seq, stamp=now, model_id=self.model.short_id, pose=pose.tolist(),
                                   h=np.asarray(h, dtype=float).tolist(), direct=self.direct is not None)
-        if self.encoder is not None:
-            out.packet = self.encoder.offer(now, self._seq, out.state.pose, out.state.h, direct=out.state.direct)
+        out.packet = coded_state(self.encoder, out.state)
         return out

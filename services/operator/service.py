@@ -26,7 +26,7 @@ from fathom.wire.auth import Signer, Verifier, require_key
 from fathom.wire.codec import WireError, decode, encode
 from fathom.wire.messages import ArmState, CameraFrame, EnginePrediction, EngineStatus
 
-from .core import OperatorCore
+from .core import OperatorCore, OperatorOutputs
 from .settings import OperatorSettings
 
 log = logging.getLogger("fathom.operator")
@@ -136,13 +136,7 @@ def main(settings: OperatorSettings) -> int:
                             display_rows.append([time.time(), view[0], *view[1]])
                 for event in out.events:
                     log.info("%s", event)
-                state = encode(out.state) if out.state is not None and core.encoder is None else out.packet
-                for k, payload in ((keys.OPERATOR_FRAMES, out.frames and encode(out.frames)), (keys.OPERATOR_STATE, state),
-                                   (keys.OPERATOR_COMMAND, out.command and encode(out.command))):
-                    if payload is not None:  # a coded packet is signed like a message: one tag per packet
-                        # (the compact 27 B envelope: issue 12; same checks as the 37 B one)
-                        compact = k == keys.OPERATOR_STATE and core.encoder is not None
-                        session.put(k, payload, attachment=signer.sign(k, payload, time.time(), compact=compact))
+                publish(session, signer, out, coded=core.encoder is not None)
                 if out.state is not None:
                     te.operator_state(tel, out.state, frame_names)
                     if core.encoder is not None:
@@ -159,7 +153,7 @@ def main(settings: OperatorSettings) -> int:
             if core.encoder is not None:
                 counts.update(codec=codec, samples=core.encoder.stats.samples, packets=core.encoder.stats.packets,
                               hedges=core.encoder.stats.hedges, repeats=core.encoder.stats.repeats)
-                _write_stream(settings.run_dir, codec, core, true_stream)
+                write_stream(settings.run_dir, codec, core.encoder, true_stream)
             if core.arm_display.coded:
                 _write_display(settings.run_dir, core, display_rows)
     log.info("stopped: %s", counts)
@@ -174,10 +168,23 @@ def _write_display(run_dir, core: OperatorCore, rows) -> None:
                   "shown", rows)
 
 
-def _write_stream(run_dir, codec: str, core: OperatorCore, true_stream) -> None:
+def publish(session, signer: Signer, out: OperatorOutputs, *, coded: bool) -> None:
+    """One step's outputs on the onshore island, signed: frames, the state (with a codec: its
+    packet, when there is one) and a command. The scripted operator and the console both put
+    theirs through here."""
+    state = encode(out.state) if out.state is not None and not coded else out.packet
+    for k, payload in ((keys.OPERATOR_FRAMES, out.frames and encode(out.frames)), (keys.OPERATOR_STATE, state),
+                       (keys.OPERATOR_COMMAND, out.command and encode(out.command))):
+        if payload is not None:  # a coded packet is signed like a message: one tag per packet
+            # (the compact 27 B envelope; same checks as the 37 B one)
+            compact = k == keys.OPERATOR_STATE and coded
+            session.put(k, payload, attachment=signer.sign(k, payload, time.time(), compact=compact))
+
+
+def write_stream(run_dir, codec: str, encoder, true_stream) -> None:
     """The true stream and the encoder's counts (``operator_stream.json``), for the run's
     reconstruction error (``fathom up``)."""
-    st = core.encoder.stats
+    st = encoder.stats
     save_run_file(run_dir, "operator_stream.json", {"codec": codec, "samples": st.samples, "packets": st.packets,
                                                     "keyframes": st.keyframes, "hedges": st.hedges, "repeats": st.repeats,
                                                     "payload_bytes": st.bytes},

@@ -140,3 +140,41 @@ def test_explain_mode_says_why():
     assert "aborted" in explain_mode(st.model_copy(update={"phase": 0.2}), "abort", 0.2)
     assert "old" in explain_mode(st, None, 10.0)
     assert "no engine status" in explain_mode(None, None, None)
+
+
+def test_the_console_codes_a_persons_path_exactly_as_the_scripted_operators_encoder_does():
+    """The recorded person's path through the console's core on the scenario's codec: the
+    packets are byte for byte those of the operator's encoder on the same states, far fewer
+    than the states, and the engine's decoder rebuilds the path within the tolerances."""
+    from fathom.linkcode import StreamDecoder
+    from fathom.linkcode.errors import stream_errors
+    from fathom.services.console.human_path import PATHS_DIR, load_path
+    from fathom.services.operator.core import coded_state, state_encoder
+
+    config = SC.link.codec_config()
+    c = _core(codec=config)
+    reference = state_encoder(config, MODEL, c.mapper)
+    t_in, poses = load_path(PATHS_DIR / "person-valve-seed7.json")
+    decoder = StreamDecoder(weights=c.mapper.importance)
+    truth, shown, packets, states, j = [], [], 0, 0, 0
+    for k in range(int(t_in[-1] / 0.002)):
+        now = 0.002 * k
+        while j < len(t_in) and t_in[j] <= now:
+            c.on_pose(now, poses[j].tolist(), input_stamp=1000.0 * now)
+            j += 1
+        c.on_page(now)
+        out = c.step(now)
+        if out.state is None:
+            continue
+        states += 1
+        assert out.packet == coded_state(reference, out.state)
+        truth.append([out.state.stamp, *out.state.pose])
+        if out.packet is not None:
+            packets += 1
+            decoder.receive(now + 0.3, out.packet)
+        est = decoder.estimate(now + 0.3)
+        if est is not None:
+            shown.append([est[0], *est[1], *est[2]])
+    assert states > 700 and packets < 0.1 * states, (packets, states)
+    err = np.asarray(stream_errors(truth, shown), dtype=float)
+    assert np.sqrt(np.mean(err[:, 0] ** 2)) < 0.002 and err[:, 0].max() < 0.010 and np.sqrt(np.mean(err[:, 1] ** 2)) < 1.0

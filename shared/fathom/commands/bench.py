@@ -21,6 +21,7 @@ AREAS = {
     "telemetry": ("fathom.telemetry.bench", "bench_telemetry"),
     "sim": ("fathom.runner.bench", "bench_sim"),
     "console": ("fathom.services.console.bench", "bench_console"),
+    "console-person": ("fathom.services.console.bench", "bench_console_person"),  # recorded human paths via the page, GEO and LEO
     "security": ("fathom.runner.attack", "bench_security"),  # forged/replayed/oversized/flood/rogue router
     "chaos": ("fathom.runner.chaos", "bench_chaos"),  # kill -9 each service mid-task (real processes)
     "memory": ("fathom.runner.memory", "bench_memory"),  # every service's RSS over a 10-minute run

@@ -384,8 +384,29 @@ function adaptScale() {
   if (s !== renderScale) { renderScale = s; renderer.setPixelRatio(s); resize(); }
 }
 
+// a recorded person's input, replayed as the page's own input (benchmarks): each sample goes
+// when its time comes, as a pointer event would, at the browser's 60 Hz input cadence
+const replay = { running: false, sent: 0 };
+function startReplay(times, poses) {
+  if (!Array.isArray(times) || !Array.isArray(poses) || times.length !== poses.length) return false;
+  const t0 = performance.now();
+  let i = 0;
+  replay.running = true; replay.sent = 0;
+  const tick = setInterval(() => {
+    const el = (performance.now() - t0) / 1000;
+    let due = -1;
+    while (i < times.length && times[i] <= el) due = i++;
+    if (due >= 0) { setPose(tool, poses[due]); sendPose(nowEpochMs()); replay.sent++; }
+    if (i >= times.length) { clearInterval(tick); replay.running = false; }
+  }, 1000 / 60);
+  return true;
+}
+
 // read-only hooks for tests and scripts: where things are on screen, what the page shows
 window.fathomConsole = {
+  replay: startReplay,
+  get replaying() { return replay.running; },
+  get replayed() { return replay.sent; },
   toScreen(x, y, z) {
     const v = new THREE.Vector3(x, y, z).project(camera);
     const r = renderer.domElement.getBoundingClientRect();
