@@ -10,6 +10,8 @@ def add_arguments(parser) -> None:
     from fathom.commands._service import add_service_arguments
 
     add_service_arguments(parser, "console", "onshore Zenoh router endpoint, e.g. tcp/127.0.0.1:7447")
+    parser.add_argument("--run", dest="run", help="attach to the running deployment of this run folder "
+                                                  "(`fathom up --operator none`): its router, key, credentials and scenario")
     parser.add_argument("--scenario", help="scenario name (scenarios/NAME.yaml) or file: the operator's scene")
     parser.add_argument("--model-file", dest="model_file", help="use this model instead of the registry's")
     parser.add_argument("--host", help="address to serve the page on (default 127.0.0.1)")
@@ -23,15 +25,68 @@ def add_arguments(parser) -> None:
     parser.add_argument("--run-for", dest="run_for_s", type=float, help="stop after this many seconds (default: no limit)")
 
 
+START_HINT = ("start a deployment with a person at the controls: `fathom up --operator console` "
+              "(or `fathom up --operator none`, then `fathom console --run RUN`)")
+
+
+def attach(run_dir: str) -> dict:
+    """The settings a console needs to join the deployment of ``run_dir`` (written by ``fathom
+    up``): its onshore router, key, Zenoh credentials (as the operator) and scenario; ValueError
+    (one line) when there is none to join."""
+    import json
+    import os
+    from pathlib import Path
+
+    from fathom.bus.access import ENV_CREDENTIALS, ENV_USER
+
+    run = Path(run_dir)
+    try:
+        dep = json.loads((run / "deployment.json").read_text())
+    except (OSError, ValueError):
+        raise ValueError(f"{run} is not a run folder of `fathom up` (no deployment.json): {START_HINT}") from None
+    if (run / "result.json").exists():
+        raise ValueError(f"the run in {run} is over (it has its result.json): {START_HINT}")
+    if dep.get("operator") == "script":
+        raise ValueError(f"the run in {run} has the scripted operator at the controls: {START_HINT}")
+    if dep.get("operator") == "console":
+        raise ValueError(f"the run in {run} has its own console (its URL is in `fathom up`'s output): {START_HINT}")
+    key, credentials = run / "link.key", run / "zenoh-users.txt"
+    if not key.is_file():
+        raise ValueError(f"{run} has no link.key: {START_HINT}")
+    if credentials.is_file():
+        os.environ[ENV_CREDENTIALS] = str(credentials)
+        os.environ[ENV_USER] = "operator"  # the console publishes what the operator would
+    os.environ.setdefault("FATHOM_RUN_DIR", str(run))
+    return {"router": dep.get("onshore"), "auth_key_file": str(key), "scenario": dep.get("scenario"),
+            "stats_file": str(run / "console_stats.json")}
+
+
 def run(args) -> int:
+    import sys
+
     from fathom.commands._service import common_overrides
     from fathom.config import load_settings
     from fathom.services.console.service import main
     from fathom.services.console.settings import ConsoleSettings
+    from fathom.wire.auth import load_key
 
+    overrides = common_overrides(args)
+    if args.run:
+        try:
+            joined = attach(args.run)
+        except ValueError as exc:
+            print(f"fathom console: {exc}", file=sys.stderr)
+            return 2
+        overrides.update({k: v for k, v in joined.items() if k in overrides and overrides[k] is None})
+        args.scenario = args.scenario or joined["scenario"]
+        args.stats_file = args.stats_file or joined["stats_file"]
     settings = load_settings(
         ConsoleSettings, args.config, scenario=args.scenario, model_file=args.model_file, host=args.host, port=args.port,
         allow_remote=args.allow_remote, token_file=args.token_file, origins=args.origins,
-        stats_file=args.stats_file, run_for_s=args.run_for_s, **common_overrides(args),
+        stats_file=args.stats_file, run_for_s=args.run_for_s, **overrides,
     )
+    if not args.run and settings.auth_key_file is None and not settings.insecure_dev and load_key(None) is None:
+        # on its own, with no deployment to publish to: say how to get one
+        print(f"fathom console: no deployment to drive (no key, no --run): {START_HINT}", file=sys.stderr)
+        return 2
     return main(settings)

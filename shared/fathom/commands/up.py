@@ -15,8 +15,9 @@ def add_arguments(parser) -> None:
     parser.add_argument("--registry-store", type=Path, default=Path("var/registry"),
                         help="the registry's store, relative to the current directory (default ./var/registry, "
                              "where `fathom model list` looks)")
-    parser.add_argument("--operator", choices=("script", "console"), default="script",
-                        help="who operates: the scripted stand-in (default) or a person at `fathom console` (no time limit)")
+    parser.add_argument("--operator", choices=("script", "console", "none"), default="script",
+                        help="who operates: the scripted stand-in (default), a person at `fathom console` (no time limit), "
+                             "or none (a person attaches later: `fathom console --run RUN`)")
     parser.add_argument("--console-port", dest="console_port", type=int, default=None, help="the console page's port (default: a free one)")
 
 

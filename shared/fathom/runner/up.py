@@ -561,6 +561,9 @@ def run_up(scenario: Scenario, *, runs_dir: Path = Path("runs"), registry_dir: P
            ENV_CREDENTIALS: str(credentials),
            # one Rerun recording for the run: every service's part shares id and start (fathom.telemetry)
            "FATHOM_RECORDING_ID": str(uuid.uuid4()), "FATHOM_RUN_START": repr(run_start)}
+    # where a console attaches to this deployment (`fathom console --run RUN`: key and credentials beside it)
+    (run / "deployment.json").write_text(json.dumps({"onshore": on, "offshore": off, "operator": operator,
+                                                     "scenario": str(_scenario_file(sc, run))}, indent=1))
     direct = sc.operator.mode == "direct"
     specs = [
         ServiceSpec("router-onshore", ["router", "--listen", on, "--island", "onshore"], ready_port=ports["onshore"]),
@@ -574,7 +577,7 @@ def run_up(scenario: Scenario, *, runs_dir: Path = Path("runs"), registry_dir: P
                             "--state-file", str(run / "arm_world.npz"),  # a restarted arm finds the world where it was
                             "--frame-noise", str(sc.scene.perception_noise_m), "--camera-rate", "25" if direct else "0",
                             "--stats-file", str(run / "arm_stats.json")], settle_s=0.5,
-                    env=sc.arm_downlink_env(direct, person=operator == "console")),
+                    env=sc.arm_downlink_env(direct, person=operator != "script")),
         ServiceSpec("engine", ["engine", "--router", off, "--cache-dir", str(run / "engine-cache"),
                                "--restore-policy", sc.engine.restore_policy], ready_line="fathom engine ready",
                     env={"FATHOM_ENGINE_OPERATOR_TIMEOUT_S": str(sc.engine.operator_timeout_s)}),
@@ -591,6 +594,9 @@ def run_up(scenario: Scenario, *, runs_dir: Path = Path("runs"), registry_dir: P
                                             "--token-file", str(run / "console.token"),
                                             "--stats-file", str(run / "console_stats.json")], ready_line="fathom console ready")
         progress(f"[up] operator station: http://127.0.0.1:{port}/?token={token} (run folder {run})")
+    elif operator == "none":  # the person attaches a console of their own; the judge waits for them
+        specs.pop()
+        progress(f"[up] no operator: attach a person with `fathom console --run {run}` (run folder {run})")
     stop = threading.Event()
     previous = {s: signal.signal(s, lambda *_: stop.set()) for s in (signal.SIGINT, signal.SIGTERM)}
     reason = "interrupted"
@@ -598,7 +604,7 @@ def run_up(scenario: Scenario, *, runs_dir: Path = Path("runs"), registry_dir: P
         # (the console publishes what the operator would: it logs in as the operator)
         spec.env[ENV_USER] = "router" if spec.name.startswith("router") else "operator" if spec.name == "console" else spec.name
     # the supervisor's part of the recording opens at the first restart (none in a calm run)
-    sup = Supervisor(sc, on, off, key, progress, time_limit=operator != "console", auth={"credentials": credentials, "user": "watch"},
+    sup = Supervisor(sc, on, off, key, progress, time_limit=operator == "script", auth={"credentials": credentials, "user": "watch"},
                      open_recording=lambda: Telemetry.open("supervisor", run, env["FATHOM_RECORDING_ID"],
                                                            start_time=float(env["FATHOM_RUN_START"])),
                      run_start=run_start)
