@@ -3,6 +3,12 @@
 #   docker compose build                         # or docker-compose build, or docker build -t fathom:latest .
 #   docker compose up --exit-code-from watch     # runs $FATHOM_SCENARIO (default mixed-geo)
 #   docker compose down -v                       # -v: also the volumes (key, registry, cache, run)
+#   docker compose --profile console up -d       # a person at the console instead of the scripted operator:
+#   docker compose logs console                  #   its URL (with the token) on http://127.0.0.1:8765
+#
+# Profiles: "script" (the default, from .env's COMPOSE_PROFILES) runs the scripted operator and
+# its judge; "console" (--profile console, which replaces the default) runs the browser console
+# and a judge that waits for the person instead.
 #
 # Same services, flags and settings (FATHOM_* env) as `fathom up`; docs/compose.md has the
 # chaos commands (cut the link through its control API, or unplug the link container).
@@ -173,6 +179,7 @@ services:
   # from it; exits 0 only on success.
   watch:
     <<: *fathom
+    profiles: [script]
     entrypoint: ["fathom"]
     command: ["watch", "${FATHOM_SCENARIO:-mixed-geo}", "--onshore", "tcp/router-onshore:7447",
               "--offshore", "tcp/router-offshore:7447", "--out", "/data/runs/current"]
@@ -188,6 +195,7 @@ services:
 
   operator:
     <<: *fathom
+    profiles: [script]
     entrypoint: *scenario_exec
     command: ["operator", "--router", "tcp/router-onshore:7447"]
     environment: {<<: *env, FATHOM_ZENOH_USER: operator}
@@ -200,7 +208,50 @@ services:
       <<: *health
       test: ["CMD", "python", "/opt/fathom/docker/healthcheck.py", "sample", "tcp/router-onshore:7447", "fathom/operator/state"]
 
+  # With a person at the controls (--profile console): the judge without a time limit ...
+  watch-person:
+    <<: *fathom
+    profiles: [console]
+    entrypoint: ["fathom"]
+    command: ["watch", "${FATHOM_SCENARIO:-mixed-geo}", "--person", "--onshore", "tcp/router-onshore:7447",
+              "--offshore", "tcp/router-offshore:7447", "--out", "/data/runs/current"]
+    environment: {<<: *env, FATHOM_ZENOH_USER: watch}
+    networks: [onshore, offshore]
+    volumes: *volumes
+    depends_on:
+      link: {condition: service_healthy}
+      engine: {condition: service_healthy}
+    healthcheck:
+      <<: *health
+      test: ["CMD", "python", "/opt/fathom/docker/healthcheck.py", "connected", "2", "7447"]
+
+  # ... and the console in place of the operator: on the onshore island (it publishes what the
+  # operator would, as the operator's Zenoh user), its page published on the host's loopback
+  # only. Docker publishes no port of a container that is only on internal networks, so it
+  # also has console-host, a network of its own with no other member. Its token is new at each
+  # start and goes only to its log on the host (`docker compose logs console`), never into a
+  # volume another container mounts.
+  console:
+    <<: *fathom
+    profiles: [console]
+    entrypoint: *scenario_exec
+    command: ["console", "--router", "tcp/router-onshore:7447", "--host", "0.0.0.0", "--allow-remote", "--port", "8765",
+              "--origin", "http://127.0.0.1:${FATHOM_CONSOLE_PORT:-8765}", "--origin", "http://localhost:${FATHOM_CONSOLE_PORT:-8765}",
+              "--stats-file", "/data/runs/current/console_stats.json"]
+    environment: {<<: *env, FATHOM_ZENOH_USER: operator}
+    restart: *restart
+    networks: [onshore, console-host]
+    ports: ["127.0.0.1:${FATHOM_CONSOLE_PORT:-8765}:8765"]
+    depends_on:
+      registry: {condition: service_healthy}
+      engine: {condition: service_healthy}
+      watch-person: {condition: service_healthy}
+    healthcheck:
+      <<: *health
+      test: ["CMD", "python", "/opt/fathom/docker/healthcheck.py", "tcp", "127.0.0.1:8765"]
+
 networks:
+  console-host: {}  # the console's published port only (see the console service)
   onshore:
     internal: true
   offshore:

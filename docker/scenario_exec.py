@@ -54,8 +54,10 @@ def scenario_flags(service: str, sc, ref: str) -> tuple[list[str], dict[str, str
     if service == "operator":
         run_for = sc.time_limit_s + sc.operator.start_delay_s + OPERATOR_GRACE_S
         return ["--scenario", ref, "--run-for", f"{run_for:g}"], {}
+    if service == "console":  # a person: no time limit, the scenario's scene, rate and codec
+        return ["--scenario", ref], {}
     raise ValueError(f"no scenario settings for service {service!r} "
-                     "(expected registry, link, arm, engine or operator)")
+                     "(expected registry, link, arm, engine, operator or console)")
 
 
 def command(argv: list[str], environ: dict[str, str]) -> tuple[list[str], dict[str, str]]:

@@ -11,8 +11,9 @@ from fathom.scenario import SCENARIO_DIR, load_scenario
 
 from composetestlib import ROOT, load_script
 
-SERVICES = {"router-onshore", "router-offshore", "registry", "link", "arm", "engine", "operator", "watch"}
+SERVICES = {"router-onshore", "router-offshore", "registry", "link", "arm", "engine", "operator", "watch", "watch-person", "console"}
 ISLAND = {"router-onshore": "onshore", "registry": "onshore", "operator": "onshore",
+          "console": "onshore",  # (and console-host, its published port's own network: test_compose_console)
           "router-offshore": "offshore", "arm": "offshore", "engine": "offshore"}
 SCENARIOS = sorted(p.stem for p in SCENARIO_DIR.glob("*.yaml"))
 
@@ -28,8 +29,10 @@ def test_services_and_islands(compose_doc):
     assert compose_doc["networks"]["onshore"]["internal"] and compose_doc["networks"]["offshore"]["internal"]
     for name, svc in services.items():
         nets = set(svc["networks"])
-        if name in ("link", "watch"):  # only the link (and the judge) see both islands
+        if name in ("link", "watch", "watch-person"):  # only the link (and the judge) see both islands
             assert nets == {"onshore", "offshore"}, name
+        elif name == "console":
+            assert nets == {"onshore", "console-host"}, name
         else:
             assert nets == {ISLAND[name]}, name
 

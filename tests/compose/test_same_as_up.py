@@ -74,7 +74,8 @@ def test_compose_gives_every_service_what_up_gives(scenario, compose_doc, tmp_pa
     parser = build_parser()
     env, specs = up_launch(scenario, tmp_path, monkeypatch)
     services = compose_doc["services"]
-    assert set(specs) == set(services) - {"watch", "prepare"}  # watch is up's own supervisor
+    # watch is up's own supervisor; the console profile (a person) has its test below
+    assert set(specs) == set(services) - {"watch", "prepare", "watch-person", "console"}
     for name, spec in specs.items():
         svc = services[name]
         command = [a.replace("${FATHOM_SCENARIO:-mixed-geo}", scenario) for a in svc["command"]]
@@ -94,3 +95,24 @@ def test_compose_gives_every_service_what_up_gives(scenario, compose_doc, tmp_pa
     common = set(services["arm"]["environment"]) | {"MUJOCO_GL"}
     assert set(env) <= common, f"fathom up sets {sorted(set(env) - common)} that compose does not"
     assert "MUJOCO_GL=egl" in (ROOT / "Dockerfile").read_text()
+
+
+def test_the_console_profile_runs_the_console_up_runs_for_a_person(compose_doc, tmp_path, monkeypatch):
+    """`fathom up --operator console` and compose's console: the same service on the same
+    island, its scenario from the same mapping; compose gives no token file (a new token at each
+    start, in the log on the host) and serves its published port's origin."""
+    monkeypatch.setattr(up, "Deployment", _Recorder)
+    monkeypatch.setattr(up, "Supervisor", _NoSupervisor)
+    up.run_up(load_scenario("mixed-geo"), runs_dir=tmp_path / "runs", registry_dir=tmp_path / "registry",
+              progress=lambda *_: None, operator="console")
+    specs = {s.name: s for s in _Recorder.last.specs}
+    assert "operator" not in specs and "console" in specs
+    exec_mod = load_script("scenario_exec")
+    svc = compose_doc["services"]["console"]
+    argv, _ = exec_mod.command([a.replace("${FATHOM_CONSOLE_PORT:-8765}", "8765") for a in svc["command"]],
+                               {"FATHOM_SCENARIO": "mixed-geo"})
+    parser = build_parser()
+    ours, theirs = _opts(parser, argv[1:]), _opts(parser, specs["console"].args)
+    assert ours["command"] == theirs["command"] == "console"
+    assert set(theirs) - set(ours) == {"token_file"}
+    assert specs["console"].env.get("FATHOM_ZENOH_USER") == svc["environment"]["FATHOM_ZENOH_USER"] == "operator"

@@ -33,6 +33,8 @@ def add_arguments(parser) -> None:
     parser.add_argument("--restart-grace", type=float, default=None,
                         help="seconds a silent service may take to come back (Docker restarting it) before the run fails "
                              "(default 30: Supervisor.RESTART_GRACE_S); it is named at once")
+    parser.add_argument("--person", action="store_true",
+                        help="a person drives (the console): no time limit, the judge waits for them")
     parser.add_argument("--accounting-wait", type=float, default=20.0,
                         help="seconds to wait for the link's final accounting after the verdict (default 20)")
 
@@ -74,7 +76,7 @@ def run(args) -> int:
     with Supervisor(scenario, args.onshore, args.offshore, key, progress=lambda m: print(m, flush=True),
                     open_recording=lambda: Telemetry.open("supervisor", args.out, common.recording_id, enabled=common.telemetry,
                                                           start_time=run_start, part_s=common.telemetry_part_s),
-                    run_start=run_start) as sup:
+                    run_start=run_start, time_limit=not args.person) as sup:
         sup.attach(timeout_s=120.0)
         reason = sup.run(stop, dead=lambda: sup.silent_beyond(args.restart_grace))
         wall = time.perf_counter() - t0
