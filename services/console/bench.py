@@ -167,10 +167,6 @@ def _person_run(scenario: str, path: Path, runs: Path, say) -> dict:
     import threading
 
     from fathom.bus import free_port
-    from fathom.linkcode.loss_probe import probe_single_losses
-    from fathom.scenario import load_scenario
-    from fathom.services.arm.scene import BASE_POSE
-    from fathom.tphsmm import TPHSMM, Frame
 
     from . import browser
     from .human_path import load_path
@@ -212,12 +208,25 @@ def _person_run(scenario: str, path: Path, runs: Path, say) -> dict:
         _wait(driver, "return !window.fathomConsole.replaying", 30)
         time.sleep(2.0)  # the last packets cross the link
         fps = driver.execute_script("return window.fathomConsole.fps")
+        done = driver.execute_script("const e = window.fathomConsole.view.engine; return !!e && e.mode === 'hold' && e.phase >= 1")
+        if done:  # the person turned the valve: the run ends by itself (its verdict, then result.json)
+            proc.wait(120)
     finally:
         if driver is not None:
             driver.quit()
         if proc.poll() is None:
             proc.terminate()
         proc.wait(120)
+    return person_run_figures(run, scenario, fps)
+
+
+def person_run_figures(run: Path, scenario: str, fps: float | None = None) -> dict:
+    """The figures of one run with a person at the console, from its folder."""
+    from fathom.linkcode.loss_probe import probe_single_losses
+    from fathom.scenario import load_scenario
+    from fathom.services.arm.scene import BASE_POSE
+    from fathom.tphsmm import TPHSMM, Frame
+
     result = json.loads((run / "result.json").read_text())
     mixed = result.get("bandwidth_by_mode", {}).get("mixed", {})
     coding = result.get("link_coding", {})
@@ -239,5 +248,6 @@ def _person_run(scenario: str, path: Path, runs: Path, say) -> dict:
             "missed": coding.get("missed"), "waited_s": coding.get("waited_s"),
             "one_lost_pos_max_mm": round(probe["one_lost_pos_max_mm"], 2), "one_lost_rot_max_deg": round(probe["one_lost_rot_max_deg"], 2),
             "lossless_pos_rms_mm_probe": round(probe["lossless_pos_rms_mm"], 2),
+            "lossless_pos_max_mm_probe": round(probe["lossless_pos_max_mm"], 2),
             "input_to_publish_ms_median": round(console.get("latency_ms", {}).get("median", float("nan")), 2),
-            "page_fps": round(float(fps), 1), "run": str(run)}
+            "success": result.get("success"), "page_fps": None if fps is None else round(float(fps), 1), "run": str(run)}
