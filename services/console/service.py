@@ -125,6 +125,16 @@ def engine_reason(status: EngineStatus) -> dict:
     return out
 
 
+def engine_why(status: EngineStatus, last_command: str | None, status_age_s: float | None) -> str:
+    """The engine's own words where its status has them (with the status's age when it is
+    old), else what the console can infer."""
+    text = getattr(status, "reason_text", None)
+    if not text:
+        return explain_mode(status, last_command, status_age_s)
+    stale = status_age_s is not None and status_age_s > 3.0
+    return str(text)[:200] + (f" (status {status_age_s:.0f} s old: the link may be down)" if stale else "")
+
+
 def base_to_world(pose) -> np.ndarray:
     """A pose (position, quaternion w x y z) in the robot's base frame, in the world frame."""
     from scipy.spatial.transform import Rotation
@@ -416,8 +426,7 @@ class Station:
             "frame_names": self.frame_names, "streaming": c.streaming,
             "ghost": None if self.arm is None else {"q": ghost_q, "valve_angle": self.arm.valve_angle,
                                                     "grasped": self.arm.grasped, "age_s": ghost_age},
-            "engine": None if st is None else {"mode": st.mode, "why": (getattr(st, "reason_text", None) or
-                                                                        explain_mode(st, self.last_command, status_age)),
+            "engine": None if st is None else {"mode": st.mode, "why": engine_why(st, self.last_command, status_age),
                                                "h": list(st.h), "link_health": st.link_health, "link_up": st.link_up,
                                                "phase": st.phase, "distance": st.distance_to_goal, "age_s": status_age,
                                                **engine_reason(st)},

@@ -203,6 +203,12 @@ def test_person_drags_grasps_and_turns_over_geo(tmp_path):
     assert view["console"]["latency_ms_median"] is not None
     assert (run_dir / "console.png").stat().st_size > 10_000
     assert fps > 0 and abs(tool[3:] @ grasp[3:]) > 0.99  # the orientation stayed the grasp's
+    # the person's stream was coded as the scripted operator's: far under the raw 56 kbit/s over GEO
+    assert result["link_coding"]["codec"] == "predictive" and result["link_coding"]["packets"] < 0.2 * console["counts"]["states"]
+    assert result["bandwidth_by_mode"]["mixed"]["uplink_kbit_s"] < 10.0, result["bandwidth_by_mode"]
+    print(f"\nconsole e2e: uplink while mixed {result['bandwidth_by_mode']['mixed']['uplink_kbit_s']:.2f} kbit/s, "
+          f"downlink {result['bandwidth_by_mode']['mixed']['downlink_kbit_s']:.2f} kbit/s, reconstruction "
+          f"{result['link_coding'].get('reconstruction')}")
     print(f"\nconsole e2e: grasp at {result['grasp_time_s']:.1f} s, done at {result['time_to_complete_s']:.1f} s, "
           f"grasp error {result['grasp_pos_error_m'] * 1000:.1f} mm, valve {result['valve_angle_deg']:.1f} deg, "
           f"{delivered} states delivered, publish {console['publish_hz']:.1f} Hz, latency {console['latency_ms']}, "

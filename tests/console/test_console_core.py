@@ -178,3 +178,24 @@ def test_the_console_codes_a_persons_path_exactly_as_the_scripted_operators_enco
     assert states > 700 and packets < 0.1 * states, (packets, states)
     err = np.asarray(stream_errors(truth, shown), dtype=float)
     assert np.sqrt(np.mean(err[:, 0] ** 2)) < 0.002 and err[:, 0].max() < 0.010 and np.sqrt(np.mean(err[:, 1] ** 2)) < 1.0
+
+
+def test_the_engines_own_reason_and_unreachable_pose_reach_the_page_and_absent_fields_are_fine():
+    from types import SimpleNamespace
+
+    from fathom.services.arm.scene import BASE_POSE
+    from fathom.services.console.service import base_to_world, engine_reason
+
+    plain = EngineStatus(seq=1, stamp=0.0, mode="mixed", model_id="", h=[0.5, 0.5], link_health="up", link_up=True,
+                         phase=0.2, distance_to_goal=0.1)
+    assert engine_reason(plain) == {}  # an engine without the reason fields: the console infers the why
+    key = [0.3, 0.1, -0.2, 1.0, 0.0, 0.0, 0.0]
+    told = SimpleNamespace(reason="unreachable", reason_text="the grasp is 42 mm beyond the arm's reach", reach="unreachable",
+                           reach_miss_m=0.042, reach_miss_rad=0.0, reach_pose=key)
+    out = engine_reason(told)
+    assert out["reason_text"].startswith("the grasp is 42 mm") and out["reach"] == "unreachable"
+    world = np.asarray(out["reach_pose_world"])
+    base = np.asarray(BASE_POSE, dtype=float)
+    assert np.allclose(base_to_world([0, 0, 0, 1, 0, 0, 0]), base)  # the base frame's origin is the base pose
+    assert np.isclose(np.linalg.norm(world[:3] - base[:3]), np.linalg.norm(key[:3]))  # a rigid move
+    assert engine_reason(SimpleNamespace(reach_pose=[np.nan] * 7)) == {}  # a broken pose is not drawn
