@@ -79,7 +79,8 @@ def test_the_console_profile_serves_the_page_to_chromium_on_the_host():
     try:
         up = run("--profile", "console", "up", "-d", timeout=900)
         assert up.returncode == 0, up.stdout[-2000:] + up.stderr[-2000:]
-        ps = run("--profile", "console", "ps", "--services", timeout=60).stdout.split()
+        ps = subprocess.run([docker, "ps", "--filter", "label=com.docker.compose.project=fathom-console-test", "--format",
+                             '{{.Label "com.docker.compose.service"}}'], capture_output=True, text=True, timeout=60).stdout.split()
         assert "console" in ps and "operator" not in ps and "watch" not in ps, ps  # the stand-in replaced
         url, deadline = None, time.monotonic() + 300
         while url is None and time.monotonic() < deadline:
