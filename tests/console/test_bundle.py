@@ -70,7 +70,7 @@ def test_the_readme_install_in_a_new_venv_serves_the_page_and_the_wheel_and_sdis
     import zipfile
     import tarfile
 
-    src = tmp_path / "fathom"
+    src = tmp_path / "checkout"  # (not "fathom": the working folder would shadow the package)
     _git_files(src)
     venv = tmp_path / "venv"
     subprocess.run([sys.executable, "-m", "venv", "--system-site-packages", str(venv)], check=True, timeout=120)
