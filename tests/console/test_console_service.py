@@ -44,8 +44,9 @@ def test_bad_page_input_is_refused_and_a_vanished_page_stops_the_stream(tmp_path
     stats = tmp_path / "console_stats.json"
     key_file = write_key_file(tmp_path / "link.key")
     key = key_file.read_text().strip().encode()
+    # raw states, to read every published pose (the coded stream: test_console_core, test_browser)
     console = subprocess.Popen([sys.executable, "-m", "fathom", "console", "--auth-key-file", str(key_file), "--router", f"tcp/127.0.0.1:{rport}",
-                                "--model-file", str(ROOT / "models" / "valve.tphsmm"), "--port", str(wport), "--stats-file", str(stats)],
+                                "--codec", "raw", "--model-file", str(ROOT / "models" / "valve.tphsmm"), "--port", str(wport), "--stats-file", str(stats)],
                                cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     got: list[tuple[float, OperatorState]] = []
     unsigned: list[bytes] = []

@@ -13,6 +13,8 @@ def add_arguments(parser) -> None:
     parser.add_argument("--run", dest="run", help="attach to the running deployment of this run folder "
                                                   "(`fathom up --operator none`): its router, key, credentials and scenario")
     parser.add_argument("--scenario", help="scenario name (scenarios/NAME.yaml) or file: the operator's scene")
+    parser.add_argument("--codec", choices=("raw", "deadband", "predictive"),
+                        help="operator stream coding (default: the scenario's link.codec)")
     parser.add_argument("--model-file", dest="model_file", help="use this model instead of the registry's")
     parser.add_argument("--host", help="address to serve the page on (default 127.0.0.1)")
     parser.add_argument("--port", type=int, help="page port (default 8765; 0: a free one)")
@@ -81,7 +83,7 @@ def run(args) -> int:
         args.scenario = args.scenario or joined["scenario"]
         args.stats_file = args.stats_file or joined["stats_file"]
     settings = load_settings(
-        ConsoleSettings, args.config, scenario=args.scenario, model_file=args.model_file, host=args.host, port=args.port,
+        ConsoleSettings, args.config, scenario=args.scenario, codec=args.codec, model_file=args.model_file, host=args.host, port=args.port,
         allow_remote=args.allow_remote, token_file=args.token_file, origins=args.origins,
         stats_file=args.stats_file, run_for_s=args.run_for_s, **overrides,
     )
