@@ -1,8 +1,8 @@
 """``fathom console``: the onshore operator station, a thin shell around :class:`ConsoleCore`.
 
-Serves the page (http://HOST:PORT/, printed on start) and its WebSocket; publishes, signed,
-what the scripted operator publishes (``OperatorState`` at the scenario's rate, frames,
-commands) on the onshore island; shows the person what comes down the link (engine status,
+Serves the page (http://HOST:PORT/?token=..., printed on start; only that browser gets in:
+``access``) and its WebSocket; publishes, signed, what the scripted operator publishes (its
+coded state stream at the scenario's rate, frames, commands) on the onshore island; shows the person what comes down the link (engine status,
 the delayed arm state as a ghost, the wrist-camera video in direct mode) and the link's
 accounting; cuts and restores the link through its control API.
 """
