@@ -16,12 +16,16 @@ from pathlib import Path
 
 import numpy as np
 
-from fathom.services.arm import scene
+from fathom import scene
+from fathom.scene import HOME_TOOL_POSE
 from fathom.tphsmm import quaternion as quat
 
-from fathom.services.operator.script import HOME_TOOL_POSE, minimum_jerk
-
 RATE_HZ = 60.0
+
+
+def minimum_jerk(s):
+    s = np.clip(s, 0.0, 1.0)
+    return s * s * s * (10.0 + s * (6.0 * s - 15.0))
 
 
 def _stroke(t, p0, p1, q0, q1, duration):

@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import json
 import logging
-import signal
 import threading
 import time
 from collections import deque
@@ -23,7 +22,8 @@ from fathom.bus import open_session
 from fathom.bus.subscribe import Inbox, subscribe
 from fathom.linkcode import ArmDisplay, is_stream_packet
 from fathom.scenario import load_scenario
-from fathom.services.operator.service import publish, write_stream
+from fathom.services.operator.api import publish, write_stream
+from fathom.signals import StopOnSignal
 from fathom.spool import RowSpool
 from fathom.telemetry import Telemetry
 from fathom.telemetry import entities as te
@@ -139,7 +139,7 @@ def base_to_world(pose) -> np.ndarray:
     """A pose (position, quaternion w x y z) in the robot's base frame, in the world frame."""
     from scipy.spatial.transform import Rotation
 
-    from fathom.services.arm.scene import BASE_POSE
+    from fathom.scene import BASE_POSE
 
     b = np.asarray(BASE_POSE, dtype=float)
     rb = Rotation.from_quat(b[[4, 5, 6, 3]])
@@ -152,9 +152,7 @@ def main(settings: ConsoleSettings) -> int:
     logging.basicConfig(level=settings.log_level.upper(), format="%(asctime)s %(name)s %(levelname)s %(message)s")
     key = require_key(settings)
     scenario = load_scenario(settings.scenario)
-    stop = threading.Event()
-    for sig in (signal.SIGINT, signal.SIGTERM):
-        signal.signal(sig, lambda *_: stop.set())
+    stop = StopOnSignal().event
     try:
         pages = PageServer(settings.web_dir or WEB_DIR, settings.host, settings.port, token=page_token(settings),
                            origins=tuple(settings.origins))
@@ -164,7 +162,7 @@ def main(settings: ConsoleSettings) -> int:
         print(f"fathom console: {exc}", flush=True)
         return 1
     with session:
-        from fathom.services.operator.service import fetch_model
+        from fathom.registry.client import fetch_model
 
         model = fetch_model(session, settings, key, stop)
         if model is None:
@@ -384,7 +382,7 @@ class Station:
             raise ValueError(f"link control {op!r}: the console offers cut and restore")
 
         def ask():
-            from fathom.services.link.control import ControlError, request_link
+            from fathom.services.link.api import ControlError, request_link
 
             try:
                 reply = request_link(self.session, op, key=self.key, timeout_s=3.0)

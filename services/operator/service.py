@@ -9,25 +9,25 @@ would show, Sect. 5.6), and in direct mode the arm state and camera frames it cl
 from __future__ import annotations
 
 import logging
-import signal
-import threading
 import time
 
 from fathom.bus import open_session
 from fathom.bus.subscribe import Inbox, subscribe
 from fathom.linkcode import is_stream_packet
+from fathom.registry.client import fetch_model
 from fathom.scenario import load_scenario
+from fathom.signals import StopOnSignal
 from fathom.spool import RowSpool, save_run_file
 from fathom.telemetry import Telemetry
 from fathom.telemetry import entities as te
-from fathom.tphsmm import TPHSMM
 from fathom.wire import keys
 from fathom.wire.auth import Signer, Verifier, require_key
-from fathom.wire.codec import WireError, decode, encode
+from fathom.wire.codec import WireError, decode
 from fathom.wire.messages import ArmState, CameraFrame, EnginePrediction, EngineStatus
 
-from .core import OperatorCore, OperatorOutputs
+from .core import OperatorCore
 from .settings import OperatorSettings
+from .uplink import publish, write_stream
 
 log = logging.getLogger("fathom.operator")
 READY_LINE = "fathom operator ready"
@@ -37,28 +37,11 @@ _DOWN = {keys.ENGINE_STATUS: EngineStatus, keys.ENGINE_PREDICTION: EnginePredict
          keys.ARM_CAMERA: CameraFrame}
 
 
-def fetch_model(session, settings: OperatorSettings, key, stop: threading.Event) -> TPHSMM | None:
-    from fathom.services.registry.client import RegistryClient
-
-    if settings.model_file is not None:
-        return TPHSMM.load(settings.model_file)
-    client = RegistryClient(session, key=key, timeout=5.0)
-    while not stop.is_set():
-        try:
-            return TPHSMM.from_bytes(client.get(settings.task, settings.model_ref))
-        except (TimeoutError, ValueError) as exc:
-            log.warning("model %s@%s not available yet: %s", settings.task, settings.model_ref, exc)
-            stop.wait(1.0)
-    return None
-
-
 def main(settings: OperatorSettings) -> int:
     logging.basicConfig(level=settings.log_level.upper(), format="%(asctime)s %(name)s %(levelname)s %(message)s")
     key = require_key(settings)
     scenario = load_scenario(settings.scenario)
-    stop = threading.Event()
-    for sig in (signal.SIGINT, signal.SIGTERM):
-        signal.signal(sig, lambda *_: stop.set())
+    stop = StopOnSignal().event
     signer, verifier = Signer(key), Verifier(key, not_before=time.time())  # no replays from before this start
     counts = {"video_frames": 0, "video_bytes": 0, "status": 0, "predictions": 0, "arm_packets": 0, "rejected": 0}
     try:
@@ -166,26 +149,3 @@ def _write_display(run_dir, core: OperatorCore, rows) -> None:
     st = core.arm_display.decoder.stats
     save_run_file(run_dir, "arm_display.json", {"received": st.packets, "missed": st.missed, "rejected": st.rejected},
                   "shown", rows)
-
-
-def publish(session, signer: Signer, out: OperatorOutputs, *, coded: bool) -> None:
-    """One step's outputs on the onshore island, signed: frames, the state (with a codec: its
-    packet, when there is one) and a command. The scripted operator and the console both put
-    theirs through here."""
-    state = encode(out.state) if out.state is not None and not coded else out.packet
-    for k, payload in ((keys.OPERATOR_FRAMES, out.frames and encode(out.frames)), (keys.OPERATOR_STATE, state),
-                       (keys.OPERATOR_COMMAND, out.command and encode(out.command))):
-        if payload is not None:  # a coded packet is signed like a message: one tag per packet
-            # (the compact 27 B envelope; same checks as the 37 B one)
-            compact = k == keys.OPERATOR_STATE and coded
-            session.put(k, payload, attachment=signer.sign(k, payload, time.time(), compact=compact))
-
-
-def write_stream(run_dir, codec: str, encoder, true_stream) -> None:
-    """The true stream and the encoder's counts (``operator_stream.json``), for the run's
-    reconstruction error (``fathom up``)."""
-    st = encoder.stats
-    save_run_file(run_dir, "operator_stream.json", {"codec": codec, "samples": st.samples, "packets": st.packets,
-                                                    "keyframes": st.keyframes, "hedges": st.hedges, "repeats": st.repeats,
-                                                    "payload_bytes": st.bytes},
-                  "stream", true_stream)

@@ -14,7 +14,7 @@ import time
 
 import pytest
 
-from fathom.cli import build_parser
+from fathom.orchestration.cli import build_parser
 
 from composetestlib import ROOT
 

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from fathom.scenario import load_scenario
-from fathom.services.arm import scene
+from fathom import scene
 from fathom.services.console.core import ConsoleCore, explain_mode
 from fathom.services.console.workspace import PoseRefused, Workspace, validate_pose
 from fathom.services.engine.core import EngineCore
@@ -149,7 +149,7 @@ def test_the_console_codes_a_persons_path_exactly_as_the_scripted_operators_enco
     from fathom.linkcode import StreamDecoder
     from fathom.linkcode.errors import stream_errors
     from fathom.services.console.human_path import PATHS_DIR, load_path
-    from fathom.services.operator.core import coded_state, state_encoder
+    from fathom.services.operator.api import coded_state, state_encoder
 
     config = SC.link.codec_config()
     c = _core(codec=config)
@@ -183,7 +183,7 @@ def test_the_console_codes_a_persons_path_exactly_as_the_scripted_operators_enco
 def test_the_engines_own_reason_and_unreachable_pose_reach_the_page_and_absent_fields_are_fine():
     from types import SimpleNamespace
 
-    from fathom.services.arm.scene import BASE_POSE
+    from fathom.scene import BASE_POSE
     from fathom.services.console.service import base_to_world, engine_reason
 
     plain = EngineStatus(seq=1, stamp=0.0, mode="mixed", model_id="", h=[0.5, 0.5], link_health="up", link_up=True,

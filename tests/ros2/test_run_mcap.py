@@ -8,7 +8,7 @@ import sys
 import numpy as np
 import pytest
 
-from fathom.runner.up import run_up
+from fathom.orchestration.runner.up import run_up
 from fathom.scenario import load_scenario
 
 pytestmark = [pytest.mark.zenoh, pytest.mark.slow]
