@@ -36,10 +36,10 @@ def attach(run_dir: str) -> dict:
     up``): its onshore router, key, Zenoh credentials (as the operator) and scenario; ValueError
     (one line) when there is none to join."""
     import json
-    import os
     from pathlib import Path
 
     from fathom.bus.access import ENV_CREDENTIALS, ENV_USER
+    from fathom.environment import set_for_children
 
     run = Path(run_dir)
     try:
@@ -55,12 +55,11 @@ def attach(run_dir: str) -> dict:
     key, credentials = run / "link.key", run / "zenoh-users.txt"
     if not key.is_file():
         raise ValueError(f"{run} has no link.key: {START_HINT}")
-    if credentials.is_file():
-        os.environ[ENV_CREDENTIALS] = str(credentials)
-        os.environ[ENV_USER] = "operator"  # the console publishes what the operator would
-    os.environ.setdefault("FATHOM_RUN_DIR", str(run))
+    if credentials.is_file():  # (read by the Zenoh session this process opens)
+        set_for_children(ENV_CREDENTIALS, str(credentials))
+        set_for_children(ENV_USER, "operator")  # the console publishes what the operator would
     return {"router": dep.get("onshore"), "auth_key_file": str(key), "scenario": dep.get("scenario"),
-            "stats_file": str(run / "console_stats.json")}
+            "stats_file": str(run / "console_stats.json"), "run_dir": str(run)}
 
 
 def run(args) -> int:
@@ -82,6 +81,7 @@ def run(args) -> int:
         overrides.update({k: v for k, v in joined.items() if k in overrides and overrides[k] is None})
         args.scenario = args.scenario or joined["scenario"]
         args.stats_file = args.stats_file or joined["stats_file"]
+        overrides["run_dir"] = joined["run_dir"]  # its counters and coded-stream accounting go into that run
     settings = load_settings(
         ConsoleSettings, args.config, scenario=args.scenario, codec=args.codec, model_file=args.model_file, host=args.host, port=args.port,
         allow_remote=args.allow_remote, token_file=args.token_file, origins=args.origins,
