@@ -16,6 +16,7 @@ from collections.abc import Callable
 
 from fathom.registry.errors import (
     CorruptBlobError,
+    NotFoundError,
     RegistryUnavailableError,
     UnauthorizedError,
     error_from_code,
@@ -130,8 +131,10 @@ class RegistryClient:
 def fetch_model(session, settings, key: bytes | None, stop: threading.Event):
     """The TP-HSMM a station plans with: ``settings.model_file`` when given, else
     ``settings.task`` at ``settings.model_ref`` from the registry, asked again every second
-    until it answers or ``stop`` is set (then None). ``settings``: the operator's or the
-    console's settings (``model_file``, ``task``, ``model_ref``)."""
+    until it answers or ``stop`` is set (then None). A registry that has the task but not the
+    alias is said at once and gives None (with the aliases it has and the command that adds
+    the alias): waiting will not add it. ``settings``: the operator's or the console's settings
+    (``model_file``, ``task``, ``model_ref``)."""
     from fathom.tphsmm import TPHSMM
 
     if settings.model_file is not None:
@@ -141,6 +144,9 @@ def fetch_model(session, settings, key: bytes | None, stop: threading.Event):
         try:
             return TPHSMM.from_bytes(client.get(settings.task, settings.model_ref))
         except (TimeoutError, ValueError) as exc:
+            if isinstance(exc, NotFoundError) and "has no alias" in str(exc):
+                log.error("model %s@%s: %s", settings.task, settings.model_ref, exc)
+                return None
             log.warning("model %s@%s not available yet: %s", settings.task, settings.model_ref, exc)
             stop.wait(1.0)
     return None
