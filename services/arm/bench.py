@@ -88,7 +88,7 @@ def bench_arm_loaded(seconds: float = 15.0, camera_hz: float = 25.0, burners: in
     from fathom.bus import free_port, open_session
     from fathom.launch import _port_open
     from fathom.wire import codec, keys
-    from fathom.wire.auth import write_key_file
+    from fathom.wire.auth import Signer, load_key, write_key_file
     from fathom.services.arm.wire_convert import target_to_wire
 
     n_burn = (os.cpu_count() or 2) if burners is None else burners
@@ -122,9 +122,12 @@ def bench_arm_loaded(seconds: float = 15.0, camera_hz: float = 25.0, burners: in
             try:
                 with open_session(connect=[router]) as session:
                     pub = session.declare_publisher(keys.ARM_TARGET)
+                    signer = Signer(load_key(key_file))
                     i, t_next = 0, time.monotonic()
                     while arm.poll() is None:
-                        pub.put(codec.encode(target_to_wire(targets[min(i, len(targets) - 1)], i, time.time())))
+                        now = time.time()  # signed as the engine signs its targets: the arm refuses unsigned ones
+                        payload = codec.encode(target_to_wire(targets[min(i, len(targets) - 1)], i, now))
+                        pub.put(payload, attachment=signer.sign(keys.ARM_TARGET, payload, now))
                         i += 1
                         t_next += 0.005
                         time.sleep(max(0.0, t_next - time.monotonic()))
@@ -152,11 +155,17 @@ def bench_arm_loaded(seconds: float = 15.0, camera_hz: float = 25.0, burners: in
         "loaded_step_us_p99": st["step_us_p99"],
         "loaded_step_us_max": st["step_us_max"],
         "loaded_priority": st["priority"],
+        "loaded_targets_accepted": st.get("targets", 0),
+        "loaded_targets_refused": st.get("targets_rejected", 0) + st.get("targets_unauthenticated", 0),
         "loaded_ok": bool(st["late_fraction"] <= 1e-3 and st["max_late_ms"] <= 2.0),
     }
 
 
-def bench_arm(seconds: float = 5.0, seed: int = 0, loaded: bool = True) -> dict:
+def bench_arm(seconds: float = 5.0, seed: int = 0, loaded: bool = True, floor_s: float = 5.0, loaded_s: float = 15.0,
+              burners: int | None = None) -> dict:
+    """``seconds`` of the per-step and headless figures; ``loaded``: also the bare loop's floor
+    (``floor_s``) and the loop under the camera, recording, targets and ``burners`` CPU-bound
+    processes (default one per core) for ``loaded_s``."""
     del seed  # deterministic scenario; kept for a uniform bench signature
     period = 5
     # per-step timing
@@ -202,8 +211,8 @@ def bench_arm(seconds: float = 5.0, seed: int = 0, loaded: bool = True) -> dict:
         "grasped_end": bool(out.grasped),
         "targets_p99_ok": bool(np.percentile(us, 99) <= 200.0),
         "realtime_ok": bool(tr.realtime_factor >= 10.0),
-        **(loop_floor() if loaded else {}),
-        **(bench_arm_loaded() if loaded else {}),
+        **(loop_floor(floor_s) if loaded else {}),
+        **(bench_arm_loaded(loaded_s, burners=burners) if loaded else {}),
     }
 
 

@@ -14,6 +14,11 @@ subscriber on the offshore island live in this process.
   1000 messages/s.
 - ``encode_us_per_sample`` / ``decode_us_per_sample`` (and mean, max): what coding the operator
   stream costs each side per sample (``fathom.linkcode.bench``).
+
+Every message is signed as the operator signs its state (the compact envelope, the run's key
+file as ``fathom up`` writes it), because the link refuses unauthenticated puts. If nothing
+gets through within ``start_s`` seconds, or more than ``max_lost`` messages go missing, the
+benchmark stops with :class:`fathom.bench.BenchFailed` saying so.
 """
 
 from __future__ import annotations
@@ -30,54 +35,87 @@ import numpy as np
 import psutil
 import yaml
 
+from fathom.bench import BenchFailed
 from fathom.bus import free_endpoint, open_session
 from fathom.linkcode.bench import bench_coding
+from fathom.wire.auth import Signer, load_key, write_key_file
 
 KEY = "fathom/operator/state"
 PAYLOAD = bytes(64)
 
 
-def _delays(pub_session, inbox, n: int, rate_hz: float) -> np.ndarray:
+class _Sender:
+    """Puts ``PAYLOAD`` on ``KEY`` signed like the operator's state (one tag per message)."""
+
+    def __init__(self, session, key: bytes):
+        self.session, self.signer = session, Signer(key)
+
+    def put(self) -> None:
+        self.session.put(KEY, PAYLOAD, attachment=self.signer.sign(KEY, PAYLOAD, time.time(), compact=True))
+
+
+def _delays(send, pub_session, inbox, n: int, rate_hz: float, lost: list, max_lost: int, where: str) -> np.ndarray:
     out = []
     for _ in range(n):
         t0 = time.monotonic()
-        pub_session.put(KEY, PAYLOAD)
-        got = inbox.get(timeout=2.0)
+        send() if send is not None else pub_session.put(KEY, PAYLOAD)
+        got = inbox.get(timeout=1.0)
         if got is not None:
             out.append(got.t_recv - t0)
+        else:
+            lost.append(where)
+            if len(lost) > max_lost:
+                raise BenchFailed(f"{len(lost)} messages got no answer within 1 s ({where}); the link is not forwarding")
         time.sleep(max(0.0, 1.0 / rate_hz - (time.monotonic() - t0)))
     return np.asarray(out) * 1e3
 
 
-def bench_link(n_latency: int = 1000, burst_s: float = 2.0, cpu_s: float = 3.0) -> dict:
+def _link_failed(proc, log: Path, what: str) -> BenchFailed:
+    code = proc.poll()
+    tail = [ln for ln in log.read_text(errors="replace").splitlines() if ln.strip()][-1:] if log.exists() else []
+    state = f"the link process exited with {code}" if code is not None else "the link process is running"
+    return BenchFailed(f"{what}; {state}" + (f" (last log line: {tail[0].strip()[:200]})" if tail else ""))
+
+
+def bench_link(n_latency: int = 1000, burst_s: float = 2.0, cpu_s: float = 3.0, start_s: float = 20.0,
+               max_lost: int = 10) -> dict:
     from fathom.bus.subscribe import subscribe
 
     on, off = free_endpoint(), free_endpoint()
     tmp = Path(tempfile.mkdtemp(prefix="fathom-bench-link-"))
     profile = tmp / "bench.yaml"
     profile.write_text(yaml.safe_dump({"name": "bench", "uplink": {"queue_bytes": 50_000_000}}))
-    env = dict(os.environ, FATHOM_AUTH_KEY="bench-key-0123456789abcdef")
+    key_file = write_key_file(tmp / "link.key")  # as `fathom up` gives the run its key
+    key = load_key(key_file)
+    env = {k: v for k, v in os.environ.items() if k != "FATHOM_AUTH_KEY"}
+    env.update(FATHOM_AUTH_KEY_FILE=str(key_file))
+    log = tmp / "link.log"
     with open_session(listen=[on], mode="router"), open_session(listen=[off], mode="router"):
         proc = subprocess.Popen(
             [sys.executable, "-m", "fathom", "link", "--onshore", on, "--offshore", off, "--profile", str(profile),
-             "--run-dir", str(tmp)], env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+             "--run-dir", str(tmp)], env=env, stdout=subprocess.DEVNULL, stderr=log.open("wb"))
+        lost: list[str] = []
         try:
             with open_session(on) as a, open_session(on) as a2, open_session(off) as b:
                 sub_far, far = subscribe(b, KEY)
                 sub_near, near = subscribe(a2, KEY)
-                deadline = time.monotonic() + 20
-                while time.monotonic() < deadline:  # wait for the link to forward
-                    a.put(KEY, PAYLOAD)
+                send = _Sender(a, key).put
+                deadline, through = time.monotonic() + start_s, False
+                while time.monotonic() < deadline and proc.poll() is None:  # wait for the link to forward
+                    send()
                     if far.get(timeout=0.2) is not None:
+                        through = True
                         break
+                if not through:
+                    raise _link_failed(proc, log, f"nothing was forwarded through the link in {start_s:g} s")
                 time.sleep(0.3)
                 far.drain(), near.drain()
                 sub_far.undeclare()
-                direct = _delays(a, near, n_latency // 2, 200.0)
+                direct = _delays(None, a, near, n_latency // 2, 200.0, lost, max_lost, "direct, one router")
                 sub_near.undeclare()
                 sub_far, far = subscribe(b, KEY)
                 time.sleep(0.3)
-                via = _delays(a, far, n_latency, 200.0)
+                via = _delays(send, a, far, n_latency, 200.0, lost, max_lost, "through the link")
 
                 # CPU of the link process at 1 kHz
                 link = psutil.Process(proc.pid)
@@ -85,7 +123,7 @@ def bench_link(n_latency: int = 1000, burst_s: float = 2.0, cpu_s: float = 3.0) 
                 t0 = time.monotonic()
                 k = 0
                 while time.monotonic() - t0 < cpu_s:
-                    a.put(KEY, PAYLOAD)
+                    send()
                     k += 1
                     time.sleep(max(0.0, t0 + k / 1000.0 - time.monotonic()))
                 cpu = link.cpu_percent(None)
@@ -106,7 +144,7 @@ def bench_link(n_latency: int = 1000, burst_s: float = 2.0, cpu_s: float = 3.0) 
                 sent, t0 = 0, time.monotonic()
                 while time.monotonic() - t0 < burst_s:
                     for _ in range(100):
-                        a.put(KEY, PAYLOAD)
+                        send()
                     sent += 100
                 n, deadline = -1, time.monotonic() + 20.0
                 while len(arrivals) != n and time.monotonic() < deadline:  # until the link has drained
@@ -114,7 +152,9 @@ def bench_link(n_latency: int = 1000, burst_s: float = 2.0, cpu_s: float = 3.0) 
                     time.sleep(0.5)
                 stop.set()
                 th.join()
-                span = arrivals[-1] - arrivals[0] if len(arrivals) > 1 else float("inf")
+                if len(arrivals) < 2:
+                    raise _link_failed(proc, log, f"{len(arrivals)} of {sent} messages sent flat out came through the link")
+                span = arrivals[-1] - arrivals[0]
                 max_rate = len(arrivals) / span
                 far.drain()
                 sub_far.undeclare()
@@ -131,6 +171,7 @@ def bench_link(n_latency: int = 1000, burst_s: float = 2.0, cpu_s: float = 3.0) 
         "cpu_percent_at_1khz": float(cpu),
         "rate_hz_for_cpu": float(rate_1k),
         "cpu_count": psutil.cpu_count(),
+        "lost": len(lost),
         # the coded operator stream's cost per sample on each side (fathom.linkcode, no transport)
         **bench_coding(),
     }
