@@ -16,7 +16,7 @@ import numpy as np
 SCENARIOS = ("mixed-geo", "cut-midway", "flapping-leo", "direct-geo")
 
 
-def bench_sim(repeats: int = 3, progress=None) -> dict:
+def bench_sim(repeats: int = 3, scenarios: tuple[str, ...] = SCENARIOS, progress=None) -> dict:
     os.environ.setdefault("MUJOCO_GL", "egl")
     from fathom.runner.sim import run_sim
     from fathom.scenario import load_scenario
@@ -24,15 +24,17 @@ def bench_sim(repeats: int = 3, progress=None) -> dict:
     say = progress or (lambda m: None)
     out: dict = {}
     run_sim(load_scenario("mixed-geo"))  # warm-up: imports, first-call caches
-    factors = []
-    for name in SCENARIOS:
+    factors = {}
+    for name in scenarios:
         say(name)
         sc = load_scenario(name)
         runs = [run_sim(sc) for _ in range(repeats)]
         f = float(np.median([r.sim_s / r.wall_s for r in runs]))
-        factors.append(f)
+        factors[name] = f
         out[f"{name}_x_realtime"] = round(f, 1)
         out[f"{name}_wall_s"] = round(float(np.median([r.wall_s for r in runs])), 3)
     # the direct baseline renders its camera in software (no GPU here: ~3 ms a frame at 25 fps)
-    out["min_x_realtime_mixed"] = round(min(factors[:-1]), 1)
+    mixed = [f for name, f in factors.items() if not name.startswith("direct")]
+    if mixed:
+        out["min_x_realtime_mixed"] = round(min(mixed), 1)
     return out

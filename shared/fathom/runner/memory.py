@@ -37,7 +37,8 @@ def _sample(stop: threading.Event, samples: dict, period_s: float, t0: float) ->
             samples.setdefault(name, []).append((time.monotonic() - t0, rss))
 
 
-def bench_memory(duration_s: float = 600.0, warmup_s: float = 60.0, progress=None, telemetry: bool = True) -> dict:
+def bench_memory(duration_s: float = 600.0, warmup_s: float = 60.0, progress=None, telemetry: bool = True,
+                 sample_s: float = 10.0) -> dict:
     """``telemetry=False``: the services record nothing (env FATHOM_TELEMETRY=off), to tell the
     recording's share of the growth from the services' own."""
     import os
@@ -54,7 +55,7 @@ def bench_memory(duration_s: float = 600.0, warmup_s: float = 60.0, progress=Non
     with tempfile.TemporaryDirectory(prefix="fathom-memory-") as tmp:
         runs = Path(tmp) / "runs"
         t0 = time.monotonic()
-        sampler = threading.Thread(target=_sample, args=(stop, samples, 10.0, t0), daemon=True)
+        sampler = threading.Thread(target=_sample, args=(stop, samples, sample_s, t0), daemon=True)
         sampler.start()
         if progress:
             progress(f"mixed-geo held for {duration_s:g} s")
@@ -82,5 +83,5 @@ def bench_memory(duration_s: float = 600.0, warmup_s: float = 60.0, progress=Non
         if len(steady) >= 3:  # the least-squares slope: a shorter run's figure for 10 minutes
             ts = np.array([t for t, _ in rows if t >= warmup_s])
             out[f"{name}_slope_kB_per_10min"] = round(float(np.polyfit(ts, np.array(steady) / 1024, 1)[0]) * 600)
-    out["duration_s"], out["warmup_s"] = duration_s, warmup_s
+    out["duration_s"], out["warmup_s"], out["sample_s"] = duration_s, warmup_s, sample_s
     return out
