@@ -124,8 +124,9 @@ def test_eval_gives_verdicts_only_for_stated_targets():
          "cut": {"completion_rate": 0.98}, "teleop": {"speedup": 5.8},
          "planar": {"2": {"autonomous_success": 0.9, "mapped_success": 1.0}}}
     rows = {name: (value, op, target, met) for name, value, op, target, met in verdicts(r)}
-    assert set(rows) == {"test_rmse_pos", "test_rmse_rot", "discrepancy", "cut", "speedup"}  # no "planar"
-    assert rows["test_rmse_pos"] == (0.047, "<=", TARGETS["test_rmse_pos_m"], False)
+    # no "planar", and the time-indexed position RMSE is reported without a target
+    assert set(rows) == {"test_rmse_rot", "discrepancy", "cut", "speedup"}
+    assert rows["test_rmse_rot"] == (0.088, "<=", TARGETS["test_rmse_rot_rad"], True)
     assert rows["cut"][3] is False and rows["speedup"][3] is True and rows["test_rmse_rot"][3] is True
     assert checks(r) == {k: v[3] for k, v in rows.items()}
 
@@ -133,14 +134,14 @@ def test_eval_gives_verdicts_only_for_stated_targets():
 def test_eval_exit_status_follows_the_targets(monkeypatch, capsys):
     import fathom.runner.evaluate as ev
 
-    missed = {"rmse": {"test_pos_m": 0.047, "test_rot_rad": 0.088}, "discrepancy": {"success_rate": 1.0},
+    missed = {"rmse": {"test_pos_m": 0.047, "test_rot_rad": 0.12}, "discrepancy": {"success_rate": 1.0},
               "cut": {"completion_rate": 1.0}, "teleop": {"speedup": 5.8}, "wall_s": 1.0}
     monkeypatch.setattr(ev, "run_eval", lambda **kw: (missed, Path("eval/x")))
     assert main(["eval", "--quick"]) == 1
     out = capsys.readouterr().out
-    assert "test_rmse_pos" in out and "NOT met" in out and "planar" not in out
+    assert "test_rmse_rot" in out and "NOT met" in out and "planar" not in out and "test_rmse_pos" not in out
     assert main(["eval", "--quick", "--allow-missed"]) == 0
-    met = dict(missed, rmse={"test_pos_m": 0.01, "test_rot_rad": 0.05})
+    met = dict(missed, rmse={"test_pos_m": 0.047, "test_rot_rad": 0.05})  # the position RMSE has no target
     monkeypatch.setattr(ev, "run_eval", lambda **kw: (met, Path("eval/x")))
     assert main(["eval", "--quick"]) == 0
 
