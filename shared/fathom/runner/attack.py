@@ -25,6 +25,7 @@ from pathlib import Path
 
 import numpy as np
 
+from fathom.bench import BenchFailed
 from fathom.bus import free_port, open_session, subscribe
 from fathom.bus.session import blocking_publisher
 from fathom.bus.access import ENV_CREDENTIALS, write_credentials
@@ -229,7 +230,10 @@ def oversized_targets(work: Path, n: int | None = None, size: int = 10 * 1024 * 
                     signer = Signer(key_file.read_text().strip().encode())
                     _, states = subscribe(s, keys.ARM_STATE)
                     time.sleep(0.2)
-                    here = list(decode(states.get(2.0).payload, ArmState).tool_pose)
+                    state = states.get(20.0)  # a loaded machine starts the arm slowly
+                    if state is None:
+                        raise BenchFailed(f"the arm published no state within 23 s of its start (log: {work / 'arm.log'})")
+                    here = list(decode(state.payload, ArmState).tool_pose)
                     for i in range(genuine_after):
                         now = time.time()
                         payload = encode(ArmTarget(seq=i, stamp=now, pose=here, twist=[0.0] * 6, stiffness=[0.0] * 36,

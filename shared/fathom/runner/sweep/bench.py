@@ -69,7 +69,8 @@ def plain_processes(spec, workers: int) -> float:
         return time.perf_counter() - t0
 
 
-def bench_sweep(cases: int = CASES, repeats: int = REPEATS, progress=None) -> dict:
+def bench_sweep(cases: int = CASES, repeats: int = REPEATS, workers: tuple[int, ...] = (1, 2), progress=None) -> dict:
+    """``workers``: the worker counts to run (the speed-up figures need both 1 and 2)."""
     os.environ.setdefault("MUJOCO_GL", "egl")
     from fathom.runner.sim import run_sim
     from fathom.runner.sweep.execute import run_sweep
@@ -91,23 +92,23 @@ def bench_sweep(cases: int = CASES, repeats: int = REPEATS, progress=None) -> di
     best: dict[int, tuple] = {}
     pool_s: dict[int, float] = {}
     for rep in range(repeats):
-        for workers in (1, 2):
-            say(f"reference: a pool of {workers} plain process(es), run {rep + 1} of {repeats}")
-            pool_s[workers] = min(pool_s.get(workers, float("inf")), plain_processes(spec, workers))
-            say(f"sweep on local Ray, {workers} worker(s), run {rep + 1} of {repeats}")
+        for n_workers in workers:
+            say(f"reference: a pool of {n_workers} plain process(es), run {rep + 1} of {repeats}")
+            pool_s[n_workers] = min(pool_s.get(n_workers, float("inf")), plain_processes(spec, n_workers))
+            say(f"sweep on local Ray, {n_workers} worker(s), run {rep + 1} of {repeats}")
             with tempfile.TemporaryDirectory(prefix="fathom-bench-sweep-") as tmp:
-                res = run_sweep(spec, tmp, workers=workers)
+                res = run_sweep(spec, tmp, workers=n_workers)
                 rows = read_results(tmp).to_pylist()
-            if workers not in best or res.loop_s < best[workers][0].loop_s:
-                best[workers] = (res, rows)
+            if n_workers not in best or res.loop_s < best[n_workers][0].loop_s:
+                best[n_workers] = (res, rows)
     rates = {}
-    for workers, (res, rows) in best.items():
+    for n_workers, (res, rows) in best.items():
         case_s = float(np.sum([r["wall_s"] for r in rows]))
-        rates[workers] = cases / res.loop_s
-        out[f"w{workers}_startup_s"] = round(res.startup_s, 2)
-        out[f"w{workers}_loop_s"] = round(res.loop_s, 2)
-        out[f"w{workers}_cases_per_s"] = round(rates[workers], 3)
-        if workers == 1:
+        rates[n_workers] = cases / res.loop_s
+        out[f"w{n_workers}_startup_s"] = round(res.startup_s, 2)
+        out[f"w{n_workers}_loop_s"] = round(res.loop_s, 2)
+        out[f"w{n_workers}_cases_per_s"] = round(rates[n_workers], 3)
+        if n_workers == 1:
             overhead = (res.loop_s - case_s) / cases
             out["w1_case_s_mean"] = round(case_s / cases, 3)
             out["w1_overhead_per_case_ms"] = round(1000 * overhead, 1)
@@ -115,10 +116,12 @@ def bench_sweep(cases: int = CASES, repeats: int = REPEATS, progress=None) -> di
             out["w1_vs_direct"] = round(res.loop_s / direct_s, 3)
         same = all(r["success"] == d.success and r["time_to_complete_s"] == d.time_to_complete_s for r, d in
                    zip(sorted(rows, key=lambda r: r["case"]), direct))
-        out[f"w{workers}_rows_match_direct"] = bool(same)
-    out["speedup_2_vs_1"] = round(rates[2] / rates[1], 2)
-    out["pool_w1_s"], out["pool_w2_s"] = round(pool_s[1], 2), round(pool_s[2], 2)
-    out["pool_speedup_2_vs_1"] = round(pool_s[1] / pool_s[2], 2)
-    out["ray_scaling_efficiency"] = round(out["speedup_2_vs_1"] / out["pool_speedup_2_vs_1"], 3)
+        out[f"w{n_workers}_rows_match_direct"] = bool(same)
+    for n_workers, seconds in pool_s.items():
+        out[f"pool_w{n_workers}_s"] = round(seconds, 2)
+    if 1 in rates and 2 in rates:
+        out["speedup_2_vs_1"] = round(rates[2] / rates[1], 2)
+        out["pool_speedup_2_vs_1"] = round(pool_s[1] / pool_s[2], 2)
+        out["ray_scaling_efficiency"] = round(out["speedup_2_vs_1"] / out["pool_speedup_2_vs_1"], 3)
     out["load_avg_1min_after"] = round(os.getloadavg()[0], 2)
     return out
