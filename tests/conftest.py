@@ -23,3 +23,54 @@ def shared_data() -> Path:
         pytest.skip(f"reference data folder not found at {path} (set FATHOM_DATA_DIR to the folder holding "
                     "pbdlib_matlab_Data02_tpgmm.npz)")
     return path
+
+
+# ---------------------------------------------------------------- running side by side
+# `python3 -m pytest` runs on two xdist workers (pyproject's addopts: -n 2 --dist loadgroup).
+# The tests of one group run one after another on one worker; different groups and ungrouped
+# tests run side by side. A group holds tests that must not share the machine's two cores with
+# each other: each starts many processes (a whole deployment, a browser, a Ray cluster, Docker)
+# or measures a real-time loop. Files are matched by their path under tests/; a test can also
+# carry its own mark (pytest.mark.xdist_group("stack")).
+XDIST_GROUPS = {
+    # the full compose run: minutes of image build and three deployments (FATHOM_TEST_COMPOSE=1)
+    "docker": ("compose/test_compose_docker.py",),
+    # whole deployments of real processes (fathom up, kill runs, the arm's loop under load)
+    "stack": ("system/test_up.py", "chaos/", "telemetry/test_up_recording.py", "integration/",
+              "compose/test_same_as_up.py", "security/test_attacks.py"),
+    # Chromium through chromedriver, with the console service and a deployment behind it
+    "browser": ("console/test_browser.py", "console/test_page.py", "console/test_demos_console.py"),
+    # Ray clusters (a head node, raylets, workers)
+    "ray": ("sweep/test_local_sweep.py", "sweep/test_cluster.py", "sweep/test_resume_and_crash.py"),
+}
+# the longest first, so the two workers end together (each group is one unit of work)
+GROUP_ORDER = ("docker", "stack", "browser", "ray")
+_TESTS = Path(__file__).resolve().parent
+
+
+def _group_of(item) -> str | None:
+    mark = item.get_closest_marker("xdist_group")
+    if mark is not None:
+        return mark.args[0] if mark.args else mark.kwargs.get("name")
+    try:
+        rel = Path(str(item.path)).resolve().relative_to(_TESTS).as_posix()
+    except ValueError:
+        return None
+    for group, patterns in XDIST_GROUPS.items():
+        if any(rel == p or (p.endswith("/") and rel.startswith(p)) for p in patterns):
+            return group
+    return None
+
+
+@pytest.hookimpl(tryfirst=True)  # before xdist reads the marks (it suffixes the node ids with the group)
+def pytest_collection_modifyitems(config, items):
+    groups = {}
+    for item in items:
+        group = _group_of(item)
+        if group is not None:
+            if item.get_closest_marker("xdist_group") is None:
+                item.add_marker(pytest.mark.xdist_group(group))
+            groups[item.nodeid] = group
+    rank = {g: i for i, g in enumerate(GROUP_ORDER)}
+    # stable: the grouped tests first (longest group first), then the rest in their order
+    items.sort(key=lambda it: rank.get(groups.get(it.nodeid), len(rank)) if it.nodeid in groups else len(rank) + 1)
