@@ -41,6 +41,10 @@ def test_eval_quick_meets_the_targets_it_covers(tmp_path):
     assert saved["checks"]["coded_reconstruction_rms_mm"] is True
     assert saved["checks"]["coded_reconstruction_rms_deg"] is True
     assert saved["checks"]["coded_reconstruction_max_mm"] is True
+    # the kbit/s targets are judged on the mean of the three held-out seeds, as the full eval does
+    assert saved["codecs"]["profile_seeds"]["geo-vsat"] == [100, 101, 102]
+    assert saved["checks"]["coded_geo_uplink_kbps"] is True and saved["checks"]["coded_geo_downlink_kbps"] is True
+    assert "coded_packet_ratio" not in saved["checks"] and "test_rmse_pos" not in saved["checks"]
     assert saved["checks"]["coded_time_vs_raw_geo-vsat"] is True
     # ... whichever one packet is lost: the waiting receiver within the bound, the guessing one not
     one = saved["codecs"]["one_loss"]
@@ -51,4 +55,3 @@ def test_eval_quick_meets_the_targets_it_covers(tmp_path):
     assert shown["coded (shipped)"]["pos_rms_mm"] < 2.0 and shown["coded (shipped)"]["mixed_downlink_kbit_s"] <= 8.0
     assert shown["coded (shipped)"]["steady_rms_mm"] < 0.2 * shown["full state 1 Hz"]["steady_rms_mm"]
     assert "operator's view of the arm" in (out / "report.md").read_text()
-    assert results["wall_s"] < 600

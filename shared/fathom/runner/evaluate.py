@@ -318,7 +318,10 @@ def codec_comparison(workers: int, progress, seed: int = 0, quick: bool = False)
     from fathom.services.link.profile import load_profile
 
     profiles = ("geo-vsat", "degraded", "geo-lossy") if quick else CODEC_PROFILES
-    seeds = [seed + 100 + i for i in range(1 if quick else 3)]
+    seeds = [seed + 100 + i for i in range(3)]
+    # the targets are stated on geo-vsat's mean over the three seeds: quick runs them there too,
+    # and the first seed alone on its other profiles
+    profile_seeds = {p: seeds if p == "geo-vsat" or not quick else seeds[:1] for p in profiles}
     base = load_scenario("mixed-geo")
 
     def link(p, codec, tol):
@@ -326,7 +329,7 @@ def codec_comparison(workers: int, progress, seed: int = 0, quick: bool = False)
         return base.link.model_copy(update={"profile": f"netem/{p}.yaml", "codec": codec, "tolerances": t})
 
     scs = [(base.model_copy(update={"link": link(p, codec, tol), "name": f"codec-{name}-{p}"}), s)
-           for p in profiles for name, codec, tol in CODEC_VARIANTS for s in seeds]
+           for p in profiles for name, codec, tol in CODEC_VARIANTS for s in profile_seeds[p]]
     names = [name for name, _, _ in CODEC_VARIANTS]
     res = iter(_run_cases(scs, workers, progress))
     out = {}
@@ -335,7 +338,7 @@ def codec_comparison(workers: int, progress, seed: int = 0, quick: bool = False)
         cap = prof.direction("uplink").bandwidth_kbps
         row = {"uplink_capacity_kbps": cap}
         for c in names:
-            runs = [next(res) for _ in seeds]
+            runs = [next(res) for _ in profile_seeds[p]]
             mixed = [r["bandwidth_by_mode"].get("mixed", {}) for r in runs]
             state = [r["bandwidth"]["uplink"]["keys"].get("fathom/operator/state", {}) for r in runs]
             rec = [r["link_coding"].get("reconstruction") or {} for r in runs]
@@ -368,7 +371,8 @@ def codec_comparison(workers: int, progress, seed: int = 0, quick: bool = False)
             t = row[c]["time_s_mean"]
             row[c]["time_vs_raw"] = t / raw_t - 1.0 if t and raw_t else None
         out[p] = row
-    return {"seeds": seeds, "profiles": out, "display": display_comparison(workers, progress, seeds, quick),
+    return {"seeds": seeds, "profile_seeds": profile_seeds, "profiles": out,
+            "display": display_comparison(workers, progress, seeds[:1] if quick else seeds, quick),
             "one_loss": single_loss_comparison(seeds, progress)}
 
 
@@ -751,7 +755,9 @@ def codec_md(c: dict) -> list[str]:
     lines = [
         "## 8. Coding the operator stream (issue 12)",
         "",
-        f"The mixed-geo task on every link profile with each codec of the operator stream (seeds {c['seeds']}): raw",
+        f"The mixed-geo task on every link profile with each codec of the operator stream (seeds {c['seeds']}"
+        + ("" if len({len(v) for v in c.get("profile_seeds", {}).values()}) <= 1 else
+           "; " + ", ".join(f"{p}: {v}" for p, v in c["profile_seeds"].items())) + "): raw",
         "50 Hz states, a deadband (the receiver holds the last sample), the extrapolating predictive codec",
         "(both ends extrapolate the last sample with the velocity, acceleration and turn rate it carries;",
         "3 mm, loss hedge), the interpolating one without the wait (the engine plays the stream the",
@@ -796,7 +802,7 @@ def codec_md(c: dict) -> list[str]:
         lines.append("")
     if c.get("display"):
         lines += [
-            "The downlink in mixed mode: the operator's view of the arm (same seeds), sent as the full arm state alone",
+            f"The downlink in mixed mode: the operator's view of the arm (seeds {min(c.get('profile_seeds', {}).values(), key=len, default=c['seeds'])}), sent as the full arm state alone",
             "or as the arm's tool pose coded the same way (knots where the display, 0.25 s behind, would be off by",
             "3 mm or 2 degrees; the full state every 5 s beside it). Shown: the displayed pose against the arm at the",
             "time it shows, RMS / max; age: how old that is; at a steady age: against the arm at the least age seen",
