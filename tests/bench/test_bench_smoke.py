@@ -39,7 +39,7 @@ CASES = {
              "loaded_targets_accepted"], 240, "stack"),
     "sim": (["--set", "repeats=1", "--set", 'scenarios=["mixed-geo"]'],
             ["mixed-geo_x_realtime", "mixed-geo_wall_s", "min_x_realtime_mixed"], 240, None),
-    "generalize": (["--quick"], ["wall_s"], 400, None),
+    "generalize": (["--quick"], ["wall_s"], 240, None),
     "console": (["--set", "fps_seconds=2", "--set", "drag_seconds=2"], None, 300, "browser"),
     "sweep": (["--set", "cases=2", "--set", "repeats=1", "--set", "workers=[1]"],
               ["direct_s", "w1_startup_s", "w1_loop_s", "w1_cases_per_s", "w1_overhead_pct", "pool_w1_s"], 400, "ray"),
@@ -75,10 +75,15 @@ def _params():
 
 @pytest.mark.parametrize("area, args, keys", list(_params()))
 def test_bench_runs_small_and_prints_json(area, args, keys, tmp_path):
+    env = dict(os.environ, MPLBACKEND="Agg")
     if area == "generalize":
+        # without the data folder the letters are skipped (their leave-one-out runs in
+        # tests/tphsmm and in `fathom eval --quick`): the synthetic and valve sets remain
         args = [*args, "--out", str(tmp_path / "plots")]
+        env.pop("FATHOM_SHARED_DATA", None)
+        env["FATHOM_DATA_DIR"] = str(tmp_path / "no-data")
     proc = subprocess.run([*FATHOM, "bench", area, "--json", *args], cwd=tmp_path, capture_output=True, text=True,
-                          env=dict(os.environ, MPLBACKEND="Agg"))
+                          env=env)
     assert proc.returncode == 0, proc.stderr[-2000:]
     last = proc.stdout.strip().splitlines()[-1]
     figures = json.loads(last, parse_constant=_reject)  # NaN/Infinity are not JSON
@@ -122,6 +127,7 @@ def _sweep(f):
 
 def _generalize(f):
     assert f["quick"] is True and {"synthetic", "letters", "valve"} <= set(f)
+    assert "skipped" in f["letters"] and f["valve"]["n_demos"] > 0
 
 
 EXTRA = {"sweep": _sweep, "chaos": _chaos, "arm": _arm, "link": _link, "security": _security, "console": _console,

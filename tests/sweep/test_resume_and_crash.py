@@ -29,12 +29,19 @@ def strip(rows):
     return sorted(({k: v for k, v in r.items() if k not in MACHINERY} for r in rows), key=lambda r: r["case"])
 
 
+_DIRECT: dict = {}
+
+
 def direct_rows(spec):
-    """Each case run here, without Ray, as the Parquet row it would be."""
+    """Each case run here, without Ray, as the Parquet row it would be (once per spec: the
+    tests that compare against it share the same spec)."""
     import pyarrow as pa
 
-    runner = CaseRunner(spec)
-    return strip(pa.Table.from_pylist([runner.run(i) for i in range(spec.cases)], schema=schema(spec)).to_pylist())
+    key = spec.model_dump_json()
+    if key not in _DIRECT:
+        runner = CaseRunner(spec)
+        _DIRECT[key] = strip(pa.Table.from_pylist([runner.run(i) for i in range(spec.cases)], schema=schema(spec)).to_pylist())
+    return _DIRECT[key]
 
 
 def test_an_interrupted_sweep_resumes_without_redoing_or_double_counting(write_spec, tmp_path, fresh_ray):
