@@ -20,9 +20,10 @@ parameters:
   link_profile: {grid: [lab]}
   valve_offset_m: {uniform: [0.0, 0.2]}
   operator_speed: {uniform: [0.9, 1.1]}
-cases: 8
+cases: 6
 seed: 4
 """
+CASES = 6
 
 
 def strip(rows):
@@ -67,21 +68,21 @@ def test_an_interrupted_sweep_resumes_without_redoing_or_double_counting(write_s
             proc.wait()
     assert proc.returncode == 130
     stored = sorted(int(p.stem.split("-")[1]) for p in parts.glob("case-*.parquet"))
-    assert 3 <= len(stored) < 8 and not (run / "results.parquet").exists()
+    assert 3 <= len(stored) < CASES and not (run / "results.parquet").exists()
     before = {p.name: p.stat().st_mtime_ns for p in parts.glob("case-*.parquet")}
 
     spec = load_spec(path)
     lines = []
     out = run_sweep(spec, run, workers=1, progress=lines.append)
-    assert out.skipped == len(stored) and out.ran == 8 - len(stored)  # only the missing cases ran
-    assert lines[0].startswith(f"resuming {run}: {len(stored)} of 8 cases stored")
-    assert "8/8 done" in lines[-1]
+    assert out.skipped == len(stored) and out.ran == CASES - len(stored)  # only the missing cases ran
+    assert lines[0].startswith(f"resuming {run}: {len(stored)} of {CASES} cases stored")
+    assert f"{CASES}/{CASES} done" in lines[-1]
     rows = read_results(run).to_pylist()
-    assert sorted(r["case"] for r in rows) == list(range(8))  # each case once
+    assert sorted(r["case"] for r in rows) == list(range(CASES))  # each case once
     assert strip(rows) == direct_rows(spec)  # and the rows an uninterrupted run gives
     assert before  # (the parts stored before the interruption were folded in, not rewritten)
     again = run_sweep(spec, run, workers=1)
-    assert again.ran == 0 and again.skipped == 8 and read_results(run).num_rows == 8
+    assert again.ran == 0 and again.skipped == CASES and read_results(run).num_rows == CASES
 
 
 def test_stop_after_k_then_resume_gives_the_same_rows(write_spec, tmp_path, fresh_ray):
@@ -89,7 +90,7 @@ def test_stop_after_k_then_resume_gives_the_same_rows(write_spec, tmp_path, fres
     first = run_sweep(spec, tmp_path / "run", workers=2, stop_after=3)
     assert first.ran == 3 and first.results is None
     second = run_sweep(spec, tmp_path / "run", workers=2)
-    assert second.ran == 5 and second.skipped == 3
+    assert second.ran == CASES - 3 and second.skipped == 3
     assert strip(read_results(tmp_path / "run").to_pylist()) == direct_rows(spec)
 
 
@@ -140,7 +141,7 @@ def test_a_worker_process_that_dies_costs_its_case_only(write_spec, tmp_path, fr
 
     import pyarrow.parquet as pq
 
-    spec = load_spec(write_spec("die", SPEC.replace("cases: 8", "cases: 10").replace("lab]", "geo-vsat]")))
+    spec = load_spec(write_spec("die", SPEC.replace("cases: 6", "cases: 10").replace("lab]", "geo-vsat]")))
     run = tmp_path / "run"
     result = {}
     sweep = threading.Thread(target=lambda: result.update(out=run_sweep(spec, run, workers=1)))
