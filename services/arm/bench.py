@@ -156,7 +156,7 @@ def bench_arm_loaded(seconds: float = 15.0, camera_hz: float = 25.0, burners: in
         "loaded_step_us_max": st["step_us_max"],
         "loaded_priority": st["priority"],
         "loaded_targets_accepted": st.get("targets", 0),
-        "loaded_targets_refused": st.get("targets_rejected", 0) + st.get("targets_unauthenticated", 0),
+        "loaded_targets_unauthenticated": st.get("targets_unauthenticated", 0),
         "loaded_ok": bool(st["late_fraction"] <= 1e-3 and st["max_late_ms"] <= 2.0),
     }
 

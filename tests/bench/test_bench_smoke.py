@@ -104,7 +104,7 @@ def _chaos(f):
 
 
 def _arm(f):
-    assert f["loaded_targets_accepted"] > 0 and f["loaded_targets_refused"] == 0  # signed as the engine signs
+    assert f["loaded_targets_accepted"] > 0 and f["loaded_targets_unauthenticated"] == 0  # signed as the engine signs
 
 
 def _link(f):
