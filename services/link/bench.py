@@ -72,9 +72,11 @@ def _delays(send, pub_session, inbox, n: int, rate_hz: float, lost: list, max_lo
 
 def _link_failed(proc, log: Path, what: str) -> BenchFailed:
     code = proc.poll()
+    if code is None:  # up, so refusing: it counts each refused put by cause (auth_malformed, auth_bad_tag...)
+        return BenchFailed(f"{what}; the link process is running and refuses what it cannot authenticate "
+                           "(is the sender's key the link's?)")
     tail = [ln for ln in log.read_text(errors="replace").splitlines() if ln.strip()][-1:] if log.exists() else []
-    state = f"the link process exited with {code}" if code is not None else "the link process is running"
-    return BenchFailed(f"{what}; {state}" + (f" (last log line: {tail[0].strip()[:200]})" if tail else ""))
+    return BenchFailed(f"{what}; the link process exited with {code}" + (f": {tail[0].strip()[:200]}" if tail else ""))
 
 
 def bench_link(n_latency: int = 1000, burst_s: float = 2.0, cpu_s: float = 3.0, start_s: float = 20.0,
