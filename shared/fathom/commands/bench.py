@@ -12,7 +12,7 @@ from pathlib import Path
 from fathom.bench import BenchFailed
 
 NAME = "bench"
-HELP = "run a benchmark and print its figures: core, generalize, link, arm, engine, registry, telemetry, sim, console, security, chaos, memory, sweep"
+HELP = "run a benchmark and print its figures: core, generalize, link, arm, engine, registry, telemetry, sim, console, security, chaos, memory, sweep, ros2"
 
 # area -> (module, function)
 AREAS = {
@@ -29,6 +29,7 @@ AREAS = {
     "chaos": ("fathom.runner.chaos", "bench_chaos"),  # kill -9 each service mid-task (real processes)
     "memory": ("fathom.runner.memory", "bench_memory"),  # every service's RSS over a 10-minute run
     "sweep": ("fathom.runner.sweep.bench", "bench_sweep"),
+    "ros2": ("fathom.services.ros2.bench", "bench_ros2"),  # the ROS 2 face: CPU, added latency, arm loop on/off
 }
 # a benchmark's keyword arguments that are not settings (the command passes them itself)
 _NOT_SETTINGS = ("progress",)
