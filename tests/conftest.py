@@ -38,7 +38,7 @@ XDIST_GROUPS = {
     # whole deployments of real processes (fathom up, kill runs, the arm's loop under load)
     "stack": ("system/test_up.py", "chaos/", "telemetry/test_up_recording.py", "integration/",
               "compose/test_same_as_up.py", "security/test_attacks.py",
-              "arm/test_service.py"),  # (its camera rate and loop timing are measured)
+              "arm/test_service.py", "ros2/test_run_backend.py", "ros2/test_run_mcap.py"),  # (its camera rate and loop timing are measured)
     # Chromium through chromedriver, with the console service and a deployment behind it
     "browser": ("console/test_browser.py", "console/test_page.py", "console/test_demos_console.py"),
     # Ray clusters (a head node, raylets, workers)
