@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import json
 import logging
-import signal
 import threading
 import time
 from collections import deque
@@ -23,6 +22,7 @@ from fathom.bus import open_session
 from fathom.bus.subscribe import Inbox, subscribe
 from fathom.linkcode import ArmDisplay, is_stream_packet
 from fathom.scenario import load_scenario
+from fathom.signals import StopOnSignal
 from fathom.telemetry import Telemetry
 from fathom.telemetry import entities as te
 from fathom.tphsmm import Frame
@@ -84,9 +84,7 @@ def main(settings: ConsoleSettings) -> int:
     logging.basicConfig(level=settings.log_level.upper(), format="%(asctime)s %(name)s %(levelname)s %(message)s")
     key = require_key(settings)
     scenario = load_scenario(settings.scenario)
-    stop = threading.Event()
-    for sig in (signal.SIGINT, signal.SIGTERM):
-        signal.signal(sig, lambda *_: stop.set())
+    stop = StopOnSignal().event
     try:
         pages = PageServer(settings.web_dir or WEB_DIR, settings.host, settings.port)
         session = open_session(settings.router)
@@ -95,7 +93,7 @@ def main(settings: ConsoleSettings) -> int:
         print(f"fathom console: {exc}", flush=True)
         return 1
     with session:
-        from fathom.services.operator.service import fetch_model
+        from fathom.registry.client import fetch_model
 
         model = fetch_model(session, settings, key, stop)
         if model is None:
@@ -302,7 +300,7 @@ class Station:
             raise ValueError(f"link control {op!r}: the console offers cut and restore")
 
         def ask():
-            from fathom.services.link.control import ControlError, request_link
+            from fathom.services.link.api import ControlError, request_link
 
             try:
                 reply = request_link(self.session, op, key=self.key, timeout_s=3.0)

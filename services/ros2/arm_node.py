@@ -37,8 +37,7 @@ GRASP_JOINT, VALVE_JOINT = "grasp", "valve_hinge"
 class ArmNode:
     def __init__(self, arm_settings, settings: Ros2Settings, session=None, stop: threading.Event | None = None):
         from fathom.bus import open_session
-        from fathom.services.arm.config import ArmConfig
-        from fathom.services.arm.core import ArmCore
+        from fathom.services.arm.api import ArmConfig, ArmCore
 
         fields = set(ArmConfig.model_fields)
         self.core = ArmCore(ArmConfig(**{k: v for k, v in arm_settings.model_dump().items() if k in fields}))
@@ -57,7 +56,7 @@ class ArmNode:
         self.late = 0
 
     def _commands(self) -> None:
-        from fathom.services.arm.core import Target
+        from fathom.services.arm.api import Target
 
         for it in self.sub.inbox.drain():
             try:

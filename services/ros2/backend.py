@@ -113,8 +113,7 @@ class BackendCore:
 class Ros2Backend:
     def __init__(self, arm_settings, settings: Ros2Settings, session=None, stop: threading.Event | None = None,
                  clock=time.monotonic, wall=time.time):
-        from fathom.services.arm.config import ArmConfig
-        from fathom.services.arm.core import ArmCore
+        from fathom.services.arm.api import ArmConfig, ArmCore
 
         self.settings, self.clock, self.wall = settings, clock, wall
         key = require_key(arm_settings)

@@ -13,7 +13,7 @@ from pathlib import Path
 
 import pytest
 
-from fathom.commands.bench import AREAS
+from fathom.orchestration.commands.bench import AREAS
 
 FATHOM = [sys.executable, "-m", "fathom"]
 
@@ -149,7 +149,7 @@ def test_bench_names_an_unknown_setting_in_one_line():
 def test_bench_link_fails_fast_when_nothing_is_forwarded(monkeypatch):
     """A sender whose key the link does not hold is refused (auth_bad_tag) like an unsigned one:
     the bench says so within its start window instead of waiting out every message."""
-    import fathom.services.link.bench as lb
+    import fathom.orchestration.bench.link as lb
     from fathom.bench import BenchFailed
 
     monkeypatch.setattr(lb, "load_key", lambda path: b"not-the-run-key-0123456789")
@@ -159,8 +159,8 @@ def test_bench_link_fails_fast_when_nothing_is_forwarded(monkeypatch):
 
 @pytest.mark.timeout(60)
 def test_bench_command_turns_a_failed_bench_into_one_line(monkeypatch, capsys):
-    import fathom.services.link.bench as lb
-    from fathom.cli import main
+    import fathom.orchestration.bench.link as lb
+    from fathom.orchestration.cli import main
 
     monkeypatch.setattr(lb, "load_key", lambda path: b"not-the-run-key-0123456789")
     assert main(["bench", "link", "--set", "start_s=2", "--set", "n_latency=10"]) == 1
