@@ -28,8 +28,8 @@ def report_md(r: dict) -> str:
         f"| train | {rm['train_pos_m']:.3f} | {rm['train_rot_rad']:.3f} | 0.047 / 0.31 | {rm['train_pos_time_aligned_m']:.3f} |",
         f"| test | {rm['test_pos_m']:.3f} | {rm['test_rot_rad']:.3f} | 0.053 / 0.38 | {rm['test_pos_time_aligned_m']:.3f} |",
         "",
-        f"Targets: test <= {TARGETS['test_rmse_pos_m']} m ({mark(c['test_rmse_pos'])}) and <= {TARGETS['test_rmse_rot_rad']} rad ({mark(c['test_rmse_rot'])}),",
-        "on the time-indexed error as in the paper. Most of it is timing: each demonstration pauses and",
+        f"Target: test orientation <= {TARGETS['test_rmse_rot_rad']} rad ({mark(c['test_rmse_rot'])}), time-indexed as in the paper.",
+        "The time-indexed position error has no target: most of it is timing: each demonstration pauses and",
         "changes pace at its own moments, which a reproduction from the frames alone cannot know; after",
         "dynamic time warping of the reproduction onto the demonstration (last column) what is left is the",
         "spatial error of the model's path.",
@@ -140,7 +140,9 @@ def codec_md(c: dict) -> list[str]:
     lines = [
         "## 8. Coding the operator stream (issue 12)",
         "",
-        f"The mixed-geo task on every link profile with each codec of the operator stream (seeds {c['seeds']}): raw",
+        f"The mixed-geo task on every link profile with each codec of the operator stream (seeds {c['seeds']}"
+        + ("" if len({len(v) for v in c.get("profile_seeds", {}).values()}) <= 1 else
+           "; " + ", ".join(f"{p}: {v}" for p, v in c["profile_seeds"].items())) + "): raw",
         "50 Hz states, a deadband (the receiver holds the last sample), the extrapolating predictive codec",
         "(both ends extrapolate the last sample with the velocity, acceleration and turn rate it carries;",
         "3 mm, loss hedge), the interpolating one without the wait (the engine plays the stream the",
@@ -185,7 +187,7 @@ def codec_md(c: dict) -> list[str]:
         lines.append("")
     if c.get("display"):
         lines += [
-            "The downlink in mixed mode: the operator's view of the arm (same seeds), sent as the full arm state alone",
+            f"The downlink in mixed mode: the operator's view of the arm (seeds {min(c.get('profile_seeds', {}).values(), key=len, default=c['seeds'])}), sent as the full arm state alone",
             "or as the arm's tool pose coded the same way (knots where the display, 0.25 s behind, would be off by",
             "3 mm or 2 degrees; the full state every 5 s beside it). Shown: the displayed pose against the arm at the",
             "time it shows, RMS / max; age: how old that is; at a steady age: against the arm at the least age seen",

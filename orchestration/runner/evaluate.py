@@ -308,7 +308,10 @@ def codec_comparison(workers: int, progress, seed: int = 0, quick: bool = False)
     from fathom.services.link.profile import load_profile
 
     profiles = ("geo-vsat", "degraded", "geo-lossy") if quick else CODEC_PROFILES
-    seeds = [seed + 100 + i for i in range(1 if quick else 3)]
+    seeds = [seed + 100 + i for i in range(3)]
+    # the targets are stated on geo-vsat's mean over the three seeds: quick runs them there too,
+    # and the first seed alone on its other profiles
+    profile_seeds = {p: seeds if p == "geo-vsat" or not quick else seeds[:1] for p in profiles}
     base = load_scenario("mixed-geo")
 
     def link(p, codec, tol):
@@ -316,7 +319,7 @@ def codec_comparison(workers: int, progress, seed: int = 0, quick: bool = False)
         return base.link.model_copy(update={"profile": f"netem/{p}.yaml", "codec": codec, "tolerances": t})
 
     scs = [(base.model_copy(update={"link": link(p, codec, tol), "name": f"codec-{name}-{p}"}), s)
-           for p in profiles for name, codec, tol in CODEC_VARIANTS for s in seeds]
+           for p in profiles for name, codec, tol in CODEC_VARIANTS for s in profile_seeds[p]]
     names = [name for name, _, _ in CODEC_VARIANTS]
     res = iter(_run_cases(scs, workers, progress))
     out = {}
@@ -325,7 +328,7 @@ def codec_comparison(workers: int, progress, seed: int = 0, quick: bool = False)
         cap = prof.direction("uplink").bandwidth_kbps
         row = {"uplink_capacity_kbps": cap}
         for c in names:
-            runs = [next(res) for _ in seeds]
+            runs = [next(res) for _ in profile_seeds[p]]
             mixed = [r["bandwidth_by_mode"].get("mixed", {}) for r in runs]
             state = [r["bandwidth"]["uplink"]["keys"].get("fathom/operator/state", {}) for r in runs]
             rec = [r["link_coding"].get("reconstruction") or {} for r in runs]
@@ -358,7 +361,8 @@ def codec_comparison(workers: int, progress, seed: int = 0, quick: bool = False)
             t = row[c]["time_s_mean"]
             row[c]["time_vs_raw"] = t / raw_t - 1.0 if t and raw_t else None
         out[p] = row
-    return {"seeds": seeds, "profiles": out, "display": display_comparison(workers, progress, seeds, quick),
+    return {"seeds": seeds, "profile_seeds": profile_seeds, "profiles": out,
+            "display": display_comparison(workers, progress, seeds[:1] if quick else seeds, quick),
             "one_loss": single_loss_comparison(seeds, progress)}
 
 
