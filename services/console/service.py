@@ -1,8 +1,8 @@
 """``fathom console``: the onshore operator station, a thin shell around :class:`ConsoleCore`.
 
-Serves the page (http://HOST:PORT/, printed on start) and its WebSocket; publishes, signed,
-what the scripted operator publishes (``OperatorState`` at the scenario's rate, frames,
-commands) on the onshore island; shows the person what comes down the link (engine status,
+Serves the page (http://HOST:PORT/?token=..., printed on start; only that browser gets in:
+``access``) and its WebSocket; publishes, signed, what the scripted operator publishes (its
+coded state stream at the scenario's rate, frames, commands) on the onshore island; shows the person what comes down the link (engine status,
 the delayed arm state as a ghost, the wrist-camera video in direct mode) and the link's
 accounting; cuts and restores the link through its control API.
 """
@@ -22,13 +22,15 @@ from fathom.bus import open_session
 from fathom.bus.subscribe import Inbox, subscribe
 from fathom.linkcode import ArmDisplay, is_stream_packet
 from fathom.scenario import load_scenario
+from fathom.services.operator.api import publish, write_stream
 from fathom.signals import StopOnSignal
+from fathom.spool import RowSpool
 from fathom.telemetry import Telemetry
 from fathom.telemetry import entities as te
 from fathom.tphsmm import Frame
 from fathom.wire import keys
 from fathom.wire.auth import Signer, Verifier, require_key
-from fathom.wire.codec import WireError, decode, encode
+from fathom.wire.codec import WireError, decode
 from fathom.wire.messages import ArmState, CameraFrame, EnginePrediction, EngineStatus, LinkStats
 
 from .core import ConsoleCore, explain_mode
@@ -80,15 +82,82 @@ class LinkMeter:
         self.at = now
 
 
+def page_token(settings: ConsoleSettings) -> str | None:
+    """The page's token from ``token_file`` (None: the page server makes a new one). Also
+    refuses a non-loopback host without ``allow_remote`` (ValueError, one line)."""
+    from .access import is_loopback
+
+    if not is_loopback(settings.host):
+        if not settings.allow_remote:
+            raise ValueError(f"--host {settings.host} would serve the console to the network: add --allow-remote to mean it")
+        log.warning("the console page is served on %s, beyond this machine: anyone who can reach it still needs the token",
+                    settings.host)
+    if settings.token_file is None:
+        return None
+    try:
+        raw = Path(settings.token_file).read_bytes()[:4096]
+    except OSError as exc:
+        raise ValueError(f"console token file {settings.token_file}: {exc.strerror}") from None
+    token = raw.decode("ascii", "replace").strip()
+    if not 16 <= len(token) <= 128 or not token.replace("-", "").replace("_", "").isalnum():
+        raise ValueError(f"console token file {settings.token_file}: expected 16 to 128 URL-safe characters")
+    return token
+
+
+def engine_reason(status: EngineStatus) -> dict:
+    """The engine's own account of its mode, where its status carries one (older engines'
+    do not): the reason, its text, the arm's reach and the key pose it cannot reach, that pose
+    in the page's world frame (the status gives it in the robot's base frame)."""
+    out: dict = {}
+    for name in ("reason", "reason_text", "reach", "reach_miss_m", "reach_miss_rad"):
+        value = getattr(status, name, None)
+        if value is not None:
+            out[name] = value if not isinstance(value, str) else value[:200]
+    pose = getattr(status, "reach_pose", None)
+    if pose is not None:
+        try:
+            p = np.asarray(pose, dtype=float).reshape(7)
+        except (TypeError, ValueError):
+            p = None
+        if p is not None and np.all(np.isfinite(p)):
+            out["reach_pose"] = p.tolist()
+            out["reach_pose_world"] = base_to_world(p).tolist()
+    return out
+
+
+def engine_why(status: EngineStatus, last_command: str | None, status_age_s: float | None) -> str:
+    """The engine's own words where its status has them (with the status's age when it is
+    old), else what the console can infer."""
+    text = getattr(status, "reason_text", None)
+    if not text:
+        return explain_mode(status, last_command, status_age_s)
+    stale = status_age_s is not None and status_age_s > 3.0
+    return str(text)[:200] + (f" (status {status_age_s:.0f} s old: the link may be down)" if stale else "")
+
+
+def base_to_world(pose) -> np.ndarray:
+    """A pose (position, quaternion w x y z) in the robot's base frame, in the world frame."""
+    from scipy.spatial.transform import Rotation
+
+    from fathom.scene import BASE_POSE
+
+    b = np.asarray(BASE_POSE, dtype=float)
+    rb = Rotation.from_quat(b[[4, 5, 6, 3]])
+    r = rb * Rotation.from_quat(np.asarray(pose)[[4, 5, 6, 3]])
+    q = r.as_quat()
+    return np.concatenate([b[:3] + rb.apply(np.asarray(pose)[:3]), [q[3], q[0], q[1], q[2]]])
+
+
 def main(settings: ConsoleSettings) -> int:
     logging.basicConfig(level=settings.log_level.upper(), format="%(asctime)s %(name)s %(levelname)s %(message)s")
     key = require_key(settings)
     scenario = load_scenario(settings.scenario)
     stop = StopOnSignal().event
     try:
-        pages = PageServer(settings.web_dir or WEB_DIR, settings.host, settings.port)
+        pages = PageServer(settings.web_dir or WEB_DIR, settings.host, settings.port, token=page_token(settings),
+                           origins=tuple(settings.origins))
         session = open_session(settings.router)
-    except (FileNotFoundError, ConnectionError) as exc:
+    except (FileNotFoundError, ConnectionError, ValueError) as exc:
         log.error("%s", exc)
         print(f"fathom console: {exc}", flush=True)
         return 1
@@ -119,8 +188,11 @@ class Station:
     def __init__(self, settings: ConsoleSettings, scenario, model, session, key: bytes, pages: PageServer):
         self.settings, self.session, self.key, self.pages = settings, session, key, pages
         self.clock = time.monotonic
+        self.codec = settings.codec or scenario.link.codec
         self.core = ConsoleCore(model, scenario.scene.operator_valve, rate_hz=scenario.operator.rate_hz,
-                                page_timeout_s=settings.page_timeout_s)
+                                page_timeout_s=settings.page_timeout_s, codec=scenario.link.codec_config(self.codec))
+        # (stamp, pose) of every state: what the engine's reconstruction is measured against (on disk)
+        self.true_stream = RowSpool(8) if self.core.encoder is not None else None
         self.core.direct = scenario.operator.mode == "direct"  # a direct-mode scenario starts direct (the page switches)
         self.kin = ArmKinematics(scenario.scene.operator_valve)
         self.kin.solve(self.core.pose)
@@ -142,7 +214,8 @@ class Station:
         self.last_command: str | None = None
         self.notice = ""
         self.counts = {"states": 0, "frames": 0, "commands": 0, "refused": 0, "clamped": 0, "rejected_downlink": 0,
-                       "video_frames": 0, "page_messages": 0, "page_errors": 0, "pages_gone": 0}
+                       "video_frames": 0, "page_messages": 0, "page_errors": 0, "pages_gone": 0, "viewer_refused": 0,
+                       "packets": 0}
         self.latencies_ms: deque = deque(maxlen=20_000)
         self.latency_parts: deque = deque(maxlen=20_000)
         self._pose_timing: tuple = (None, None)
@@ -176,12 +249,12 @@ class Station:
             out = self.core.step(now)
             for event in out.events:
                 log.info("%s", event)
-            for k, msg in ((keys.OPERATOR_FRAMES, out.frames), (keys.OPERATOR_STATE, out.state), (keys.OPERATOR_COMMAND, out.command)):
-                if msg is not None:
-                    payload = encode(msg)
-                    self.session.put(k, payload, attachment=self.signer.sign(k, payload, time.time()))
+            publish(self.session, self.signer, out, coded=self.core.encoder is not None)  # the operator's own path
             if out.state is not None:
                 self.counts["states"] += 1
+                if self.true_stream is not None:
+                    self.true_stream.append([out.state.stamp, *out.state.pose])
+                    self.counts["packets"] += out.packet is not None
                 self.publish_times.append(now)
                 stamp = self.core.published_input_stamp
                 if stamp is not None and stamp != self._last_lat_stamp:
@@ -250,16 +323,25 @@ class Station:
             except Exception:
                 return
             if m.body is None:
-                if self.pages.clients == 0:
+                if m.control:
                     self.counts["pages_gone"] += 1
                     self.core.on_page_gone()
-                    log.warning("the page went away: the operator state stream stops")
+                    log.warning("the page in control went away: the operator state stream stops")
                 continue
             self.counts["page_messages"] += 1
             if m.error:
                 self._refuse(m.error)
                 continue
             kind = m.body.get("type")
+            if kind == "control":
+                self.notice = str(m.body.get("note", ""))
+                log.info("page %d: %s", m.client, self.notice)
+                continue
+            if not m.control:
+                if kind != "hb":  # a viewer sees, it does not drive (nor keep the stream alive)
+                    self.counts["viewer_refused"] += 1
+                    log.warning("page %d is a viewer: its %s refused", m.client, str(kind)[:32])
+                continue
             try:
                 if kind == "pose":
                     stamp = m.body.get("t")
@@ -342,12 +424,14 @@ class Station:
             "frame_names": self.frame_names, "streaming": c.streaming,
             "ghost": None if self.arm is None else {"q": ghost_q, "valve_angle": self.arm.valve_angle,
                                                     "grasped": self.arm.grasped, "age_s": ghost_age},
-            "engine": None if st is None else {"mode": st.mode, "why": explain_mode(st, self.last_command, status_age),
+            "engine": None if st is None else {"mode": st.mode, "why": engine_why(st, self.last_command, status_age),
                                                "h": list(st.h), "link_health": st.link_health, "link_up": st.link_up,
-                                               "phase": st.phase, "distance": st.distance_to_goal, "age_s": status_age},
+                                               "phase": st.phase, "distance": st.distance_to_goal, "age_s": status_age,
+                                               **engine_reason(st)},
             "link": {"state": self.meter.state, "up_kbit_s": self.meter.kbit_s.get("uplink", 0.0),
                      "down_kbit_s": self.meter.kbit_s.get("downlink", 0.0), "heartbeat_age_s": hb_age},
             "console": {"publish_hz": rate, "states": self.counts["states"], "refused": self.counts["refused"],
+                        "refused_pages": self.pages.refused, "viewer_refused": self.counts["viewer_refused"],
                         "clamped": self.counts["clamped"], "notice": self.notice,
                         "latency_ms_median": None if lat is None else float(np.median(lat)),
                         "latency_ms_p95": None if lat is None else float(np.percentile(lat, 95))},
@@ -357,7 +441,7 @@ class Station:
         lat = np.array(self.latencies_ms)
         fps = np.array(self.page_fps)
         parts = np.array(self.latency_parts).reshape(-1, 3)
-        return {"counts": self.counts,
+        return {"counts": self.counts, "refused_pages": self.pages.refused, "codec": self.codec,
                 "latency_parts_ms_median": {} if not len(parts) else dict(zip(("in_page", "page_to_console", "console_to_publish"),
                                                                              np.median(parts, axis=0).round(2).tolist())),
                 "latency_ms": {} if not len(lat) else {"n": int(len(lat)), "median": float(np.median(lat)),
@@ -366,6 +450,8 @@ class Station:
                 "publish_hz": self.view_message(self.clock())["console"]["publish_hz"]}
 
     def close(self) -> None:
+        if self.true_stream is not None:  # the run's reconstruction error and accounting (result.json's link_coding)
+            write_stream(self.settings.run_dir, self.codec, self.core.encoder, self.true_stream)
         summary = self.summary()
         if self.settings.stats_file is not None:
             Path(self.settings.stats_file).write_text(json.dumps(summary, indent=1))

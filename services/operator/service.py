@@ -22,11 +22,12 @@ from fathom.telemetry import Telemetry
 from fathom.telemetry import entities as te
 from fathom.wire import keys
 from fathom.wire.auth import Signer, Verifier, require_key
-from fathom.wire.codec import WireError, decode, encode
+from fathom.wire.codec import WireError, decode
 from fathom.wire.messages import ArmState, CameraFrame, EnginePrediction, EngineStatus
 
 from .core import OperatorCore
 from .settings import OperatorSettings
+from .uplink import publish, write_stream
 
 log = logging.getLogger("fathom.operator")
 READY_LINE = "fathom operator ready"
@@ -118,13 +119,7 @@ def main(settings: OperatorSettings) -> int:
                             display_rows.append([time.time(), view[0], *view[1]])
                 for event in out.events:
                     log.info("%s", event)
-                state = encode(out.state) if out.state is not None and core.encoder is None else out.packet
-                for k, payload in ((keys.OPERATOR_FRAMES, out.frames and encode(out.frames)), (keys.OPERATOR_STATE, state),
-                                   (keys.OPERATOR_COMMAND, out.command and encode(out.command))):
-                    if payload is not None:  # a coded packet is signed like a message: one tag per packet
-                        # (the compact 27 B envelope: issue 12; same checks as the 37 B one)
-                        compact = k == keys.OPERATOR_STATE and core.encoder is not None
-                        session.put(k, payload, attachment=signer.sign(k, payload, time.time(), compact=compact))
+                publish(session, signer, out, coded=core.encoder is not None)
                 if out.state is not None:
                     te.operator_state(tel, out.state, frame_names)
                     if core.encoder is not None:
@@ -141,7 +136,7 @@ def main(settings: OperatorSettings) -> int:
             if core.encoder is not None:
                 counts.update(codec=codec, samples=core.encoder.stats.samples, packets=core.encoder.stats.packets,
                               hedges=core.encoder.stats.hedges, repeats=core.encoder.stats.repeats)
-                _write_stream(settings.run_dir, codec, core, true_stream)
+                write_stream(settings.run_dir, codec, core.encoder, true_stream)
             if core.arm_display.coded:
                 _write_display(settings.run_dir, core, display_rows)
     log.info("stopped: %s", counts)
@@ -154,13 +149,3 @@ def _write_display(run_dir, core: OperatorCore, rows) -> None:
     st = core.arm_display.decoder.stats
     save_run_file(run_dir, "arm_display.json", {"received": st.packets, "missed": st.missed, "rejected": st.rejected},
                   "shown", rows)
-
-
-def _write_stream(run_dir, codec: str, core: OperatorCore, true_stream) -> None:
-    """The true stream and the encoder's counts (``operator_stream.json``), for the run's
-    reconstruction error (``fathom up``)."""
-    st = core.encoder.stats
-    save_run_file(run_dir, "operator_stream.json", {"codec": codec, "samples": st.samples, "packets": st.packets,
-                                                    "keyframes": st.keyframes, "hedges": st.hedges, "repeats": st.repeats,
-                                                    "payload_bytes": st.bytes},
-                  "stream", true_stream)

@@ -12,6 +12,7 @@ import subprocess
 import sys
 import threading
 import time
+import urllib.error
 import urllib.request
 from pathlib import Path
 
@@ -23,6 +24,8 @@ from fathom.scenario import load_scenario
 from fathom import scene
 
 from fathom.services.console import browser
+
+from .pages import url_in
 
 ROOT = Path(__file__).resolve().parents[2]
 pytestmark = [pytest.mark.zenoh, pytest.mark.slow, pytest.mark.timeout(420),
@@ -39,7 +42,7 @@ class Up:
                                       "--console-port", str(self.port), "--runs", str(runs)], cwd=ROOT,
                                      stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
         threading.Thread(target=self._read, daemon=True).start()
-        self.url = f"http://127.0.0.1:{self.port}/"
+        self.page = f"http://127.0.0.1:{self.port}/"
 
     def _read(self):
         for line in self.proc.stdout:
@@ -48,6 +51,14 @@ class Up:
     @property
     def output(self) -> str:
         return "\n".join(self.lines)
+
+    @property
+    def url(self) -> str:
+        """The operator station's URL as `fathom up` printed it (with the run's token)."""
+        for line in self.lines:
+            if "operator station:" in line:
+                return url_in(line)
+        raise AssertionError(f"no operator station URL printed:\n{self.output}")
 
     def run_dir(self) -> Path:
         for line in self.lines:
@@ -61,12 +72,15 @@ class Up:
         while time.monotonic() < deadline:
             assert self.proc.poll() is None, f"fathom up exited early:\n{self.output[-3000:]}"
             try:
-                with urllib.request.urlopen(self.url, timeout=2) as r:
+                with urllib.request.urlopen(self.page, timeout=2) as r:
                     if r.status == 200:
                         return
+            except urllib.error.HTTPError as exc:  # 401 without the token: the page is up
+                if exc.code == 401:
+                    return
             except OSError:
                 time.sleep(0.5)
-        raise AssertionError(f"the console page never came up at {self.url}:\n{self.output[-3000:]}")
+        raise AssertionError(f"the console page never came up at {self.page}:\n{self.output[-3000:]}")
 
     def stop(self):
         if self.proc.poll() is None:
@@ -189,6 +203,12 @@ def test_person_drags_grasps_and_turns_over_geo(tmp_path):
     assert view["console"]["latency_ms_median"] is not None
     assert (run_dir / "console.png").stat().st_size > 10_000
     assert fps > 0 and abs(tool[3:] @ grasp[3:]) > 0.99  # the orientation stayed the grasp's
+    # the person's stream was coded as the scripted operator's: far under the raw 56 kbit/s over GEO
+    assert result["link_coding"]["codec"] == "predictive" and result["link_coding"]["packets"] < 0.2 * console["counts"]["states"]
+    assert result["bandwidth_by_mode"]["mixed"]["uplink_kbit_s"] < 10.0, result["bandwidth_by_mode"]
+    print(f"\nconsole e2e: uplink while mixed {result['bandwidth_by_mode']['mixed']['uplink_kbit_s']:.2f} kbit/s, "
+          f"downlink {result['bandwidth_by_mode']['mixed']['downlink_kbit_s']:.2f} kbit/s, reconstruction "
+          f"{result['link_coding'].get('reconstruction')}")
     print(f"\nconsole e2e: grasp at {result['grasp_time_s']:.1f} s, done at {result['time_to_complete_s']:.1f} s, "
           f"grasp error {result['grasp_pos_error_m'] * 1000:.1f} mm, valve {result['valve_angle_deg']:.1f} deg, "
           f"{delivered} states delivered, publish {console['publish_hz']:.1f} Hz, latency {console['latency_ms']}, "
