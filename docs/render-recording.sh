@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Regenerate docs/recording.png whenever what the recording holds, or its layout, changes:
+# Regenerate docs/img/recording.png whenever what the recording holds, or its layout, changes:
 # a fresh `fathom up cut-midway`, its recording rendered in Rerun's web viewer (served on
 # 127.0.0.1) by headless Chromium with software WebGL, and the page saved as a PNG.
 # Needs Chromium (Debian: apt-get install chromium); websockets, which drives it, is a dependency.
@@ -17,4 +17,6 @@ else
   fathom up cut-midway --runs "$tmp/runs" --registry-store "$tmp/registry"
   run=$(ls -d "$tmp"/runs/*/ | tail -1)
 fi
-fathom view "$run" --screenshot docs/recording.png --wait "${WAIT:-120}"
+fathom view "$run" --screenshot docs/img/recording.png --wait "${WAIT:-120}"
+# 128 colours keep the PNG small
+python3 -c "from PIL import Image; p='docs/img/recording.png'; Image.open(p).convert('RGB').quantize(colors=128).save(p, optimize=True)"

@@ -144,7 +144,10 @@ class ScenePlan(_Strict):
     perception_noise_m: float = Field(default=0.0, ge=0.0)
     perception_bias_m: list[float] = Field(default_factory=lambda: [0.0, 0.0, 0.0])
 
-    _poses = field_validator("operator_valve", "robot_valve")(classmethod(lambda cls, v: _pose(v)))
+    @field_validator("operator_valve", "robot_valve")
+    @classmethod
+    def _poses(cls, v):
+        return _pose(v)
 
 
 class OperatorPlan(_Strict):
