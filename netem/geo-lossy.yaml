@@ -1,5 +1,5 @@
 # GEO VSAT with a lossy uplink: 5 % Gilbert-Elliott loss in bursts of 4 messages on the uplink
-# (the coded operator stream's loss test, issue 12); otherwise as geo-vsat.
+# (the coded operator stream's loss test); otherwise as geo-vsat.
 name: geo-lossy
 description: GEO VSAT with 5 % burst loss (Gilbert-Elliott, bursts of 4) on the uplink
 overhead_bytes: 40

@@ -11,7 +11,7 @@
   process per CPU core at normal priority standing in for the other services (and whatever
   else shares the machine). Figures from the arm's own loop statistics: the fraction of steps
   late (ended after the next tick, skipped ticks included), the most a step was late, the p99
-  step. Targets (issue 15): <= 0.1 % late, none late by more than 2 ms.
+  step. Targets: <= 0.1 % late, none late by more than 2 ms.
 """
 
 from __future__ import annotations

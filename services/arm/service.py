@@ -94,7 +94,7 @@ class ArmService:
         self._n_state = _every(settings.state_rate_hz, dt)
         self._n_frames = _every(settings.frames_rate_hz, dt)
         self._n_down = _every(settings.state_down_rate_hz, dt)
-        # mixed mode's display: the tool pose as a coded stream on the same key (issue 12)
+        # mixed mode's display: the tool pose as a coded stream on the same key
         coding = settings.state_down_coding
         self._down_encoder = None if coding is None or coding.codec == "raw" else StreamEncoder(
             coding.codec_config(), type_id=ARM_STREAM_TYPE)

@@ -135,7 +135,7 @@ class Station:
         self.meter = LinkMeter()
         self.arm: ArmState | None = None
         self.arm_at: float | None = None
-        # mixed mode's coded downlink (issue 12): the tool pose between the sparse full states;
+        # mixed mode's coded downlink: the tool pose between the sparse full states;
         # the ghost's joints then come from inverse kinematics, warm-started at the last full state
         self.arm_display = ArmDisplay()
         self._ghost_kin: ArmKinematics | None = None

@@ -12,7 +12,7 @@ class EngineConfig(BaseModel):
 
     rate_hz: float = Field(default=200.0, gt=0.0, le=1000.0, description="arm-target rate (Hz)")
     status_hz: float = Field(default=2.0, gt=0.0, le=50.0, description="status downlink rate (Hz)")
-    prediction_period_s: float = Field(default=2.0, gt=0.0, description="how often the predicted motion is offered (a display path: 2 s, issue 12)")
+    prediction_period_s: float = Field(default=2.0, gt=0.0, description="how often the predicted motion is offered (a display path: 2 s)")
     prediction_poses: int = Field(default=16, ge=2, le=200, description="most poses in one prediction (the plan, evenly thinned): a display path, ~0.5 kB on the downlink")
     operator_timeout_s: float = Field(default=1.5, gt=0.0, description="no operator state for this long: the link is lost")
     restore_policy: Literal["resume_mixed", "finish_autonomous"] = Field(

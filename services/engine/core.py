@@ -386,7 +386,7 @@ class EngineCore:
             x0 = np.asarray(self._arm.tool_pose, dtype=float)
             x0[3:] = quat.align_hemisphere(x0[3:], planner.mu[0, 3:])
             poses = planner.plan(x0, int(np.sum(self.model.duration_mean_)), located=self._located(planner)).x
-        step = max(1, int(np.ceil(len(poses) / self.config.prediction_poses)))  # the downlink's budget (issue 12)
+        step = max(1, int(np.ceil(len(poses) / self.config.prediction_poses)))  # the downlink's budget
         poses = poses[::step]
         self._pred_seq += 1
         self._last_prediction = now

@@ -146,7 +146,7 @@ class Profile(_Strict):
     priorities: dict[str, Annotated[int, Field(ge=0, le=9)]] = {}
     default_priority: Annotated[int, Field(ge=0, le=9)] = 5
     heartbeat_hz: Pos = 2.0
-    # Liveness from the data itself (issue 12): a direction that delivered a message in the last
+    # Liveness from the data itself: a direction that delivered a message in the last
     # heartbeat period sends no heartbeat over the link; the link's receiving end publishes it
     # there, on its own island (0 B on the link). An idle direction sends it through the shaped
     # path as before, so a cut still shows as missing heartbeats. False: always over the link.

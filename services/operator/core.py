@@ -28,7 +28,7 @@ def frames_due(now: float, frames_at: float, status: EngineStatus | None, status
     """Whether the operator's frames go again at ``now`` (last sent at ``frames_at``). An engine
     in mixed mode maps the operator's motion with them, so it holds them: while its status says
     so (and is under 2.5 s old: it comes about once a second) they go only every
-    FRAMES_HELD_PERIOD_S (issue 12: at every 2 s they were a fifth of the coded uplink); an engine
+    FRAMES_HELD_PERIOD_S (at every 2 s they would be a fifth of the coded uplink); an engine
     that restarts or waits shows another mode and gets them every FRAMES_PERIOD_S."""
     held = status is not None and status.mode == "mixed" and status_at is not None and now - status_at < 2.5
     return now - frames_at >= (FRAMES_HELD_PERIOD_S if held else FRAMES_PERIOD_S)

@@ -99,7 +99,7 @@ def main(settings: OperatorSettings) -> int:
                         counts["rejected"] += 1
                         continue
                     if item.key == keys.ARM_STATE_DOWN and is_stream_packet(item.payload):
-                        # mixed mode's display stream: the arm's coded tool pose (issue 12)
+                        # mixed mode's display stream: the arm's coded tool pose
                         counts["arm_packets"] += 1
                         if not core.on_arm_packet(item.t_recv, item.payload):
                             counts["rejected"] += 1
@@ -140,7 +140,7 @@ def main(settings: OperatorSettings) -> int:
                 for k, payload in ((keys.OPERATOR_FRAMES, out.frames and encode(out.frames)), (keys.OPERATOR_STATE, state),
                                    (keys.OPERATOR_COMMAND, out.command and encode(out.command))):
                     if payload is not None:  # a coded packet is signed like a message: one tag per packet
-                        # (the compact 27 B envelope: issue 12; same checks as the 37 B one)
+                        # (the compact 27 B envelope; same checks as the 37 B one)
                         compact = k == keys.OPERATOR_STATE and core.encoder is not None
                         session.put(k, payload, attachment=signer.sign(k, payload, time.time(), compact=compact))
                 if out.state is not None:

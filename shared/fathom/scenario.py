@@ -33,7 +33,7 @@ ROOT = project_root()
 SCENARIO_DIR = ROOT / "scenarios"
 # The arm's state copy for the operator (ARM_STATE_DOWN) in direct teleoperation, which closes
 # its loop on it; in mixed mode the engine maps the operator's stream and the copy is for the
-# display only: ``link.downlink`` (DownlinkPlan) says how it goes there (issue 12's downlink)
+# display only: ``link.downlink`` (DownlinkPlan) says how it goes there
 DIRECT_STATE_DOWN_HZ = 5.0
 PERSON_FULL_STATE_HZ = 1.0  # the least full-state rate for a person at the console beside a coded pose
 DEFAULT_VALVE = [1.5, 0.0, -0.2, 0.7071067811865476, 0.0, -0.7071067811865476, 0.0]
@@ -82,7 +82,7 @@ class CodecPlan(_Strict):
 
 
 class DownlinkPlan(_Strict):
-    """The arm's state on the downlink in mixed mode, for the operator's display (issue 12).
+    """The arm's state on the downlink in mixed mode, for the operator's display.
 
     ``raw``: the full ArmState at ``full_state_hz`` (1 Hz). ``predictive``: the tool pose as a
     coded stream (the arm offers its pose and measured twist ``sample_hz`` times a second; the

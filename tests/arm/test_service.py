@@ -187,7 +187,7 @@ def test_settings_precedence_yaml_env_cli(tmp_path, monkeypatch):
 
 
 def test_headless_arm_codes_its_tool_pose_for_the_display_when_the_scenario_says(router, monkeypatch):
-    """mixed-geo's downlink (issue 12), through the settings path fathom up and compose use:
+    """mixed-geo's downlink, through the settings path fathom up and compose use:
     the scenario's arm environment gives the arm its full-state rate and the coding plan, and the
     arm then sends signed compact packets of its tool pose on ARM_STATE_DOWN beside the sparse
     full states; a display decodes the held pose from them."""

@@ -1,4 +1,4 @@
-"""Issue 4 end to end with real processes and real Zenoh on loopback.
+"""Autonomous completion end to end with real processes and real Zenoh on loopback.
 
 Two routers, the link (lab profile), the registry seeded with the example model (onshore), the
 engine and the arm (offshore). The engine fetches the model from the registry across the link,

@@ -290,7 +290,7 @@ def test_heartbeat_and_liveliness_tell_outage_from_crash(islands, tmp_path):
 
 
 def test_data_stands_in_for_the_heartbeat_while_it_flows(islands, tmp_path):
-    """Issue 12: while the uplink carries data the link sends no heartbeat over it; its far end
+    """While the uplink carries data the link sends no heartbeat over it; its far end
     publishes the heartbeat itself, so the engine's monitor stays up on 0 B of heartbeats. Once
     the data stops, the heartbeats go through the shaped path again."""
     profile = {"name": "hb-data", "heartbeat_hz": 10, "uplink": {"latency_ms": 20}}

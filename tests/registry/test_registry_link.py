@@ -80,7 +80,7 @@ def test_engine_side_fetch_crosses_the_link(tmp_path, profile):
                 if profile == "geo":
                     # one round trip (2 x 295 ms) plus the model at 256 kbit/s (~8 ms per 256 B),
                     # less what the uplink's token bucket lets through at once: while data flows no
-                    # heartbeat crosses to drain it (issue 12), so it is full when the reply comes
+                    # heartbeat crosses to drain it, so it is full when the reply comes
                     bucket = load_profile(profile_path).uplink.bucket()
                     assert elapsed >= 0.59 + 0.9 * 8 * (len(model) - bucket) / 256_000
                 with pytest.raises(NotFoundError, match="no alias 'nightly'"):  # error replies cross too

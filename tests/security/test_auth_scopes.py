@@ -80,7 +80,7 @@ def test_window_shift_is_bounded_even_without_a_key():
 
 
 def test_the_compact_envelope_keeps_every_check():
-    """Issue 12's 27 B envelope for the coded stream: forged, tampered, re-keyed, replayed, stale
+    """The 27 B envelope of the coded stream: forged, tampered, re-keyed, replayed, stale
     and pre-restart messages are refused as with the 37 B one, and its tag does not verify as
     the other version's."""
     from fathom.wire.auth import COMPACT_ENVELOPE_BYTES, ENVELOPE_BYTES

@@ -94,7 +94,7 @@ def test_the_example_model_still_loads():
 
 
 def test_a_fitted_models_list_hyperparameter_passes_and_a_long_one_is_refused(tmp_path):
-    """states_range (issue 11's n_states="auto") is a list: bounded per entry and in length."""
+    """states_range (n_states="auto") is a list: bounded per entry and in length."""
     from fathom.tphsmm.model_file import ModelFileError, _check_hyperparameters
 
     _check_hyperparameters({"states_range": [2, 8], "n_states": "auto"})

@@ -33,7 +33,7 @@ def test_eval_quick_meets_the_targets_it_covers(tmp_path):
     assert saved["teleop"]["direct"]["success_rate"] == 1.0
     assert saved["teleop"]["speedup"] >= 5.0
     assert saved["checks"]["speedup"] is True
-    # issue 12: every codec on the quick profiles, the task unchanged, the reconstruction bounded
+    # every codec on the quick profiles, the task unchanged, the reconstruction bounded
     assert "## 8. Coding the operator stream" in (out / "report.md").read_text()
     codecs = saved["codecs"]["profiles"]
     assert all(codecs[p][c]["success_rate"] == 1.0 for p in codecs for c in ("raw", "deadband", "predictive"))

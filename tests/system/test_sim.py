@@ -31,7 +31,7 @@ def test_scenarios_succeed_in_sim(name):
     assert r.valve_angle_deg >= 89.0
     if name == "cut-midway":
         assert r.autonomous and [m for _, m, _ in r.modes][-2:] == ["autonomous", "hold"]
-    # the operator's uplink, coded (issue 12): a packet at least every 0.5 s while the link is
+    # the operator's uplink, coded: a packet at least every 0.5 s while the link is
     # up, a fraction of the 50 Hz samples (over GEO the engine plays the stream 0.25 s behind and
     # interpolates: a few packets a second; over LEO it extrapolates: more)
     coding = r.link_coding
@@ -66,7 +66,7 @@ def test_sim_reports_tool_and_hand_smoothness():
 def test_predictive_codec_cuts_the_uplink_and_keeps_the_task():
     """mixed-geo with the raw 50 Hz stream and with the predictive codec, same seed: the same
     verdict and time within 5 %, a fraction of the operator's packets, the reconstruction
-    within the issue's error bounds; the accounting per key has messages/s and kbit/s."""
+    within the coder's error bounds; the accounting per key has messages/s and kbit/s."""
     sc = load_scenario("mixed-geo")
     raw = run_sim(sc, seed=21, codec="raw")
     coded = run_sim(sc, seed=21, codec="predictive")
@@ -85,7 +85,7 @@ def test_predictive_codec_cuts_the_uplink_and_keeps_the_task():
 
 
 def test_coded_run_carries_no_heartbeats_while_data_flows_and_a_thin_prediction():
-    """Issue 12's byte cuts, in the simulator's accounting: while the coded stream flows the
+    """The coded link's byte savings, in the simulator's accounting: while the coded stream flows the
     link's heartbeats do not cross (the engine still sees the link up throughout), a coded
     packet costs its payload + the 27 B compact envelope + key + modem overhead, and the
     predicted path is a display path of <= 16 poses."""
@@ -112,7 +112,7 @@ def test_coded_run_carries_no_heartbeats_while_data_flows_and_a_thin_prediction(
 
 
 def test_coded_downlink_shows_the_arm_within_its_tolerance_for_little_more_traffic():
-    """Issue 12's downlink: mixed-geo's display stream (the arm's tool pose coded against the
+    """The coded downlink: mixed-geo's display stream (the arm's tool pose coded against the
     shared predictor, the display 0.25 s behind) against the raw 1 Hz full state, same seed:
     the display within the 3 mm tolerance of the arm at the time it shows, at a steady age, for
     a few hundred bit/s more; the held 1 Hz copy is centimetres off the arm at the same age."""
@@ -135,4 +135,4 @@ def test_coded_downlink_shows_the_arm_within_its_tolerance_for_little_more_traff
     key = "fathom/arm/state/down"
     kb = {x.link_coding["downlink"]["codec"]: x.bandwidth["downlink"]["keys"][key]["kbit_s"] for x in (raw, coded)}
     assert kb["predictive"] < kb["raw"] + 1.0
-    assert coded.bandwidth_by_mode["mixed"]["downlink_kbit_s"] <= 8.0  # the issue's downlink target
+    assert coded.bandwidth_by_mode["mixed"]["downlink_kbit_s"] <= 8.0  # the downlink target

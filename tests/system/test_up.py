@@ -59,7 +59,7 @@ def test_up_mixed_geo_succeeds(mixed, runs):
     for name in ("link_stats.json", "link_stats-bandwidth.md", "link_stats-bandwidth.png", "result.json"):
         assert (run_dir / name).exists(), name
     assert "mode=" in out and "to-handle=" in out  # progress was shown
-    # the shipped scenario codes the operator stream (issue 12): real packets, signed, decoded
+    # the shipped scenario codes the operator stream: real packets, signed, decoded
     # by the engine, measured against the operator's true stream
     coding = result["link_coding"]
     assert coding["codec"] == "predictive"
@@ -111,11 +111,11 @@ def direct(runs):
 
 
 def test_bandwidth_mixed_uplink_vs_direct_video(mixed, direct, runs):
-    """The comparison table of issue 5: mixed-mode uplink vs the direct baseline's video.
+    """The comparison table: mixed-mode uplink vs the direct baseline's video.
 
-    Issue 5 asks for <= 1/100. With the raw 50 Hz operator state it was about 1/15 (50 x
+    The target is <= 1/100. With the raw 50 Hz operator state it was about 1/15 (50 x
     (~50 B payload + 37 B auth envelope + key + 40 B link overhead) ~ 50 kbit/s against
-    ~500 kbit/s of 25 fps 320x240 JPEGs); the predictive codec (issue 12) sends ~5 % of the
+    ~500 kbit/s of 25 fps 320x240 JPEGs); the predictive codec sends ~5 % of the
     samples. Asserted: the video dwarfs the mixed uplink >= 8x.
     """
     from fathom.runner.compare import _kbps, compare_markdown
@@ -132,7 +132,7 @@ def test_bandwidth_mixed_uplink_vs_direct_video(mixed, direct, runs):
     # per engine mode, from the link's timeline: the video while direct, the operator's stream while mixed
     assert result["bandwidth_by_mode"]["direct"]["downlink_kbit_s"] > 200.0
     by_mode = mixed[1]["bandwidth_by_mode"]["mixed"]
-    # the coded operator stream (issue 12): ~2.4 kbit/s while mixed with the engine playing it
+    # the coded operator stream: ~2.4 kbit/s while mixed with the engine playing it
     # 0.25 s behind (~8 extrapolating, the 50 Hz raw one ~55)
     assert by_mode["seconds"] > 2.0 and 0.5 < by_mode["uplink_kbit_s"] < 6.0
     assert not _leftovers(runs)

@@ -1,4 +1,4 @@
-"""Coding of the link's pose streams against a predictor both ends share (issue 12).
+"""Coding of the link's pose streams against a predictor both ends share.
 
 ``quantize`` (0.1 mm, smallest-three quaternion, 8-bit h_t), ``packet`` (the compact format),
 ``predictor`` (hold / linear / kinematic / hermite), ``stream`` (the encoder and decoder),

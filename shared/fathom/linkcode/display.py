@@ -2,7 +2,7 @@
 
 Two things arrive on ``ARM_STATE_DOWN``: the full :class:`ArmState` (joints, tool, grasp,
 valve) at a low rate, and in mixed mode, when the scenario's ``link.downlink`` codes it, the
-tool pose as a coded stream (``ARM_STREAM_TYPE`` packets, issue 12's downlink): the arm offers
+tool pose as a coded stream (``ARM_STREAM_TYPE`` packets on the downlink): the arm offers
 its pose and measured twist to the shared predictor and sends knots only where the display
 would be off by more than its tolerances. The display shows the coded pose while that stream is
 alive, else the last full state's.

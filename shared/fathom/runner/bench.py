@@ -4,7 +4,7 @@ Each scenario runs ``repeats`` times in this process (after one warm-up run, whi
 imports); the figure is simulated seconds per wall second, median over the repeats. The direct
 scenario renders and encodes its wrist-camera video when offscreen GL is available, as
 ``fathom eval`` does; that rendering (software GL here, ~3 ms a frame at 25 frames/s) bounds
-it, so the target (issue 6: >= 20x on this machine) is read on the mixed-mode scenarios.
+it, so the target (>= 20x real time on a 2-core machine) is read on the mixed-mode scenarios.
 """
 
 from __future__ import annotations

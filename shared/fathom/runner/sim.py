@@ -133,7 +133,7 @@ def run_sim(scenario: Scenario, *, seed: int | None = None, model: TPHSMM | None
     out = arm.step(0.0, None)
     n_engine = int(round(1.0 / (ENGINE_RATE_HZ * arm_dt)))
     n_down = int(round(1.0 / ((DIRECT_STATE_DOWN_HZ if direct else sc.link.downlink.full_state_hz) * arm_dt)))
-    # mixed mode's display stream: the arm's tool pose coded against the shared predictor (issue 12)
+    # mixed mode's display stream: the arm's tool pose coded against the shared predictor
     down_config = None if direct else sc.link.downlink.codec_config()
     down_encoder = None if down_config is None else StreamEncoder(down_config, type_id=ARM_STREAM_TYPE)
     n_coded = int(round(1.0 / (sc.link.downlink.sample_hz * arm_dt))) if down_encoder is not None else 0

@@ -1,6 +1,6 @@
 """What telemetry costs the processes that log: per call, per sample, and in a 1 kHz loop.
 
-``bench_telemetry()`` returns the figures (µs); the lead wires it as ``fathom bench telemetry``.
+``bench_telemetry()`` returns the figures (µs); ``fathom bench telemetry`` prints them.
 """
 
 from __future__ import annotations

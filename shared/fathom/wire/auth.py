@@ -7,7 +7,7 @@ codec's bytes:
     envelope (37 B) = uint8 version | 4 B sender id | uint64 seq | float64 stamp | 16 B tag
     tag = HMAC-SHA256(key, domain | key expression | payload length | payload | envelope head)[:16]
 
-A compact envelope (27 B, version 2) signs the coded operator stream (issue 12), where the
+A compact envelope (27 B, version 2) signs the coded operator stream, where the
 envelope was a third of each packet; it keeps every check of version 1:
 
     compact (27 B) = uint8 version 2 | 4 B sender id | uint32 seq | uint48 stamp (ms, rounded down)
