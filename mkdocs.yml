@@ -29,7 +29,7 @@ plugins:
       default_handler: python
       handlers:
         python:
-          paths: [shared, .]
+          # the installed package (pip install -e ".[docs]"): griffe follows its editable mapping
           options:
             docstring_style: sphinx
             show_source: false
