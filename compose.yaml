@@ -44,7 +44,7 @@ x-health: &health
 # first death, restart policy or not. To let Docker restart a killed service and the judge
 # decide, run detached and wait for the judge: `docker compose up -d`, then
 # `docker wait $(docker compose ps -q watch)` (its exit code is the verdict), then `down`
-# (docs/security.md, Supervision). Not run here.
+# (docs/security.md, Supervision; docker/ci-compose.sh runs its kill runs this way).
 x-restart: &restart on-failure
 
 x-scenario: &scenario_exec ["python", "/opt/fathom/docker/scenario_exec.py"]

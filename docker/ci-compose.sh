@@ -144,7 +144,7 @@ compose_up() {
 }
 compose_up
 # A stack that did not come up at all (compose itself failed within seconds, before the judge
-# ran: once seen here, cause unknown) is brought up once more, saying why; a run that started
+# ran; it has happened, cause unknown) is brought up once more, saying why; a run that started
 # and failed is never retried.
 if [ "$rc" != 0 ] && [ "$((SECONDS - t))" -lt 60 ] && ! grep -q "^watch_1 *|" "$out.up.log"; then
     say "compose did not bring the stack up; its own errors:"
