@@ -2,6 +2,7 @@
 and anchor resolves, every API reference renders), and the README's links point at files that
 exist. Needs the ``docs`` extra: ``pip install -e ".[docs]"``."""
 
+import os
 import re
 import subprocess
 import sys
@@ -31,8 +32,9 @@ def test_site_builds_strict(tmp_path):
     pytest.importorskip("mkdocstrings_handlers.python",
                         reason="mkdocstrings-python is not installed (pip install -e '.[docs]')")
     out = tmp_path / "site"
+    env = {**os.environ, "NO_MKDOCS_2_WARNING": "1"}
     proc = subprocess.run([sys.executable, "-m", "mkdocs", "build", "--strict", "-f", str(ROOT / "mkdocs.yml"),
-                           "-d", str(out)], cwd=ROOT, capture_output=True, text=True, timeout=240)
+                           "-d", str(out)], cwd=ROOT, env=env, capture_output=True, text=True, timeout=240)
     assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
     # the API reference rendered the objects, with the schemas' fields
     api = (out / "api" / "tphsmm" / "index.html").read_text()
