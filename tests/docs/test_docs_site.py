@@ -47,4 +47,4 @@ def test_site_builds_strict(tmp_path):
     for page in out.rglob("*.html"):
         html = page.read_text()
         assert "fonts.googleapis" not in html, page
-        assert not re.search(r"<script[^>]+src=\"https?://", html), page
+        assert not re.search(r"<(?:script|link|img)[^>]+(?:src|href)=\"https?://", html), page
