@@ -140,7 +140,7 @@ def main(settings: OperatorSettings) -> int:
                 for k, payload in ((keys.OPERATOR_FRAMES, out.frames and encode(out.frames)), (keys.OPERATOR_STATE, state),
                                    (keys.OPERATOR_COMMAND, out.command and encode(out.command))):
                     if payload is not None:  # a coded packet is signed like a message: one tag per packet
-                        # (the compact 27 B envelope; same checks as the 37 B one)
+                        # (the compact 27 B envelope: issue 12; same checks as the 37 B one)
                         compact = k == keys.OPERATOR_STATE and core.encoder is not None
                         session.put(k, payload, attachment=signer.sign(k, payload, time.time(), compact=compact))
                 if out.state is not None:
