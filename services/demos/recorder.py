@@ -25,8 +25,8 @@ from typing import Callable
 
 import numpy as np
 
-from fathom.services.arm import scene
-from fathom.services.arm.core import ArmCore, Target
+from fathom import scene
+from fathom.services.arm.api import ArmCore, Target
 from fathom.tphsmm import quaternion as Q
 
 from .expert import draw_style, reference, reference_twist

@@ -11,7 +11,7 @@ import pytest
 from fathom.bus import free_endpoint, open_session, subscribe
 from fathom.config import load_settings
 from fathom.ros2 import attachment, convert, inbound, types
-from fathom.services.arm import scene
+from fathom import scene
 from fathom.services.arm.settings import ArmSettings
 from fathom.services.ros2.arm_node import ArmNode
 from fathom.services.ros2.backend import Ros2Backend
