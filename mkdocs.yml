@@ -29,7 +29,9 @@ plugins:
       default_handler: python
       handlers:
         python:
-          # the installed package (pip install -e ".[docs]"): griffe follows its editable mapping
+          # fathom itself from the installed package (pip install -e ".[docs]"); the orchestration
+          # layer, which setup.py maps into fathom.orchestration, from its folder here
+          paths: [.]
           options:
             docstring_style: sphinx
             show_source: false
