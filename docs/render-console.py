@@ -20,7 +20,7 @@ from PIL import Image
 
 from fathom.bus import free_port
 from fathom.scenario import load_scenario
-from fathom.services.arm import scene
+from fathom import scene
 from fathom.services.console import browser
 
 ROOT = Path(__file__).resolve().parents[1]
