@@ -21,6 +21,7 @@ AREAS = {
     "telemetry": ("fathom.telemetry.bench", "bench_telemetry"),
     "sim": ("fathom.orchestration.bench.sim", "bench_sim"),
     "console": ("fathom.orchestration.bench.console", "bench_console"),
+    "console-person": ("fathom.orchestration.bench.console", "bench_console_person"),  # recorded human paths via the page, GEO and LEO
     "security": ("fathom.orchestration.runner.attack", "bench_security"),  # forged/replayed/oversized/flood/rogue router
     "chaos": ("fathom.orchestration.runner.chaos", "bench_chaos"),  # kill -9 each service mid-task (real processes)
     "memory": ("fathom.orchestration.runner.memory", "bench_memory"),  # every service's RSS over a 10-minute run

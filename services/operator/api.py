@@ -2,7 +2,9 @@
 console is a second operator station) and the scripted valve task (the engine's benchmark).
 Other services import the operator only through this module."""
 
-from .core import OperatorOutputs, frames_due, frames_message
+from .core import OperatorOutputs, coded_state, frames_due, frames_message, state_encoder
 from .script import TaskScript
+from .uplink import publish, write_stream
 
-__all__ = ["OperatorOutputs", "TaskScript", "frames_due", "frames_message"]
+__all__ = ["OperatorOutputs", "TaskScript", "coded_state", "frames_due", "frames_message", "publish", "state_encoder",
+           "write_stream"]

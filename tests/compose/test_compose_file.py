@@ -11,8 +11,10 @@ from fathom.scenario import SCENARIO_DIR, load_scenario
 
 from composetestlib import ROOT, load_script
 
-SERVICES = {"router-onshore", "router-offshore", "registry", "link", "arm", "engine", "operator", "watch", "mcap"}
+SERVICES = {"router-onshore", "router-offshore", "registry", "link", "arm", "engine", "operator", "watch", "mcap",
+            "watch-person", "console"}
 ISLAND = {"router-onshore": "onshore", "registry": "onshore", "operator": "onshore",
+          "console": "onshore",  # (and console-host, its published port's own network: test_compose_console)
           "router-offshore": "offshore", "arm": "offshore", "engine": "offshore"}
 SCENARIOS = sorted(p.stem for p in SCENARIO_DIR.glob("*.yaml"))
 
@@ -28,8 +30,10 @@ def test_services_and_islands(compose_doc):
     assert compose_doc["networks"]["onshore"]["internal"] and compose_doc["networks"]["offshore"]["internal"]
     for name, svc in services.items():
         nets = set(svc["networks"])
-        if name in ("link", "watch", "mcap"):  # only the link (and the judge and the MCAP recorder, who only listen) see both islands
+        if name in ("link", "watch", "watch-person", "mcap"):  # only the link (and the judges and the MCAP recorder, who only listen) see both islands
             assert nets == {"onshore", "offshore"}, name
+        elif name == "console":
+            assert nets == {"onshore", "console-host"}, name
         else:
             assert nets == {ISLAND[name]}, name
 

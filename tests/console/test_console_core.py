@@ -140,3 +140,62 @@ def test_explain_mode_says_why():
     assert "aborted" in explain_mode(st.model_copy(update={"phase": 0.2}), "abort", 0.2)
     assert "old" in explain_mode(st, None, 10.0)
     assert "no engine status" in explain_mode(None, None, None)
+
+
+def test_the_console_codes_a_persons_path_exactly_as_the_scripted_operators_encoder_does():
+    """The recorded person's path through the console's core on the scenario's codec: the
+    packets are byte for byte those of the operator's encoder on the same states, far fewer
+    than the states, and the engine's decoder rebuilds the path within the tolerances."""
+    from fathom.linkcode import StreamDecoder
+    from fathom.linkcode.errors import stream_errors
+    from fathom.services.console.human_path import PATHS_DIR, load_path
+    from fathom.services.operator.api import coded_state, state_encoder
+
+    config = SC.link.codec_config()
+    c = _core(codec=config)
+    reference = state_encoder(config, MODEL, c.mapper)
+    t_in, poses = load_path(PATHS_DIR / "person-valve-seed7.json")
+    decoder = StreamDecoder(weights=c.mapper.importance)
+    truth, shown, packets, states, j = [], [], 0, 0, 0
+    for k in range(int(t_in[-1] / 0.002)):
+        now = 0.002 * k
+        while j < len(t_in) and t_in[j] <= now:
+            c.on_pose(now, poses[j].tolist(), input_stamp=1000.0 * now)
+            j += 1
+        c.on_page(now)
+        out = c.step(now)
+        if out.state is None:
+            continue
+        states += 1
+        assert out.packet == coded_state(reference, out.state)
+        truth.append([out.state.stamp, *out.state.pose])
+        if out.packet is not None:
+            packets += 1
+            decoder.receive(now + 0.3, out.packet)
+        est = decoder.estimate(now + 0.3)
+        if est is not None:
+            shown.append([est[0], *est[1], *est[2]])
+    assert states > 700 and packets < 0.1 * states, (packets, states)
+    err = np.asarray(stream_errors(truth, shown), dtype=float)
+    assert np.sqrt(np.mean(err[:, 0] ** 2)) < 0.002 and err[:, 0].max() < 0.010 and np.sqrt(np.mean(err[:, 1] ** 2)) < 1.0
+
+
+def test_the_engines_own_reason_and_unreachable_pose_reach_the_page_and_absent_fields_are_fine():
+    from types import SimpleNamespace
+
+    from fathom.scene import BASE_POSE
+    from fathom.services.console.service import base_to_world, engine_reason
+
+    plain = EngineStatus(seq=1, stamp=0.0, mode="mixed", model_id="", h=[0.5, 0.5], link_health="up", link_up=True,
+                         phase=0.2, distance_to_goal=0.1)
+    assert engine_reason(plain) == {}  # an engine without the reason fields: the console infers the why
+    key = [0.3, 0.1, -0.2, 1.0, 0.0, 0.0, 0.0]
+    told = SimpleNamespace(reason="unreachable", reason_text="the grasp is 42 mm beyond the arm's reach", reach="unreachable",
+                           reach_miss_m=0.042, reach_miss_rad=0.0, reach_pose=key)
+    out = engine_reason(told)
+    assert out["reason_text"].startswith("the grasp is 42 mm") and out["reach"] == "unreachable"
+    world = np.asarray(out["reach_pose_world"])
+    base = np.asarray(BASE_POSE, dtype=float)
+    assert np.allclose(base_to_world([0, 0, 0, 1, 0, 0, 0]), base)  # the base frame's origin is the base pose
+    assert np.isclose(np.linalg.norm(world[:3] - base[:3]), np.linalg.norm(key[:3]))  # a rigid move
+    assert engine_reason(SimpleNamespace(reach_pose=[np.nan] * 7)) == {}  # a broken pose is not drawn
