@@ -25,6 +25,7 @@ from pathlib import Path
 
 import numpy as np
 
+from fathom.bench import BenchFailed
 from fathom.bus import free_port, open_session, subscribe
 from fathom.bus.session import blocking_publisher
 from fathom.bus.access import ENV_CREDENTIALS, write_credentials
@@ -230,7 +231,10 @@ def oversized_targets(work: Path, n: int | None = None, size: int = 10 * 1024 * 
                     signer = Signer(key_file.read_text().strip().encode())
                     _, states = subscribe(s, keys.ARM_STATE)
                     time.sleep(0.2)
-                    here = list(decode(states.get(2.0).payload, ArmState).tool_pose)
+                    state = states.get(20.0)  # a loaded machine starts the arm slowly
+                    if state is None:
+                        raise BenchFailed(f"the arm published no state within 23 s of its start (log: {work / 'arm.log'})")
+                    here = list(decode(state.payload, ArmState).tool_pose)
                     for i in range(genuine_after):
                         now = time.time()
                         payload = encode(ArmTarget(seq=i, stamp=now, pose=here, twist=[0.0] * 6, stiffness=[0.0] * 36,
@@ -333,9 +337,10 @@ def rogue_router(work: Path, progress=None) -> dict:
     return out
 
 
-def bench_security(n: int | None = None, progress=None) -> dict:
+def bench_security(n: int | None = None, oversized_s: float = 10.0, flood_s: float = 8.0, progress=None) -> dict:
     """``fathom bench security``: every attack above, figures flattened (``n`` forged messages,
-    default 10 000)."""
+    default 10 000; the arm runs ``oversized_s`` per phase of the oversized attack; the link is
+    flooded for ``flood_s``)."""
     import tempfile
 
     n = 10_000 if n is None else n
@@ -343,8 +348,8 @@ def bench_security(n: int | None = None, progress=None) -> dict:
     with tempfile.TemporaryDirectory(prefix="fathom-attack-") as tmp:
         work = Path(tmp)
         for name, fig in (("targets", forged_targets(work / "forged", n=n, progress=progress)),
-                          ("oversized", oversized_targets(work / "oversized", progress=progress)),
-                          ("flood", flood_link(work / "flood", progress=progress)),
+                          ("oversized", oversized_targets(work / "oversized", duration_s=oversized_s, progress=progress)),
+                          ("flood", flood_link(work / "flood", duration_s=flood_s, progress=progress)),
                           ("rogue_router", rogue_router(work / "rogue"))):
             for k, v in fig.items():
                 out[f"{name}_{k}"] = v
