@@ -138,7 +138,7 @@ def report_md(r: dict) -> str:
 
 def codec_md(c: dict) -> list[str]:
     lines = [
-        "## 8. Coding the operator stream (issue 12)",
+        "## 8. Coding the operator stream",
         "",
         f"The mixed-geo task on every link profile with each codec of the operator stream (seeds {c['seeds']}"
         + ("" if len({len(v) for v in c.get("profile_seeds", {}).values()}) <= 1 else

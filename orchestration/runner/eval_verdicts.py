@@ -10,7 +10,7 @@ TARGETS = {
     "discrepancy_success": 1.0,
     "cut_completion": 0.99,
     "mixed_speedup_vs_direct": 5.0,
-    "coded_uplink_kbps": 3.0,  # issue 12: mixed over GEO, all of the uplink
+    "coded_uplink_kbps": 3.0,  # mixed over GEO, all of the uplink
     "coded_downlink_kbps": 8.0,
     "coded_one_loss_max_mm": 15.0,  # the worst any one lost operator packet does to the path
 }
@@ -41,7 +41,7 @@ def checks(r: dict) -> dict:
 
 
 def codec_checks(c: dict) -> list[tuple[str, float | None, str, float]]:
-    """Issue 12's targets on the predictive codec (those its profiles allow to judge), as
+    """The coded link's targets on the predictive codec (those its profiles allow to judge), as
     (check, measured value, "<=" or ">=", target) rows for :func:`verdicts`."""
     rows = c["profiles"]
     out = []

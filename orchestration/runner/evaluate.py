@@ -300,7 +300,7 @@ PROBE_VARIANTS = (("extrapolating", EXTRAPOLATING),
 
 
 def codec_comparison(workers: int, progress, seed: int = 0, quick: bool = False) -> dict:
-    """Issue 12: every codec of the operator stream (raw, deadband, predictive) on every link
+    """Every codec of the operator stream (raw, deadband, predictive) on every link
     profile, the mixed-geo task on the same seeds: task result, operator packets against the
     50 Hz stream, traffic while mixed (the operator state's own share of the uplink), and the
     engine's reconstruction error against the operator's true stream. The seeds (100 + i) are
@@ -408,7 +408,7 @@ DISPLAY_PROFILES = ("geo-vsat", "leo", "degraded")
 
 
 def display_comparison(workers: int, progress, seeds: list[int], quick: bool = False) -> dict:
-    """Issue 12's downlink: the operator's view of the arm in mixed mode, per way of sending it,
+    """The coded downlink: the operator's view of the arm in mixed mode, per way of sending it,
     on held-out seeds: the arm's key and the whole downlink while mixed (kbit/s), and the pose
     shown against the arm's (at the time shown, and at a steady age), and its age."""
     profiles = ("geo-vsat",) if quick else DISPLAY_PROFILES
@@ -467,7 +467,7 @@ def run_eval(quick: bool = False, out_base: Path = ROOT / "eval", workers: int =
     results["bandwidth"] = bandwidth_by_profile(workers, progress, seed, quick)
     progress("[eval] 7/9 fitting and replanning times")
     results["bench_core"] = bench_core(repeats=5 if quick else 20)
-    progress("[eval] 8/9 the operator stream's codecs on every link profile (issue 12)")
+    progress("[eval] 8/9 the operator stream's codecs on every link profile")
     results["codecs"] = codec_comparison(workers, progress, seed, quick)
     progress("[eval] 9/9 generalization of the learning core (fathom bench generalize)")
     from fathom.tphsmm.generalize import bench_generalize
