@@ -46,10 +46,13 @@ COPY --from=deps /opt/venv /opt/venv
 # models are looked up next to the package (fathom.scenario.ROOT), so the source tree is the installation.
 WORKDIR /opt/fathom
 COPY --from=src /src /opt/fathom
-# One arm step compiles the arm's control law (Numba) into NUMBA_CACHE_DIR, so no container pays
-# for it at start-up; the service user owns that cache (Numba only uses a writable one).
+# One arm step compiles the arm's control law (Numba) into NUMBA_CACHE_DIR, and one short
+# in-process run of the scenario compiles the operator's and the engine's kernels (the frame
+# mapping, the LQT), so no container pays for them at start-up (on a busy machine that took
+# minutes); the service user owns that cache (Numba only uses a writable one).
 RUN pip install --no-deps --no-build-isolation -e . \
- && python -c "import fathom, zenoh, mujoco, pinocchio; from fathom.services.arm.core import ArmCore; ArmCore().step(0.0); print('fathom image ok')"
+ && python -c "import fathom, zenoh, mujoco, pinocchio; from fathom.services.arm.core import ArmCore; ArmCore().step(0.0); print('fathom image ok')" \
+ && fathom sim mixed-geo --quiet --out /tmp/warm.json && rm -f /tmp/warm.json
 
 # Services run unprivileged; what they write goes to /data. The folders exist in the image,
 # owned by the service user, so fresh named volumes mounted there (compose.yaml) inherit that.
