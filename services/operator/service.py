@@ -82,7 +82,7 @@ def main(settings: OperatorSettings) -> int:
                         counts["rejected"] += 1
                         continue
                     if item.key == keys.ARM_STATE_DOWN and is_stream_packet(item.payload):
-                        # mixed mode's display stream: the arm's coded tool pose (issue 12)
+                        # mixed mode's display stream: the arm's coded tool pose
                         counts["arm_packets"] += 1
                         if not core.on_arm_packet(item.t_recv, item.payload):
                             counts["rejected"] += 1
