@@ -14,7 +14,6 @@ ENVIRONMENT_OK = {
     "shared/fathom/environment.py": "the environment's settings module",
     "shared/fathom/config.py": "the services' settings (FATHOM_<SECTION>_<FIELD>, FATHOM_CONFIG)",
     "shared/fathom/__init__.py": "thread counts for the BLAS libraries, set before numpy loads",
-    "shared/fathom/tphsmm/generalize.py": "the public demonstration sets' folder",
 }
 SIGNALS_OK = {"shared/fathom/signals.py"}
 

@@ -35,6 +35,8 @@ class Environment(BaseSettings):
     zenoh_credentials: str | None = Field(default=None, description="the deployment's Zenoh users file")
     zenoh_user: str | None = Field(default=None, description="this process's user in it")
     user: str | None = Field(default=None, description="who publishes to the registry (default: the login name)")
+    data_dir: Path | None = Field(default=None, description="the public demonstration sets (default: shared/data beside the checkout)")
+    shared_data: Path | None = Field(default=None, description="the older name of FATHOM_DATA_DIR, still read")
 
     @field_validator("*", mode="before")
     @classmethod

@@ -19,7 +19,6 @@ per-step product (an oracle that knows the time index) and time-driven TP-GMR.
 
 from __future__ import annotations
 
-import os
 import time
 import warnings
 from pathlib import Path
@@ -223,10 +222,12 @@ def _chain(states) -> list[int]:
 # ---------------------------------------------------------------- (b) 2Dletters, (c) valve
 def data_dir() -> Path:
     """The public data sets: $FATHOM_SHARED_DATA (or $FATHOM_DATA_DIR), else ../shared/data."""
+    from fathom.environment import environment
     from fathom.scenario import project_root
 
-    env = os.environ.get("FATHOM_SHARED_DATA") or os.environ.get("FATHOM_DATA_DIR")
-    return Path(env) if env else project_root().parent / "shared" / "data"
+    env = environment()
+    given = env.shared_data or env.data_dir
+    return given if given else project_root().parent / "shared" / "data"
 
 
 def _leave_one_out(demos, frames, n_states: int, dt: float, keep: list | None = None, ks: dict | None = None) -> dict:
