@@ -192,15 +192,19 @@ def _person_run(scenario: str, path: Path, runs: Path, say) -> dict:
             raise ValueError("fathom up printed no operator station")
         while time.monotonic() < deadline and not any("[up] starting console" in ln for ln in lines):
             time.sleep(0.3)
+        from selenium.common.exceptions import WebDriverException
+
         driver = None
         while time.monotonic() < deadline:  # the console serves its page once it has the model
             try:
                 driver = driver or browser.open_chromium(1280, 760)
-                driver.get(url)
+                driver.get(url)  # refused until the console listens
                 _wait(driver, "return window.fathomConsole && window.fathomConsole.built", 20)
                 break
-            except ValueError:
+            except (ValueError, WebDriverException):
                 time.sleep(1.0)
+        else:
+            raise ValueError("the console's page did not load within 150 s:\n" + "\n".join(lines[-20:]))
         _wait(driver, "const v = window.fathomConsole.view; return v && v.engine && v.engine.mode === 'mixed'", 90)
         t, poses = load_path(path)
         driver.execute_script("return window.fathomConsole.replay(arguments[0], arguments[1])", t.tolist(), poses.tolist())

@@ -109,7 +109,12 @@ def engine_reason(status: EngineStatus) -> dict:
     do not): the reason, its text, the arm's reach and the key pose it cannot reach, that pose
     in the page's world frame (the status gives it in the robot's base frame)."""
     out: dict = {}
-    for name in ("reason", "reason_text", "reach", "reach_miss_m", "reach_miss_rad"):
+    names = []
+    if getattr(status, "reason", None) not in (None, "unknown") or getattr(status, "reason_text", None):
+        names += ["reason", "reason_text"]  # an engine that has no reason yet says "unknown": the page infers it
+    if getattr(status, "reach", None) not in (None, "unknown"):
+        names += ["reach", "reach_miss_m", "reach_miss_rad"]
+    for name in names:
         value = getattr(status, name, None)
         if value is not None:
             out[name] = value if not isinstance(value, str) else value[:200]

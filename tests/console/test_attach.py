@@ -66,10 +66,13 @@ def test_a_console_attaches_to_a_running_deployment_from_its_run_folder(tmp_path
         while "fathom console ready" not in line:
             assert line or console.poll() is None, "the console did not join"
             line = console.stdout.readline()
-        mode = None
+        mode, mixed_until = None, None
         with ws_connect(url_in(line)) as ws:
             t_end = time.monotonic() + 60
-            while time.monotonic() < t_end and mode != "mixed":
+            # until the engine is mixed, and 2 s on: the stream's accounting below has that much
+            while time.monotonic() < t_end and (mixed_until is None or time.monotonic() < mixed_until):
+                if mode == "mixed" and mixed_until is None:
+                    mixed_until = time.monotonic() + 2.0
                 ws.send(json.dumps({"type": "hb"}))
                 try:
                     msg = json.loads(ws.recv(timeout=0.1))

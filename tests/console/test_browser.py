@@ -194,7 +194,10 @@ def test_person_drags_grasps_and_turns_over_geo(tmp_path):
     # the engine received the console's states: the link delivered them offshore
     stats = json.loads((run_dir / "link_stats.json").read_text())
     delivered = stats["directions"]["uplink"]["keys"]["fathom/operator/state"]["delivered"]["messages"]
-    assert delivered > 200, delivered
+    # the stream is coded: a packet carries many 50 Hz samples, so the link delivers the packets sent
+    # (less what the GEO profile lost), not one message a sample
+    sent = result["link_coding"]["packets"]
+    assert sent >= 20 and delivered >= 0.9 * sent, (delivered, sent)
     console = json.loads((run_dir / "console_stats.json").read_text())
     assert console["counts"]["refused"] == 0 and console["counts"]["states"] >= delivered
     # 50 Hz (exact on a virtual clock: test_console_core); on a loaded 2-core machine late ticks

@@ -123,6 +123,10 @@ def diagnostics(t: float, statuses: Sequence[tuple[str, str, dict[str, float | s
 
 
 def engine_reason(status) -> str:
-    """The engine's reason in words: ``reason_text`` where the status carries it, else the mode."""
-    text = getattr(status, "reason_text", None) or getattr(status, "reason", None)
-    return str(text) if text else str(status.mode)
+    """The engine's reason in words: ``reason_text`` where the status carries it, else its reason
+    word, else (an older engine, or one that has no reason yet: ``unknown``) the mode."""
+    text = getattr(status, "reason_text", None)
+    if text:
+        return str(text)
+    reason = getattr(status, "reason", None)
+    return str(reason) if reason and reason != "unknown" else str(status.mode)

@@ -94,9 +94,14 @@ class FaceCore:
         return [] if self._base is None else [(TF_STATIC, convert.tf_static(now, self.frames, self._base))]
 
     def on_status(self, status) -> list[tuple[str, object]]:
-        """An engine status -> mode and reason, when either changed."""
+        """An engine status -> /fathom/mode when the mode changed, /fathom/mode_reason when the
+        reason did (a reason can change within a mode: the mode's topic stays the timeline)."""
         mode, reason = str(status.mode), convert.engine_reason(status)
-        if (mode, reason) == self._mode:
-            return []
+        last_mode, last_reason = self._mode or (None, None)
         self._mode = (mode, reason)
-        return [(MODE, convert.string(mode)), (MODE_REASON, convert.string(reason))]
+        out: list[tuple[str, object]] = []
+        if mode != last_mode:
+            out.append((MODE, convert.string(mode)))
+        if reason != last_reason:
+            out.append((MODE_REASON, convert.string(reason)))
+        return out
