@@ -91,8 +91,11 @@ def test_the_console_profile_serves_the_page_to_chromium_on_the_host():
         assert url is not None and url.startswith(f"http://127.0.0.1:{port}/"), logs[-2000:]
         token = url.rsplit("=", 1)[1]
         for service in ("engine", "registry", "link"):  # the token is in no volume the others mount
-            seen = run("--profile", "console", "exec", "-T", service, "grep", "-rl", token, "/data", timeout=60)
-            assert seen.returncode == 1 and not seen.stdout.strip(), (service, seen.stdout)
+            for _ in range(5):  # exit 2 when a file the services are writing is renamed under grep: look again
+                seen = run("--profile", "console", "exec", "-T", service, "grep", "-rl", token, "/data", timeout=60)
+                if seen.returncode != 2:
+                    break
+            assert seen.returncode == 1 and not seen.stdout.strip(), (service, seen.stdout, seen.stderr)
         driver = browser.open_chromium()
         driver.get(url)
         deadline = time.monotonic() + 120

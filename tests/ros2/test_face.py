@@ -108,11 +108,17 @@ def test_face_on_zenoh_follows_rmw_zenoh(monkeypatch):
         th = threading.Thread(target=lambda: [f.step(0.05) for _ in iter(lambda: stop.is_set(), True)], daemon=True)
         try:
             _, inbox = subscribe(client, "7/**", max_bytes=65536)
-            tokens = {str(r.ok.key_expr) for r in client.liveliness().get("@ros2_lv/7/**", timeout=2.0) if r.ok}
             zid = str(f.session.info.zid())
-            assert f"@ros2_lv/7/{zid}/0/0/NN/%/%rov1/fathom_face" in tokens
             js_hash = types.type_info("sensor_msgs/msg/JointState").hash
             js_token = f"@ros2_lv/7/{zid}/0/10/MP/%/%rov1/fathom_face/%rov1%joint_states/sensor_msgs::msg::dds_::JointState_/{js_hash}/::,10:,:,:,,"
+            # the tokens reach the router asynchronously: ask until the face's are all there
+            deadline = time.time() + 10
+            while True:
+                tokens = {str(r.ok.key_expr) for r in client.liveliness().get("@ros2_lv/7/**", timeout=2.0) if r.ok}
+                if len(tokens) >= 1 + len(face.TOPICS) or time.time() > deadline:
+                    break
+                time.sleep(0.1)
+            assert f"@ros2_lv/7/{zid}/0/0/NN/%/%rov1/fathom_face" in tokens
             assert js_token in tokens
             assert len(tokens) == 1 + len(face.TOPICS)
             th.start()
@@ -135,7 +141,8 @@ def test_face_on_zenoh_follows_rmw_zenoh(monkeypatch):
             got += inbox.drain()
         finally:
             stop.set()
-            th.join(2)
+            if th.ident is not None:
+                th.join(2)
             f.close()
     js_key = f"7/rov1/joint_states/sensor_msgs::msg::dds_::JointState_/{js_hash}"
     js = [r for r in got if r.key == js_key]
