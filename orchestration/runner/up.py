@@ -20,7 +20,7 @@ from pathlib import Path
 
 from fathom.bus import free_port
 from fathom.bus.access import ENV_CREDENTIALS, ENV_USER, write_credentials
-from fathom.launch import Deployment, ServiceSpec
+from fathom.launch import Deployment, ServiceSpec, StartFailed
 from fathom.orchestration.runner.judge import Supervisor
 from fathom.orchestration.runner.result import ScenarioResult
 from fathom.scenario import Scenario
@@ -105,22 +105,24 @@ def run_up(scenario: Scenario, *, runs_dir: Path = Path("runs"), registry_dir: P
     specs = [
         ServiceSpec("router-onshore", ["router", "--listen", on, "--island", "onshore"], ready_port=ports["onshore"]),
         ServiceSpec("router-offshore", ["router", "--listen", off, "--island", "offshore"], ready_port=ports["offshore"]),
+        # each starts once what it needs is ready (compose.yaml's depends_on: the same graph)
         ServiceSpec("registry", ["registry", "--router", on, "--store", str(registry_dir), "--seed-from", str(sc.path(sc.model))],
-                    ready_line="fathom registry ready"),
+                    ready_line="fathom registry ready", needs=("router-onshore",)),
         ServiceSpec("link", ["link", "--onshore", on, "--offshore", off, "--profile", str(sc.path(sc.link.profile)),
                              "--seed", str(sc.link.seed), "--run-dir", str(run), "--stats-file", str(run / "link_stats.json")],
-                    ready_line="fathom link:", settle_s=0.5),
+                    ready_line="fathom link:", settle_s=0.5, needs=("router-onshore", "router-offshore")),
         ServiceSpec("arm", ["arm", "--router", off, "--valve-pose", " ".join(map(str, sc.scene.robot_valve)),
                             "--state-file", str(run / "arm_world.npz"),  # a restarted arm finds the world where it was
                             "--frame-noise", str(sc.scene.perception_noise_m), "--camera-rate", "25" if direct else "0",
                             "--stats-file", str(run / "arm_stats.json")], settle_s=0.5,
-                    env=sc.arm_downlink_env(direct, person=operator != "script")),
+                    env=sc.arm_downlink_env(direct, person=operator != "script"), needs=("router-offshore",)),
         ServiceSpec("engine", ["engine", "--router", off, "--cache-dir", str(run / "engine-cache"),
                                "--restore-policy", sc.engine.restore_policy], ready_line="fathom engine ready",
+                    needs=("registry", "link", "arm"),
                     env={"FATHOM_ENGINE_OPERATOR_TIMEOUT_S": str(sc.engine.operator_timeout_s),
                          "FATHOM_ENGINE_REACH_CHECK": str(sc.engine.reach_check).lower()}),
         ServiceSpec("operator", ["operator", "--router", on, "--scenario", str(_scenario_file(sc, run))],
-                    ready_line="fathom operator ready"),
+                    ready_line="fathom operator ready", needs=("registry", "engine", "mcap")),
     ]
     ros2_env = sc.ros2.env(sc.arm.backend)
     if sc.arm.backend == "ros2":  # the engine drives the arm through ROS 2; the MuJoCo arm is a ROS 2 node ("robot")
@@ -128,16 +130,17 @@ def run_up(scenario: Scenario, *, runs_dir: Path = Path("runs"), registry_dir: P
         arm = specs[i]
         specs[i:i + 1] = [
             ServiceSpec("robot", ["ros2", "arm-node", "--router", off, "--valve-pose", " ".join(map(str, sc.scene.robot_valve))],
-                        ready_line="fathom ros2 arm-node ready", env=dict(ros2_env)),
-            ServiceSpec("arm", [*arm.args, "--backend", "ros2"], ready_line="fathom arm ready", env={**arm.env, **ros2_env}),
+                        ready_line="fathom ros2 arm-node ready", env=dict(ros2_env), needs=("router-offshore",)),
+            ServiceSpec("arm", [*arm.args, "--backend", "ros2"], ready_line="fathom arm ready", env={**arm.env, **ros2_env},
+                        needs=("router-offshore", "robot")),
         ]
     # run.mcap: the run's ROS 2 messages, written while it runs (a watcher on both islands)
     specs.insert(len(specs) - 1, ServiceSpec("mcap", ["ros2", "record", "--onshore", on, "--router", off,
                                                       "--out", str(run / "run.mcap")], ready_line="fathom ros2 record ready",
-                                             env=ros2_env))
+                                             env=ros2_env, needs=("link",)))
     if sc.ros2.face:  # ROS 2 topics on the offshore island (docs/ros2.md); the user "ros2" at its router
         specs.insert(len(specs) - 1, ServiceSpec("ros2-face", ["ros2", "face", "--router", off], ready_line="fathom ros2 face ready",
-                                 env=ros2_env))
+                                 env=ros2_env, needs=("router-offshore",)))
     if operator == "console":  # a person in the browser instead of the scripted operator, no time limit
         from fathom.services.console.access import write_token_file
 
@@ -146,7 +149,8 @@ def run_up(scenario: Scenario, *, runs_dir: Path = Path("runs"), registry_dir: P
         token = write_token_file(run / "console.token")
         specs[-1] = ServiceSpec("console", ["console", "--router", on, "--scenario", str(_scenario_file(sc, run)), "--port", str(port),
                                             "--token-file", str(run / "console.token"),
-                                            "--stats-file", str(run / "console_stats.json")], ready_line="fathom console ready")
+                                            "--stats-file", str(run / "console_stats.json")], ready_line="fathom console ready",
+                                needs=specs[-1].needs)
         progress(f"[up] operator station: http://127.0.0.1:{port}/?token={token} (run folder {run})")
     elif operator == "none":  # the person attaches a console of their own; the judge waits for them
         specs.pop()
@@ -166,18 +170,20 @@ def run_up(scenario: Scenario, *, runs_dir: Path = Path("runs"), registry_dir: P
     by_name = {spec.name: spec for spec in specs}
     try:
         with Deployment(run, env) as dep, sup:
-            for spec in specs:
-                if stop.is_set():
-                    break
-                progress(f"[up] starting {spec.name}")
-                try:
-                    dep.start(spec, timeout=ready_timeout_s)
-                except RuntimeError as exc:  # its log's tail says why: into the verdict, not a traceback
-                    reason = f"{spec.name} failed to start: {_last_error_line(str(exc))}"
-                    progress(f"[up] {reason} (log: {run / 'logs' / (spec.name + '.log')})")
-                    break
-                if spec.name == "router-offshore":  # both islands up: the supervisor watches them
-                    sup.attach()
+            islands = set()
+
+            def on_ready(spec):
+                if spec.name.startswith("router-"):
+                    islands.add(spec.name)
+                    if len(islands) == 2:  # both islands up: the supervisor watches them
+                        sup.attach()
+
+            try:
+                dep.start_all(specs, timeout=ready_timeout_s, should_stop=stop.is_set,
+                              on_start=lambda spec: progress(f"[up] starting {spec.name}"), on_ready=on_ready)
+            except StartFailed as exc:  # its log's tail says why: into the verdict, not a traceback
+                reason = f"{exc.name} failed to start: {_last_error_line(str(exc))}"
+                progress(f"[up] {reason} (log: {run / 'logs' / (exc.name + '.log')})")
             if kill_plan and not stop.is_set():
                 threading.Thread(target=_kill_at, args=(dep, sup, kill_plan, stop, progress), daemon=True).start()
             if not stop.is_set() and reason == "interrupted":  # every service started

@@ -2,8 +2,11 @@
 
 Each service runs as ``python -m fathom <command> ...`` in its own process group, its output
 in ``<run_dir>/logs/<name>.log``. A service is ready when its log shows its ready line, or its
-TCP port accepts connections (routers). Stopping sends SIGTERM to the group, then SIGKILL after
-a grace period, in reverse start order, so nothing is left behind, also on Ctrl-C.
+TCP port accepts connections (routers). :meth:`Deployment.start_all` starts each service as soon
+as the services it ``needs`` are ready (the same graph as compose's ``depends_on``), so services
+that do not wait on one another start side by side. Stopping sends SIGTERM to the group, then
+SIGKILL after a grace period, a stage at a time in reverse (the services nothing needed first,
+the routers last), each stage's services together, so nothing is left behind, also on Ctrl-C.
 """
 
 from __future__ import annotations
@@ -28,6 +31,7 @@ class ServiceSpec:
     ready_port: int | None = None  # a TCP port on 127.0.0.1 that accepts once ready
     settle_s: float = 0.0  # extra wait after ready (subscriptions to propagate)
     env: dict[str, str] = field(default_factory=dict)
+    needs: tuple[str, ...] = ()  # services that must be ready before this one starts (start_all)
 
 
 @dataclass
@@ -35,6 +39,7 @@ class Running:
     spec: ServiceSpec
     proc: subprocess.Popen
     log_path: Path
+    stage: int = 0  # its place in the dependency order (0: needs nothing); stopped in reverse
 
     def log_tail(self, n: int = 30) -> str:
         try:
@@ -54,8 +59,17 @@ def _port_open(port: int) -> bool:
         return s.connect_ex(("127.0.0.1", port)) == 0
 
 
+class StartFailed(RuntimeError):
+    """A service exited while starting, or was not ready in time (``name``; the message holds
+    its log's tail)."""
+
+    def __init__(self, name: str, message: str):
+        super().__init__(message)
+        self.name = name
+
+
 class Deployment:
-    """A set of service processes started in order and stopped in reverse."""
+    """A set of service processes started in dependency order and stopped in reverse."""
 
     def __init__(self, run_dir: Path, env: dict[str, str] | None = None):
         self.run_dir = Path(run_dir)
@@ -64,8 +78,53 @@ class Deployment:
         self.running: list[Running] = []
 
     def start(self, spec: ServiceSpec, timeout: float = 60.0, wait_ready: bool = True) -> Running:
+        run = self._spawn(spec)
+        if wait_ready:
+            deadline = time.monotonic() + timeout
+            while not self._ready(run, deadline, timeout):
+                time.sleep(0.05)
+            if spec.settle_s:
+                time.sleep(spec.settle_s)
+        return run
+
+    def start_all(self, specs: list[ServiceSpec], timeout: float = 60.0, should_stop=lambda: False,
+                  on_start=lambda spec: None, on_ready=lambda spec: None) -> None:
+        """Start every spec as soon as all it ``needs`` are ready, side by side, and wait until
+        all are ready. A service that exits or is not ready within ``timeout`` of its own start
+        raises :class:`StartFailed` with its log's tail (the ones already started keep running: the
+        caller stops them). ``should_stop()`` true: start no more and return."""
+        names = {spec.name for spec in specs}
+        for spec in specs:
+            missing = [n for n in spec.needs if n not in names]
+            if missing:
+                raise ValueError(f"{spec.name} needs {', '.join(missing)}, which is not in this deployment")
+        pending, waiting, ready = list(specs), {}, set()
+        stage = {}
+        while pending or waiting:
+            if should_stop():
+                return
+            for spec in [s for s in pending if all(n in ready for n in s.needs)]:
+                pending.remove(spec)
+                on_start(spec)
+                stage[spec.name] = 1 + max((stage[n] for n in spec.needs), default=-1)
+                run = self._spawn(spec, stage[spec.name])
+                waiting[spec.name] = (run, time.monotonic() + timeout, None)
+            if pending and not waiting:
+                raise ValueError(f"{', '.join(s.name for s in pending)}: their needs form a circle")
+            for name, (run, deadline, settled_at) in list(waiting.items()):
+                if settled_at is None and self._ready(run, deadline, timeout):
+                    settled_at = time.monotonic() + run.spec.settle_s
+                    waiting[name] = (run, deadline, settled_at)
+                if settled_at is not None and time.monotonic() >= settled_at:
+                    del waiting[name]
+                    ready.add(name)
+                    on_ready(run.spec)
+            time.sleep(0.02)
+
+    def _spawn(self, spec: ServiceSpec, stage: int | None = None) -> Running:
         log_path = self.run_dir / "logs" / f"{spec.name}.log"
-        restart = any(r.spec.name == spec.name for r in self.running)
+        names = [r.spec.name for r in self.running]
+        restart = spec.name in names
         log = open(log_path, "ab" if restart else "wb")  # a restart appends to the service's log
         proc = subprocess.Popen(
             [sys.executable, "-m", "fathom", *spec.args],
@@ -73,30 +132,28 @@ class Deployment:
             env={**self.env, **spec.env, "PYTHONUNBUFFERED": "1"}, start_new_session=True,
         )
         log.close()
-        run = Running(spec, proc, log_path)
-        names = [r.spec.name for r in self.running]
-        if spec.name in names:  # a restart keeps its place in the stop order
-            self.running[names.index(spec.name)] = run
+        if restart:  # a restart keeps its place in the stop order
+            i = names.index(spec.name)
+            run = self.running[i] = Running(spec, proc, log_path, self.running[i].stage)
         else:
+            run = Running(spec, proc, log_path, len(self.running) if stage is None else stage)
             self.running.append(run)
-        if not wait_ready:
-            return run
-        deadline = time.monotonic() + timeout
-        while True:
-            if not run.alive:
-                raise RuntimeError(f"{spec.name} exited with code {proc.returncode} while starting:\n{run.log_tail()}")
-            if spec.ready_port is not None and _port_open(spec.ready_port):
-                break
-            if spec.ready_line is not None and spec.ready_line in log_path.read_text(errors="replace"):
-                break
-            if spec.ready_port is None and spec.ready_line is None:
-                break
-            if time.monotonic() > deadline:
-                raise RuntimeError(f"{spec.name} not ready after {timeout:.0f} s:\n{run.log_tail()}")
-            time.sleep(0.05)
-        if spec.settle_s:
-            time.sleep(spec.settle_s)
         return run
+
+    @staticmethod
+    def _ready(run: Running, deadline: float, timeout: float) -> bool:
+        spec = run.spec
+        if not run.alive:
+            raise StartFailed(spec.name, f"{spec.name} exited with code {run.proc.returncode} while starting:\n{run.log_tail()}")
+        if spec.ready_port is None and spec.ready_line is None:
+            return True
+        if spec.ready_port is not None and _port_open(spec.ready_port):
+            return True
+        if spec.ready_line is not None and spec.ready_line in run.log_path.read_text(errors="replace"):
+            return True
+        if time.monotonic() > deadline:
+            raise StartFailed(spec.name, f"{spec.name} not ready after {timeout:.0f} s:\n{run.log_tail()}")
+        return False
 
     def get(self, name: str) -> Running:
         for run in self.running:
@@ -110,8 +167,10 @@ class Deployment:
         return run.proc.returncode
 
     def stop_all(self, grace_s: float = 5.0) -> None:
-        for run in reversed(self.running):
-            _terminate(run.proc, grace_s, signal.SIGTERM)
+        """Stop every service: the last stage first, each stage's services together."""
+        for stage in sorted({r.stage for r in self.running}, reverse=True):
+            procs = [r.proc for r in self.running if r.stage == stage]
+            _terminate_together(procs, grace_s, signal.SIGTERM)
 
     def __enter__(self) -> "Deployment":
         return self
@@ -120,13 +179,31 @@ class Deployment:
         self.stop_all()
 
 
-def _terminate(proc: subprocess.Popen, grace_s: float, sig: int) -> None:
+def _terminate_together(procs: list[subprocess.Popen], grace_s: float, sig: int) -> None:
+    """``sig`` to every process group at once, then each waited for within one shared grace
+    period; those still there after it are killed."""
+    live = []
+    for proc in procs:
+        if proc.poll() is None:
+            try:
+                os.killpg(proc.pid, sig)
+                live.append(proc)
+            except ProcessLookupError:
+                pass
+    deadline = time.monotonic() + grace_s
+    for proc in live:
+        _terminate(proc, max(0.0, deadline - time.monotonic()), None)
+
+
+def _terminate(proc: subprocess.Popen, grace_s: float, sig: int | None) -> None:
+    """``sig`` to the process's group (None: already sent), wait ``grace_s``, then SIGKILL."""
     if proc.poll() is not None:
         return
-    try:
-        os.killpg(proc.pid, sig)
-    except ProcessLookupError:
-        return
+    if sig is not None:
+        try:
+            os.killpg(proc.pid, sig)
+        except ProcessLookupError:
+            return
     try:
         proc.wait(timeout=grace_s)
     except subprocess.TimeoutExpired:

@@ -33,6 +33,9 @@ class _Recorder:
     def start(self, spec, timeout=60.0):
         self.specs.append(spec)
 
+    def start_all(self, specs, timeout=60.0, should_stop=None, on_start=None, on_ready=None):
+        self.specs.extend(specs)
+
 
 class _NoSupervisor:
     def __init__(self, *a, **k):
@@ -91,6 +94,9 @@ def test_compose_gives_every_service_what_up_gives(scenario, compose_doc, tmp_pa
                 assert ours[dest] == value, f"{name} --{dest}: compose {ours[dest]!r}, fathom up {value!r}"
         own_env = {**svc.get("environment", {}), **extra_env}  # the container's own, then the scenario's
         assert spec.env == {k: own_env.get(k) for k in spec.env}, name
+        # started in the same order: what it waits for under compose, it waits for under up
+        # (prepare and the judge are compose's own services: up does their work itself)
+        assert set(spec.needs) == set(svc.get("depends_on", {})) - {"prepare", "watch"}, name
     # the settings every process gets: same names (values are per run / per container)
     common = set(services["arm"]["environment"]) | {"MUJOCO_GL"}
     assert set(env) <= common, f"fathom up sets {sorted(set(env) - common)} that compose does not"
@@ -114,5 +120,6 @@ def test_the_console_profile_runs_the_console_up_runs_for_a_person(compose_doc, 
     parser = build_parser()
     ours, theirs = _opts(parser, argv[1:]), _opts(parser, specs["console"].args)
     assert ours["command"] == theirs["command"] == "console"
+    assert set(specs["console"].needs) == set(svc["depends_on"]) - {"watch-person"}
     assert set(theirs) - set(ours) == {"token_file"}
     assert specs["console"].env.get("FATHOM_ZENOH_USER") == svc["environment"]["FATHOM_ZENOH_USER"] == "operator"
