@@ -1,4 +1,7 @@
+import json
 import os
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -23,6 +26,27 @@ def shared_data() -> Path:
         pytest.skip(f"reference data folder not found at {path} (set FATHOM_DATA_DIR to the folder holding "
                     "pbdlib_matlab_Data02_tpgmm.npz)")
     return path
+
+
+@pytest.fixture(scope="session")
+def fathom_up(tmp_path_factory):
+    """``fathom up NAME`` as a user types it, run once per scenario and shared by the tests that
+    only read what it left (its verdict, recording, reports): ``fathom_up(name)`` gives (exit
+    code, result.json, run folder, output). The tests that use it are in the stack group, so
+    they share the run on one worker."""
+    done: dict[str, tuple[int, dict, Path, str]] = {}
+
+    def run(name: str) -> tuple[int, dict, Path, str]:
+        if name not in done:
+            runs = tmp_path_factory.mktemp(f"up-{name}")
+            proc = subprocess.run([sys.executable, "-m", "fathom", "up", name, "--runs", str(runs)], cwd=_TESTS.parent,
+                                  capture_output=True, text=True, timeout=300)
+            run_dir = sorted(p for p in runs.iterdir() if p.is_dir())[-1]
+            result = json.loads((run_dir / "result.json").read_text())
+            done[name] = (proc.returncode, result, run_dir, proc.stdout + proc.stderr)
+        return done[name]
+
+    return run
 
 
 # ---------------------------------------------------------------- running side by side

@@ -17,14 +17,6 @@ ROOT = Path(__file__).resolve().parents[2]
 pytestmark = [pytest.mark.zenoh, pytest.mark.slow, pytest.mark.timeout(400)]
 
 
-def _up(name: str, runs: Path) -> tuple[int, dict, Path, str]:
-    proc = subprocess.run([sys.executable, "-m", "fathom", "up", name, "--runs", str(runs)], cwd=ROOT,
-                          capture_output=True, text=True, timeout=300)
-    run_dir = sorted(p for p in runs.iterdir() if p.is_dir())[-1]
-    result = json.loads((run_dir / "result.json").read_text())
-    return proc.returncode, result, run_dir, proc.stdout + proc.stderr
-
-
 def _leftovers(runs: Path) -> list[str]:
     """fathom processes still running that belong to these runs."""
     left = []
@@ -36,21 +28,16 @@ def _leftovers(runs: Path) -> list[str]:
 
 
 @pytest.fixture(scope="module")
-def runs(tmp_path_factory):
-    return tmp_path_factory.mktemp("runs")
+def mixed(fathom_up):
+    return fathom_up("mixed-geo")
 
 
 @pytest.fixture(scope="module")
-def mixed(runs):
-    return _up("mixed-geo", runs)
+def cut(fathom_up):
+    return fathom_up("cut-midway")  # its recording is read by tests/telemetry/test_up_recording.py
 
 
-@pytest.fixture(scope="module")
-def cut(runs):
-    return _up("cut-midway", runs)
-
-
-def test_up_mixed_geo_succeeds(mixed, runs):
+def test_up_mixed_geo_succeeds(mixed):
     rc, result, run_dir, out = mixed
     assert rc == 0, out[-3000:]
     assert result["success"] and result["runner"] == "up"
@@ -74,10 +61,10 @@ def test_up_mixed_geo_succeeds(mixed, runs):
     shown = down["display"]
     assert shown["samples"] > 50 and shown["pos_rms_mm"] < 3.0 and shown["pos_max_mm"] < 10.0
     assert shown["age_max_s"] < 2.0 and "arm display coded:" in out
-    assert not _leftovers(runs)
+    assert not _leftovers(run_dir.parent)
 
 
-def test_up_cut_midway_finishes_autonomously(cut, runs):
+def test_up_cut_midway_finishes_autonomously(cut):
     rc, result, run_dir, out = cut
     assert rc == 0, out[-3000:]
     modes = [m for _, m, _ in result["modes"]]
@@ -93,7 +80,7 @@ def test_up_cut_midway_finishes_autonomously(cut, runs):
     assert f"t={t_cut:5.1f}s link=cut" in out or f"t={t_cut - 0.1:5.1f}s link=cut" in out  # printed when it happened
     assert "link=outage" not in out  # the link's word, the same as `fathom sim` prints
     assert "run time" in (run_dir / "link_stats-bandwidth.md").read_text()
-    assert not _leftovers(runs)
+    assert not _leftovers(run_dir.parent)
 
 
 def test_sim_and_up_agree_on_cut_midway(cut):
@@ -106,11 +93,11 @@ def test_sim_and_up_agree_on_cut_midway(cut):
 
 
 @pytest.fixture(scope="module")
-def direct(runs):
-    return _up("direct-geo", runs)
+def direct(fathom_up):
+    return fathom_up("direct-geo")
 
 
-def test_bandwidth_mixed_uplink_vs_direct_video(mixed, direct, runs):
+def test_bandwidth_mixed_uplink_vs_direct_video(mixed, direct):
     """The comparison table: mixed-mode uplink vs the direct baseline's video.
 
     The target is <= 1/100. With the raw 50 Hz operator state it was about 1/15 (50 x
@@ -135,7 +122,7 @@ def test_bandwidth_mixed_uplink_vs_direct_video(mixed, direct, runs):
     # the coded operator stream: ~2.4 kbit/s while mixed with the engine playing it
     # 0.25 s behind (~8 extrapolating, the 50 Hz raw one ~55)
     assert by_mode["seconds"] > 2.0 and 0.5 < by_mode["uplink_kbit_s"] < 6.0
-    assert not _leftovers(runs)
+    assert not _leftovers(run_dir.parent) and not _leftovers(mixed[2].parent)
 
 
 def test_ctrl_c_stops_everything(tmp_path):

@@ -1,8 +1,10 @@
-"""End to end: a real ``fathom up cut-midway`` run leaves one merged recording with sane values."""
+"""End to end: a real ``fathom up cut-midway`` run leaves one merged recording with sane values
+(the run tests/system/test_up.py judges: the session's ``fathom_up`` fixture runs it once)."""
 
 from __future__ import annotations
 
 import re
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -14,12 +16,9 @@ pytestmark = pytest.mark.slow
 
 
 @pytest.fixture(scope="module")
-def cut_midway_run(tmp_path_factory):
-    from fathom.orchestration.runner.up import run_up
-
-    base = tmp_path_factory.mktemp("runs")
-    result, run = run_up(load_scenario("cut-midway"), runs_dir=base, registry_dir=base / "registry", progress=lambda _: None)
-    return result, run
+def cut_midway_run(fathom_up):
+    _, result, run, _ = fathom_up("cut-midway")
+    return SimpleNamespace(**result), run
 
 
 def test_merged_recording_holds_every_service(cut_midway_run):
