@@ -67,7 +67,6 @@ def run(args) -> int:
 
     from fathom.orchestration.commands._service import common_overrides
     from fathom.config import load_settings
-    from fathom.services.console.service import main
     from fathom.services.console.settings import ConsoleSettings
     from fathom.wire.auth import load_key
 
@@ -91,4 +90,6 @@ def run(args) -> int:
         # on its own, with no deployment to publish to: say how to get one
         print(f"fathom console: no deployment to drive (no key, no --run): {START_HINT}", file=sys.stderr)
         return 2
+    from fathom.services.console.service import main  # (seconds of imports: after the checks)
+
     return main(settings)

@@ -27,6 +27,31 @@ def write_spec(tmp_path):
     return write
 
 
+def start_local_ray() -> None:
+    """The in-process local Ray the sweep tests share (2 CPUs, as `fathom sweep --workers 2`
+    starts it): started by the first test that needs it, left running for the next (a start
+    costs seconds; each sweep makes its own worker actors and they die with it). A test that
+    needs no Ray at all, or a cluster of its own, shuts it down (``fresh_ray``)."""
+    import ray
+
+    from fathom.orchestration.runner.sweep.execute import ray_init
+
+    if not ray.is_initialized():
+        ray_init(None, 2)
+
+
+@pytest.fixture(scope="session")
+def ray_starter():
+    """``start_local_ray`` for module-scoped fixtures."""
+    return start_local_ray
+
+
+@pytest.fixture
+def local_ray():
+    start_local_ray()
+    yield
+
+
 @pytest.fixture
 def fresh_ray():
     """No Ray connected before or after the test (a test that starts one leaves none behind)."""

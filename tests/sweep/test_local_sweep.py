@@ -30,21 +30,14 @@ RESULT = ("success", "reason", "time_to_complete_s", "grasp_time_s", "grasp_pos_
 
 
 @pytest.fixture(scope="module")
-def ci_sweep(tmp_path_factory):
-    import ray
-
+def ci_sweep(tmp_path_factory, ray_starter):
     folder = tmp_path_factory.mktemp("ci")
     spec_path = folder / "ci.yaml"
     spec_path.write_text(SPEC)
     spec = load_spec(spec_path)
-    if ray.is_initialized():
-        ray.shutdown()
+    ray_starter()
     lines = []
-    try:
-        outcome = run_sweep(spec, folder / "run", workers=2, progress=lines.append)
-    finally:
-        if ray.is_initialized():
-            ray.shutdown()
+    outcome = run_sweep(spec, folder / "run", workers=2, progress=lines.append)
     return spec, folder, outcome, lines
 
 
@@ -106,7 +99,7 @@ def test_query_with_duckdb_and_the_report(ci_sweep):
             assert f"`fathom sim {spec.path} --case {r['case']}`" in text
 
 
-def test_failed_cases_are_recorded_and_listed_with_their_replay(write_spec, fresh_ray):
+def test_failed_cases_are_recorded_and_listed_with_their_replay(write_spec, local_ray):
     # 3 s is too short for any case to turn the valve: every case fails, deterministically
     path = write_spec("short", "base: mixed-geo\noverrides: {time_limit_s: 3.0}\ncases: 3\n"
                                "parameters:\n  link_profile: {grid: [lab]}\n  valve_offset_m: {uniform: [0, 0.1]}\n")

@@ -85,7 +85,7 @@ def test_an_interrupted_sweep_resumes_without_redoing_or_double_counting(write_s
     assert again.ran == 0 and again.skipped == CASES and read_results(run).num_rows == CASES
 
 
-def test_stop_after_k_then_resume_gives_the_same_rows(write_spec, tmp_path, fresh_ray):
+def test_stop_after_k_then_resume_gives_the_same_rows(write_spec, tmp_path, local_ray):
     spec = load_spec(write_spec("k", SPEC))
     first = run_sweep(spec, tmp_path / "run", workers=2, stop_after=3)
     assert first.ran == 3 and first.results is None
@@ -94,7 +94,7 @@ def test_stop_after_k_then_resume_gives_the_same_rows(write_spec, tmp_path, fres
     assert strip(read_results(tmp_path / "run").to_pylist()) == direct_rows(spec)
 
 
-def test_a_crashing_case_is_an_error_row_and_the_sweep_goes_on(write_spec, tmp_path, fresh_ray):
+def test_a_crashing_case_is_an_error_row_and_the_sweep_goes_on(write_spec, tmp_path, local_ray):
     from fathom.scenario import ROOT
 
     broken = tmp_path / "broken.tphsmm"
@@ -136,7 +136,7 @@ def test_cli_errors_are_one_clear_line(argv, message):
     assert proc.returncode == 2 and message in proc.stderr and "Traceback" not in proc.stderr
 
 
-def test_a_worker_process_that_dies_costs_its_case_only(write_spec, tmp_path, fresh_ray):
+def test_a_worker_process_that_dies_costs_its_case_only(write_spec, tmp_path, local_ray):
     import threading
 
     import pyarrow.parquet as pq
