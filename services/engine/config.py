@@ -15,6 +15,7 @@ class EngineConfig(BaseModel):
     prediction_period_s: float = Field(default=2.0, gt=0.0, description="how often the predicted motion is offered (a display path: 2 s)")
     prediction_poses: int = Field(default=16, ge=2, le=200, description="most poses in one prediction (the plan, evenly thinned): a display path, ~0.5 kB on the downlink")
     operator_timeout_s: float = Field(default=1.5, gt=0.0, description="no operator state for this long: the link is lost")
+    arm_state_timeout_s: float = Field(default=0.5, gt=0.0, le=10.0, description="no arm state for this long: hold the arm where it is (arm_silent) until it is back (100 periods of the arm's 200 Hz state)")
     restore_policy: Literal["resume_mixed", "finish_autonomous"] = Field(
         default="resume_mixed", description="on link restore: hand back to the operator, or finish until the operator confirms"
     )

@@ -65,13 +65,17 @@ def test_a_stale_coded_stream_is_a_lost_operator_as_before(valve_model, valve_da
     demos, _, poses, _ = valve_data
     eng = _engine(valve_model, poses, timeout=1.0)
     enc = StreamEncoder(CodecConfig(codec="predictive"), bytes.fromhex(valve_model.short_id))
+    def step(now):  # the arm's state streams on (only the operator's goes stale)
+        eng.on_arm_state(now, _arm_state(demos[7][0], now))
+        return eng.step(now)
+
     eng.on_arm_state(0.0, _arm_state(demos[7][0], 0.0))
     assert eng.on_operator_packet(0.3, enc.offer(0.0, 1, demos[6][0], (0.5, 0.5)))
-    eng.step(0.5)
+    step(0.5)
     assert eng.mode == MIXED
-    eng.step(1.29)
+    step(1.29)
     assert eng.mode == MIXED  # 0.99 s after the packet arrived
-    out = eng.step(1.31)
+    out = step(1.31)
     assert eng.mode == AUTONOMOUS and eng.reason == "link lost"
     assert out.target.mode == "autonomous"
 

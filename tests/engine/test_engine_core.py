@@ -15,6 +15,12 @@ def _arm_state(pose, stamp, grasped=False, angle=0.0):
                     tool_twist=(0.0,) * 6, tau=(0.0,) * 6, grasped=grasped, valve_angle=angle)
 
 
+def _step(eng, t, pose):
+    """The arm's state at ``t`` (a live arm streams it), then the engine's step."""
+    eng.on_arm_state(t, _arm_state(pose, t))
+    return eng.step(t)
+
+
 def _setup(model, frame_poses, config=None):
     eng = EngineCore(config or EngineConfig(), model)
     names = ["base", "valve"]
@@ -47,11 +53,11 @@ def test_silence_beyond_timeout_switches_to_autonomous(valve_model, valve_data):
     eng = _setup(valve_model, poses, EngineConfig(operator_timeout_s=1.0))
     eng.on_arm_state(0.0, _arm_state(demos[7][0], 0.0))
     eng.on_operator_state(0.0, _op(valve_model, demos[6][0], 0.0, 1))
-    eng.step(0.5)
+    _step(eng, 0.5, demos[7][0])
     assert eng.mode == MIXED
-    eng.step(0.99)
+    _step(eng, 0.99, demos[7][0])
     assert eng.mode == MIXED  # not yet
-    out = eng.step(1.01)
+    out = _step(eng, 1.01, demos[7][0])
     assert eng.mode == AUTONOMOUS and eng.reason == "link lost"
     assert out.target.mode == "autonomous"
     assert out.prediction is not None and len(out.prediction.poses) > 10
@@ -94,16 +100,16 @@ def test_restore_policy(valve_model, valve_data, policy, expected):
     eng = _setup(valve_model, poses, EngineConfig(operator_timeout_s=0.5, restore_policy=policy))
     eng.on_arm_state(0.0, _arm_state(demos[7][0], 0.0))
     eng.on_operator_state(0.0, _op(valve_model, demos[6][0], 0.0, 1))
-    eng.step(0.1)
-    eng.step(0.7)
+    _step(eng, 0.1, demos[7][0])
+    _step(eng, 0.7, demos[7][0])
     assert eng.mode == AUTONOMOUS
     eng.on_operator_state(1.0, _op(valve_model, demos[6][5], 1.0, 2))  # the link is back
-    eng.step(1.01)
+    _step(eng, 1.01, demos[7][0])
     assert eng.mode == expected
     if policy == "finish_autonomous":
         eng.on_command(1.1, OperatorCommand(seq=1, stamp=1.1, command="confirm"))
         eng.on_operator_state(1.1, _op(valve_model, demos[6][6], 1.1, 3))
-        eng.step(1.12)
+        _step(eng, 1.12, demos[7][0])
         assert eng.mode == MIXED
 
 
@@ -120,7 +126,9 @@ def test_abort_holds(valve_model, valve_data):
 
 
 def test_autonomous_reach_and_turn_in_process(valve_model, valve_data):
-    """Engine core + arm core at 1 kHz: reach a valve pose not in the demos, grasp, turn 90 deg."""
+    """Engine core + arm core at 1 kHz: reach a valve pose not in the demos, grasp, turn 90 deg.
+    Half a second into the turn the arm's state stops reaching the engine for 1 s: it holds the
+    arm (arm_silent), then goes on with the turn from where it paused."""
     _, _, poses, _ = valve_data
     valve = np.array(poses[7][1])
     valve[:3] += [0.03, -0.06, 0.05]  # moved beyond every demonstration
@@ -131,13 +139,20 @@ def test_autonomous_reach_and_turn_in_process(valve_model, valve_data):
     eng.on_command(0.0, OperatorCommand(seq=1, stamp=0.0, command="request_autonomous"))
     out = arm.step(0.0, None)
     target, grasp_at, best = None, None, (np.inf, np.inf)
-    for i in range(12000):
+    turning, silent = None, (np.inf, np.inf)  # when the turn began; the arm's silence (from, to)
+    during = []  # (mode, target mode, valve angle deg) while the engine hears nothing
+    for i in range(13000):
         t = i * 0.001
         if i % 5 == 0:
-            eng.on_arm_state(t, state_to_wire(out, i + 1, t))
+            if not silent[0] <= t < silent[1]:
+                eng.on_arm_state(t, state_to_wire(out, i + 1, t))
             eo = eng.step(t)
             if eo.target is not None:
                 target = target_from_wire(eo.target)
+            if turning is None and any(e.startswith("grasped, plan done") for e in eo.events):
+                turning, silent = t, (t + 0.5, t + 1.5)
+            if silent[0] + 0.55 <= t < silent[1]:
+                during.append((eng.mode, target.mode, float(np.degrees(out.valve_angle))))
             if eng.reason == "task done":
                 break
         out = arm.step(t, target)
@@ -148,6 +163,14 @@ def test_autonomous_reach_and_turn_in_process(valve_model, valve_data):
     assert best[0] < 0.01 and best[1] < 5.0  # the grasp criterion: 1 cm, 5 degrees
     assert eng.reason == "task done"
     assert np.degrees(out.valve_angle) >= 89.0
+    # the silence: held (the arm latches where it is: the valve stays put), then the turn went on
+    assert turning is not None and len(during) >= 80
+    assert all(m == HOLD and tm == "hold" for m, tm, _ in during)
+    assert max(a for *_, a in during) - min(a for *_, a in during) < 2.0
+    words = [r[2] for r in eng.reasons]
+    k = words.index("arm_silent")
+    assert eng.reasons[k][0] == pytest.approx(silent[0] + 0.505, abs=0.006) and words[k + 1] == "requested"
+    assert eng.reasons[k + 1][0] == pytest.approx(silent[1], abs=0.006)
 
 
 def test_running_forward_variable_matches_a_batch_pass_over_what_it_saw(valve_model, valve_data):

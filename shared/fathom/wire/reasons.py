@@ -16,7 +16,12 @@ reason                   mode         when
 ``link_lost``            autonomous   the link's heartbeat stopped: the engine finishes alone
 ``operator_silent``      autonomous   the link is up but the operator's stream stopped
 ``requested``            autonomous   the operator asked the engine to finish
-``waiting_arm``          autonomous   autonomy asked for, waiting for the arm's state/frames
+``waiting_arm``          hold or      no arm state yet (the engine has never heard the arm: it
+                         autonomous   drives nothing until it does), or autonomy asked for and
+                                      waiting for the arm's state or the perceived frames
+``arm_silent``           hold         the arm's state stopped for ``arm_state_timeout_s``: the arm
+                                      is held where it was last seen; the engine goes on with
+                                      what it was doing when the state is back
 ``awaiting_confirm``     autonomous   link restored; the engine finishes until the operator confirms
 ``handed_over``          mixed        control handed back to the operator (restore, confirm)
 ``resumed``              any          a restarted engine took up its previous mode
@@ -49,6 +54,7 @@ class Reason(str, Enum):
     OPERATOR_SILENT = "operator_silent"
     REQUESTED = "requested"
     WAITING_ARM = "waiting_arm"
+    ARM_SILENT = "arm_silent"
     AWAITING_CONFIRM = "awaiting_confirm"
     HANDED_OVER = "handed_over"
     RESUMED = "resumed"
@@ -76,7 +82,8 @@ REASON_TEXT: dict[Reason, str] = {
     Reason.LINK_LOST: "link lost",
     Reason.OPERATOR_SILENT: "operator silent",
     Reason.REQUESTED: "requested by the operator",
-    Reason.WAITING_ARM: "waiting for the arm state and perceived frames",
+    Reason.WAITING_ARM: "no arm state yet: waiting for the arm",
+    Reason.ARM_SILENT: "arm silent: no arm state, holding the arm where it is",
     Reason.AWAITING_CONFIRM: "link restored: finishing until the operator confirms",
     Reason.HANDED_OVER: "handed over to the operator",
     Reason.RESUMED: "resumed after a restart",
