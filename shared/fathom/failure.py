@@ -11,6 +11,8 @@ class                  what happened (evidence)
 ``none``               the run succeeded
 ``crashed``            a service or the case itself died (the runner's words)
 ``bad_scene``          the engine could not use the perceived frames (its words)
+``arm_silent``         the arm's state stopped and the engine held the arm until the end
+                       (its words with the seconds; the last arm state the runner saw)
 ``unreachable``        the engine found a key pose out of the arm's reach and held
                        (miss_m, miss_rad, when it said so)
 ``never_located``      the engine never had the robot's task frames
@@ -34,7 +36,7 @@ from __future__ import annotations
 import math
 from dataclasses import asdict, dataclass, field
 
-CLASSES = ("none", "crashed", "bad_scene", "unreachable", "never_located", "link_lost_no_model", "operator_silent",
+CLASSES = ("none", "crashed", "arm_silent", "bad_scene", "unreachable", "never_located", "link_lost_no_model", "operator_silent",
            "joint_limit", "grasp_missed", "grasp_slipped", "grasp_inaccurate", "turn_stalled", "approach_stalled",
            "time_limit_progressing", "requirement_unmet", "unknown")
 
@@ -88,6 +90,13 @@ def classify(tr: RunTrace) -> dict:
         return _failure("grasp_inaccurate", tr.end_s, tr.grasp_off)
     last_reason = tr.reasons[-1] if tr.reasons else None
     grasped = [a for a in tr.arm if a[2]]
+    if last_reason is not None and last_reason[2] == "arm_silent":
+        # the arm's state stopped and never came back: the engine held it until the end
+        k = len(tr.reasons) - 1
+        while k > 0 and tr.reasons[k - 1][2] == "arm_silent":
+            k -= 1  # the text says the seconds: one entry per status heard
+        ev = {"last_arm_state_s": float(tr.arm[-1][0])} if tr.arm else {}
+        return _failure("arm_silent", tr.reasons[k][0], last_reason[3], **ev)
     # the engine's own verdicts first: it held because of the scene
     if last_reason is not None and last_reason[2] == "unreachable" and not grasped:
         first = next((r for r in tr.reach if r[1] == "unreachable"), None)

@@ -59,3 +59,18 @@ def test_a_turn_into_the_wrist_limit_fails_at_the_limit_unless_the_engine_grasps
     assert r.failure["class"] == cls, r.failure
     if not reach_check:
         assert r.failure["evidence"]["joint"] == 6 and r.grasp_time_s is not None
+
+
+def test_an_arm_that_went_silent_for_good_is_classed_arm_silent_from_when_the_engine_held():
+    from fathom.failure import RunTrace, classify
+
+    reasons = [(1.0, "mixed", "operator_in_control", "operator in control"),
+               (4.6, "hold", "arm_silent", "arm silent: no arm state for 0.5 s: holding the arm where it is until it is back"),
+               (5.0, "hold", "arm_silent", "arm silent: no arm state for 1.0 s: holding the arm where it is until it is back")]
+    arm = [(t, 0.2 - 0.03 * t, False, 0.0, 0.5, 2) for t in (1.0, 2.0, 3.0, 4.0)]
+    f = classify(RunTrace(success=False, ended="time limit 5 s", end_s=4.0, turn_deg=90.0, reasons=reasons, arm=arm, located_s=0.5))
+    assert f["class"] == "arm_silent" and f["at_s"] == 4.6 and "1.0 s" in f["text"] and f["evidence"]["last_arm_state_s"] == 4.0
+    # silent for a while, then back: the run is judged on what came after
+    back = [*reasons, (5.2, "mixed", "operator_in_control", "operator in control")]
+    assert classify(RunTrace(success=False, ended="time limit 5 s", end_s=4.0, turn_deg=90.0, reasons=back, arm=arm,
+                             located_s=0.5))["class"] != "arm_silent"
