@@ -40,19 +40,28 @@ def new_run_dir(scenario: Scenario, base: Path) -> Path:
     return run
 
 
-def _kill_at(dep: Deployment, sup: "Supervisor", plan: list[tuple[float, str]], stop: threading.Event, progress) -> None:
-    """Chaos: SIGKILL each named service ``t`` seconds after the operator's first state."""
+def _kill_at(dep: Deployment, sup: "Supervisor", plan: list[tuple], stop: threading.Event, progress) -> None:
+    """Chaos: SIGKILL each named service ``t`` seconds after the operator's first state; an
+    entry ``(t, name, pause_s)`` instead stops it (SIGSTOP) for ``pause_s`` and lets it go on
+    (SIGCONT): a process that hangs, and whatever it publishes falls silent."""
     import os
 
     while sup.watch.operator_start is None and not stop.wait(0.05):
         pass
-    for t, name in sorted(plan):
+    for t, name, *pause in sorted(plan):
         if stop.wait(max(0.0, sup.watch.operator_start + t - time.monotonic())):
             return
         try:
             run = dep.get(name)
-            os.killpg(run.proc.pid, signal.SIGKILL)
-            progress(f"[up] chaos: killed {name} (SIGKILL) at t={t:.2f} s")
+            if pause:
+                os.killpg(run.proc.pid, signal.SIGSTOP)
+                progress(f"[up] chaos: stopped {name} (SIGSTOP) at t={t:.2f} s for {pause[0]:g} s")
+                stop.wait(pause[0])
+                os.killpg(run.proc.pid, signal.SIGCONT)
+                progress(f"[up] chaos: {name} goes on (SIGCONT)")
+            else:
+                os.killpg(run.proc.pid, signal.SIGKILL)
+                progress(f"[up] chaos: killed {name} (SIGKILL) at t={t:.2f} s")
         except (KeyError, ProcessLookupError) as exc:
             progress(f"[up] chaos: could not kill {name}: {exc}")
 
@@ -81,8 +90,9 @@ def preflight(sc: Scenario) -> None:
 def run_up(scenario: Scenario, *, runs_dir: Path = Path("runs"), registry_dir: Path = Path("var") / "registry",
            progress=print, ready_timeout_s: float = 60.0, operator: str = "script",
            console_port: int | None = None,
-           kill_plan: list[tuple[float, str]] | None = None) -> tuple[ScenarioResult, Path]:
-    """``kill_plan``: (seconds after the operator's start, service) to SIGKILL (chaos tests)."""
+           kill_plan: list[tuple] | None = None) -> tuple[ScenarioResult, Path]:
+    """``kill_plan``: (seconds after the operator's start, service) to SIGKILL, or (seconds,
+    service, pause s) to SIGSTOP for that long (chaos tests)."""
     sc = scenario
     preflight(sc)
     t_wall = time.perf_counter()
