@@ -5,16 +5,19 @@
 #   docker compose down -v                       # -v: also the volumes (key, registry, cache, run)
 #   docker compose --profile console up -d       # a person at the console instead of the scripted operator:
 #   docker compose logs console                  #   its URL (with the token) on http://127.0.0.1:8765
+#   FATHOM_ARM_BACKEND=ros2 docker compose --profile script --profile ros2 up --exit-code-from watch
+#                                                # the engine drives the arm through ROS 2 (docs/ros2.md)
 #
 # Profiles: "script" (the default, from .env's COMPOSE_PROFILES) runs the scripted operator and
 # its judge; "console" (--profile console, which replaces the default) runs the browser console
-# and a judge that waits for the person instead.
+# and a judge that waits for the person instead; "ros2" adds the MuJoCo arm as a ROS 2 node
+# ("robot"), which the arm service drives as its ROS 2 backend when FATHOM_ARM_BACKEND=ros2.
 #
 # Same services, flags and settings (FATHOM_* env) as `fathom up`; docs/compose.md has the
 # chaos commands (cut the link through its control API, or unplug the link container).
 
 x-fathom: &fathom
-  image: fathom:latest
+  image: ${FATHOM_IMAGE:-fathom:latest}
   build:
     context: .
   init: true
@@ -25,6 +28,9 @@ x-fathom: &fathom
     FATHOM_ZENOH_CREDENTIALS: /data/keys/zenoh-users.txt
     FATHOM_RUN_DIR: /data/runs/current
     FATHOM_SCENARIO: ${FATHOM_SCENARIO:-mixed-geo}
+    # the arm the engine drives (docker/scenario_exec.py): mujoco, ros2 (with the "ros2"
+    # profile's robot), or unset: the scenario's arm.backend
+    FATHOM_ARM_BACKEND: ${FATHOM_ARM_BACKEND:-}
     # One Rerun recording for the run (fathom.telemetry): every service's part shares the id
     # and the start instant (unset: the first service to start writes it into the run folder).
     FATHOM_RECORDING_ID: ${FATHOM_RECORDING_ID:-fathom-compose}
@@ -152,6 +158,30 @@ services:
     healthcheck:
       <<: *health
       test: ["CMD", "python", "/opt/fathom/docker/healthcheck.py", "sample", "tcp/router-offshore:7447", "fathom/arm/state"]
+
+  # With FATHOM_ARM_BACKEND=ros2 (profile "ros2"): the arm behind ros2_control, here the MuJoCo
+  # arm as a ROS 2 node. It takes the controller's commands and publishes /joint_states on the
+  # offshore island with rmw_zenoh's conventions; the arm service above is then the ROS 2
+  # backend that turns the engine's targets into those commands. None of it crosses the link.
+  robot:
+    <<: *fathom
+    profiles: [ros2]
+    entrypoint: *scenario_exec
+    command: ["ros2", "arm-node", "--router", "tcp/router-offshore:7447"]
+    environment:
+      <<: *env
+      FATHOM_ZENOH_USER: robot
+      FATHOM_EXEC_NICE: "-10"
+    restart: *restart
+    networks: [offshore]
+    user: "0"  # as the arm's: the 1 kHz loop's nice value, then the service user (scenario_exec.py)
+    cap_add: [SYS_NICE]
+    depends_on:
+      prepare: {condition: service_healthy}
+      router-offshore: {condition: service_healthy}
+    healthcheck:
+      <<: *health
+      test: ["CMD", "python", "/opt/fathom/docker/healthcheck.py", "sample", "tcp/router-offshore:7447", "*/**/joint_states/**"]
 
   engine:
     <<: *fathom

@@ -10,6 +10,11 @@ main process, signals reach it directly.
     python docker/scenario_exec.py arm --router tcp/router-offshore:7447
     python docker/scenario_exec.py --print arm      # show the command instead of running it
 
+``FATHOM_ARM_BACKEND`` (``mujoco`` or ``ros2``; unset: the scenario's ``arm.backend``) does what
+``fathom up --arm-backend`` does: with ``ros2`` the arm service is the ROS 2 backend
+(``fathom arm --backend ros2``) and the ``ros2 arm-node`` service (compose's ``robot``, profile
+``ros2``) is the MuJoCo arm as a ROS 2 node, each with the scenario's ``ros2`` settings.
+
 Priority (the arm's 1 kHz loop): started as root with CAP_SYS_NICE (compose.yaml gives the arm
 ``user: "0"`` and ``cap_add: [SYS_NICE]``) and ``FATHOM_EXEC_NICE=-10``, it lowers its nice value
 to that, then drops to the image's service user ``fathom`` before the exec: the service runs
@@ -31,6 +36,7 @@ import shlex
 import sys
 
 DEFAULT_SCENARIO = "mixed-geo"
+BACKENDS = ("mujoco", "ros2")
 # The operator stops on its own after the scenario's time limit; under compose the judge (watch)
 # must see the end first, or compose's abort-on-exit would stop the judge before its verdict.
 OPERATOR_GRACE_S = 30.0
@@ -44,10 +50,12 @@ def scenario_flags(service: str, sc, ref: str) -> tuple[list[str], dict[str, str
         return ["--profile", str(sc.path(sc.link.profile)), "--seed", str(sc.link.seed)], {}
     if service == "arm":
         direct = sc.operator.mode == "direct"
-        return (["--valve-pose", " ".join(map(str, sc.scene.robot_valve)),
+        flags = ["--valve-pose", " ".join(map(str, sc.scene.robot_valve)),
                  "--frame-noise", str(sc.scene.perception_noise_m),
-                 "--camera-rate", "25" if direct else "0"],
-                sc.arm_downlink_env(direct))
+                 "--camera-rate", "25" if direct else "0"]
+        if sc.arm.backend == "ros2":  # the engine's arm is the one behind ROS 2 (the "robot" service)
+            return [*flags, "--backend", "ros2"], {**sc.arm_downlink_env(direct), **sc.ros2.env(sc.arm.backend)}
+        return flags, sc.arm_downlink_env(direct)
     if service == "engine":
         return (["--restore-policy", sc.engine.restore_policy],
                 {"FATHOM_ENGINE_OPERATOR_TIMEOUT_S": str(sc.engine.operator_timeout_s),
@@ -57,6 +65,11 @@ def scenario_flags(service: str, sc, ref: str) -> tuple[list[str], dict[str, str
         return ["--scenario", ref, "--run-for", f"{run_for:g}"], {}
     if service == "console":  # a person: no time limit, the scenario's scene, rate and codec
         return ["--scenario", ref], {}
+    if service == "ros2-arm-node":  # the MuJoCo arm as a ROS 2 node: the scene's valve
+        if sc.arm.backend != "ros2":
+            raise ValueError(f"the ROS 2 arm node drives nothing with the {sc.arm.backend} arm backend: "
+                             "set FATHOM_ARM_BACKEND=ros2 (or arm.backend: ros2 in the scenario)")
+        return ["--valve-pose", " ".join(map(str, sc.scene.robot_valve))], sc.ros2.env(sc.arm.backend)
     if service == "ros2":  # the ROS 2 services (the MCAP recorder, the face): the scenario's ros2 section
         return [], sc.ros2.env(sc.arm.backend)
     raise ValueError(f"no scenario settings for service {service!r} "
@@ -71,8 +84,18 @@ def command(argv: list[str], environ: dict[str, str]) -> tuple[list[str], dict[s
     service, given = argv[0], argv[1:]
     ref = environ.get("FATHOM_SCENARIO") or DEFAULT_SCENARIO
     sc = load_scenario(ref)
-    flags, env = scenario_flags(service, sc, ref)
-    return ["fathom", service, *flags, *given], {**env, **{k: v for k, v in environ.items() if k in env}}
+    backend = environ.get("FATHOM_ARM_BACKEND") or None
+    if backend is not None:
+        if backend not in BACKENDS:
+            raise ValueError(f"FATHOM_ARM_BACKEND is {backend!r}: expected {' or '.join(BACKENDS)}")
+        sc = sc.with_ros2(backend=backend)  # as `fathom up --arm-backend`
+    if service == "ros2" and given[:1] == ["arm-node"]:  # `fathom ros2 arm-node`: its flags after the part
+        flags, env = scenario_flags("ros2-arm-node", sc, ref)
+        cmd = ["fathom", "ros2", "arm-node", *flags, *given[1:]]
+    else:
+        flags, env = scenario_flags(service, sc, ref)
+        cmd = ["fathom", service, *flags, *given]
+    return cmd, {**env, **{k: v for k, v in environ.items() if k in env}}
 
 
 SERVICE_USER = "fathom"

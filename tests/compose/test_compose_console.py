@@ -23,7 +23,8 @@ def test_profiles_replace_the_operator_and_its_judge(compose_doc):
     s = compose_doc["services"]
     assert s["operator"]["profiles"] == ["script"] and s["watch"]["profiles"] == ["script"]
     assert s["console"]["profiles"] == ["console"] and s["watch-person"]["profiles"] == ["console"]
-    assert not any("profiles" in svc for name, svc in s.items() if name not in ("operator", "watch", "console", "watch-person"))
+    assert s["robot"]["profiles"] == ["ros2"]  # an addition to either (the ROS 2 arm backend, docs/ros2.md)
+    assert not any("profiles" in svc for name, svc in s.items() if name not in ("operator", "watch", "console", "watch-person", "robot"))
     env = dict(line.split("=", 1) for line in (ROOT / ".env").read_text().splitlines() if line and not line.startswith("#"))
     assert env["COMPOSE_PROFILES"] == "script"  # what plain `docker compose up` runs (a --profile replaces it)
     judge = s["watch-person"]["command"]

@@ -12,10 +12,10 @@ from fathom.scenario import SCENARIO_DIR, load_scenario
 from composetestlib import ROOT, load_script
 
 SERVICES = {"router-onshore", "router-offshore", "registry", "link", "arm", "engine", "operator", "watch", "mcap",
-            "watch-person", "console"}
+            "watch-person", "console", "robot"}
 ISLAND = {"router-onshore": "onshore", "registry": "onshore", "operator": "onshore",
           "console": "onshore",  # (and console-host, its published port's own network: test_compose_console)
-          "router-offshore": "offshore", "arm": "offshore", "engine": "offshore"}
+          "router-offshore": "offshore", "arm": "offshore", "engine": "offshore", "robot": "offshore"}
 SCENARIOS = sorted(p.stem for p in SCENARIO_DIR.glob("*.yaml"))
 
 
@@ -107,7 +107,8 @@ def test_every_command_parses(compose_doc, scenario):
             argv = given
         else:
             assert svc["entrypoint"][-1].endswith("docker/scenario_exec.py"), name
-            argv, _env = exec_mod.command(given, {"FATHOM_SCENARIO": scenario})
+            # (the ros2 profile's robot runs with the ROS 2 backend only)
+            argv, _env = exec_mod.command(given, {"FATHOM_SCENARIO": scenario, **({"FATHOM_ARM_BACKEND": "ros2"} if name == "robot" else {})})
             argv = argv[1:]  # drop the program name
         args = parser.parse_args(argv)
         assert args.command == given[0], name

@@ -54,10 +54,10 @@ class _NoSupervisor:
         return None
 
 
-def up_launch(scenario, tmp_path, monkeypatch):
+def up_launch(scenario, tmp_path, monkeypatch, backend=None):
     monkeypatch.setattr(up, "Deployment", _Recorder)
     monkeypatch.setattr(up, "Supervisor", _NoSupervisor)
-    up.run_up(load_scenario(scenario), runs_dir=tmp_path / "runs", registry_dir=tmp_path / "registry",
+    up.run_up(load_scenario(scenario).with_ros2(backend=backend), runs_dir=tmp_path / "runs", registry_dir=tmp_path / "registry",
               progress=lambda *_: None)
     rec = _Recorder.last
     return rec.env, {s.name: s for s in rec.specs}
@@ -70,18 +70,41 @@ def _opts(parser, argv):
 
 @pytest.mark.parametrize("scenario", SCENARIOS)
 def test_compose_gives_every_service_what_up_gives(scenario, compose_doc, tmp_path, monkeypatch):
+    _same_as_up(scenario, None, compose_doc, tmp_path, monkeypatch)
+
+
+@pytest.mark.parametrize("scenario", ["mixed-geo", "cut-midway"])
+def test_the_ros2_profile_gives_the_arm_and_the_robot_what_up_gives_them(scenario, compose_doc, tmp_path, monkeypatch):
+    """FATHOM_ARM_BACKEND=ros2 with the profile "ros2" is `fathom up --arm-backend ros2`: the arm
+    service the ROS 2 backend, "robot" the MuJoCo arm as a ROS 2 node, each with up's flags and
+    the scenario's ros2 settings."""
+    specs = _same_as_up(scenario, "ros2", compose_doc, tmp_path, monkeypatch)
+    assert specs["arm"].args[-2:] == ["--backend", "ros2"] and specs["robot"].args[:2] == ["ros2", "arm-node"]
+    robot = compose_doc["services"]["robot"]
+    assert robot["profiles"] == ["ros2"] and robot["networks"] == ["offshore"]  # never on the link's other side
+    assert robot["environment"]["FATHOM_ZENOH_USER"] == specs["robot"].env["FATHOM_ZENOH_USER"] == "robot"
+    exec_mod = load_script("scenario_exec")
+    with pytest.raises(ValueError, match="FATHOM_ARM_BACKEND=ros2"):  # the profile without the backend: said, not a silent arm
+        exec_mod.command(robot["command"], {"FATHOM_SCENARIO": scenario})
+    with pytest.raises(ValueError, match="FATHOM_ARM_BACKEND is 'ros3'"):
+        exec_mod.command(robot["command"], {"FATHOM_SCENARIO": scenario, "FATHOM_ARM_BACKEND": "ros3"})
+
+
+def _same_as_up(scenario, backend, compose_doc, tmp_path, monkeypatch):
     exec_mod = load_script("scenario_exec")
     parser = build_parser()
-    env, specs = up_launch(scenario, tmp_path, monkeypatch)
+    env, specs = up_launch(scenario, tmp_path, monkeypatch, backend)
     services = compose_doc["services"]
-    # watch is up's own supervisor; the console profile (a person) has its test below
-    assert set(specs) == set(services) - {"watch", "prepare", "watch-person", "console"}
+    # watch is up's own supervisor; the console profile (a person) has its test below; the
+    # ros2 profile's robot runs with the ros2 backend only
+    assert set(specs) == set(services) - {"watch", "prepare", "watch-person", "console", *(() if backend == "ros2" else ("robot",))}
+    environ = {"FATHOM_SCENARIO": scenario, **({"FATHOM_ARM_BACKEND": backend} if backend else {})}
     for name, spec in specs.items():
         svc = services[name]
         command = [a.replace("${FATHOM_SCENARIO:-mixed-geo}", scenario) for a in svc["command"]]
         extra_env = {}
         if "entrypoint" in svc:
-            argv, extra_env = exec_mod.command(command, {"FATHOM_SCENARIO": scenario})
+            argv, extra_env = exec_mod.command(command, environ)
             command = argv[1:]
         ours, theirs = _opts(parser, command), _opts(parser, spec.args)
         missing = set(theirs) - set(ours)
@@ -95,6 +118,7 @@ def test_compose_gives_every_service_what_up_gives(scenario, compose_doc, tmp_pa
     common = set(services["arm"]["environment"]) | {"MUJOCO_GL"}
     assert set(env) <= common, f"fathom up sets {sorted(set(env) - common)} that compose does not"
     assert "MUJOCO_GL=egl" in (ROOT / "Dockerfile").read_text()
+    return specs
 
 
 def test_the_console_profile_runs_the_console_up_runs_for_a_person(compose_doc, tmp_path, monkeypatch):
