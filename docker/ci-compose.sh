@@ -10,7 +10,9 @@
 #   5. `compose down -v`, always; logs printed on any failure; exit non-zero on any failure
 #   6. kill runs: `compose up -d`, the engine's process killed -9 from the host mid-task, Docker
 #      restarts it; the judge must still say success and its result.json show the restart; then
-#      the same with the offshore router
+#      the same with the offshore router. The engine's kill run drives the arm through ROS 2
+#      (FATHOM_ARM_BACKEND=ros2, profile ros2): the valve must turn that way too, the arm node's
+#      /joint_states keys (rmw_zenoh's form) be heard on the offshore router and none onshore
 # Idempotent: leftovers of an earlier run (same project name) are removed first.
 #
 #   bash docker/ci-compose.sh                       # mixed-geo
@@ -21,7 +23,10 @@
 # result.json goes to <that>-kill/, another victim's to <that>-kill-<victim>/),
 # FATHOM_CI_KEEP_DOCKERD=1, FATHOM_CI_KILL (the kill runs' victims, one run each, space
 # separated: "engine router-offshore" by default; arm, link, registry, router-onshore too; none:
-# no kill run), FATHOM_CI_KILL_WAIT_S (for mode=mixed, default 120).
+# no kill run), FATHOM_CI_KILL_WAIT_S (for mode=mixed, default 120), FATHOM_CI_ROS2_KILL (the
+# victim whose kill run uses the ROS 2 arm backend: engine by default, none: no ROS 2 run),
+# FATHOM_CI_PROJECT (compose project, default fathom-ci), FATHOM_IMAGE (default fathom:latest):
+# on a machine shared with other runs, a project and an image tag of this run's own.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 t_start=$SECONDS
@@ -29,8 +34,12 @@ scenario="${FATHOM_SCENARIO:-mixed-geo}"
 limit="${FATHOM_CI_TIMEOUT_S:-420}"
 ca="${FATHOM_CA_BUNDLE:-/etc/ssl/certs/ca-certificates.crt}"
 out="${FATHOM_CI_OUT:-runs/compose-ci}"
-project="fathom-ci"
-export FATHOM_SCENARIO="$scenario" COMPOSE_PROJECT_NAME="$project"
+project="${FATHOM_CI_PROJECT:-fathom-ci}"
+image="${FATHOM_IMAGE:-fathom:latest}"
+ros2_victim="${FATHOM_CI_ROS2_KILL:-engine}"
+export FATHOM_SCENARIO="$scenario" COMPOSE_PROJECT_NAME="$project" FATHOM_IMAGE="$image"
+# the profiles every `down` names, so a ROS 2 run's robot goes too
+all_profiles="script,ros2"
 # A fresh Rerun recording id per run; the first service to start writes the run's start instant.
 FATHOM_RECORDING_ID="$(cat /proc/sys/kernel/random/uuid)"
 export FATHOM_RECORDING_ID
@@ -94,7 +103,7 @@ cleanup() {
         fi
     fi
     rm -f docker/ca/ci-host-ca.crt
-    "${compose[@]}" down -v --remove-orphans >/dev/null 2>&1
+    COMPOSE_PROFILES="$all_profiles" "${compose[@]}" down -v --remove-orphans >/dev/null 2>&1
     if [ -n "$started_dockerd" ] && [ "${FATHOM_CI_KEEP_DOCKERD:-0}" != 1 ]; then
         kill "$started_dockerd" 2>/dev/null && wait "$started_dockerd" 2>/dev/null
     fi
@@ -109,10 +118,10 @@ bash docker/build-base.sh
 say "base image: $((SECONDS - t)) s"
 t=$SECONDS
 if [ -s "$ca" ]; then cp "$ca" docker/ca/ci-host-ca.crt; fi  # read by the dependency stage only
-DOCKER_BUILDKIT=0 "$docker" build -t fathom:latest . >"$out.build.log" 2>&1 \
+DOCKER_BUILDKIT=0 "$docker" build -t "$image" . >"$out.build.log" 2>&1 \
     || { tail -n 60 "$out.build.log" >&2; die "image build (full log: $out.build.log)"; }
 rm -f docker/ca/ci-host-ca.crt
-say "fathom image: $((SECONDS - t)) s ($("$docker" image inspect -f '{{.Size}}' fathom:latest | awk '{printf "%.2f GB", $1/1e9}'))"
+say "fathom image $image: $((SECONDS - t)) s ($("$docker" image inspect -f '{{.Size}}' "$image" | awk '{printf "%.2f GB", $1/1e9}'))"
 
 # The arm's loop under SCHED_FIFO where the daemon can give its container a real-time budget
 # (docker/compose.rt.yaml): a kernel without RT group scheduling needs none; with it, the
@@ -121,7 +130,7 @@ say "fathom image: $((SECONDS - t)) s ($("$docker" image inspect -f '{{.Size}}' 
 # container, so a daemon just started by this script shows none before (the loop then ran at
 # nice -10 in a fresh CI: 39 % of the steps late).
 if [ -f /sys/fs/cgroup/cpu/cpu.rt_runtime_us ] && [ ! -f /sys/fs/cgroup/cpu/docker/cpu.rt_runtime_us ]; then
-    "$docker" run --rm --entrypoint true fathom:latest >/dev/null 2>&1 || true  # a cached build ran none
+    "$docker" run --rm --entrypoint true "$image" >/dev/null 2>&1 || true  # a cached build ran none
 fi
 rt_budget="$(cat /sys/fs/cgroup/cpu/docker/cpu.rt_runtime_us 2>/dev/null || echo 0)"
 if [ "${FATHOM_CI_RT:-1}" = 1 ] && [ "$rt_budget" -ge 400000 ]; then
@@ -133,7 +142,7 @@ fi
 
 # ---- 4. run the scenario
 compose_up() {
-    "${compose[@]}" down -v --remove-orphans >/dev/null 2>&1 || true  # a fresh key and empty volumes
+    COMPOSE_PROFILES="$all_profiles" "${compose[@]}" down -v --remove-orphans >/dev/null 2>&1 || true  # a fresh key and empty volumes
     t=$SECONDS
     say "compose up: scenario $scenario (limit $limit s)"
     set +e
@@ -220,13 +229,33 @@ for victim in $victims; do
 done
 mixed_wait="${FATHOM_CI_KILL_WAIT_S:-120}"
 
-kill_run() {  # one kill run: $1 the victim, $2 where its run folder goes
-local victim="$1" kout="$2" t watch_id victim_id init_pid pid what code wrc
-"${compose[@]}" down -v --remove-orphans >/dev/null 2>&1 || true
+# The ROS 2 keys a container's Zenoh session hears on a router in 2 s (its own login, as the
+# service in it): rmw_zenoh's /joint_states data keys, one per line
+ros2_keys() {  # $1 container, $2 router
+"$docker" exec -i "$1" python - "$2" <<'PY'
+import sys, time
+from fathom.bus import open_session
+seen = set()
+with open_session(sys.argv[1]) as session:
+    sub = session.declare_subscriber("*/**/joint_states/**", lambda sample: seen.add(str(sample.key_expr)))
+    time.sleep(2.0)
+    sub.undeclare()
+print("\n".join(sorted(seen)))
+PY
+}
+
+kill_run() {  # one kill run: $1 the victim, $2 where its run folder goes, $3 the arm backend (mujoco or ros2)
+local victim="$1" kout="$2" backend="${3:-mujoco}" t watch_id victim_id init_pid pid what code wrc keys_off keys_on t_ros2
+COMPOSE_PROFILES="$all_profiles" "${compose[@]}" down -v --remove-orphans >/dev/null 2>&1 || true
 FATHOM_RECORDING_ID="$(cat /proc/sys/kernel/random/uuid)"
 export FATHOM_RECORDING_ID
+if [ "$backend" = ros2 ]; then  # the arm behind ROS 2: the robot (profile ros2) and the ROS 2 backend
+    export COMPOSE_PROFILES="script,ros2" FATHOM_ARM_BACKEND=ros2
+else
+    export COMPOSE_PROFILES="script" FATHOM_ARM_BACKEND=""
+fi
 t=$SECONDS
-say "kill run: compose up -d, scenario $scenario; kill -9 of the $victim at mode=mixed"
+say "kill run: compose up -d, scenario $scenario, arm backend $backend; kill -9 of the $victim at mode=mixed"
 "${compose[@]}" up -d --no-build --no-color >"$out.kill.up.log" 2>&1 \
     || { tail -n 20 "$out.kill.up.log" >&2; die "kill run: compose up -d (log: $out.kill.up.log)"; }
 watch_id="$("${compose[@]}" ps -q watch)"
@@ -248,6 +277,15 @@ pid="${pid:-$init_pid}"
 what="$(tr '\0' ' ' </proc/"$pid"/cmdline 2>/dev/null | cut -c1-60 || true)"
 kill -9 "$pid" || die "kill run: kill -9 $pid (the $victim) failed"
 say "kill run: killed the $victim (host pid $pid: $what) at $((SECONDS - t)) s after up"
+if [ "$backend" = ros2 ]; then  # the arm node's /joint_states: on the offshore router, never onshore
+    t_ros2=$SECONDS
+    keys_off="$(ros2_keys "$("${compose[@]}" ps -q arm)" tcp/router-offshore:7447)" || die "kill run: cannot listen on the offshore router"
+    keys_on="$(ros2_keys "$("${compose[@]}" ps -q registry)" tcp/router-onshore:7447)" || die "kill run: cannot listen on the onshore router"
+    say "kill run: /joint_states keys offshore: ${keys_off:-none}; onshore: ${keys_on:-none} ($((SECONDS - t_ros2)) s to listen)"
+    [[ "$keys_off" =~ ^0/joint_states/sensor_msgs::msg::dds_::JointState_/RIHS01_[0-9a-f]{64}$ ]] \
+        || die "kill run: the ROS 2 arm's /joint_states not heard on the offshore router in rmw_zenoh's form"
+    [ -z "$keys_on" ] || die "kill run: ROS 2 keys crossed to the onshore island: $keys_on"
+fi
 set +e
 code="$(timeout "$limit" "$docker" wait "$watch_id")"
 wrc=$?
@@ -283,8 +321,11 @@ for p in problems:
 sys.exit(1 if problems else 0)
 PY
 say "SUCCESS: $scenario under compose survived a kill -9 of the $victim; its restart in $kout/result.json"
+[ "$backend" != ros2 ] || say "SUCCESS: $scenario under compose with the ROS 2 arm backend: the valve turned, /joint_states offshore only"
 }
 
 for victim in $victims; do
-    if [ "$victim" = engine ]; then kill_run engine "$out-kill"; else kill_run "$victim" "$out-kill-$victim"; fi
+    backend=mujoco
+    [ "$victim" = "$ros2_victim" ] && backend=ros2
+    if [ "$victim" = engine ]; then kill_run engine "$out-kill" "$backend"; else kill_run "$victim" "$out-kill-$victim" "$backend"; fi
 done
