@@ -128,6 +128,11 @@ class EngineCore:
         self._robot_poses: dict[str, np.ndarray] = {}
         self._arm: ArmState | None = None
         self._arm_arrival = -1e9
+        # how long the engine listened without an arm state: the time between its steps, each
+        # gap counted up to _LISTEN_GAP_S (a longer one is the engine's own stall, when arm
+        # states may be waiting unread: it does not make the arm silent)
+        self._arm_unheard = 0.0
+        self._last_step: float | None = None
         self._arm_silent_since: float | None = None  # when the arm_silent hold began
         self._link_health = "unknown"
         self._history: deque = deque()
@@ -254,6 +259,7 @@ class EngineCore:
     def on_arm_state(self, now: float, msg: ArmState) -> None:
         self._arm = msg
         self._arm_arrival = now
+        self._arm_unheard = 0.0
         dt = self.model.dt if self.model is not None else 0.02
         if not self._history or msg.stamp - self._history[-1][0] >= dt - 1e-9:
             pose = np.asarray(msg.tool_pose, dtype=float)
@@ -320,8 +326,8 @@ class EngineCore:
         self.mode, self.reason, self.reason_code = mode, text, reason
 
     def _arm_silent(self, now: float) -> bool:
-        """The arm was heard, and has said nothing for ``arm_state_timeout_s``."""
-        return self._arm is not None and now - self._arm_arrival > self.config.arm_state_timeout_s
+        """The arm was heard, and has said nothing while the engine listened for ``arm_state_timeout_s``."""
+        return self._arm is not None and self._arm_unheard > self.config.arm_state_timeout_s
 
     def _arm_silent_text(self, now: float) -> str:
         return f"arm silent: no arm state for {now - self._arm_arrival:.1f} s: holding the arm where it is until it is back"
@@ -495,6 +501,9 @@ class EngineCore:
     # ------------------------------------------------------------------ the step
     def step(self, now: float) -> EngineOutputs:
         out = EngineOutputs()
+        if self._last_step is not None:
+            self._arm_unheard += min(max(now - self._last_step, 0.0), _LISTEN_GAP_S)
+        self._last_step = now
         if self._decoder is not None and self._decoder.last_arrival is not None:
             self._reconstruct(now)
         if self._reach_dirty:
@@ -783,6 +792,9 @@ class EngineCore:
 
 
 _JITTER_M = 1e-3
+#: the longest gap between two engine steps counted as listening for the arm (s): the engine
+#: steps at rate_hz (200 Hz), so a longer gap is the engine's own stall (a starved process)
+_LISTEN_GAP_S = 0.1
 _JITTER_COS_HALF = math.cos(math.radians(0.2) / 2.0)
 
 

@@ -39,3 +39,6 @@ def test_the_task_survives_its_processes_dying(plan, tmp_path):
     assert (run / "rerun" / "supervisor.rrd").exists()
     if result.hold_speed_max_m_s is not None:
         assert result.hold_speed_max_m_s <= 0.05  # holding while a service was down
+    if restarted == {"arm"}:  # the engine heard no arm state while it restarted: a short arm_silent hold, then on
+        words = [r[2] for r in doc["reasons"]]
+        assert "arm_silent" in words and words[-1] != "arm_silent", doc["reasons"]

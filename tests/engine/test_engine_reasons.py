@@ -137,19 +137,23 @@ def test_no_arm_state_yet_waits_and_a_silent_arm_holds_until_it_is_back(valve_mo
         t = 0.02 * i
         eng.on_operator_state(t, _op(valve_model, t, i + 1))
         out = _step(eng, t, tool) if i <= 25 else eng.step(t)
-        if i <= 50:  # at most 0.5 s after the last state: not yet
+        if i <= 49:  # less than 0.5 s after the last state: not yet
             assert eng.mode == MIXED and out.target.mode == "mixed", t
-        else:
+        elif i >= 51:
             st = eng.status(t)
             assert eng.mode == HOLD and st.reason == "arm_silent" and out.target.mode == "hold"
             np.testing.assert_allclose(out.target.pose, tool, atol=1e-9)  # where it was last seen
             assert f"no arm state for {t - 0.5:.1f} s" in st.reason_text and len(st.reason_text) <= 200
     entered = [r for r in eng.reasons if r[2] == "arm_silent"]
-    assert len(entered) == 1 and entered[0][0] == pytest.approx(1.02)  # said once, not at every step
+    assert len(entered) == 1 and 1.0 <= entered[0][0] <= 1.02  # said once, not at every step
     eng.on_operator_state(1.22, _op(valve_model, 1.22, 100))
     out = _step(eng, 1.22, tool)
     assert eng.mode == MIXED and out.target.mode == "mixed" and eng.status(1.22).reason == "operator_in_control"
     assert any(e.startswith("arm state back after") for e in out.events)
+    # the engine's own stall (a starved process: 2 s between two steps) is not the arm's silence
+    eng.on_operator_state(3.22, _op(valve_model, 3.22, 101))
+    out = eng.step(3.22)
+    assert eng.mode == MIXED and out.target.mode == "mixed"
 
 
 def test_a_silent_arm_holds_the_autonomy_and_it_goes_on_when_the_arm_is_back(valve_model):
@@ -162,7 +166,8 @@ def test_a_silent_arm_holds_the_autonomy_and_it_goes_on_when_the_arm_is_back(val
     assert eng.mode == MIXED
     _step(eng, 0.6, tool)
     assert eng.mode == AUTONOMOUS and eng.status(0.6).reason == "link_lost"
-    out = eng.step(1.2)  # 0.6 s without the arm's state
+    for i in range(1, 31):  # 0.6 s without the arm's state
+        out = eng.step(0.6 + 0.02 * i)
     assert eng.mode == HOLD and out.target.mode == "hold" and eng.status(1.2).reason == "arm_silent"
     moved = np.concatenate([np.asarray(tool[:3]) + [0.0, 0.0, 0.05], tool[3:]])  # the arm sagged while unheard
     out = _step(eng, 2.0, moved)
