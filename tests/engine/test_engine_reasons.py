@@ -174,3 +174,16 @@ def test_a_silent_arm_holds_the_autonomy_and_it_goes_on_when_the_arm_is_back(val
     assert eng.mode == AUTONOMOUS and eng.status(2.0).reason == "link_lost" and out.target.mode == "autonomous"
     assert np.linalg.norm(np.asarray(out.target.pose[:3]) - moved[:3]) < 0.02  # planned from where it is now
     assert [r[2] for r in eng.reasons][-2:] == ["arm_silent", "link_lost"]
+
+
+def test_every_reason_word_is_in_both_tables():
+    """The module's table and docs/failures.md's list every word (a console meeting one it does
+    not know shows its reason_text)."""
+    from pathlib import Path
+
+    import fathom.wire.reasons as reasons
+
+    doc = (Path(__file__).resolve().parents[2] / "docs" / "failures.md").read_text()
+    for word in REASONS:
+        assert f"| `{word}` |" in doc, word
+        assert f"``{word}``" in reasons.__doc__, word
