@@ -119,7 +119,12 @@ def _same_as_up(scenario, backend, compose_doc, tmp_path, monkeypatch):
         assert spec.env == {k: own_env.get(k) for k in spec.env}, name
         # started in the same order: what it waits for under compose, it waits for under up
         # (prepare and the judge are compose's own services: up does their work itself)
-        assert set(spec.needs) == set(svc.get("depends_on", {})) - {"prepare", "watch"}, name
+        needs = set(svc.get("depends_on", {})) - {"prepare", "watch"}
+        if backend == "ros2" and name == "arm":
+            # compose's arm cannot depend on the robot, a profile's service; it becomes healthy
+            # (its arm states heard) only once the robot's /joint_states come, which is up's order
+            needs.add("robot")
+        assert set(spec.needs) == needs, name
     # the settings every process gets: same names (values are per run / per container)
     common = set(services["arm"]["environment"]) | {"MUJOCO_GL"}
     assert set(env) <= common, f"fathom up sets {sorted(set(env) - common)} that compose does not"
