@@ -67,14 +67,14 @@ def test_retrieve_on_paced_arcs_held_out():
     """Leave-one-out on the ten paced arcs of the expected motion's test (K = 8): the mixture over
     the demonstrated timings is level with GMR (5 components) and within 7 % of the time-aligned
     oracle (measured: 0.222 vs GMR 0.221, oracle 0.208; on these smooth arcs the sharp plan,
-    which ends on the demos' end Gaussian, 0.188, is better still: a mixture of 8 constant
-    states blurs an arc more than it averages paces)."""
+    which ends on the demos' end Gaussian and follows the states' paths, 0.195, is better still:
+    a mixture of 8 constant states blurs an arc more than it averages paces)."""
     rows = []
     for m, d, f, fk, y in paced_arcs_held_out():
         rows.append([_rmse(m.retrieve(fk, len(y))[0], y), _rmse(TimeGMR(5).fit(d, f).predict(fk, len(y)), y),
                      _rmse(per_step_product(d, f, fk), y), _rmse(m.reproduce(fk, y[0], len(y)).x, y)])
     mix, gmr, oracle, plan = np.median(rows, axis=0)
-    assert mix == pytest.approx(0.222, abs=0.005) and plan == pytest.approx(0.188, abs=0.005)
+    assert mix == pytest.approx(0.222, abs=0.005) and plan == pytest.approx(0.195, abs=0.005)
     assert mix <= 1.01 * gmr and mix <= 1.07 * oracle
 
 

@@ -113,3 +113,26 @@ def test_model_files_plan_exactly_as_before_the_split(version):
         cont = m.planner(frames[i]).plan(demos[i][40], 100, observed=demos[i][:40]).x
         np.testing.assert_allclose(cont, ref[f"{version}_cont{i}"], rtol=0, atol=1e-9)
         np.testing.assert_allclose(m.map_state(demos[i][50], frames[i], frames[(i + 1) % 8]), ref[f"{version}_map{i}"], atol=1e-9)
+
+
+def test_the_shipped_version_4_model_plans_exactly_as_before_the_paths():
+    """models/valve.tphsmm (version 4: no states' paths, timed by the forward variable), its plans
+    frozen before the paths and the chain timing existed: the same bytes, id and plans."""
+    ref = np.load(Path(__file__).parent / "data" / "plans_v4.npz")
+    shipped = Path(__file__).parents[2] / "models" / "valve.tphsmm"
+    data = ref["v4"].tobytes()
+    if msgpack.unpackb(shipped.read_bytes(), raw=False)["version"] == 4:
+        assert shipped.read_bytes() == data
+    m = TPHSMM.from_bytes(data)
+    assert m.model_id == str(ref["v4_id"]) and m.to_bytes() == data
+    assert m.path_coefficients_ is None and m.timing_ == "forward"
+    demos, frames, _ = pose_reach(8, 200, seed=1)
+    for i in (6, 7):
+        p = m.reproduce(frames[i], demos[i][0], 150, warn=False)
+        np.testing.assert_allclose(p.x, ref[f"v4_plan{i}_x"], rtol=0, atol=1e-9)
+        np.testing.assert_array_equal(p.states, ref[f"v4_plan{i}_states"])
+        np.testing.assert_allclose(p.stiffness, ref[f"v4_plan{i}_stiff"], rtol=1e-9, atol=1e-9)
+        np.testing.assert_allclose(m.reproduce(frames[i], demos[i][0]).x, ref[f"v4_default{i}"], rtol=0, atol=1e-9)
+        cont = m.planner(frames[i]).plan(demos[i][40], 100, observed=demos[i][:40], warn=False).x
+        np.testing.assert_allclose(cont, ref[f"v4_cont{i}"], rtol=0, atol=1e-9)
+        np.testing.assert_allclose(m.map_state(demos[i][50], frames[i], frames[(i + 1) % 8]), ref[f"v4_map{i}"], atol=1e-9)

@@ -15,7 +15,7 @@ from typing import NamedTuple
 import numpy as np
 
 from fathom import __version__
-from fathom.tphsmm import hsmm, hsmm_em
+from fathom.tphsmm import hsmm, hsmm_em, segment_path
 from fathom.tphsmm import quaternion as quat
 from fathom.tphsmm.frames import Frame, as_frames
 from fathom.tphsmm.params import ORIENTATION, POSITION, FittedParams, default_d_max, readonly
@@ -148,6 +148,11 @@ def fit_params(est, demos, frames, K: int) -> tuple[FittedParams, list[np.ndarra
     covs = _shrink(fit.covariances, blocks or (D,), est.shrinkage)
     d_max = default_d_max(fit.stats, est.duration_floor) if est.d_max is None else int(est.d_max)
     end_means, end_covs = end_gaussians(X, lengths, covs[-1], blocks)
+    path_coefs = path_covs = None
+    if est.path_degree_ > 0:
+        path_coefs, path_covs = segment_path.fit(X, fit.labels, est.path_degree_, fit.floor_used, blocks,
+                                                 fit.means, fit.covariances)
+        path_covs = _shrink(path_covs, blocks or (D,), est.path_shrinkage)
     params = FittedParams(
         task=est.task,
         frame_names=tuple(est.frame_names or [f"frame{j}" for j in range(P)]),
@@ -176,6 +181,8 @@ def fit_params(est, demos, frames, K: int) -> tuple[FittedParams, list[np.ndarra
         variance_floor_used=float(fit.floor_used),
         end_means=readonly(end_means),
         end_covariances=readonly(end_covs),
+        path_coefficients=None if path_coefs is None else readonly(path_coefs),
+        path_covariances=None if path_covs is None else readonly(path_covs),
     )
     return params, fit.labels
 

@@ -14,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
-from fathom.tphsmm import hsmm, hsmm_em, lqt, model_file
+from fathom.tphsmm import hsmm, hsmm_em, lqt, model_file, segment_path
 from fathom.tphsmm.fitting import (
     FitWarning,
     align_local_quaternions,
@@ -45,6 +45,7 @@ from fathom.tphsmm.tpgmm import _log_component_densities
 
 METHODS = ("em", "paper")
 TERMINAL_COST = 10.0
+TIMINGS = ("forward", "durations")
 TOPOLOGIES = hsmm_em.TOPOLOGIES
 __all__ = ["TPHSMM", "FitWarning", "Locator", "Plan", "Planner", "PlanWarning", "LAYOUTS", "METHODS", "TOPOLOGIES"]
 
@@ -110,6 +111,17 @@ class TPHSMM:
         fraction of the shortest demo's length per state (T / K): 0.25 at T = 200, K = 5 means no
         state lasts under 10 steps in any demo, so none can be entered and left in one step.
     duration_floor: minimum duration variance (steps^2).
+    path_degree: the degree of each state's path through its segment, the finite-horizon
+        plan's reference (:mod:`fathom.tphsmm.segment_path`): 0 is the paper's step-wise mean,
+        1 adds the mean velocity, 2 the bend (None: 2 for method "em", 0 for "paper").
+    path_shrinkage: as ``shrinkage``, for the covariances about the paths. With the travel
+        taken out they are thin, and their shape from six demos is mostly noise: shrunk 0.8 of
+        the way to their own isotropic part (chosen on the pose-task families' tuning seeds).
+    timing: how a plan's state sequence is timed: "forward" (the paper's Sect. 3.2: the most
+        likely state at each step of the forward variable) or "durations" (a left-right chain
+        at its learned mean durations, the state a continuation is located in for what it has
+        left; a model without one end falls back to "forward"). None: "durations" for method
+        "em" with topology "left-right", "forward" otherwise.
     """
 
     def __init__(
@@ -136,6 +148,9 @@ class TPHSMM:
         min_segment: int = hsmm.MIN_SEGMENT,
         min_duration: float = 0.25,
         terminal_cost: float | None = None,
+        path_degree: int | None = None,
+        path_shrinkage: float = 0.8,
+        timing: str | None = None,
         task: str = "task",
         frame_names: list[str] | None = None,
     ):
@@ -196,6 +211,19 @@ class TPHSMM:
         # a finite-horizon plan's cost on ending away from the last state's Gaussian, relative
         # to that state's own tracking weight
         self.terminal_cost_ = TERMINAL_COST if terminal_cost is None else float(terminal_cost)
+        if path_degree is not None and (isinstance(path_degree, bool) or not isinstance(path_degree, (int, np.integer))
+                                        or not 0 <= path_degree <= segment_path.MAX_DEGREE):
+            raise ValueError(f"path_degree must be an integer in 0..{segment_path.MAX_DEGREE} or None, got {path_degree!r}")
+        self.path_degree = None if path_degree is None else int(path_degree)
+        self.path_degree_ = self.path_degree if path_degree is not None else (segment_path.DEGREE if method == "em" else 0)
+        if not (np.isfinite(path_shrinkage) and 0.0 <= path_shrinkage < 1.0):
+            raise ValueError(f"path_shrinkage must be in [0, 1), got {path_shrinkage!r}")
+        self.path_shrinkage = float(path_shrinkage)
+        if timing not in TIMINGS + (None,):
+            raise ValueError(f"timing must be one of {TIMINGS} or None, got {timing!r}")
+        self.timing = timing
+        self.timing_ = timing if timing is not None else (
+            "durations" if method == "em" and topology == "left-right" else "forward")
         self.task = task
         self.frame_names = list(frame_names) if frame_names is not None else None
         self._params: FittedParams | None = None
@@ -227,6 +255,9 @@ class TPHSMM:
             "min_segment": self.min_segment,
             "min_duration": self.min_duration,
             "terminal_cost": self.terminal_cost,
+            "path_degree": self.path_degree,
+            "path_shrinkage": self.path_shrinkage,
+            "timing": self.timing,
         }
 
 
@@ -306,6 +337,8 @@ class TPHSMM:
     n_states_curve_ = _learned("n_states_curve", "(K, error) pairs of an 'auto' search")
     variance_floor_used_ = _learned("variance_floor_used", "the covariance floor the fit used")
     d_max_ = _learned("d_max", "longest duration the forward variable represents (steps)")
+    path_coefficients_ = _learned("path_coefficients", "(K, degree + 1, P, D) each state's path per frame, or None")
+    path_covariances_ = _learned("path_covariances", "(K, P, D, D) the covariances about the paths, or None")
     transitions_ = _derived("transitions", "(K, K) transition matrix")
     initial_ = _derived("initial", "(K,) initial state distribution")
     duration_mean_ = _derived("duration_mean", "(K,) steps")
@@ -404,6 +437,48 @@ class TPHSMM:
         ref = self._products(self.means_[:1], self.covariances_[:1], fs)[0][0]
         mu, sigma = self._products(p.end_means[None], p.end_covariances[None], fs, ref)
         return mu[0], sigma[0]
+
+    def paths_in(self, frames, mu: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray] | None:
+        """Each state's path through its segment in the given frames (coefficients (K,
+        degree + 1, D) of 1, s, s^2 in the phase s, and the covariance about it (K, D, D)), the
+        frames' paths multiplied (Eqs. 4-5); None for a model without paths. ``mu``: the
+        states' products in these frames (:meth:`gaussians_in`), when already at hand."""
+        p = self.params_
+        if p.path_coefficients is None:
+            return None
+        fs = self._frames(frames)
+        A = np.stack([f.A for f in fs])  # (P, D, D)
+        b = np.stack([f.b for f in fs])
+        coefs = np.einsum("pij,kcpj->kcpi", A, p.path_coefficients)  # (K, C, P, D)
+        coefs[:, 0] += b[None]  # Eq. 4: the offset moves the path's middle only
+        sigmas = A[None] @ p.path_covariances @ np.swapaxes(A, -1, -2)[None]
+        if self.layout_ == "pose":
+            # each frame's path on the hemisphere of frame 0's (as the states' means)
+            mid = coefs[:, 0, :, ORIENTATION]  # (K, P, 4)
+            sign = np.sign(np.einsum("kpi,ki->kp", mid, mid[:, 0]))
+            sign[sign == 0] = 1.0
+            coefs[..., ORIENTATION] *= sign[:, None, :, None]
+            sigmas = sigmas * self._flips(sign)
+        lam = np.linalg.inv(sigmas)
+        lam = 0.5 * (lam + np.swapaxes(lam, -1, -2))
+        sigma = np.linalg.inv(lam.sum(axis=1))  # Eq. 5, (K, D, D)
+        sigma = 0.5 * (sigma + np.swapaxes(sigma, -1, -2))
+        out = np.einsum("kij,kpjl,kcpl->kci", sigma, lam, coefs)
+        if self.layout_ == "pose":
+            # and each state's path on the hemisphere of its Gaussian's product
+            mu = self.gaussians_in(fs)[0] if mu is None else mu
+            sign = np.sign(np.einsum("ki,ki->k", out[:, 0, ORIENTATION], mu[:, ORIENTATION]))
+            sign[sign == 0] = 1.0
+            out[..., ORIENTATION] *= sign[:, None, None]
+            sigma = sigma * self._flips(sign[:, None])[:, 0]
+        return out, sigma
+
+    def _flips(self, sign: np.ndarray) -> np.ndarray:
+        """(..., D, D) the factors that flip the orientation rows and columns of covariances
+        where ``sign`` (...,) is -1."""
+        f = np.ones(sign.shape + (self.dim_,))
+        f[..., ORIENTATION] = sign[..., None]
+        return f[..., :, None] * f[..., None, :]
 
     def _products(self, means, covs, fs, ref_state=None) -> tuple[np.ndarray, np.ndarray]:
         A = np.stack([f.A for f in fs])  # (P, D, D)

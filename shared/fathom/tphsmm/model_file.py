@@ -22,14 +22,16 @@ from fathom.tphsmm.params import LAYOUTS, FittedParams, readonly
 from fathom.wire.keys import MODEL_FILE_MAX_BYTES
 
 FORMAT = "fathom.tphsmm"
-FORMAT_VERSION = 4
+FORMAT_VERSION = 5
+# Version 4 (before the states' paths): no 'path_coefficients' / 'path_covariances' and no
+# 'path_degree' hyperparameter; read, planned as before (the step-wise means).
 # Version 3 (before the plan's terminal cost): no 'end_means' / 'end_covariances' and no
 # 'terminal_cost' hyperparameter; read, planned as before (no terminal cost).
 # Version 2 (before the demonstrated timings): no 'entry_fractions'; read, planned as before,
 # without Planner.expected. Version 1 (before the full EM): no 'control_weights' (the control cost was absolute) and
 # hyper-parameters without 'method' / 'topology' / 'horizon' (always the paper's fit and
 # per-state infinite-horizon gains). Still read, and planned as before.
-READABLE_VERSIONS = (1, 2, 3, 4)
+READABLE_VERSIONS = (1, 2, 3, 4, 5)
 
 
 class ModelFileError(ValueError):
@@ -52,13 +54,15 @@ MAX_ABS_VALUE = 1e6  # means, covariances (SI units: m, rad)
 MAX_DEMOS = 100_000
 MAX_TEXT = 256
 MAX_ITER = 1_000_000
+MAX_PATH_DEGREE = 3  # the states' paths: polynomials of at most this degree
 # hyperparameters that shape the engine's work: (low, high), inclusive
 _HYPER_RANGES = {
     "n_states": (1, MAX_STATES), "variance_floor": (1e-12, 1e3), "dt": (1e-4, 10.0),
     "control_cost": (1e-12, 1e6), "d_max": (1, MAX_D_MAX), "duration_floor": (1e-6, MAX_D_MAX ** 2),
     "max_iter": (0, MAX_ITER), "tol": (0.0, 1e6), "n_init": (1, 1000), "min_segment": (1, MAX_D_MAX),
     "seed": (0, 2 ** 63 - 1), "states_range": (1, MAX_STATES), "shrinkage": (0.0, 1.0),
-    "min_duration": (0.0, 1.0), "terminal_cost": (0.0, 1e6),
+    "min_duration": (0.0, 1.0), "terminal_cost": (0.0, 1e6), "path_degree": (0, MAX_PATH_DEGREE),
+    "path_shrinkage": (0.0, 1.0),
 }
 MAX_HYPER_LIST = 8  # a hyperparameter may be a short list of numbers (states_range: lowest, highest)
 
@@ -179,6 +183,9 @@ def encode(params: FittedParams) -> bytes:
     if params.end_means is not None:
         arrays["end_means"] = params.end_means
         arrays["end_covariances"] = params.end_covariances
+    if params.path_coefficients is not None:
+        arrays["path_coefficients"] = params.path_coefficients
+        arrays["path_covariances"] = params.path_covariances
     doc = {
         "format": FORMAT,
         "version": FORMAT_VERSION,
@@ -338,6 +345,20 @@ def _decode(data: bytes) -> FittedParams:
         for j in range(P):
             if not is_spd(end_covs[j]):
                 raise ModelFileError(f"end covariance in frame {j} is not symmetric positive definite")
+    path_coefs = path_covs = None
+    if version >= 5 and ("path_coefficients" in arrays or "path_covariances" in arrays):
+        path_coefs = _unpack_array("path_coefficients", arrays.get("path_coefficients"))
+        path_covs = _unpack_array("path_covariances", arrays.get("path_covariances"))
+        if (path_coefs.ndim != 4 or path_coefs.shape[0] != K or not 2 <= path_coefs.shape[1] <= MAX_PATH_DEGREE + 1
+                or path_coefs.shape[2:] != (P, D) or path_covs.shape != (K, P, D, D)):
+            raise ModelFileError(f"arrays 'path_coefficients' / 'path_covariances' must be (K, 2..{MAX_PATH_DEGREE + 1}, "
+                                 f"{P}, {D}) / {(K, P, D, D)}")
+        if np.any(np.abs(path_coefs) > MAX_ABS_VALUE) or np.any(np.abs(path_covs) > MAX_ABS_VALUE):
+            raise ModelFileError(f"arrays 'path_coefficients' / 'path_covariances' have values beyond {MAX_ABS_VALUE:g}")
+        for k in range(K):
+            for j in range(P):
+                if not is_spd(path_covs[k, j]):
+                    raise ModelFileError(f"path covariance of state {k} in frame {j} is not symmetric positive definite")
     entry_fractions = None
     if version >= 3 and "entry_fractions" in arrays:
         entry_fractions = _unpack_array("entry_fractions", arrays["entry_fractions"])
@@ -382,6 +403,8 @@ def _decode(data: bytes) -> FittedParams:
         n_states_curve=curve,
         end_means=None if end_means is None else readonly(end_means),
         end_covariances=None if end_covs is None else readonly(end_covs),
+        path_coefficients=None if path_coefs is None else readonly(path_coefs),
+        path_covariances=None if path_covs is None else readonly(path_covs),
         version=version,
         # an old file keeps its bytes, so its model_id (the file's hash) is unchanged
         source=bytes(data) if version < FORMAT_VERSION else None,

@@ -80,6 +80,10 @@ class FittedParams:
     # where the demos ended, per frame: the plan's terminal cost (none in files before it)
     end_means: np.ndarray | None = None  # (P, D)
     end_covariances: np.ndarray | None = None  # (P, D, D)
+    # each state's path through its segment, per frame (fathom.tphsmm.segment_path): the plan's
+    # reference (none in files before it: the step-wise means)
+    path_coefficients: np.ndarray | None = None  # (K, degree + 1, P, D)
+    path_covariances: np.ndarray | None = None  # (K, P, D, D)
     # the file version these were read from, and for an older version its bytes (so that its
     # model_id, the hash of the file, stays what it was)
     version: int | None = field(default=None, compare=False)
@@ -107,6 +111,10 @@ def estimator_hyperparameters(params: FittedParams) -> dict:
         hyper.setdefault("shrinkage", 0.0)
     # files written before the terminal cost plan without one, as they did
     hyper.setdefault("terminal_cost", 0.0)
+    # and before the states' paths, with the step-wise means
+    hyper.setdefault("path_degree", 0)
+    # and timed their plans by the forward variable's most likely states
+    hyper.setdefault("timing", "forward")
     return hyper
 
 

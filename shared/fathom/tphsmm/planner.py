@@ -14,7 +14,7 @@ from functools import cached_property
 
 import numpy as np
 
-from fathom.tphsmm import hsmm, lqt
+from fathom.tphsmm import hsmm, lqt, segment_path
 from fathom.tphsmm import quaternion as quat
 from fathom.tphsmm.gaussian import whitening
 from fathom.tphsmm.params import ORIENTATION
@@ -60,6 +60,12 @@ class Planner:
         lam = np.linalg.inv(self.sigma)
         self._precision = 0.5 * (lam + np.swapaxes(lam, -1, -2))
         self._R = model.control_cost * np.diag(model.control_weights_)
+        # each state's path through its segment (the finite-horizon plan's reference), or None
+        paths = getattr(model, "paths_in", None)
+        self.paths = paths(frames, self.mu) if paths is not None else None
+        if self.paths is not None:
+            lam = np.linalg.inv(self.paths[1])
+            self._path_precision = 0.5 * (lam + np.swapaxes(lam, -1, -2))
 
     # the per-state infinite-horizon gains (Appendix III): computed when first asked for (an
     # infinite-horizon plan, or a caller that reads them), not for every finite-horizon planner
@@ -177,8 +183,11 @@ class Planner:
             fw = hsmm.generative(m.transitions_, pmf, n_steps, joint0=located.joint, order=self._order)
         else:
             fw = hsmm.generative(m.transitions_, pmf, n_steps, initial=m.initial_, order=self._order)
-        states = np.argmax(fw.alpha, axis=1)
         last = self.last_state
+        if getattr(m, "timing_", "forward") == "durations" and last is not None:
+            states = self._chain_states(n_steps, located, time_scale)
+        else:
+            states = np.argmax(fw.alpha, axis=1)
         if warn and last is not None and states[-1] != last:
             need = self.steps_to_end(located, time_scale)
             warnings.warn(
@@ -187,8 +196,7 @@ class Planner:
                 f"give n_steps >= {need} or leave it out", PlanWarning, stacklevel=2)
         xi0 = np.concatenate([self._align(x0[None])[0], dx0])
         if m.horizon == "finite":
-            xi, stiffness, damping = lqt.finite_horizon_rollout(states, self.mu, None, xi0, m.dt, self._R, self._precision,
-                                                                terminal=self._terminal())
+            xi, stiffness, damping = self._track(states, xi0, self._phases(states, located, time_scale))
         else:
             xi = self._powers.rollout(states, xi0)
             stiffness, damping = self.stiffness[states], self.damping[states]
@@ -203,6 +211,59 @@ class Planner:
             mu=self.mu, sigma=self.sigma, dt=m.dt,
         )
 
+
+    def _chain_states(self, n_steps: int, located, time_scale: float) -> np.ndarray:
+        """(n_steps,) the chain at its learned mean durations (times ``time_scale``), from its
+        first state or, continuing, from the state ``located`` is most likely in, for the steps
+        it has left there (their expectation under the located joint), ending in the last state.
+
+        The forward variable's most likely state lags behind this where a state's durations
+        spread wide: its Gaussian, cut at one step, then has a mean longer than the learned one."""
+        m = self.model
+        order = list(self._order)
+        k = 0 if located is None else order.index(int(np.argmax(located.alpha[-1])))
+        lengths = m.duration_mean_[order[k:]] * time_scale
+        if located is not None:
+            joint = located.joint[order[k]]
+            total = joint.sum()
+            # joint[r]: r more steps in the state after the last observed one
+            lengths[0] = float(joint @ np.arange(len(joint)) / total) if total > 0 else 0.0
+        ends = np.cumsum(lengths)
+        idx = np.searchsorted(ends, np.arange(n_steps) + 0.5, side="right")
+        return np.asarray(order[k:])[np.minimum(idx, len(order) - k - 1)]
+
+    def _phases(self, states: np.ndarray, located, time_scale: float) -> np.ndarray | None:
+        """Each step's phase in its state's segment (:func:`segment_path.run_phases`), None for
+        a model without paths. A run the plan ends in lasts the state's mean duration (so the
+        path holds its end when the plan is longer, and is not rushed when it is shorter); a
+        continuation's first run starts as far into its segment as the mean duration less what
+        the located state has left."""
+        if self.paths is None:
+            return None
+        m = self.model
+        bounds = np.concatenate([[0], np.flatnonzero(np.diff(states)) + 1, [len(states)]])
+        runs = np.diff(bounds).astype(float)
+        q = states[bounds[:-1]]
+        mean = m.duration_mean_[q] * time_scale
+        lengths, offsets = runs.copy(), np.zeros(len(runs))
+        lengths[-1] = max(mean[-1], 1.0)
+        if located is not None and q[0] == int(np.argmax(located.alpha[-1])):
+            joint = located.joint[q[0]]
+            left = float(joint @ np.arange(len(joint)) / joint.sum()) if joint.sum() > 0 else 0.0
+            offsets[0] = max(0.0, mean[0] - left)
+            lengths[0] = offsets[0] + (max(left, 1.0) if len(runs) == 1 else runs[0])
+        return segment_path.run_phases(states, lengths, offsets)
+
+    def _track(self, states: np.ndarray, xi0: np.ndarray, phases: np.ndarray | None, terminal: bool = True):
+        """The finite-horizon LQT along a state sequence: each step's point on its state's path
+        at its phase with the path's precision, or (no paths) the state's mean, Eq. 7."""
+        m = self.model
+        end = self._terminal() if terminal else None
+        if phases is None:
+            return lqt.finite_horizon_rollout(states, self.mu, None, xi0, m.dt, self._R, self._precision, terminal=end)
+        ref = segment_path.reference(self.paths[0], states, phases)
+        return lqt.finite_horizon_rollout(np.arange(len(states)), ref, None, xi0, m.dt, self._R,
+                                          self._path_precision[states], terminal=end)
 
     def expected(self, x0, n_steps: int = 200, *, dx0=None) -> tuple[np.ndarray, np.ndarray]:
         """The model's expected motion over the demonstrated timings: (x (T, D), dx (T, D)).
@@ -228,7 +289,8 @@ class Planner:
             entries = np.round(row * n_steps)
             states = np.clip(np.searchsorted(entries, steps, side="right") - 1, 0, m.n_states_ - 1)
             if m.horizon == "finite":
-                xi = lqt.finite_horizon_rollout(states, self.mu, None, xi0, m.dt, self._R, self._precision)[0]
+                phases = None if self.paths is None else segment_path.run_phases(states)
+                xi = self._track(states, xi0, phases, terminal=False)[0]
             else:
                 xi = self._powers.rollout(states, xi0)
             total += xi
