@@ -3,9 +3,11 @@
 For each number of states K in 3..10 and each report seed: the TP-HSMM fitted with its
 defaults on the task's six demonstrations, its plan for each held-out pair of frames from the
 reference's start, against the noise-free reference motion; beside it the time-aligned
-per-step product (the oracle, which knows the time index) and time-driven TP-GMR with K
-components, on the same splits. The figures are medians over seeds of the per-seed medians;
-``targets`` sets each against the goal it is measured for.
+per-step product (the oracle, which knows the time index), time-driven TP-GMR with K
+components, and the same fit planned the paper's way (``stepwise``: each state's mean held
+for its segment, the forward variable's most likely state at each step) on the same splits.
+The figures are medians over seeds of the per-seed medians; each K's RMSE is also given as a
+ratio to the best K's (``vs_best_k``); ``targets`` sets each against the goal it is measured for.
 """
 
 from __future__ import annotations
@@ -40,7 +42,7 @@ def families(seeds=REPORT_SEEDS, ks=KS, progress=None) -> dict:
     by_k = {}
     for K in ks:
         say(f"families K={K}")
-        per_seed = {"tphsmm": [], "oracle": [], "gmr": []}
+        per_seed = {"tphsmm": [], "stepwise": [], "oracle": [], "gmr": []}
         fit_ms, iters, collapsed = [], [], 0
         for seed in seeds:
             task = pose_task(seed)
@@ -49,12 +51,15 @@ def families(seeds=REPORT_SEEDS, ks=KS, progress=None) -> dict:
                 t0 = time.perf_counter()
                 model = TPHSMM(n_states=K).fit(task.demos, task.frames)
                 fit_ms.append((time.perf_counter() - t0) * 1e3)
+                # the same EM (the paths and the timing change the plan only), planned as the paper does
+                stepwise = TPHSMM(n_states=K, path_degree=0, timing="forward").fit(task.demos, task.frames)
             iters.append(model.n_iter_)
             collapsed += len(model.diagnostic_.collapsed_states())
             gmr = TimeGMR(n_states=K).fit(task.demos, task.frames)
-            rows = {"tphsmm": [], "oracle": [], "gmr": []}
+            rows = {"tphsmm": [], "stepwise": [], "oracle": [], "gmr": []}
             for fs, ref in zip(task.test_frames, task.test_references):
                 rows["tphsmm"].append(_errors(model.reproduce(fs, ref[0], len(ref), warn=False).x, ref))
+                rows["stepwise"].append(_errors(stepwise.reproduce(fs, ref[0], len(ref), warn=False).x, ref))
                 rows["oracle"].append(_errors(per_step_product(task.demos, task.frames, fs), ref))
                 rows["gmr"].append(_errors(gmr.predict(fs, len(ref)), ref))
             for name, r in rows.items():
@@ -62,6 +67,10 @@ def families(seeds=REPORT_SEEDS, ks=KS, progress=None) -> dict:
         by_k[str(K)] = {name: _median(r) for name, r in per_seed.items()}
         by_k[str(K)].update(fit_ms_median=float(np.median(fit_ms)), em_iterations_median=float(np.median(iters)),
                             collapsed_states=int(collapsed))
+    for name in ("tphsmm", "stepwise"):
+        best = min(v[name]["rmse"] for v in by_k.values())
+        for v in by_k.values():
+            v[name]["vs_best_k"] = v[name]["rmse"] / best
     return {"seeds": list(seeds), "tuning_seeds": list(TUNING_SEEDS), "by_k": by_k, "targets": targets(by_k)}
 
 
@@ -82,6 +91,10 @@ def targets(by_k: dict) -> dict:
         "collapsed_states": {"measured": sum(v["collapsed_states"] for v in by_k.values()), "target": 0},
     }
     out["collapsed_states"]["met"] = out["collapsed_states"]["measured"] == 0
+    if all("stepwise" in v for v in by_k.values()):
+        # the same goal for the paper's step-wise plan of the same fits: the reference
+        step = [v["stepwise"]["rmse"] for v in by_k.values()]
+        out["k_spread"]["stepwise"] = max(step) / min(step)
     if "5" in by_k:
         ms = by_k["5"]["fit_ms_median"]
         out["fit_ms_k5"] = {"measured": ms, "target": TARGETS["fit_ms_k5"], "met": ms <= TARGETS["fit_ms_k5"],
@@ -93,13 +106,20 @@ def report_lines(r: dict) -> list[str]:
     lines = [f"(d) Pose-task families (fathom.tphsmm.families), report seeds {r['seeds']} (defaults chosen on "
              f"{r['tuning_seeds']}), six demos each, plans for held-out frames against the noise-free reference. "
              "Position RMSE / final error (m) / orientation RMSE (rad):", "",
-             "| K | TP-HSMM (EM) plan | time-aligned oracle | TP-GMR (K) | fit (ms, median) | EM iterations | collapsed states |",
-             "|---|---:|---:|---:|---:|---:|---:|"]
+             "| K | TP-HSMM (EM) plan | vs best K | step-wise plan (paper's reference) | vs best K | time-aligned oracle "
+             "| TP-GMR (K) | fit (ms, median) | EM iterations | collapsed states |",
+             "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
     cell = lambda e: f"{e['rmse']:.4f} / {e['final']:.4f} / {e['rot_rmse']:.3f}"  # noqa: E731
     for k, v in r["by_k"].items():
-        lines.append(f"| {k} | {cell(v['tphsmm'])} | {cell(v['oracle'])} | {cell(v['gmr'])} | {v['fit_ms_median']:.0f} | "
+        step = v.get("stepwise")
+        step_cells = f"{cell(step)} | {step['vs_best_k']:.2f}x" if step else "- | -"
+        lines.append(f"| {k} | {cell(v['tphsmm'])} | {v['tphsmm'].get('vs_best_k', float('nan')):.2f}x | {step_cells} | "
+                     f"{cell(v['oracle'])} | {cell(v['gmr'])} | {v['fit_ms_median']:.0f} | "
                      f"{v['em_iterations_median']:.0f} | {v['collapsed_states']} |")
     lines += ["", "| goal | measured | target | met |", "|---|---:|---:|---|"]
     for name, t in r["targets"].items():
-        lines.append(f"| {name} | {t['measured']:.4g} | {t['target']:g} | {'yes' if t['met'] else 'no'} |")
+        extra = f" (outside: K = {', '.join(t['outside'])})" if t.get("outside") else ""
+        if "stepwise" in t:
+            extra += f"; step-wise plan {t['stepwise']:.3g}"
+        lines.append(f"| {name} | {t['measured']:.4g}{extra} | {t['target']:g} | {'yes' if t['met'] else 'no'} |")
     return lines + [""]

@@ -8,8 +8,9 @@ time warp of its own, a per-demo spatial offset of a few millimetres on its via 
 points, and sensor jitter. Test frames are new draws, each with the noise-free reference
 motion (no warp, offset or jitter) that a reproduction is compared with.
 
-:data:`TUNING_SEEDS` are the seeds the defaults were chosen on; :data:`REPORT_SEEDS` are only
-reported. Nothing here depends on the estimator: tests and benches import it freely.
+:data:`TUNING_SEEDS` are the seeds the defaults were chosen on; :data:`DIAGNOSTIC_SEEDS` are
+more seeds for diagnosing what the tuning seeds show too rarely (a lag at large K on a few
+tasks); :data:`REPORT_SEEDS` are only reported. Nothing here depends on the estimator: tests and benches import it freely.
 """
 
 from __future__ import annotations
@@ -22,6 +23,7 @@ from fathom.tphsmm import quaternion as quat
 from fathom.tphsmm.frames import Frame
 
 TUNING_SEEDS = (0, 1, 2, 3, 4)
+DIAGNOSTIC_SEEDS = tuple(range(5, 25))
 REPORT_SEEDS = (1000, 1001, 1002, 1003, 1004, 1005, 1006, 1007)
 
 
