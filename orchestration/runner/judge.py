@@ -40,6 +40,8 @@ BOOT_STREAMS = {keys.ARM_STATE: "arm", keys.ENGINE_STATUS: "engine", keys.OPERAT
 RESTARTS_HEARD = frozenset(BOOT_STREAMS.values()) | {"registry", "router-onshore", "router-offshore"}
 MAX_BOOTS = 64  # sender ids remembered per service (bounded: a run has a handful)
 MAX_RESTARTS_SEEN = 256  # restarts kept for result.json, all services together (the rest counted)
+# after the verdict, how long the judge waits for a restarted service's new process to be heard
+RESTART_HEAR_WAIT_S = 10.0
 
 
 def _zenoh_id(text: str) -> bytes:
@@ -405,8 +407,11 @@ class Supervisor:
             if arm is not None and np.degrees(arm.valve_angle) >= sc.success.turn_deg and watch.done_at is None:
                 watch.done_at = now
             if watch.done_at is not None and now > watch.done_at + 0.5:
-                reason = "valve turned"
-                break
+                # the verdict stands from done_at; a service restarted during the run and not
+                # heard back yet is waited for a little, so that result.json says it came back
+                if not self._unheard_restarts(policy) or now > watch.done_at + RESTART_HEAR_WAIT_S:
+                    reason = "valve turned"
+                    break
             if self.time_limit and t0 is not None and now > t0 + sc.time_limit_s:
                 reason = f"time limit {sc.time_limit_s:g} s"
                 break
@@ -424,6 +429,17 @@ class Supervisor:
                     late_said = loop.late_steps
             time.sleep(0.05)
         return reason
+
+    def _unheard_restarts(self, policy: RestartPolicy) -> set[str]:
+        """The services restarted in this run (and told apart on the wire) with no new
+        process heard since their last restart."""
+        last = {}
+        for r in policy.history:
+            if r.service in RESTARTS_HEARD:
+                last[r.service] = max(last.get(r.service, r.exited_at), r.exited_at)
+        with self.watch.lock:
+            heard = {r["service"] for r in self.watch.restarts_seen if r["heard_at"] > last.get(r["service"], float("inf"))}
+        return set(last) - heard
 
     def _say_restarts_seen(self, now: float) -> None:
         """Each restart seen on the wire (a new sender id), once: a progress line and the

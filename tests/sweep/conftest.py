@@ -27,29 +27,21 @@ def write_spec(tmp_path):
     return write
 
 
-def start_local_ray() -> None:
-    """The in-process local Ray the sweep tests share (2 CPUs, as `fathom sweep --workers 2`
-    starts it): started by the first test that needs it, left running for the next (a start
-    costs seconds; each sweep makes its own worker actors and they die with it). A test that
-    needs no Ray at all, or a cluster of its own, shuts it down (``fresh_ray``)."""
+@pytest.fixture(scope="module")
+def local_ray():
+    """One in-process local Ray (2 CPUs, as `fathom sweep --workers 2` starts it) for the
+    tests of a module: a start costs seconds, so they share it (each sweep makes its own
+    worker actors, and they die with it); shut down when the module is done, so no Ray runs
+    beside the tests that follow."""
     import ray
 
     from fathom.orchestration.runner.sweep.execute import ray_init
 
     if not ray.is_initialized():
         ray_init(None, 2)
-
-
-@pytest.fixture(scope="session")
-def ray_starter():
-    """``start_local_ray`` for module-scoped fixtures."""
-    return start_local_ray
-
-
-@pytest.fixture
-def local_ray():
-    start_local_ray()
     yield
+    if ray.is_initialized():
+        ray.shutdown()
 
 
 @pytest.fixture

@@ -30,12 +30,11 @@ RESULT = ("success", "reason", "time_to_complete_s", "grasp_time_s", "grasp_pos_
 
 
 @pytest.fixture(scope="module")
-def ci_sweep(tmp_path_factory, ray_starter):
+def ci_sweep(tmp_path_factory, local_ray):
     folder = tmp_path_factory.mktemp("ci")
     spec_path = folder / "ci.yaml"
     spec_path.write_text(SPEC)
     spec = load_spec(spec_path)
-    ray_starter()
     lines = []
     outcome = run_sweep(spec, folder / "run", workers=2, progress=lines.append)
     return spec, folder, outcome, lines
