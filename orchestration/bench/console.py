@@ -19,6 +19,8 @@ from pathlib import Path
 
 import numpy as np
 
+from fathom.bench import BenchFailed
+
 
 def bench_console(fps_seconds: float = 15.0, drag_seconds: float = 12.0, progress=None) -> dict:
     from fathom.bus import free_port
@@ -221,6 +223,9 @@ def _person_run(scenario: str, path: Path, runs: Path, say) -> dict:
         if proc.poll() is None:
             proc.terminate()
         proc.wait(120)
+    if not (run / "result.json").is_file():  # say what fathom up said, not a missing file
+        raise BenchFailed(f"fathom up (exit {proc.returncode}) left no result.json in {run}; its last lines:\n"
+                          + "\n".join(lines[-25:]))
     return person_run_figures(run, scenario, fps)
 
 
