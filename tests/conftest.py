@@ -60,16 +60,17 @@ XDIST_GROUPS = {
     # the full compose run: minutes of image build and three deployments (FATHOM_TEST_COMPOSE=1)
     "docker": ("compose/test_compose_docker.py",),
     # whole deployments of real processes (fathom up, kill runs, the arm's loop under load)
+    # and Chromium through chromedriver with the console and a deployment behind it (its
+    # software-rendered page takes a core: beside another deployment, both ran 3-5x slower)
     "stack": ("system/test_up.py", "chaos/", "telemetry/test_up_recording.py", "integration/",
               "compose/test_same_as_up.py", "security/test_attacks.py",
-              "arm/test_service.py", "ros2/test_run_backend.py", "ros2/test_run_mcap.py"),  # (its camera rate and loop timing are measured)
-    # Chromium through chromedriver, with the console service and a deployment behind it
-    "browser": ("console/test_browser.py", "console/test_page.py", "console/test_demos_console.py"),
+              "arm/test_service.py", "ros2/test_run_backend.py", "ros2/test_run_mcap.py",  # (its camera rate and loop timing are measured)
+              "console/test_browser.py", "console/test_page.py", "console/test_demos_console.py"),
     # Ray clusters (a head node, raylets, workers)
     "ray": ("sweep/test_local_sweep.py", "sweep/test_cluster.py", "sweep/test_resume_and_crash.py"),
 }
 # the longest first, so the two workers end together (each group is one unit of work)
-GROUP_ORDER = ("docker", "stack", "browser", "ray")
+GROUP_ORDER = ("docker", "stack", "ray")
 _TESTS = Path(__file__).resolve().parent
 
 

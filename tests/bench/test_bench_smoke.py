@@ -40,8 +40,8 @@ CASES = {
     "sim": (["--set", "repeats=1", "--set", 'scenarios=["mixed-geo"]'],
             ["mixed-geo_x_realtime", "mixed-geo_wall_s", "min_x_realtime_mixed"], 240, None),
     "generalize": (["--quick"], ["wall_s"], 240, None),
-    "console": (["--set", "fps_seconds=2", "--set", "drag_seconds=2"], None, 300, "browser"),
-    "console-person": (["--set", "quick=true"], None, 400, "browser"),  # one recorded path, over GEO
+    "console": (["--set", "fps_seconds=2", "--set", "drag_seconds=2"], None, 300, "stack"),
+    "console-person": (["--set", "quick=true"], None, 400, "stack"),  # one recorded path, over GEO
     "sweep": (["--set", "cases=2", "--set", "repeats=1", "--set", "workers=[1]"],
               ["direct_s", "w1_startup_s", "w1_loop_s", "w1_cases_per_s", "w1_overhead_pct", "pool_w1_s"], 400, "ray"),
     "security": (["--n", "200", "--set", "flood_s=2"], None, 400, "stack"),  # the oversized attack needs its 10 s

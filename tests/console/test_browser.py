@@ -28,7 +28,7 @@ from fathom.services.console import browser
 from .pages import url_in
 
 ROOT = Path(__file__).resolve().parents[2]
-pytestmark = [pytest.mark.zenoh, pytest.mark.slow, pytest.mark.timeout(420),
+pytestmark = [pytest.mark.zenoh, pytest.mark.slow, pytest.mark.timeout(600),
               pytest.mark.skipif(browser.missing() is not None, reason=f"no real browser: {browser.missing()}")]
 
 
