@@ -65,7 +65,8 @@ XDIST_GROUPS = {
     "stack": ("system/test_up.py", "chaos/", "telemetry/test_up_recording.py", "integration/",
               "compose/test_same_as_up.py", "security/test_attacks.py",
               "arm/test_service.py", "ros2/test_run_backend.py", "ros2/test_run_mcap.py",  # (its camera rate and loop timing are measured)
-              "console/test_browser.py", "console/test_page.py", "console/test_demos_console.py"),
+              "console/test_browser.py", "console/test_page.py", "console/test_demos_console.py",
+              "link/test_link_zenoh.py"),  # (the link's shaped delays and rates are measured to milliseconds)
     # Ray clusters (a head node, raylets, workers)
     "ray": ("sweep/test_local_sweep.py", "sweep/test_cluster.py", "sweep/test_resume_and_crash.py"),
 }
