@@ -87,6 +87,8 @@ services:
     environment: {<<: *env, FATHOM_ZENOH_USER: router}
     restart: *restart
     networks: [onshore]
+    depends_on:  # the Zenoh users it admits are written by prepare
+      prepare: {condition: service_healthy}
     healthcheck:
       <<: *health
       test: ["CMD", "python", "/opt/fathom/docker/healthcheck.py", "tcp", "127.0.0.1:7447"]
@@ -97,6 +99,8 @@ services:
     environment: {<<: *env, FATHOM_ZENOH_USER: router}
     restart: *restart
     networks: [offshore]
+    depends_on:  # the Zenoh users it admits are written by prepare
+      prepare: {condition: service_healthy}
     healthcheck:
       <<: *health
       test: ["CMD", "python", "/opt/fathom/docker/healthcheck.py", "tcp", "127.0.0.1:7447"]
