@@ -6,8 +6,13 @@ Three figures, one run, real processes on a real Zenoh router (loopback):
   of one core) while it turns signed arm states arriving at 100 Hz and 1 kHz into
   /joint_states, /tf and the tool pose;
 - ``added_latency_ms_median`` (and p99): per arm state, when its /joint_states arrives at a
-  subscriber minus when the arm state itself arrives at a subscriber in the same process
-  (same clock, same router): what the face adds on the wire. Goal: median <= 1 ms;
+  subscriber minus when the arm state itself arrives at that subscriber (same clock, same
+  router, a session apart from the one that puts the states): what the face adds on the wire.
+  Goal: median <= 1 ms;
+- ``relay_latency_ms_median_100hz`` / ``_1khz`` (and p99): the reference for the figure above,
+  in the same run: the same states through a process that only forwards their bytes (one Zenoh
+  session, a callback that puts what it gets), so the difference to the face's figure is the
+  face's own work (verify, decode, convert, CDR) and what is left is the extra hop itself;
 - ``late_steps_face_off`` / ``late_steps_face_on``: the arm's own 1 kHz loop (``fathom arm``,
   real time, publishing its state at 1 kHz) in alternating phases without and with the face
   reading every one of those states. The same machine, the same run; the phases alternate so
@@ -57,19 +62,44 @@ def _stop(p: subprocess.Popen) -> None:
             p.kill()
 
 
-def _feed_phase(session, face_pid: int, rate_hz: float, seconds: float, signer, js_inbox, state_inbox) -> dict:
-    """Signed arm states at ``rate_hz`` for ``seconds``; the face's CPU and added latency."""
-    import psutil
+RELAY_KEY = "fathom/bench/relay"
 
-    from fathom.ros2 import convert
+
+def _relay(router: str) -> None:
+    """The bare hop: every arm state's bytes put again, unchanged, on :data:`RELAY_KEY`."""
+    from fathom.bus import open_session
+    from fathom.wire import keys
+
+    with open_session(connect=[router]) as session:
+        pub = session.declare_publisher(RELAY_KEY)
+        sub = session.declare_subscriber(keys.ARM_STATE, lambda sample: pub.put(sample.payload.to_bytes()))
+        print("ready", flush=True)
+        sys.stdin.read()  # until the bench closes our stdin
+        sub.undeclare()
+
+
+def _start_relay(router: str, env: dict) -> subprocess.Popen:
+    relay = subprocess.Popen([sys.executable, "-m", "fathom.orchestration.bench.ros2", "relay", router], env=env,
+                             stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
+    if "ready" not in relay.stdout.readline():
+        relay.kill()
+        raise RuntimeError("the bench's relay process did not start")
+    return relay
+
+
+def _relay_latency(states: list, relayed: list) -> list[float]:
+    """Per arm state, when its relayed copy arrived minus when it arrived itself (ms)."""
+    arrived = {r.payload: r.t_recv for r in states}
+    return [(r.t_recv - arrived[r.payload]) * 1e3 for r in relayed if r.payload in arrived]
+
+
+def _feed(session, rate_hz: float, seconds: float, signer) -> int:
+    """Signed arm states at ``rate_hz`` for ``seconds`` (then 0.3 s for the last to arrive)."""
     from fathom.wire import codec, keys
     from fathom.wire.messages import ArmState
 
-    proc = psutil.Process(face_pid)
     pub = session.declare_publisher(keys.ARM_STATE)
     q = np.linspace(0.1, 0.6, 6)
-    js_inbox.drain(), state_inbox.drain()
-    c0, w0 = sum(proc.cpu_times()[:2]), time.monotonic()
     n = int(rate_hz * seconds)
     t_next = time.monotonic()
     for i in range(n):
@@ -81,8 +111,23 @@ def _feed_phase(session, face_pid: int, rate_hz: float, seconds: float, signer, 
         t_next += 1.0 / rate_hz
         time.sleep(max(0.0, t_next - time.monotonic()))
     time.sleep(0.3)
-    c1, w1 = sum(proc.cpu_times()[:2]), time.monotonic()
     pub.undeclare()
+    return n
+
+
+def _feed_phase(session, face_pid: int, rate_hz: float, seconds: float, signer, js_inbox, state_inbox) -> dict:
+    """Signed arm states at ``rate_hz`` for ``seconds``; the face's CPU and added latency."""
+    import psutil
+
+    from fathom.ros2 import convert
+    from fathom.wire import codec, keys
+    from fathom.wire.messages import ArmState
+
+    proc = psutil.Process(face_pid)
+    js_inbox.drain(), state_inbox.drain()
+    c0, w0 = sum(proc.cpu_times()[:2]), time.monotonic()
+    n = _feed(session, rate_hz, seconds, signer)
+    c1, w1 = sum(proc.cpu_times()[:2]), time.monotonic()
     # arrival of each arm state (by its stamp) and of the joint state made from it (header stamp)
     from fathom.ros2 import types
 
@@ -138,9 +183,12 @@ def bench_ros2(seconds: float = 6.0, arm_seconds: float = 8.0, arm_rounds: int =
                                      types.type_info("sensor_msgs/msg/JointState").hash)
             face = _start_face(router, env, run / "face.log")
             try:
-                with open_session(connect=[router]) as session:
-                    _, js_inbox = subscribe(session, js_key, Inbox(max_bytes=4096))
-                    _, state_inbox = subscribe(session, keys.ARM_STATE)
+                # the arm states go out on one session and are timed on another: a session's own
+                # subscribers get its puts in the put call, without the router, and the
+                # reference must cross the router like the joint states made from it
+                with open_session(connect=[router]) as session, open_session(connect=[router]) as listener:
+                    _, js_inbox = subscribe(listener, js_key, Inbox(max_bytes=4096))
+                    _, state_inbox = subscribe(listener, keys.ARM_STATE)
                     time.sleep(0.5)
                     signer = Signer(key)
                     for hz in (100, 1000):
@@ -152,6 +200,23 @@ def bench_ros2(seconds: float = 6.0, arm_seconds: float = 8.0, arm_rounds: int =
                         out[f"joint_states_received_{tag}"] = f"{r['received']}/{r['sent']}"
                         out[f"added_latency_ms_median_{tag}"] = round(float(np.median(lat)), 3)
                         out[f"added_latency_ms_p99_{tag}"] = round(float(np.percentile(lat, 99)), 3)
+                    # the reference: the same feed through a process that only forwards it
+                    _stop(face)
+                    _, relay_inbox = subscribe(listener, RELAY_KEY, Inbox(max_bytes=4096))
+                    relay = _start_relay(router, env)
+                    try:
+                        time.sleep(0.5)
+                        for hz in (100, 1000):
+                            progress(f"bare relay at {hz} Hz for {seconds} s (the reference)")
+                            relay_inbox.drain(), state_inbox.drain()
+                            _feed(session, hz, seconds, signer)
+                            lat = np.asarray(_relay_latency(state_inbox.drain(), relay_inbox.drain()) or [float("nan")])
+                            tag = "100hz" if hz == 100 else "1khz"
+                            out[f"relay_latency_ms_median_{tag}"] = round(float(np.median(lat)), 3)
+                            out[f"relay_latency_ms_p99_{tag}"] = round(float(np.percentile(lat, 99)), 3)
+                    finally:
+                        relay.stdin.close()
+                        _stop(relay)
             finally:
                 _stop(face)
             late = {False: [], True: []}
@@ -175,3 +240,7 @@ def bench_ros2(seconds: float = 6.0, arm_seconds: float = 8.0, arm_rounds: int =
     out["latency_ok"] = bool(out["added_latency_ms_median"] <= 1.0)
     out["load_average_1m_at_end"] = round(os.getloadavg()[0], 2)
     return out
+
+
+if __name__ == "__main__" and sys.argv[1:2] == ["relay"]:
+    _relay(sys.argv[2])
