@@ -24,8 +24,8 @@
 # FATHOM_CI_KEEP_DOCKERD=1, FATHOM_CI_KILL (the kill runs' victims, one run each, space
 # separated: "engine router-offshore" by default; arm, link, registry, router-onshore too; none:
 # no kill run), FATHOM_CI_KILL_WAIT_S (for mode=mixed, default 120), FATHOM_CI_ROS2_KILL (the
-# victim whose kill run uses the ROS 2 arm backend, e.g. engine; none by default: every kill run
-# on the MuJoCo arm),
+# victim whose kill run uses the ROS 2 arm backend: engine by default; none: every kill run on
+# the MuJoCo arm),
 # FATHOM_CI_PROJECT (compose project, default fathom-ci), FATHOM_IMAGE (default fathom:latest):
 # on a machine shared with other runs, a project and an image tag of this run's own.
 set -euo pipefail
@@ -37,7 +37,7 @@ ca="${FATHOM_CA_BUNDLE:-/etc/ssl/certs/ca-certificates.crt}"
 out="${FATHOM_CI_OUT:-runs/compose-ci}"
 project="${FATHOM_CI_PROJECT:-fathom-ci}"
 image="${FATHOM_IMAGE:-fathom:latest}"
-ros2_victim="${FATHOM_CI_ROS2_KILL:-none}"
+ros2_victim="${FATHOM_CI_ROS2_KILL:-engine}"
 export FATHOM_SCENARIO="$scenario" COMPOSE_PROJECT_NAME="$project" FATHOM_IMAGE="$image"
 # the profiles every `down` names, so a ROS 2 run's robot goes too
 all_profiles="script,ros2"

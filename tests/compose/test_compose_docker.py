@@ -49,7 +49,7 @@ def test_mixed_geo_under_compose():
     if victims != ["none"]:
         for victim in victims:
             assert f"survived a kill -9 of the {victim}; its restart in" in out.stdout
-        # with FATHOM_CI_ROS2_KILL=engine, the engine's kill run drives the arm through ROS 2
-        # (profile ros2): the valve turned, /joint_states heard on the offshore router only
-        if os.environ.get("FATHOM_CI_ROS2_KILL", "none") in victims:
+        # the engine's kill run (FATHOM_CI_ROS2_KILL, default engine) drives the arm through
+        # ROS 2 (profile ros2): the valve turned, /joint_states heard on the offshore router only
+        if os.environ.get("FATHOM_CI_ROS2_KILL", "engine") in victims:
             assert "with the ROS 2 arm backend: the valve turned, /joint_states offshore only" in out.stdout
