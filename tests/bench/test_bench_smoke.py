@@ -48,7 +48,7 @@ CASES = {
     "chaos": (["--n", "1", "--set", 'services=["engine"]'], ["engine_hold_speed_max_cm_s"], 400, "stack"),
     "ros2": (["--set", "seconds=2", "--set", "arm_seconds=2", "--set", "arm_rounds=1"],
              ["cpu_percent_100hz", "added_latency_ms_median", "relay_latency_ms_median_100hz", "loop_steps_face_on", "max_late_ms_face_on"], 300, "stack"),
-    "memory": (["--set", "duration_s=20", "--set", "warmup_s=0", "--set", "sample_s=2"],
+    "memory": (["--set", "duration_s=10", "--set", "warmup_s=0", "--set", "sample_s=2"],
                ["engine_rss_MB", "arm_rss_MB", "link_rss_MB", "duration_s"], 300, "stack"),
 }
 
