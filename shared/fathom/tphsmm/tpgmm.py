@@ -12,7 +12,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.cluster.vq import kmeans2
 
 from fathom.tphsmm.gaussian import whitening
 
@@ -129,6 +128,9 @@ def initial_responsibilities(
             start += T
         return resp
     if init == "kmeans":
+        # imported here: scipy.cluster costs every service that loads a model ~0.3 s at start
+        from scipy.cluster.vq import kmeans2
+
         flat = X.reshape(N, -1)
         scale = flat.std(axis=0) + 1e-12
         _, labels = kmeans2(flat / scale, n_states, minit="++", seed=rng, iter=20)
