@@ -14,12 +14,13 @@ from fathom.scenario import load_scenario
 pytestmark = [pytest.mark.zenoh, pytest.mark.slow, pytest.mark.timeout(400)]
 
 
+# Two runs kill all six services: each run is a whole deployment (about 20 s here), and a kill
+# while another service is still coming back is the harder case. The arm dies once the
+# restarted engine is in control again (it is back about 2 s after its kill).
 @pytest.mark.parametrize("plan", [
-    [(1.0, "registry"), (1.8, "router-offshore"), (4.5, "link")],
-    [(1.5, "engine")],
-    [(2.0, "arm")],
-    [(1.2, "router-onshore")],
-], ids=["registry-router-link", "engine", "arm", "router-onshore"])
+    [(1.0, "registry"), (1.8, "router-offshore"), (3.2, "router-onshore"), (4.5, "link")],
+    [(1.5, "engine"), (5.5, "arm")],
+], ids=["registry-routers-link", "engine-then-arm"])
 def test_the_task_survives_its_processes_dying(plan, tmp_path):
     rng = np.random.default_rng(len(plan))
     plan = [(t + float(rng.uniform(0, 0.3)), name) for t, name in plan]  # seeded moments
@@ -39,6 +40,6 @@ def test_the_task_survives_its_processes_dying(plan, tmp_path):
     assert (run / "rerun" / "supervisor.rrd").exists()
     if result.hold_speed_max_m_s is not None:
         assert result.hold_speed_max_m_s <= 0.05  # holding while a service was down
-    if restarted == {"arm"}:  # the engine heard no arm state while it restarted: a short arm_silent hold, then on
+    if "arm" in restarted:  # the engine heard no arm state while the arm restarted: a short arm_silent hold, then on
         words = [r[2] for r in doc["reasons"]]
         assert "arm_silent" in words and words[-1] != "arm_silent", doc["reasons"]
