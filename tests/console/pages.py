@@ -33,4 +33,7 @@ def ws_connect(url: str, *, token: str | None = "from-url", origin: str | None =
     tok = token_of(url) if token == "from-url" else token
     query = "" if tok is None else f"?token={tok}"
     org = origin_of(url) if origin == "own" else origin
-    return connect(f"ws://{u.netloc}/ws{query}", origin=org, max_size=None, **kw)
+    # max_queue=None: a test that stops reading mid-stream must not stall the socket's reader
+    # (with a full queue it stops reading, never sees the console's close frame, and each close
+    # waited out its 10 s timeout)
+    return connect(f"ws://{u.netloc}/ws{query}", origin=org, max_size=None, **{"max_queue": None, **kw})

@@ -138,21 +138,24 @@ def test_a_second_page_is_a_viewer_until_it_is_handed_control(tmp_path):
             url = dep.start_console(tmp_path / "stats.json")
             with ws_connect(url) as driver, ws_connect(url) as viewer:
 
-                def role(ws) -> str:
+                def role(ws, want: str) -> str:
+                    """The page's role: the last one told within 5 s, or once ``want`` is told,
+                    the last one told in the 0.5 s after (the console streams all along, so
+                    there is no quiet moment to wait for)."""
                     t_end = time.monotonic() + 5.0
                     last = None
                     while time.monotonic() < t_end:
                         try:
                             msg = json.loads(ws.recv(timeout=0.3))
                         except TimeoutError:
-                            if last is not None:
-                                return last
                             continue
                         if msg.get("type") == "role":
+                            if msg["role"] == want and last != want:
+                                t_end = min(t_end, time.monotonic() + 0.5)
                             last = msg["role"]
                     return last
 
-                assert role(driver) == "control" and role(viewer) == "viewer"
+                assert role(driver, "control") == "control" and role(viewer, "viewer") == "viewer"
                 for _ in range(5):
                     viewer.send(json.dumps({"type": "link", "op": "cut"}))
                     viewer.send(json.dumps({"type": "button", "name": "abort"}))
@@ -162,7 +165,7 @@ def test_a_second_page_is_a_viewer_until_it_is_handed_control(tmp_path):
                 assert request_link(session, "state", key=dep.key, timeout_s=5.0)["state"] == "up"
                 assert commands == []
                 driver.send(json.dumps({"type": "control", "op": "hand"}))
-                assert role(viewer) == "control" and role(driver) == "viewer"
+                assert role(viewer, "control") == "control" and role(driver, "viewer") == "viewer"
                 viewer.send(json.dumps({"type": "button", "name": "abort"}))
                 t_end = time.monotonic() + 5.0
                 while not commands and time.monotonic() < t_end:
