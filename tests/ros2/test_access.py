@@ -23,18 +23,27 @@ JS = _key("/rov1/joint_states", "sensor_msgs/msg/JointState")
 TF = _key("/tf", "tf2_msgs/msg/TFMessage")
 
 
-def _delivered(endpoint, creds, user, key) -> bool:
-    with open_session(endpoint, credentials=creds, user="watch") as w, open_session(endpoint, credentials=creds, user=user) as s:
+def _delivered(endpoint, creds, users, key) -> set[str]:
+    """Of ``users``, each logged in on a session of its own and putting on ``key`` (its name as
+    the payload), the ones whose puts a subscriber on the router got within a second."""
+    with open_session(endpoint, credentials=creds, user="watch") as w:
         _, inbox = subscribe(w, key, max_bytes=4096)
-        time.sleep(0.2)
-        for _ in range(3):
-            s.put(key, b"\x00\x01\x00\x00")
-            time.sleep(0.05)
-        deadline = time.monotonic() + 1.0
-        while time.monotonic() < deadline:
-            if inbox.get(0.1) is not None:
-                return True
-        return False
+        sessions = [(u, open_session(endpoint, credentials=creds, user=u)) for u in users]
+        try:
+            time.sleep(0.2)
+            for _ in range(3):
+                for u, s in sessions:
+                    s.put(key, u.encode())
+                time.sleep(0.05)
+            got, deadline = set(), time.monotonic() + 1.0
+            while time.monotonic() < deadline and got != set(users):
+                item = inbox.get(0.1)
+                if item is not None:
+                    got.add(item.payload.decode())
+            return got
+        finally:
+            for _, s in sessions:
+                s.close()
 
 
 def test_only_the_backend_puts_commands_and_only_the_face_or_robot_joint_states(tmp_path):
@@ -42,12 +51,9 @@ def test_only_the_backend_puts_commands_and_only_the_face_or_robot_joint_states(
     ep = free_endpoint()
     with open_session(listen=[ep], mode="router", credentials=creds, island="offshore"):
         for key in (TRAJ, FWD):
-            assert _delivered(ep, creds, "arm", key)
-            for intruder in ("engine", "ros2", "robot", "link", "watch"):
-                assert not _delivered(ep, creds, intruder, key), (intruder, key)
-        assert _delivered(ep, creds, "ros2", JS) and _delivered(ep, creds, "robot", JS)
-        assert not _delivered(ep, creds, "engine", JS) and not _delivered(ep, creds, "arm", JS)
-        assert _delivered(ep, creds, "ros2", TF) and not _delivered(ep, creds, "engine", TF)
+            assert _delivered(ep, creds, ["arm", "engine", "ros2", "robot", "link", "watch"], key) == {"arm"}, key
+        assert _delivered(ep, creds, ["ros2", "robot", "engine", "arm"], JS) == {"ros2", "robot"}
+        assert _delivered(ep, creds, ["ros2", "engine"], TF) == {"ros2"}
 
 
 def test_no_ros2_key_is_forwarded_over_the_link():
