@@ -52,3 +52,44 @@ def test_own_demonstrations_to_a_run(tmp_path, capsys):
     result = run_sim(load_scenario("mixed-geo"), model=running)
     assert result.success, result.reason
     assert result.grasp_pos_error_m < 0.01
+
+
+@pytest.mark.slow
+@pytest.mark.xdist_group("stack")  # a whole deployment
+def test_the_same_path_as_a_user_types_it_ends_in_fathom_up(tmp_path):
+    """The commands of docs/learning.md as subprocesses: fathom learn, fathom model publish
+    --alias production, fathom up (said at once: no 'active' alias, and the command that fixes
+    it), fathom model promote, fathom up: the valve turns with the user's model, fetched by the
+    engine from that store."""
+    import json
+    import subprocess
+    import sys
+
+    def fathom(*args, timeout=300):
+        return subprocess.run([sys.executable, "-m", "fathom", *map(str, args)], capture_output=True, text=True,
+                              timeout=timeout, cwd=project_root())
+
+    src = np.load(project_root() / "models" / "valve_demos.npz")
+    demos = tmp_path / "mine.npz"
+    np.savez(demos, x=np.array(src["x"][1:7]), frame_poses=np.array(src["frame_poses"][1:7]),
+             frame_names=np.array(["base", "valve"]), dt=float(src["dt"]))
+    model_file, store, runs = tmp_path / "mine.tphsmm", tmp_path / "store", tmp_path / "runs"
+    learned = fathom("learn", demos, "--out", model_file, "--task", "valve")
+    assert learned.returncode == 0, learned.stderr
+    model_id = TPHSMM.load(model_file).model_id
+    published = fathom("model", "publish", model_file, "--store", store, "--alias", "production", "--json")
+    assert published.returncode == 0, published.stderr
+    version = json.loads(published.stdout)["version"]
+
+    refused = fathom("up", "mixed-geo", "--registry-store", store, "--runs", runs, timeout=120)
+    assert refused.returncode != 0
+    said = refused.stdout + refused.stderr
+    assert "has no alias 'active'" in said and f"fathom model promote valve {version} active" in said, said[-2000:]
+
+    promoted = fathom("model", "promote", "valve", version, "active", "--store", store)
+    assert promoted.returncode == 0, promoted.stderr
+    ran = fathom("up", "mixed-geo", "--registry-store", store, "--runs", runs)
+    assert ran.returncode == 0, (ran.stdout + ran.stderr)[-3000:]
+    run_dir = max((p for p in runs.iterdir() if (p / "result.json").exists()), key=lambda p: p.stat().st_mtime)
+    assert json.loads((run_dir / "result.json").read_text())["success"]
+    assert (run_dir / "engine-cache" / f"{model_id}.tphsmm").is_file()  # the engine ran the user's model
