@@ -2,14 +2,15 @@
 
 Three figures, one run, real processes on a real Zenoh router (loopback):
 
-- ``cpu_percent_100hz`` / ``cpu_percent_1khz``: the face process's CPU (user + system, percent
-  of one core) while it turns signed arm states arriving at 100 Hz and 1 kHz into
+- ``cpu_percent_100hz`` / ``_200hz`` / ``_1khz``: the face process's CPU (user + system, percent
+  of one core) while it turns signed arm states arriving at 100 Hz, 200 Hz (the arm's default
+  state rate, what a deployment feeds it) and 1 kHz into
   /joint_states, /tf and the tool pose;
 - ``added_latency_ms_median`` (and p99): per arm state, when its /joint_states arrives at a
   subscriber minus when the arm state itself arrives at that subscriber (same clock, same
   router, a session apart from the one that puts the states): what the face adds on the wire.
   Goal: median <= 1 ms;
-- ``relay_latency_ms_median_100hz`` / ``_1khz`` (and p99): the reference for the figure above,
+- ``relay_latency_ms_median_100hz`` / ``_200hz`` / ``_1khz`` (and p99): the reference for the figure above,
   in the same run: the same states through a process that only forwards their bytes (one Zenoh
   session, a callback that puts what it gets), so the difference to the face's figure is the
   face's own work (verify, decode, convert, CDR) and what is left is the extra hop itself;
@@ -31,6 +32,8 @@ import time
 from pathlib import Path
 
 import numpy as np
+
+from fathom.services.arm.settings import ArmSettings
 
 
 def _wait_port(port: int, timeout: float = 30.0) -> None:
@@ -63,6 +66,13 @@ def _stop(p: subprocess.Popen) -> None:
 
 
 RELAY_KEY = "fathom/bench/relay"
+# the arm states' rates: 100 Hz, the arm's own default (what a deployment feeds the face: 200 Hz)
+# and 1 kHz
+RATES_HZ = (100, int(ArmSettings.model_fields["state_rate_hz"].default), 1000)
+
+
+def _tag(hz: int) -> str:
+    return "1khz" if hz == 1000 else f"{hz}hz"
 
 
 def _relay(router: str) -> None:
@@ -191,10 +201,10 @@ def bench_ros2(seconds: float = 6.0, arm_seconds: float = 8.0, arm_rounds: int =
                     _, state_inbox = subscribe(listener, keys.ARM_STATE)
                     time.sleep(0.5)
                     signer = Signer(key)
-                    for hz in (100, 1000):
+                    for hz in RATES_HZ:
                         progress(f"face at {hz} Hz arm states for {seconds} s")
                         r = _feed_phase(session, face.pid, hz, seconds, signer, js_inbox, state_inbox)
-                        tag = "100hz" if hz == 100 else "1khz"
+                        tag = _tag(hz)
                         lat = np.asarray(r["latency_ms"]) if r["latency_ms"] else np.asarray([float("nan")])
                         out[f"cpu_percent_{tag}"] = round(r["cpu_percent"], 1)
                         out[f"joint_states_received_{tag}"] = f"{r['received']}/{r['sent']}"
@@ -206,12 +216,12 @@ def bench_ros2(seconds: float = 6.0, arm_seconds: float = 8.0, arm_rounds: int =
                     relay = _start_relay(router, env)
                     try:
                         time.sleep(0.5)
-                        for hz in (100, 1000):
+                        for hz in RATES_HZ:
                             progress(f"bare relay at {hz} Hz for {seconds} s (the reference)")
                             relay_inbox.drain(), state_inbox.drain()
                             _feed(session, hz, seconds, signer)
                             lat = np.asarray(_relay_latency(state_inbox.drain(), relay_inbox.drain()) or [float("nan")])
-                            tag = "100hz" if hz == 100 else "1khz"
+                            tag = _tag(hz)
                             out[f"relay_latency_ms_median_{tag}"] = round(float(np.median(lat)), 3)
                             out[f"relay_latency_ms_p99_{tag}"] = round(float(np.percentile(lat, 99)), 3)
                     finally:
@@ -236,7 +246,7 @@ def bench_ros2(seconds: float = 6.0, arm_seconds: float = 8.0, arm_rounds: int =
         out[f"late_steps_face_{name}_per_phase"] = late[on]
         out[f"loop_steps_face_{name}"] = steps[on]
         out[f"max_late_ms_face_{name}"] = round(max_late[on], 3)
-    out["added_latency_ms_median"] = max(out["added_latency_ms_median_100hz"], out["added_latency_ms_median_1khz"])
+    out["added_latency_ms_median"] = max(out[f"added_latency_ms_median_{_tag(hz)}"] for hz in RATES_HZ)
     out["latency_ok"] = bool(out["added_latency_ms_median"] <= 1.0)
     out["load_average_1m_at_end"] = round(os.getloadavg()[0], 2)
     return out
