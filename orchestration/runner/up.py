@@ -87,6 +87,30 @@ def preflight(sc: Scenario) -> None:
         raise FileNotFoundError(f"scenario {sc.name}: model file not found: {model}")
 
 
+def preflight_registry(registry_dir: Path) -> None:
+    """The registry store this run serves: where it holds the engine's or the operator's task
+    already (the scenario's model then only seeds other stores), it must have the version they
+    fetch (``model_ref``, alias ``active`` by default). Said here, before anything starts, with
+    the aliases it has and the command that fixes it, instead of at the operator's start."""
+    from fathom.config import load_settings
+    from fathom.registry.errors import NotFoundError
+    from fathom.services.engine.settings import EngineSettings
+    from fathom.services.operator.settings import OperatorSettings
+    from fathom.services.registry.store import DB_NAME, Store
+
+    if not (Path(registry_dir) / DB_NAME).is_file():
+        return  # a new store: the registry seeds it from the scenario's model
+    with Store(registry_dir) as store:
+        held = set(store.tasks())
+        for cls in (EngineSettings, OperatorSettings):
+            s = load_settings(cls)
+            if s.task in held:
+                try:
+                    store.resolve(s.task, s.model_ref)
+                except NotFoundError as exc:
+                    raise ValueError(f"registry store {registry_dir}: {exc}") from None
+
+
 def run_up(scenario: Scenario, *, runs_dir: Path = Path("runs"), registry_dir: Path = Path("var") / "registry",
            progress=print, ready_timeout_s: float = 60.0, operator: str = "script",
            console_port: int | None = None,
@@ -95,6 +119,7 @@ def run_up(scenario: Scenario, *, runs_dir: Path = Path("runs"), registry_dir: P
     service, pause s) to SIGSTOP for that long (chaos tests)."""
     sc = scenario
     preflight(sc)
+    preflight_registry(registry_dir)
     t_wall = time.perf_counter()
     run_start = time.time()  # the run clock's zero: progress, result.json, recording, bandwidth report
     run = new_run_dir(sc, runs_dir)

@@ -46,7 +46,7 @@ CASES = {
               ["direct_s", "w1_startup_s", "w1_loop_s", "w1_cases_per_s", "w1_overhead_pct", "pool_w1_s"], 400, "ray"),
     "security": (["--n", "200", "--set", "flood_s=2"], None, 400, "stack"),  # the oversized attack needs its 10 s
     "chaos": (["--n", "1", "--set", 'services=["engine"]'], ["engine_hold_speed_max_cm_s"], 400, "stack"),
-    "ros2": (["--set", "seconds=2", "--set", "arm_seconds=2", "--set", "arm_rounds=1"],
+    "ros2": (["--set", "seconds=1", "--set", "arm_seconds=2", "--set", "arm_rounds=1"],
              ["cpu_percent_100hz", "added_latency_ms_median", "relay_latency_ms_median_100hz", "loop_steps_face_on", "max_late_ms_face_on"], 300, "stack"),
     "memory": (["--set", "duration_s=10", "--set", "warmup_s=0", "--set", "sample_s=2"],
                ["engine_rss_MB", "arm_rss_MB", "link_rss_MB", "duration_s"], 300, "stack"),

@@ -58,9 +58,9 @@ def test_own_demonstrations_to_a_run(tmp_path, capsys):
 @pytest.mark.xdist_group("stack")  # a whole deployment
 def test_the_same_path_as_a_user_types_it_ends_in_fathom_up(tmp_path):
     """The commands of docs/learning.md as subprocesses: fathom learn, fathom model publish
-    --alias production, fathom up (said at once: no 'active' alias, and the command that fixes
-    it), fathom model promote, fathom up: the valve turns with the user's model, fetched by the
-    engine from that store."""
+    --alias production, fathom up (said before it starts anything: no 'active' alias, and the
+    command that fixes it), fathom model promote, fathom up: the valve turns with the user's
+    model, fetched by the engine from that store."""
     import json
     import subprocess
     import sys
@@ -82,9 +82,10 @@ def test_the_same_path_as_a_user_types_it_ends_in_fathom_up(tmp_path):
     version = json.loads(published.stdout)["version"]
 
     refused = fathom("up", "mixed-geo", "--registry-store", store, "--runs", runs, timeout=120)
-    assert refused.returncode != 0
+    assert refused.returncode == 2  # said before anything starts: no run folder either
     said = refused.stdout + refused.stderr
     assert "has no alias 'active'" in said and f"fathom model promote valve {version} active" in said, said[-2000:]
+    assert not runs.exists() or not any(runs.iterdir())
 
     promoted = fathom("model", "promote", "valve", version, "active", "--store", store)
     assert promoted.returncode == 0, promoted.stderr
