@@ -337,9 +337,11 @@ def rogue_router(work: Path, progress=None) -> dict:
     return out
 
 
-def bench_security(n: int | None = None, oversized_s: float = 10.0, flood_s: float = 8.0, progress=None) -> dict:
+def bench_security(n: int | None = None, oversized_s: float = 10.0, flood_s: float = 8.0, progress=None,
+                   oversized_n: int | None = None) -> dict:
     """``fathom bench security``: every attack above, figures flattened (``n`` forged messages,
-    default 10 000; the arm runs ``oversized_s`` per phase of the oversized attack; the link is
+    default 10 000; the arm runs ``oversized_s`` per phase of the oversized attack, which puts
+    ``oversized_n`` messages of 10 MB, default four rounds of the deployment's keys; the link is
     flooded for ``flood_s``)."""
     import tempfile
 
@@ -348,7 +350,8 @@ def bench_security(n: int | None = None, oversized_s: float = 10.0, flood_s: flo
     with tempfile.TemporaryDirectory(prefix="fathom-attack-") as tmp:
         work = Path(tmp)
         for name, fig in (("targets", forged_targets(work / "forged", n=n, progress=progress)),
-                          ("oversized", oversized_targets(work / "oversized", duration_s=oversized_s, progress=progress)),
+                          ("oversized", oversized_targets(work / "oversized", n=oversized_n, duration_s=oversized_s,
+                                                          progress=progress)),
                           ("flood", flood_link(work / "flood", duration_s=flood_s, progress=progress)),
                           ("rogue_router", rogue_router(work / "rogue"))):
             for k, v in fig.items():

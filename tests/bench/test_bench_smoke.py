@@ -44,7 +44,8 @@ CASES = {
     "console-person": (["--set", "quick=true"], None, 400, "stack"),  # one recorded path, over GEO
     "sweep": (["--set", "cases=2", "--set", "repeats=1", "--set", "workers=[1]"],
               ["direct_s", "w1_startup_s", "w1_loop_s", "w1_cases_per_s", "w1_overhead_pct", "pool_w1_s"], 400, "ray"),
-    "security": (["--n", "200", "--set", "flood_s=2"], None, 400, "stack"),  # the oversized attack needs its 10 s
+    # the oversized attack at the size tests/security runs it (12 messages, 5 s phases)
+    "security": (["--n", "200", "--set", "flood_s=2", "--set", "oversized_n=12", "--set", "oversized_s=5"], None, 400, "stack"),
     "chaos": (["--n", "1", "--set", 'services=["engine"]'], ["engine_hold_speed_max_cm_s"], 400, "stack"),
     "ros2": (["--set", "seconds=1", "--set", "arm_seconds=2", "--set", "arm_rounds=1"],
              ["cpu_percent_100hz", "added_latency_ms_median", "relay_latency_ms_median_100hz", "loop_steps_face_on", "max_late_ms_face_on"], 300, "stack"),

@@ -14,13 +14,15 @@ from fathom.scenario import load_scenario
 pytestmark = [pytest.mark.zenoh, pytest.mark.slow, pytest.mark.timeout(400)]
 
 
-# Three runs kill all six services (each run is a whole deployment, about 20 s here). The arm
-# dies once the restarted engine is in control again (it is back about 2 s after its kill).
+# The engine and the arm die in runs of their own: a restarted engine that has not heard the arm
+# yet says waiting_arm, not arm_silent, so an arm killed while the engine comes back (as it did
+# on a loaded machine, in one run killing both) does not show the arm_silent hold this checks.
 @pytest.mark.parametrize("plan", [
     [(1.0, "registry"), (1.8, "router-offshore"), (4.5, "link")],
-    [(1.5, "engine"), (5.5, "arm")],
+    [(1.5, "engine")],
+    [(2.0, "arm")],
     [(1.2, "router-onshore")],
-], ids=["registry-router-link", "engine-then-arm", "router-onshore"])
+], ids=["registry-router-link", "engine", "arm", "router-onshore"])
 def test_the_task_survives_its_processes_dying(plan, tmp_path):
     rng = np.random.default_rng(len(plan))
     plan = [(t + float(rng.uniform(0, 0.3)), name) for t, name in plan]  # seeded moments
