@@ -14,7 +14,7 @@ HELP = "reproduce the paper's evaluations (simulated operators): eval/<id>/repor
 
 
 def add_arguments(parser) -> None:
-    parser.add_argument("--quick", action="store_true", help="small case counts (CI): about 30 s")
+    parser.add_argument("--quick", action="store_true", help="small case counts (CI): about 45 s on 2 cores")
     parser.add_argument("--out", type=Path, default=Path("eval"),
                         help="base folder, relative to the current directory (default ./eval)")
     parser.add_argument("--workers", type=int, default=2, help="parallel simulator processes")

@@ -81,11 +81,9 @@ def _params():
 def test_bench_runs_small_and_prints_json(area, args, keys, tmp_path):
     env = dict(os.environ, MPLBACKEND="Agg")
     if area == "generalize":
-        # without the data folder the letters are skipped (their leave-one-out runs in
-        # tests/tphsmm and in `fathom eval --quick`): the synthetic and valve sets remain
+        # --quick leaves the letters out (their leave-one-out runs in tests/tphsmm): the
+        # synthetic, families and valve sets remain
         args = [*args, "--out", str(tmp_path / "plots")]
-        env.pop("FATHOM_SHARED_DATA", None)
-        env["FATHOM_DATA_DIR"] = str(tmp_path / "no-data")
     proc = subprocess.run([*FATHOM, "bench", area, "--json", *args], cwd=tmp_path, capture_output=True, text=True,
                           env=env)
     assert proc.returncode == 0, proc.stderr[-2000:]
@@ -131,7 +129,7 @@ def _sweep(f):
 
 def _generalize(f):
     assert f["quick"] is True and {"synthetic", "letters", "valve"} <= set(f)
-    assert "skipped" in f["letters"] and f["valve"]["n_demos"] > 0
+    assert "quick run" in f["letters"]["skipped"] and f["valve"]["n_demos"] > 0
 
 
 EXTRA = {"sweep": _sweep, "chaos": _chaos, "arm": _arm, "link": _link, "security": _security, "console": _console,

@@ -329,8 +329,9 @@ def plots(kept: dict, out: Path) -> list[str]:
 
 
 def bench_generalize(quick: bool = False, out: Path | None = None, progress=None) -> dict:
-    """All three task sets; ``quick``: two report seeds, N = 6 only, the letter S only (for
-    ``fathom eval --quick``)."""
+    """All three task sets; ``quick`` (``fathom eval --quick``): two report seeds, N = 6 only,
+    K = 3, 5, 8 for the families, and no letters (their leave-one-out fits 15-30 states on
+    each of 10 folds, ~30 s: the run without ``quick`` has them)."""
     from fathom.scenario import project_root
 
     say = progress or (lambda msg: None)
@@ -339,9 +340,12 @@ def bench_generalize(quick: bool = False, out: Path | None = None, progress=None
     say("synthetic pose task")
     seeds = REPORT_SEEDS[:2] if quick else REPORT_SEEDS
     res = {"synthetic": synthetic(seeds, (6,) if quick else N_DEMOS, keep=kept["synthetic"])}
-    say("2Dletters leave-one-out")
     letter_keep: dict = {}
-    res["letters"] = letters(keep=letter_keep, only="S" if quick else None)
+    if quick:
+        res["letters"] = {"skipped": "left out of the quick run (fathom bench generalize without --quick runs them)"}
+    else:
+        say("2Dletters leave-one-out")
+        res["letters"] = letters(keep=letter_keep)
     for name, cases in letter_keep.items():
         kept[f"letter_{name}"] = cases
     say("pose-task families")
