@@ -65,13 +65,11 @@ class Face:
                 continue
             try:
                 m = decode(it.payload, cls)
-                out = (self.core.on_arm_state(m) if cls is ArmState else
-                       self.core.on_frames(m) if cls is PerceivedFrames else self.core.on_status(m))
+                n += self._put(self.core.arm_state_messages(m) if cls is ArmState else
+                               self.core.on_frames(m) if cls is PerceivedFrames else self.core.on_status(m))
             except (WireError, ValueError) as exc:
                 self.dropped += 1
                 log.warning("refused a message on %s: %s", it.key, exc)
-                continue
-            n += self._put(out)
         now = time.monotonic()
         if now >= self._next_static:
             self._next_static = now + self.settings.static_period_s
@@ -79,9 +77,11 @@ class Face:
         return n
 
     def _put(self, out) -> int:
-        for topic, message in out:
+        n = 0
+        for topic, message in out:  # (an arm state's messages are made one by one: /joint_states first)
             self.pubs[topic].publish(message)
-        return len(out)
+            n += 1
+        return n
 
     def stats(self) -> dict:
         return {"sent": {p.topic: p.sent for p in self.node.publishers}, "dropped": self.dropped,
