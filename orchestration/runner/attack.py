@@ -21,7 +21,9 @@ import signal
 import subprocess
 import sys
 import time
+import typing
 from pathlib import Path
+from typing import Literal
 
 import numpy as np
 
@@ -337,23 +339,33 @@ def rogue_router(work: Path, progress=None) -> dict:
     return out
 
 
+Attack = Literal["targets", "oversized", "flood", "rogue_router"]
+ATTACKS: tuple[str, ...] = typing.get_args(Attack)
+
+
 def bench_security(n: int | None = None, oversized_s: float = 10.0, flood_s: float = 8.0, progress=None,
-                   oversized_n: int | None = None) -> dict:
+                   oversized_n: int | None = None, attacks: list[Attack] | None = None) -> dict:
     """``fathom bench security``: every attack above, figures flattened (``n`` forged messages,
     default 10 000; the arm runs ``oversized_s`` per phase of the oversized attack, which puts
     ``oversized_n`` messages of 10 MB, default four rounds of the deployment's keys; the link is
-    flooded for ``flood_s``)."""
+    flooded for ``flood_s``). ``attacks``: some of ``ATTACKS`` only (each starts a deployment
+    of its own), default all."""
     import tempfile
 
+    chosen = list(ATTACKS) if attacks is None else list(attacks)
+    unknown = [a for a in chosen if a not in ATTACKS]
+    if unknown or not chosen:
+        raise ValueError(f"attacks: {', '.join(unknown) or 'none given'}; choose from {', '.join(ATTACKS)}")
     n = 10_000 if n is None else n
     out: dict = {}
     with tempfile.TemporaryDirectory(prefix="fathom-attack-") as tmp:
         work = Path(tmp)
-        for name, fig in (("targets", forged_targets(work / "forged", n=n, progress=progress)),
-                          ("oversized", oversized_targets(work / "oversized", n=oversized_n, duration_s=oversized_s,
-                                                          progress=progress)),
-                          ("flood", flood_link(work / "flood", duration_s=flood_s, progress=progress)),
-                          ("rogue_router", rogue_router(work / "rogue"))):
-            for k, v in fig.items():
+        run = {"targets": lambda: forged_targets(work / "forged", n=n, progress=progress),
+               "oversized": lambda: oversized_targets(work / "oversized", n=oversized_n, duration_s=oversized_s,
+                                                      progress=progress),
+               "flood": lambda: flood_link(work / "flood", duration_s=flood_s, progress=progress),
+               "rogue_router": lambda: rogue_router(work / "rogue")}
+        for name in chosen:
+            for k, v in run[name]().items():
                 out[f"{name}_{k}"] = v
     return out

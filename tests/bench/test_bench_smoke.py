@@ -44,8 +44,8 @@ CASES = {
     "console-person": (["--set", "quick=true"], None, 400, "stack"),  # one recorded path, over GEO
     "sweep": (["--set", "cases=2", "--set", "repeats=1", "--set", "workers=[1]"],
               ["direct_s", "w1_startup_s", "w1_loop_s", "w1_cases_per_s", "w1_overhead_pct", "pool_w1_s"], 400, "ray"),
-    # the oversized attack at the size tests/security runs it (12 messages, 5 s phases)
-    "security": (["--n", "200", "--set", "flood_s=2", "--set", "oversized_n=12", "--set", "oversized_s=5"], None, 400, "stack"),
+    # two of its four attacks (each a deployment of its own; tests/security runs all four)
+    "security": (["--n", "200", "--set", 'attacks=["targets", "rogue_router"]'], None, 400, "stack"),
     "chaos": (["--n", "1", "--set", 'services=["engine"]'], ["engine_hold_speed_max_cm_s"], 400, "stack"),
     "ros2": (["--set", "seconds=1", "--set", "arm_seconds=2", "--set", "arm_rounds=1"],
              ["cpu_percent_100hz", "added_latency_ms_median", "relay_latency_ms_median_100hz", "loop_steps_face_on", "max_late_ms_face_on"], 300, "stack"),
@@ -116,6 +116,7 @@ def _link(f):
 def _security(f):
     numbers = [v for _, v in _leaves(f) if isinstance(v, (int, float)) and not isinstance(v, bool)]
     assert len(numbers) >= 10
+    assert {k.split("_", 1)[0] for k in f} == {"targets", "rogue"}  # the attacks asked for, only
 
 
 def _console(f):
@@ -143,6 +144,9 @@ def test_bench_names_an_unknown_setting_in_one_line():
     assert proc.stderr.strip() == "fathom bench link: unknown setting 'n_latencyy' (known: n_latency, burst_s, cpu_s, start_s, max_lost)"
     proc = subprocess.run([*FATHOM, "bench", "core", "--set", "repeats=many"], capture_output=True, text=True)
     assert proc.returncode == 2 and "repeats" in proc.stderr and "Traceback" not in proc.stderr
+    proc = subprocess.run([*FATHOM, "bench", "security", "--set", 'attacks=["flod"]'], capture_output=True, text=True)
+    assert proc.returncode == 2 and "Traceback" not in proc.stderr
+    assert proc.stderr.startswith("fathom bench security: setting attacks=") and "'rogue_router'" in proc.stderr, proc.stderr
 
 
 @pytest.mark.timeout(60)
