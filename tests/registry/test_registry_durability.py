@@ -14,7 +14,9 @@ from fathom.services.registry.store import Store, sha256_hex
 from fathom.services.registry.validate import tphsmm_validator
 
 CHILD = Path(__file__).with_name("registry_publisher.py")
-KILLS = 20
+# kills per kind: the stand-in files cover random moments (their publishes take a few ms); the
+# real fitted models check the default validator on what survives (each check reads them all)
+KILLS = {"standin": 20, "tphsmm": 10}
 
 
 def _start(root: Path, first_seed: int, crash: str | None = None) -> subprocess.Popen:
@@ -68,7 +70,8 @@ def test_sigkill_at_random_moments_never_loses_or_half_writes_a_version(tmp_path
     killed_with_progress = 0
     mid_publish = 0  # kills that left a temp file or an uncommitted blob behind
     seed = 0
-    for _ in range(KILLS):
+    kills = KILLS[kind]
+    for _ in range(kills):
         proc = _start(root, seed, "tphsmm" if kind == "tphsmm" else None)
         # After "ready" the child publishes back to back (a few ms each), so a random delay
         # lands the kill at a random point inside some publish.
@@ -87,9 +90,9 @@ def test_sigkill_at_random_moments_never_loses_or_half_writes_a_version(tmp_path
         assert n >= len(reported)
         seed += 10_000  # fresh, distinct model files for the next run
     # not vacuous: many runs got publishes through before their kill (kept loose for busy CI)
-    assert killed_with_progress >= KILLS // 4
-    assert len(reported) >= KILLS
-    print(f"{kind}: {KILLS} kills, {len(reported)} versions reported committed, {mid_publish} kills left debris")
+    assert killed_with_progress >= kills // 4
+    assert len(reported) >= kills
+    print(f"{kind}: {kills} kills, {len(reported)} versions reported committed, {mid_publish} kills left debris")
 
 
 @pytest.mark.parametrize("point", ["before-rename", "after-rename", "before-commit"])
