@@ -63,5 +63,33 @@ def main(argv: list[str] | None = None) -> int:
         return 2
 
 
+def entry() -> None:
+    """The process entry (the ``fathom`` command, ``python -m fathom``): :func:`main`, then
+    the exit without the interpreter's teardown of its modules.
+
+    Once ``main`` has returned, every service has closed what it opened (its Zenoh session,
+    its recording, its files); what the interpreter would still do is free every module it
+    loaded (numpy, scipy, numba, MuJoCo, Rerun), 0.4-0.9 s of CPU per process at each stop
+    of a deployment. The exit handlers still run (Rerun's and logging's flushes among them)
+    and the standard streams are flushed. While a thread that is not a daemon still runs,
+    Python exits as usual: it waits for that thread.
+    """
+    code = main()
+    import atexit
+    import os
+    import threading
+
+    main_thread = threading.main_thread()
+    if any(t.is_alive() and not t.daemon for t in threading.enumerate() if t is not main_thread):
+        sys.exit(code)
+    atexit._run_exitfuncs()
+    for stream in (sys.stdout, sys.stderr):
+        try:
+            stream.flush()
+        except (OSError, ValueError):  # a closed pipe or stream: nothing more can reach it
+            pass
+    os._exit(code)
+
+
 if __name__ == "__main__":  # pragma: no cover
-    sys.exit(main())
+    entry()

@@ -3,9 +3,7 @@
 The one module of the library that points upwards, and only when run, so that importing
 :mod:`fathom` never loads the orchestration layer.
 """
-import sys
-
 if __name__ == "__main__":
-    from fathom.orchestration.cli import main
+    from fathom.orchestration.cli import entry
 
-    sys.exit(main())
+    entry()
