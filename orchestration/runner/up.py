@@ -227,16 +227,18 @@ def run_up(scenario: Scenario, *, runs_dir: Path = Path("runs"), registry_dir: P
                 reason = sup.run(stop, dead=lambda: [(r.spec.name, r.proc.returncode) for r in dep.running
                                                      if not r.alive and r.spec.name != "operator"],
                                  restart=lambda name: dep.start(by_name[name], wait_ready=False))
-    finally:
-        stopper.restore()
-    try:  # the services' parts (run/rerun/*.rrd) -> run/recording.rrd, for `fathom view RUN`
-        from fathom.telemetry import merge_run
+        try:  # the services' parts (run/rerun/*.rrd) -> run/recording.rrd, for `fathom view RUN`
+            from fathom.telemetry import merge_run
 
-        merge_run(run)
-    except ValueError as exc:
-        progress(f"[up] recording merge failed: {exc}")
-    result = sup.finish(reason, run, time.perf_counter() - t_wall, stats_file=run / "link_stats.json",
-                        arm_stats_file=run / "arm_stats.json")
+            merge_run(run)
+        except ValueError as exc:
+            progress(f"[up] recording merge failed: {exc}")
+        result = sup.finish(reason, run, time.perf_counter() - t_wall, stats_file=run / "link_stats.json",
+                            arm_stats_file=run / "arm_stats.json")
+    finally:
+        # only now: a SIGTERM or Ctrl-C while the run is being judged (its services stopped, the
+        # recording merged, result.json written) would otherwise end the process without its verdict
+        stopper.restore()
     return result, run
 
 

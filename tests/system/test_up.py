@@ -125,6 +125,43 @@ def test_bandwidth_mixed_uplink_vs_direct_video(mixed, direct):
     assert not _leftovers(run_dir.parent) and not _leftovers(mixed[2].parent)
 
 
+def test_a_sigterm_while_the_run_is_judged_still_leaves_its_verdict(tmp_path):
+    """SIGTERM every 0.1 s from the moment the task's services begin to stop (the operator's
+    last log line) until fathom up exits: the stop, the recording's merge and result.json all
+    happen under its signal handlers, so the verdict is written (a caller that stops a run just
+    as it ends, like the console benchmark, once found no result.json)."""
+    import signal
+    import time
+
+    runs = tmp_path / "runs"
+    runs.mkdir()
+    proc = subprocess.Popen([sys.executable, "-m", "fathom", "up", "mixed-geo", "--runs", str(runs)], cwd=ROOT,
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        deadline = time.monotonic() + 150
+        log = None
+        while time.monotonic() < deadline and proc.poll() is None:
+            logs = list(runs.glob("*/logs/operator.log"))
+            if logs and "fathom operator: stopped" in logs[0].read_text(errors="replace"):
+                log = logs[0]
+                break
+            time.sleep(0.05)
+        assert log is not None, "the operator never stopped"
+        sent = 0
+        while proc.poll() is None:
+            proc.send_signal(signal.SIGTERM)
+            sent += 1
+            time.sleep(0.1)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+        proc.wait(30)
+    result = json.loads((log.parents[1] / "result.json").read_text())
+    assert result["success"], result["reason"]  # judged on what the task did, not on the signals
+    assert sent >= 3  # the signals came while the run was still being judged
+    assert not _leftovers(runs)
+
+
 def test_ctrl_c_stops_everything(tmp_path):
     """SIGINT (Ctrl-C) mid-run: the supervisor stops every service and still writes its result."""
     import signal
