@@ -65,11 +65,13 @@ class Face:
                 continue
             try:
                 m = decode(it.payload, cls)
-                n += self._put(self.core.arm_state_messages(m) if cls is ArmState else
-                               self.core.on_frames(m) if cls is PerceivedFrames else self.core.on_status(m))
+                out = (self.core.on_arm_state(m) if cls is ArmState else
+                       self.core.on_frames(m) if cls is PerceivedFrames else self.core.on_status(m))
             except (WireError, ValueError) as exc:
                 self.dropped += 1
                 log.warning("refused a message on %s: %s", it.key, exc)
+                continue
+            n += self._put(out)
         now = time.monotonic()
         if now >= self._next_static:
             self._next_static = now + self.settings.static_period_s
@@ -77,11 +79,9 @@ class Face:
         return n
 
     def _put(self, out) -> int:
-        n = 0
-        for topic, message in out:  # (an arm state's messages are made one by one: /joint_states first)
+        for topic, message in out:
             self.pubs[topic].publish(message)
-            n += 1
-        return n
+        return len(out)
 
     def stats(self) -> dict:
         return {"sent": {p.topic: p.sent for p in self.node.publishers}, "dropped": self.dropped,

@@ -20,7 +20,7 @@ fathom/mode_reason std_msgs/msg/String            the engine's reason in words, 
 
 from __future__ import annotations
 
-from collections.abc import Iterator, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 from . import convert
@@ -60,29 +60,22 @@ class FaceCore:
     def on_arm_state(self, state) -> list[tuple[str, object]]:
         """An arm state (fathom.wire ArmState) -> /joint_states, /tf and the tool pose, unless
         the configured rate says this one is skipped (decimated on the state's own stamp)."""
-        return list(self.arm_state_messages(state))
-
-    def arm_state_messages(self, state) -> Iterator[tuple[str, object]]:
-        """As :meth:`on_arm_state` (the rate and the joint count checked now), each message
-        made as it is taken: a publisher puts /joint_states before /tf and the pose are built."""
         t = float(state.stamp)
         if self.rate_hz > 0:
             period = 1.0 / self.rate_hz
             if t < self._next_t - 0.1 * period:  # a tenth of a period's slack for the stamps' jitter
-                return iter(())
+                return []
             # the next slot on the rate's grid (a little jitter does not shift it; a gap restarts it)
             self._next_t += period
             if self._next_t <= t:
                 self._next_t = t + period
         if len(state.q) != len(self.joint_names):
             raise ValueError(f"arm state has {len(state.q)} joints, the face is set for {len(self.joint_names)} ({', '.join(self.joint_names)})")
-        return self._arm_state_messages(t, state)
-
-    def _arm_state_messages(self, t: float, state) -> Iterator[tuple[str, object]]:
-        if self.joint_states:
-            yield JOINT_STATES, convert.joint_state(t, self.joint_names, state.q, state.dq, state.tau, self.frames.base)
-        yield TF, convert.tf_dynamic(t, self.frames, state.tool_pose, self._valve)
-        yield TOOL_POSE, convert.pose_stamped(t, self.frames.world, state.tool_pose)
+        out = [(JOINT_STATES, convert.joint_state(t, self.joint_names, state.q, state.dq, state.tau, self.frames.base))]
+        return (out if self.joint_states else []) + [
+            (TF, convert.tf_dynamic(t, self.frames, state.tool_pose, self._valve)),
+            (TOOL_POSE, convert.pose_stamped(t, self.frames.world, state.tool_pose)),
+        ]
 
     def on_frames(self, frames) -> list[tuple[str, object]]:
         """Perceived frames (fathom.wire PerceivedFrames): the valve is kept for /tf; the base
