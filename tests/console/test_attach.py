@@ -69,10 +69,11 @@ def test_a_console_attaches_to_a_running_deployment_from_its_run_folder(tmp_path
         mode, mixed_until = None, None
         with ws_connect(url_in(line)) as ws:
             t_end = time.monotonic() + 60
-            # until the engine is mixed, and 2 s on: the stream's accounting below has that much
+            # until the engine is mixed, and 4 s on: the stream's accounting below has that much
+            # (200 states at the console's 50 Hz; a loaded CI machine sent 44 in 2 s)
             while time.monotonic() < t_end and (mixed_until is None or time.monotonic() < mixed_until):
                 if mode == "mixed" and mixed_until is None:
-                    mixed_until = time.monotonic() + 2.0
+                    mixed_until = time.monotonic() + 4.0
                 ws.send(json.dumps({"type": "hb"}))
                 try:
                     msg = json.loads(ws.recv(timeout=0.1))
