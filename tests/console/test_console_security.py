@@ -9,6 +9,7 @@ from __future__ import annotations
 import json
 import subprocess
 import sys
+import threading
 import time
 import urllib.error
 import urllib.request
@@ -49,11 +50,21 @@ class Deployment:
             [sys.executable, "-m", "fathom", "console", "--auth-key-file", str(self.key_file), "--router", f"tcp/127.0.0.1:{self.on}",
              "--model-file", str(ROOT / "models" / "valve.tphsmm"), "--port", str(self.wport), "--stats-file", str(stats)],
             cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-        return url_in(_wait_line(self.console, "fathom console ready"))
+        url = url_in(_wait_line(self.console, "fathom console ready"))
+        # the rest of its output is read as it comes (a pipe nobody reads blocks its writer)
+        # and kept for the message below
+        self.output: list[str] = []
+        threading.Thread(target=lambda out=self.output, p=self.console: out.extend(p.stdout), daemon=True).start()
+        return url
 
     def stop_console(self) -> None:
         self.console.terminate()
-        self.console.wait(20)
+        try:
+            self.console.wait(60)
+        except subprocess.TimeoutExpired:
+            self.console.kill()
+            raise AssertionError("the console did not stop within 60 s of SIGTERM; its output after ready:\n"
+                                 + "".join(self.output[-40:])) from None
 
     def close(self) -> None:
         for p in [self.console, *reversed(self.procs)]:
