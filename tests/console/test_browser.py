@@ -165,7 +165,8 @@ def test_person_drags_grasps_and_turns_over_geo(tmp_path):
         err = nudge_to(driver, grasp)
         assert err < 0.003, f"the tool is {err * 1000:.1f} mm from the handle after the drags and nudges"
         tool = np.array(driver.execute_script("return window.fathomConsole.tool()"))
-        wait_for(driver, "const v = window.fathomConsole.view; return v && v.ghost && v.ghost.grasped", 30,
+        # (60 s: on a loaded CI machine the delayed robot once took longer than 30 s to close on it)
+        wait_for(driver, "const v = window.fathomConsole.view; return v && v.ghost && v.ghost.grasped", 60,
                  "the robot (delayed state) to grasp the handle")
         # the turn: Q turns the tool about the valve axis, 3 degrees a press
         from selenium.webdriver.common.action_chains import ActionChains
@@ -173,7 +174,7 @@ def test_person_drags_grasps_and_turns_over_geo(tmp_path):
         for _ in range(34):
             ActionChains(driver).send_keys("q").perform()
             time.sleep(0.08)
-        wait_for(driver, "const v = window.fathomConsole.view; return v && v.ghost && v.ghost.valve_angle > 1.2", 30,
+        wait_for(driver, "const v = window.fathomConsole.view; return v && v.ghost && v.ghost.valve_angle > 1.2", 60,
                  "the valve to turn")
         driver.save_screenshot(str(run_dir / "console.png"))
         view = driver.execute_script("return window.fathomConsole.view")
