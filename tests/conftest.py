@@ -97,6 +97,10 @@ def pytest_collection_modifyitems(config, items):
         if group is not None:
             if item.get_closest_marker("xdist_group") is None:
                 item.add_marker(pytest.mark.xdist_group(group))
+            # a group's tests start deployments, browsers, Ray or Docker: never the quick tier
+            # (`pytest -m "not slow"`)
+            if item.get_closest_marker("slow") is None:
+                item.add_marker(pytest.mark.slow)
             groups[item.nodeid] = group
     rank = {g: i for i, g in enumerate(GROUP_ORDER)}
     # stable: the grouped tests first (longest group first), then the rest in their order

@@ -71,9 +71,10 @@ def _leaves(value, path=""):
 
 def _params():
     for area, (args, keys, timeout, group) in CASES.items():
-        marks = [pytest.mark.timeout(timeout)]
+        # each is a `fathom bench` process of its own (seconds at the least): the slow tier
+        marks = [pytest.mark.timeout(timeout), pytest.mark.slow]
         if group:
-            marks += [pytest.mark.slow, pytest.mark.xdist_group(group)]
+            marks.append(pytest.mark.xdist_group(group))
         yield pytest.param(area, args, keys, id=area, marks=marks)
 
 

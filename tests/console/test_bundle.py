@@ -20,6 +20,7 @@ ROOT = Path(__file__).resolve().parents[2]
 WEB = ROOT / "services" / "console" / "web"
 
 
+@pytest.mark.slow
 def test_the_shipped_bundle_is_a_fresh_build_of_the_locked_sources(tmp_path):
     npm = shutil.which("npm")
     if npm is None:

@@ -46,6 +46,7 @@ def _delivered(endpoint, creds, users, key) -> set[str]:
                 s.close()
 
 
+@pytest.mark.slow
 def test_only_the_backend_puts_commands_and_only_the_face_or_robot_joint_states(tmp_path):
     creds = write_credentials(tmp_path / "users.txt")
     ep = free_endpoint()

@@ -38,6 +38,7 @@ def test_only_the_link_declares_the_link_alive(island, tmp_path):
         assert not _alive_after(endpoint, creds, intruder, keys.LINK_ALIVE)
 
 
+@pytest.mark.slow
 def test_only_the_registry_declares_its_boot_token(tmp_path):
     creds = write_credentials(tmp_path / "users.txt")
     endpoint = free_endpoint()

@@ -145,6 +145,7 @@ def test_add_demo_adds_its_timing():
     assert m2.entry_fractions_[5, 0] == 0 and np.all(np.diff(m2.entry_fractions_[5]) >= 0)
 
 
+@pytest.mark.slow
 def test_letters_leave_one_out_no_worse_than_time_driven_gmr(shared_data):
     """2Dletters S, held out from tuning: the TP-HSMM's per-step mixture over the demonstrated
     timings (the retrieval and its K = 30 chosen on C) against time-driven GMR with its own

@@ -83,6 +83,7 @@ def test_bad_input_keeps_its_clear_errors(case, message):
         TPHSMM(n_states=10).fit(demos, frames)
 
 
+@pytest.mark.slow
 def test_every_k_from_3_to_10_is_within_1_5x_of_the_best_k_on_held_out_seeds():
     """The plan's position RMSE for new frames, median over three report seeds (never tuned on;
     two held-out frame pairs each), for every K in 3..10: the worst K within 1.5x of the best
