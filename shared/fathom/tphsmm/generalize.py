@@ -252,7 +252,7 @@ def _letter(name: str):
     return demos, [[Frame(np.eye(2), x[0]), Frame(np.eye(2), x[-1])] for x in demos]
 
 
-def letters(ks: dict | None = None, keep: dict | None = None, only: str | None = None) -> dict:
+def letters(ks: dict | None = None, keep: dict | None = None) -> dict:
     ks = {**LETTER_K, "gmr_5": REFERENCE_STATES} if ks is None else ks
     folder = data_dir()
     out = {"data_dir": str(folder), "tuning_letter": "C", "reported_letter": "S", "k": dict(ks)}
@@ -261,8 +261,6 @@ def letters(ks: dict | None = None, keep: dict | None = None, only: str | None =
         return {**out, "skipped": f"no 2Dletters_*.npz in {folder} (set FATHOM_SHARED_DATA)"}
     for path in files:
         name = path.stem.split("_", 1)[1]
-        if only is not None and name != only:
-            continue
         demos, frames = _letter(name)
         k = keep.setdefault(name, []) if keep is not None else None
         out[name] = _leave_one_out(demos, frames, 0, 0.01, k, ks)
