@@ -74,13 +74,12 @@ def test_expected_is_the_mean_of_the_plans_along_each_demonstrated_timing():
     x0 = demos[0][0]
     x, dx = pl.expected(x0, 120)
     plans = []
-    coefs, path_sigma = pl.paths
     for row in m.entry_fractions_:
         entries = np.round(row * 120)
         states = np.array([np.flatnonzero(entries <= t)[-1] for t in range(120)])
         # each step on its state's path at its phase in that demo's segment, with the path's spread
-        ref = segment_path.reference(coefs, states, segment_path.run_phases(states))
-        xi, *_ = lqt.finite_horizon_rollout(np.arange(120), ref, path_sigma[states], np.r_[x0, 0, 0], m.dt, pl._R)
+        ref, precision = pl.path_reference(states, segment_path.run_phases(states))
+        xi, *_ = lqt.finite_horizon_rollout(np.arange(120), ref, None, np.r_[x0, 0, 0], m.dt, pl._R, precision)
         plans.append(xi)
     np.testing.assert_allclose(x, np.mean(plans, axis=0)[:, :2], atol=1e-9)
     np.testing.assert_allclose(dx, np.mean(plans, axis=0)[:, 2:], atol=1e-9)
@@ -116,11 +115,11 @@ def test_timings_survive_the_file_and_version_2_files_load_as_before():
     # a terminal cost does
     m0 = TPHSMM(n_states=5, terminal_cost=0.0, path_degree=0, timing="forward").fit(demos, frames)
     doc = msgpack.unpackb(m0.to_bytes(), raw=False)
-    assert doc["version"] == 5
+    assert doc["version"] == 6
     doc["version"] = 2
     for name in ("entry_fractions", "end_means", "end_covariances"):
         del doc["arrays"][name]
-    for name in ("terminal_cost", "path_degree", "path_shrinkage", "timing"):
+    for name in ("terminal_cost", "path_degree", "path_shrinkage", "path_spread", "timing"):
         del doc["metadata"]["hyperparameters"][name]
     old = msgpack.packb(doc, use_bin_type=True)
     v2 = TPHSMM.from_bytes(old)

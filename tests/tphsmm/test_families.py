@@ -86,9 +86,10 @@ def test_bad_input_keeps_its_clear_errors(case, message):
 def test_every_k_from_3_to_10_is_within_1_5x_of_the_best_k_on_held_out_seeds():
     """The plan's position RMSE for new frames, median over three report seeds (never tuned on;
     two held-out frame pairs each), for every K in 3..10: the worst K within 1.5x of the best
-    (measured 1.41x: K = 3 15.8 mm, best K = 5 11.3 mm) and every K under 1.2x the time-aligned
-    oracle. Over all eight report seeds (`fathom bench generalize`, section (d)) the worst is
-    1.57x (K = 3, 13.3 mm, against K = 7, 8.5 mm); the paper's step-wise reference was 2.49x there."""
+    (measured 1.26x: K = 3 13.3 mm, best K = 5 10.5 mm; 1.41x with one covariance per path) and
+    every K under 1.2x the time-aligned oracle. Over all eight report seeds (`fathom bench
+    generalize`, section (d)) the worst is 1.21x (K = 4, 10.7 mm, against K = 6, 8.9 mm; 1.57x
+    with one covariance per path); the paper's step-wise reference was 2.49x there."""
     from fathom.tphsmm.references import per_step_product
 
     tasks = [pose_task(seed, n_test=2) for seed in REPORT_SEEDS[:3]]

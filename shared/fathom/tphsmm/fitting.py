@@ -148,10 +148,14 @@ def fit_params(est, demos, frames, K: int) -> tuple[FittedParams, list[np.ndarra
     covs = _shrink(fit.covariances, blocks or (D,), est.shrinkage)
     d_max = default_d_max(fit.stats, est.duration_floor) if est.d_max is None else int(est.d_max)
     end_means, end_covs = end_gaussians(X, lengths, covs[-1], blocks)
-    path_coefs = path_covs = None
+    path_coefs = path_covs = path_spread = None
     if est.path_degree_ > 0:
         path_coefs, path_covs = segment_path.fit(X, fit.labels, est.path_degree_, fit.floor_used, blocks,
                                                  fit.means, fit.covariances)
+        if est.path_spread:
+            # the covariance about the path along its phase: W + phi(s)^T V_b phi(s) I_b (the
+            # spread is isotropic per block, so the shrinkage leaves it as it is)
+            path_spread, path_covs = segment_path.spread(X, fit.labels, path_coefs, path_covs, fit.floor_used, blocks)
         path_covs = _shrink(path_covs, blocks or (D,), est.path_shrinkage)
     params = FittedParams(
         task=est.task,
@@ -183,6 +187,7 @@ def fit_params(est, demos, frames, K: int) -> tuple[FittedParams, list[np.ndarra
         end_covariances=readonly(end_covs),
         path_coefficients=None if path_coefs is None else readonly(path_coefs),
         path_covariances=None if path_covs is None else readonly(path_covs),
+        path_spread=None if path_spread is None else readonly(path_spread),
     )
     return params, fit.labels
 

@@ -117,6 +117,10 @@ class TPHSMM:
     path_shrinkage: as ``shrinkage``, for the covariances about the paths. With the travel
         taken out they are thin, and their shape from six demos is mostly noise: shrunk 0.8 of
         the way to their own isotropic part (chosen on the pose-task families' tuning seeds).
+    path_spread: whether the covariance about each path changes along its phase (how far the
+        demos' own paths through the segment spread there, plus the spread about them,
+        :func:`fathom.tphsmm.segment_path.spread`), so that the frame the demos agree in at each
+        phase leads the plan there; False: one covariance per state (files before version 6).
     timing: how a plan's state sequence is timed: "forward" (the paper's Sect. 3.2: the most
         likely state at each step of the forward variable) or "durations" (a left-right chain
         at its learned mean durations, the state a continuation is located in for what it has
@@ -150,6 +154,7 @@ class TPHSMM:
         terminal_cost: float | None = None,
         path_degree: int | None = None,
         path_shrinkage: float = 0.8,
+        path_spread: bool = True,
         timing: str | None = None,
         task: str = "task",
         frame_names: list[str] | None = None,
@@ -219,6 +224,9 @@ class TPHSMM:
         if not (np.isfinite(path_shrinkage) and 0.0 <= path_shrinkage < 1.0):
             raise ValueError(f"path_shrinkage must be in [0, 1), got {path_shrinkage!r}")
         self.path_shrinkage = float(path_shrinkage)
+        if not isinstance(path_spread, (bool, np.bool_)):
+            raise ValueError(f"path_spread must be True or False, got {path_spread!r}")
+        self.path_spread = bool(path_spread)
         if timing not in TIMINGS + (None,):
             raise ValueError(f"timing must be one of {TIMINGS} or None, got {timing!r}")
         self.timing = timing
@@ -257,6 +265,7 @@ class TPHSMM:
             "terminal_cost": self.terminal_cost,
             "path_degree": self.path_degree,
             "path_shrinkage": self.path_shrinkage,
+            "path_spread": self.path_spread,
             "timing": self.timing,
         }
 
@@ -338,7 +347,8 @@ class TPHSMM:
     variance_floor_used_ = _learned("variance_floor_used", "the covariance floor the fit used")
     d_max_ = _learned("d_max", "longest duration the forward variable represents (steps)")
     path_coefficients_ = _learned("path_coefficients", "(K, degree + 1, P, D) each state's path per frame, or None")
-    path_covariances_ = _learned("path_covariances", "(K, P, D, D) the covariances about the paths, or None")
+    path_covariances_ = _learned("path_covariances", "(K, P, D, D) the covariances about the paths (W), or None")
+    path_spread_ = _learned("path_spread", "(K, P, blocks, C, C) the spread of the demos' own paths along the phase (V), or None")
     transitions_ = _derived("transitions", "(K, K) transition matrix")
     initial_ = _derived("initial", "(K,) initial state distribution")
     duration_mean_ = _derived("duration_mean", "(K,) steps")
@@ -442,36 +452,71 @@ class TPHSMM:
         """Each state's path through its segment in the given frames (coefficients (K,
         degree + 1, D) of 1, s, s^2 in the phase s, and the covariance about it (K, D, D)), the
         frames' paths multiplied (Eqs. 4-5); None for a model without paths. ``mu``: the
-        states' products in these frames (:meth:`gaussians_in`), when already at hand."""
+        states' products in these frames (:meth:`gaussians_in`), when already at hand. A model
+        with the paths' spread is planned step by step instead (:meth:`path_frames_in`); here
+        its paths are multiplied with the W part of their covariances."""
         p = self.params_
         if p.path_coefficients is None:
             return None
         fs = self._frames(frames)
+        coefs, sigmas, _ = self._path_frames(fs)
+        out, sigma = _path_product(coefs, sigmas)
+        if self.layout_ == "pose":
+            # and each state's path on the hemisphere of its Gaussian's product
+            sign = self._product_signs(out, fs, mu)
+            out[..., ORIENTATION] *= sign[:, None, None]
+            sigma = sigma * self._flips(sign[:, None])[:, 0]
+        return out, sigma
+
+    def path_frames_in(self, frames, mu: np.ndarray | None = None) -> tuple[np.ndarray, ...] | None:
+        """Each state's path per frame in the given frames, not yet multiplied: coefficients
+        (K, degree + 1, P, D), W (K, P, D, D), the spread V (K, P, B, C, C) and each block's
+        identity in these frames' axes (K, P, B, D, D), on the hemispheres :meth:`paths_in`
+        puts them on; None for a model without the paths' spread
+        (:func:`fathom.tphsmm.segment_path.spread`: at phase s the covariance about a path
+        is W + sum_b phi(s)^T V_b phi(s) I_b, so the frames' paths multiply step by step)."""
+        p = self.params_
+        if p.path_coefficients is None or p.path_spread is None:
+            return None
+        fs = self._frames(frames)
+        coefs, W, flips = self._path_frames(fs)
+        G = segment_path.spread_axes(np.stack([f.A for f in fs]), p.blocks)  # (P, B, D, D)
+        G = np.broadcast_to(G, (coefs.shape[0],) + G.shape) * flips[:, :, None]
+        if self.layout_ == "pose":
+            sign = self._product_signs(_path_product(coefs, W)[0], fs, mu)
+            coefs[..., ORIENTATION] *= sign[:, None, None, None]
+            f = self._flips(sign[:, None])  # (K, 1, D, D)
+            W, G = W * f, G * f[:, :, None]
+        return coefs, W, p.path_spread, G
+
+    def _path_frames(self, fs):
+        """The states' paths per frame mapped into the frames ``fs`` (Eq. 4): coefficients
+        (K, C, P, D) and covariances W (K, P, D, D), each frame's orientation on the hemisphere
+        of frame 0's path, and the sign factors that put it there (K, P, D, D)."""
+        p = self.params_
         A = np.stack([f.A for f in fs])  # (P, D, D)
         b = np.stack([f.b for f in fs])
         coefs = np.einsum("pij,kcpj->kcpi", A, p.path_coefficients)  # (K, C, P, D)
         coefs[:, 0] += b[None]  # Eq. 4: the offset moves the path's middle only
         sigmas = A[None] @ p.path_covariances @ np.swapaxes(A, -1, -2)[None]
+        flips = np.ones(sigmas.shape)
         if self.layout_ == "pose":
             # each frame's path on the hemisphere of frame 0's (as the states' means)
             mid = coefs[:, 0, :, ORIENTATION]  # (K, P, 4)
             sign = np.sign(np.einsum("kpi,ki->kp", mid, mid[:, 0]))
             sign[sign == 0] = 1.0
             coefs[..., ORIENTATION] *= sign[:, None, :, None]
-            sigmas = sigmas * self._flips(sign)
-        lam = np.linalg.inv(sigmas)
-        lam = 0.5 * (lam + np.swapaxes(lam, -1, -2))
-        sigma = np.linalg.inv(lam.sum(axis=1))  # Eq. 5, (K, D, D)
-        sigma = 0.5 * (sigma + np.swapaxes(sigma, -1, -2))
-        out = np.einsum("kij,kpjl,kcpl->kci", sigma, lam, coefs)
-        if self.layout_ == "pose":
-            # and each state's path on the hemisphere of its Gaussian's product
-            mu = self.gaussians_in(fs)[0] if mu is None else mu
-            sign = np.sign(np.einsum("ki,ki->k", out[:, 0, ORIENTATION], mu[:, ORIENTATION]))
-            sign[sign == 0] = 1.0
-            out[..., ORIENTATION] *= sign[:, None, None]
-            sigma = sigma * self._flips(sign[:, None])[:, 0]
-        return out, sigma
+            flips = self._flips(sign)
+            sigmas = sigmas * flips
+        return coefs, sigmas, flips
+
+    def _product_signs(self, out: np.ndarray, fs, mu: np.ndarray | None) -> np.ndarray:
+        """(K,) the sign that puts each state's multiplied path (coefficients ``out``) on the
+        hemisphere of its Gaussian's product."""
+        mu = self.gaussians_in(fs)[0] if mu is None else mu
+        sign = np.sign(np.einsum("ki,ki->k", out[:, 0, ORIENTATION], mu[:, ORIENTATION]))
+        sign[sign == 0] = 1.0
+        return sign
 
     def _flips(self, sign: np.ndarray) -> np.ndarray:
         """(..., D, D) the factors that flip the orientation rows and columns of covariances
@@ -617,3 +662,14 @@ class TPHSMM:
         if self._params is None:
             return f"TPHSMM(n_states={self.n_states!r}, seed={self.seed}) [not fitted]"
         return f"TPHSMM(task={self.task!r}, K={self.n_states_}, P={self.n_frames_}, D={self.dim_}, layout={self.layout_!r}, id={self.short_id})"
+
+
+def _path_product(coefs: np.ndarray, sigmas: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The frames' paths multiplied (Eq. 5): coefficients (K, C, P, D) with covariances
+    (K, P, D, D) -> (K, C, D), (K, D, D) (for fixed covariances the product is linear in the
+    means, so the product of paths is a path)."""
+    lam = np.linalg.inv(sigmas)
+    lam = 0.5 * (lam + np.swapaxes(lam, -1, -2))
+    sigma = np.linalg.inv(lam.sum(axis=1))  # Eq. 5, (K, D, D)
+    sigma = 0.5 * (sigma + np.swapaxes(sigma, -1, -2))
+    return np.einsum("kij,kpjl,kcpl->kci", sigma, lam, coefs), sigma

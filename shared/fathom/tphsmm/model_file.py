@@ -22,7 +22,9 @@ from fathom.tphsmm.params import LAYOUTS, FittedParams, readonly
 from fathom.wire.keys import MODEL_FILE_MAX_BYTES
 
 FORMAT = "fathom.tphsmm"
-FORMAT_VERSION = 5
+FORMAT_VERSION = 6
+# Version 5 (before the paths' spread): no 'path_spread' and no 'path_spread' hyperparameter;
+# 'path_covariances' is the one covariance about each path; read, planned as before.
 # Version 4 (before the states' paths): no 'path_coefficients' / 'path_covariances' and no
 # 'path_degree' hyperparameter; read, planned as before (the step-wise means).
 # Version 3 (before the plan's terminal cost): no 'end_means' / 'end_covariances' and no
@@ -31,7 +33,7 @@ FORMAT_VERSION = 5
 # without Planner.expected. Version 1 (before the full EM): no 'control_weights' (the control cost was absolute) and
 # hyper-parameters without 'method' / 'topology' / 'horizon' (always the paper's fit and
 # per-state infinite-horizon gains). Still read, and planned as before.
-READABLE_VERSIONS = (1, 2, 3, 4, 5)
+READABLE_VERSIONS = (1, 2, 3, 4, 5, 6)
 
 
 class ModelFileError(ValueError):
@@ -108,6 +110,15 @@ def _check_durations(got: dict, d_max: int) -> None:
         raise ModelFileError(f"duration spread (m2 / (count - 1)) over {MAX_D_MAX} steps squared")
 
 
+def _is_psd(a: np.ndarray) -> bool:
+    """Symmetric, no eigenvalue below -1e-10 of the largest (a spread over a few demos is
+    singular, so not positive definite)."""
+    if not np.allclose(a, a.T, rtol=1e-8, atol=1e-12):
+        return False
+    w = np.linalg.eigvalsh(a)
+    return bool(w[0] >= -1e-10 * max(w[-1], 0.0))
+
+
 def _pack_array(a: np.ndarray) -> dict:
     a = np.ascontiguousarray(a, dtype="<f8")
     return {"dtype": "<f8", "shape": list(a.shape), "data": a.tobytes()}
@@ -119,7 +130,7 @@ def _unpack_array(name: str, spec) -> np.ndarray:
     if spec["dtype"] != "<f8":
         raise ModelFileError(f"array '{name}' has dtype {spec['dtype']!r}, expected '<f8'")
     shape = spec["shape"]
-    if (not isinstance(shape, list) or len(shape) > 4
+    if (not isinstance(shape, list) or len(shape) > 5
             or not all(isinstance(s, int) and not isinstance(s, bool) and 0 <= s <= MAX_ARRAY_ELEMENTS for s in shape)):
         raise ModelFileError(f"array '{name}' has an invalid shape {shape!r}")
     n = 1
@@ -186,6 +197,8 @@ def encode(params: FittedParams) -> bytes:
     if params.path_coefficients is not None:
         arrays["path_coefficients"] = params.path_coefficients
         arrays["path_covariances"] = params.path_covariances
+    if params.path_spread is not None:
+        arrays["path_spread"] = params.path_spread
     doc = {
         "format": FORMAT,
         "version": FORMAT_VERSION,
@@ -359,6 +372,21 @@ def _decode(data: bytes) -> FittedParams:
             for j in range(P):
                 if not is_spd(path_covs[k, j]):
                     raise ModelFileError(f"path covariance of state {k} in frame {j} is not symmetric positive definite")
+    path_spread = None
+    if version >= 6 and "path_spread" in arrays:
+        if path_coefs is None:
+            raise ModelFileError("array 'path_spread' without 'path_coefficients'")
+        path_spread = _unpack_array("path_spread", arrays["path_spread"])
+        C = path_coefs.shape[1]
+        shape = (K, P, len(blocks) if blocks else 1, C, C)
+        if path_spread.shape != shape:
+            raise ModelFileError(f"array 'path_spread' must be {shape}")
+        if np.any(np.abs(path_spread) > MAX_ABS_VALUE):
+            raise ModelFileError(f"array 'path_spread' has values beyond {MAX_ABS_VALUE:g}")
+        for index in np.ndindex(*shape[:3]):
+            if not _is_psd(path_spread[index]):
+                raise ModelFileError(f"path spread of state {index[0]} in frame {index[1]} (block {index[2]}) "
+                                     "is not symmetric positive semi-definite")
     entry_fractions = None
     if version >= 3 and "entry_fractions" in arrays:
         entry_fractions = _unpack_array("entry_fractions", arrays["entry_fractions"])
@@ -405,6 +433,7 @@ def _decode(data: bytes) -> FittedParams:
         end_covariances=None if end_covs is None else readonly(end_covs),
         path_coefficients=None if path_coefs is None else readonly(path_coefs),
         path_covariances=None if path_covs is None else readonly(path_covs),
+        path_spread=None if path_spread is None else readonly(path_spread),
         version=version,
         # an old file keeps its bytes, so its model_id (the file's hash) is unchanged
         source=bytes(data) if version < FORMAT_VERSION else None,

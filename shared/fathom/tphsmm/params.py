@@ -83,7 +83,11 @@ class FittedParams:
     # each state's path through its segment, per frame (fathom.tphsmm.segment_path): the plan's
     # reference (none in files before it: the step-wise means)
     path_coefficients: np.ndarray | None = None  # (K, degree + 1, P, D)
-    path_covariances: np.ndarray | None = None  # (K, P, D, D)
+    path_covariances: np.ndarray | None = None  # (K, P, D, D) W, about the path
+    # how the covariance about each path grows and shrinks along its phase, per covariance
+    # block (segment_path.spread): W + phi(s)^T V_b phi(s) I_b (none in files before it: W
+    # alone, the same all along)
+    path_spread: np.ndarray | None = None  # (K, P, blocks, degree + 1, degree + 1) V
     # the file version these were read from, and for an older version its bytes (so that its
     # model_id, the hash of the file, stays what it was)
     version: int | None = field(default=None, compare=False)
@@ -115,6 +119,8 @@ def estimator_hyperparameters(params: FittedParams) -> dict:
     hyper.setdefault("path_degree", 0)
     # and timed their plans by the forward variable's most likely states
     hyper.setdefault("timing", "forward")
+    # and kept one covariance about each path, the same all along it
+    hyper.setdefault("path_spread", False)
     return hyper
 
 

@@ -66,6 +66,9 @@ class Planner:
         if self.paths is not None:
             lam = np.linalg.inv(self.paths[1])
             self._path_precision = 0.5 * (lam + np.swapaxes(lam, -1, -2))
+        # and, for a model with the paths' spread, each frame's path (multiplied step by step)
+        frames_in = getattr(model, "path_frames_in", None)
+        self._path_frames = frames_in(frames, self.mu) if frames_in is not None and self.paths is not None else None
 
     # the per-state infinite-horizon gains (Appendix III): computed when first asked for (an
     # infinite-horizon plan, or a caller that reads them), not for every finite-horizon planner
@@ -261,9 +264,21 @@ class Planner:
         end = self._terminal() if terminal else None
         if phases is None:
             return lqt.finite_horizon_rollout(states, self.mu, None, xi0, m.dt, self._R, self._precision, terminal=end)
-        ref = segment_path.reference(self.paths[0], states, phases)
-        return lqt.finite_horizon_rollout(np.arange(len(states)), ref, None, xi0, m.dt, self._R,
-                                          self._path_precision[states], terminal=end)
+        ref, precision = self.path_reference(states, phases)
+        return lqt.finite_horizon_rollout(np.arange(len(states)), ref, None, xi0, m.dt, self._R, precision, terminal=end)
+
+    def path_reference(self, states: np.ndarray, phases: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """What the finite-horizon LQT tracks along a state sequence at these phases: each
+        step's point on its state's path and the precision it is tracked with, ((T, D),
+        (T, D, D)). With the paths' spread the covariance about each frame's path is that
+        phase's (:func:`segment_path.covariances_at`) and the frames' paths multiply at each
+        step (Eq. 5); without, the states' multiplied paths with their one precision each."""
+        states = np.asarray(states)
+        if self._path_frames is None:
+            return segment_path.reference(self.paths[0], states, phases), self._path_precision[states]
+        coefs, W, V, G = self._path_frames
+        points = np.einsum("tc,tcpd->tpd", segment_path.basis(phases, coefs.shape[1] - 1), coefs[states])
+        return segment_path.products(points, segment_path.covariances_at(V, G, W, states, phases))
 
     def expected(self, x0, n_steps: int = 200, *, dx0=None) -> tuple[np.ndarray, np.ndarray]:
         """The model's expected motion over the demonstrated timings: (x (T, D), dx (T, D)).

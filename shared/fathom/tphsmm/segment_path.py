@@ -21,6 +21,22 @@ those covariances (Eq. 5; for fixed covariances the product is linear in the mea
 product of paths is a path). The finite-horizon LQT then tracks, at each step, the point of
 its state's path at that step's phase with the path's precision.
 
+The covariance about a path changes along it (:func:`spread`): through a segment that goes
+from the start frame's neighbourhood to a via point held in the goal frame, the demos agree in
+the start frame at the segment's start and in the goal frame at its end, and one covariance
+for the whole segment weighs both frames alike everywhere (with three states the plan's
+reference began 4 cm from where every demo started). As the covariance of a probabilistic
+movement primitive (Paraschos et al., NIPS 2013), each demo's own path through the segment is
+fitted too, and at phase s the covariance is
+
+    Sigma(s) = W + sum_b phi(s)^T V_b phi(s) I_b,    phi(s) = [1, s, s^2]
+
+with V_b the spread (C x C) of the demos' own coefficients about the state's path on the
+covariance block b (position, orientation), per axis, and W the covariance of the samples
+about their own demo's path (floored, then shrunk as before). Mapped into new frames per frame
+(Eq. 4) and multiplied at each step (Eq. 5), the frame the demos agree in at that phase leads
+there.
+
 The segmentation (the EM) and everything else that uses the states' Gaussians (frame
 importance, mapping, the locator) are unchanged.
 """
@@ -28,6 +44,7 @@ importance, mapping, the locator) are unchanged.
 from __future__ import annotations
 
 import numpy as np
+from numba import njit
 
 from fathom.tphsmm.tpgmm import block_mask, floor_per_axis
 
@@ -99,6 +116,160 @@ def fit(X: np.ndarray, labels: list[np.ndarray], degree: int, variance_floor: fl
             cov = cov * mask
         covs[k] = 0.5 * (cov + np.swapaxes(cov, -1, -2))
     return coefs, covs
+
+
+def spread(X: np.ndarray, labels: list[np.ndarray], coefs: np.ndarray, covariances: np.ndarray,
+           variance_floor: float, blocks) -> tuple[np.ndarray, np.ndarray]:
+    """Per state and frame, the covariance about the path as it changes along the phase:
+    (V (K, P, B, C, C), W (K, P, D, D)); at phase s, W plus, on each covariance block b (B of
+    them: position and orientation for a pose, else one), phi(s)^T V_b phi(s) times the
+    identity (the module's description; C = degree + 1, phi(s) = [1, s, s^2]).
+
+    V_b: how far each demo's own least-squares path through the state (its samples at their
+    phases) lies from the state's path ``coefs`` (K, C, P, D), per axis of the block, over
+    the demos with more samples in the state than terms: V_b[c, e] = mean over demos and the
+    block's axes of dev_c dev_e (a covariance over the coefficients kept to its isotropic
+    part: six demos say how far their paths spread along the phase, not in which shape, as
+    ``path_shrinkage`` says for W). W: the covariance of the samples about their own demo's
+    path, floored as the EM's and as :func:`fit`'s, kept to the blocks. A state that fewer
+    than two demos' own paths are fitted in keeps ``covariances`` (:func:`fit`'s, about its
+    path) with V = 0."""
+    N, P, D = X.shape
+    K, C = coefs.shape[:2]
+    sizes = tuple(blocks) if blocks else (D,)
+    edges = np.concatenate([[0], np.cumsum(sizes)])
+    floor = floor_per_axis(X, variance_floor, blocks) * (N / K)
+    mask = block_mask(D, blocks)
+    V = np.zeros((K, P, len(sizes), C, C))
+    W = np.zeros((K, P, D, D))
+    idx = np.arange(D)
+    starts = np.cumsum([0] + [len(lab) for lab in labels])
+    phases = [run_phases(lab) for lab in labels]
+    for k in range(K):
+        devs, scatter, n = [], np.zeros((P, D, D)), 0
+        for m, lab in enumerate(labels):
+            sel = np.flatnonzero(np.asarray(lab) == k)
+            if len(np.unique(phases[m][sel])) <= C:
+                continue
+            Y = X[starts[m] + sel].reshape(len(sel), P * D)
+            B = basis(phases[m][sel], C - 1)
+            c, *_ = np.linalg.lstsq(B, Y, rcond=None)
+            res = (Y - B @ c).reshape(len(sel), P, D)
+            scatter += np.einsum("npi,npj->pij", res, res)
+            n += len(sel)
+            devs.append(c.reshape(C, P, D) - coefs[k])
+        if len(devs) < 2:
+            W[k] = covariances[k]
+            continue
+        dev = np.stack(devs)  # (M, C, P, D)
+        for j, (lo, hi) in enumerate(zip(edges[:-1], edges[1:])):
+            V[k, :, j] = np.einsum("mcpi,mepi->pce", dev[..., lo:hi], dev[..., lo:hi]) / (len(devs) * (hi - lo))
+        scatter[:, idx, idx] += floor
+        W[k] = scatter / n
+    if mask is not None:
+        W = W * mask
+    return 0.5 * (V + np.swapaxes(V, -1, -2)), 0.5 * (W + np.swapaxes(W, -1, -2))
+
+
+def spread_axes(A: np.ndarray, blocks) -> np.ndarray:
+    """(P, B, D, D) what the identity on each covariance block of a frame's local axes is in
+    the frames' axes (A (P, D, D), Eq. 4 for a covariance: A_b A_b^T, A_b the block's columns)."""
+    D = A.shape[-1]
+    sizes = tuple(blocks) if blocks else (D,)
+    edges = np.concatenate([[0], np.cumsum(sizes)])
+    return np.stack([A[:, :, lo:hi] @ np.swapaxes(A[:, :, lo:hi], -1, -2) for lo, hi in zip(edges[:-1], edges[1:])], axis=1)
+
+
+def covariances_at(V: np.ndarray, G: np.ndarray, W: np.ndarray, states: np.ndarray, phases: np.ndarray) -> np.ndarray:
+    """(T, P, D, D) each step's covariance about its state's path, per frame, at its phase:
+    W + sum_b phi(s)^T V_b phi(s) G_b, with V (K, P, B, C, C), W (K, P, D, D) and G
+    (K, P, B, D, D) each block's identity in these axes (:func:`spread`, :func:`spread_axes`)."""
+    states = np.asarray(states)
+    B = basis(phases, V.shape[-1] - 1)
+    v = np.einsum("tc,tpbce,te->tpb", B, V[states], B)  # (T, P, B) each block's variance there
+    return W[states] + np.einsum("tpb,tpbij->tpij", v, G[states])
+
+
+def products(points: np.ndarray, covariances: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Each step's frames' points multiplied (Eq. 5): points (T, P, D) with covariances
+    (T, P, D, D) -> the product's mean (T, D) and precision (T, D, D), sum_p Sigma_p^-1."""
+    return _products(np.ascontiguousarray(points, dtype=float), np.ascontiguousarray(covariances, dtype=float))
+
+
+@njit(cache=True)
+def _cholesky(A, L):
+    """L (lower) with L L^T = A, for a symmetric positive definite A (D x D)."""
+    D = A.shape[0]
+    for i in range(D):
+        for j in range(i + 1):
+            s = A[i, j]
+            for m in range(j):
+                s -= L[i, m] * L[j, m]
+            if i == j:
+                L[i, i] = np.sqrt(s)
+            else:
+                L[i, j] = s / L[j, j]
+        for j in range(i + 1, D):
+            L[i, j] = 0.0
+
+
+@njit(cache=True)
+def _products(points, covs):
+    """:func:`products`: per step and frame Sigma^-1 = L^-T L^-1 from the Cholesky factor
+    (7 x 7 blocks: a per-matrix LAPACK call would cost more than the arithmetic)."""
+    T, P, D = points.shape
+    ref = np.empty((T, D))
+    prec = np.zeros((T, D, D))
+    L = np.empty((D, D))
+    Li = np.empty((D, D))
+    y = np.empty(D)
+    z = np.empty(D)
+    for t in range(T):
+        y[:] = 0.0
+        for p in range(P):
+            _cholesky(covs[t, p], L)
+            # Li = L^-1 (lower), column by column
+            for j in range(D):
+                for i in range(D):
+                    if i < j:
+                        Li[i, j] = 0.0
+                    else:
+                        s = 1.0 if i == j else 0.0
+                        for m in range(j, i):
+                            s -= L[i, m] * Li[m, j]
+                        Li[i, j] = s / L[i, i]
+            # Sigma^-1 = Li^T Li, and Sigma^-1 x = Li^T (Li x)
+            for i in range(D):
+                for j in range(i + 1):
+                    s = 0.0
+                    for m in range(i, D):
+                        s += Li[m, i] * Li[m, j]
+                    prec[t, i, j] += s
+                    if i != j:
+                        prec[t, j, i] += s
+            for i in range(D):
+                s = 0.0
+                for m in range(i + 1):
+                    s += Li[i, m] * points[t, p, m]
+                z[i] = s
+            for i in range(D):
+                s = 0.0
+                for m in range(i, D):
+                    s += Li[m, i] * z[m]
+                y[i] += s
+        # the product's mean: solve prec ref = y (Cholesky, then two triangular solves)
+        _cholesky(prec[t], L)
+        for i in range(D):
+            s = y[i]
+            for m in range(i):
+                s -= L[i, m] * z[m]
+            z[i] = s / L[i, i]
+        for i in range(D - 1, -1, -1):
+            s = z[i]
+            for m in range(i + 1, D):
+                s -= L[m, i] * ref[t, m]
+            ref[t, i] = s / L[i, i]
+    return ref, prec
 
 
 def reference(coefs: np.ndarray, states: np.ndarray, phases: np.ndarray) -> np.ndarray:
