@@ -153,6 +153,8 @@ class Profile(_Strict):
     heartbeat_idle_only: bool = True
     # Per-key budget: one key may hold at most this share of a direction's queue, so a burst on
     # one key (camera frames, registry replies) leaves room for the others (cause key_budget).
+    # A single message over the share goes when its key has nothing queued (a model file's
+    # reply larger than half the queue would otherwise never cross).
     key_queue_share: Annotated[float, Field(gt=0.0, le=1.0)] = 0.5
 
     def direction(self, name: str) -> Direction:

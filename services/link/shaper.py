@@ -107,7 +107,10 @@ class DirectionShaper:
         packet.t_arrival = now
         packet.order = next(self._order)
         drops: list[Drop] = []
-        if self._bytes_by_key.get(packet.key, 0.0) + packet.size > self.key_share * self.cfg.queue():
+        held = self._bytes_by_key.get(packet.key, 0.0)
+        # a key's budget bounds its backlog: one message larger than the share (a model file in
+        # a registry reply) still goes when its key has nothing queued, if the queue can take it
+        if held > 0.0 and held + packet.size > self.key_share * self.cfg.queue():
             drops = [Drop(packet, "key_budget", now)]
         elif self.queued_bytes + packet.size > self.cfg.queue():
             drops = self._make_room(now, packet)

@@ -318,3 +318,24 @@ def test_the_satellite_profiles_carry_keys_as_ids():
     for f in ("geo-vsat", "geo-lossy", "degraded", "leo", "l-band", "trace-replay"):
         assert load_profile(f"netem/{f}.yaml").key_ids, f
     assert not load_profile("netem/lab.yaml").key_ids
+
+
+def test_one_message_over_the_key_share_goes_when_its_key_has_nothing_queued():
+    """A registry reply larger than its key's share of the queue (a 20 KB model file on the GEO
+    uplink: 32 KB queue, 16 KB per key) crosses when its key has nothing waiting; one more
+    behind it, while it waits, is over the key's budget, and another key's message still fits."""
+    c = core({"uplink": {"bandwidth_kbps": 256, "bucket_bytes": 1500, "queue_bytes": 32_000}, "key_queue_share": 0.5})
+    key = "fathom/registry/get"
+    assert c.offer(0.0, "uplink", key, 20_000, item="model")  # on the wire at once
+    assert c.offer(0.0, "uplink", key, 20_000, item="again")  # waits: the only one of its key
+    c.offer(0.0, "uplink", key, 20_000, item="third")  # its key holds 20 KB already
+    assert c.offer(0.0, "uplink", "fathom/operator/state", 200, item="state")
+    delivered = c.advance(5.0)
+    keys_ = c.stats(5.0)["directions"]["uplink"]["keys"]
+    assert keys_[key]["dropped"]["key_budget"]["messages"] == 1
+    assert sorted(d.item for d in delivered) == ["again", "model", "state"]
+    # larger than the whole queue: still dropped
+    c.offer(6.0, "uplink", key, 20_000, item="on the wire")
+    c.offer(6.0, "uplink", key, 40_000, item="too big")
+    c.advance(12.0)
+    assert c.stats(12.0)["directions"]["uplink"]["keys"][key]["dropped"]["queue_full"]["messages"] == 1
