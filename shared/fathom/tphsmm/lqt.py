@@ -185,6 +185,24 @@ def batch_lqt(
 
 
 @njit(cache=True)
+def cholesky_into(A, L):
+    """L (lower, its upper part zeroed) with L L^T = A, for a symmetric positive definite A
+    (D x D): small blocks, where a LAPACK call per matrix costs more than the arithmetic."""
+    D = A.shape[0]
+    for i in range(D):
+        for j in range(i + 1):
+            acc = A[i, j]
+            for k in range(j):
+                acc -= L[i, k] * L[j, k]
+            if i == j:
+                L[i, i] = np.sqrt(acc)
+            else:
+                L[i, j] = acc / L[j, j]
+        for j in range(i + 1, D):
+            L[i, j] = 0.0
+
+
+@njit(cache=True)
 def _finite_horizon(h, R, lam, mu, states, xi0, term_x, term_v, term_mu):
     """Backward Riccati recursion over the state sequence, then the forward rollout, in the
     double integrator's D x D blocks (xi = [x, dx], A = [[I, hI], [0, I]], B = [a I; h I]).
@@ -236,15 +254,7 @@ def _finite_horizon(h, R, lam, mu, states, xi0, term_x, term_v, term_mu):
                 S[i, j] = R[i, j] + a * M1[i, j] + h * M2[i, j]
                 G2[i, j] = h * M1[j, i] + M2[j, i]  # G1 = M1^T
         # Cholesky S = L L^T, then S^-1 [G1 G2 w] by two triangular solves per column
-        for i in range(D):
-            for j in range(i + 1):
-                acc = S[i, j]
-                for k in range(j):
-                    acc -= L[i, k] * L[j, k]
-                if i == j:
-                    L[i, i] = np.sqrt(acc)
-                else:
-                    L[i, j] = acc / L[j, j]
+        cholesky_into(S, L)
         kx = Kx[t]
         kv = Kv[t]
         f = ff[t]

@@ -46,6 +46,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from fathom.tphsmm.lqt import cholesky_into
 from fathom.tphsmm.tpgmm import block_mask, floor_per_axis
 
 # the polynomial's degree: 1 is the paper's mean velocity, 2 adds the bend (chosen on the
@@ -197,23 +198,6 @@ def products(points: np.ndarray, covariances: np.ndarray) -> tuple[np.ndarray, n
 
 
 @njit(cache=True)
-def _cholesky(A, L):
-    """L (lower) with L L^T = A, for a symmetric positive definite A (D x D)."""
-    D = A.shape[0]
-    for i in range(D):
-        for j in range(i + 1):
-            s = A[i, j]
-            for m in range(j):
-                s -= L[i, m] * L[j, m]
-            if i == j:
-                L[i, i] = np.sqrt(s)
-            else:
-                L[i, j] = s / L[j, j]
-        for j in range(i + 1, D):
-            L[i, j] = 0.0
-
-
-@njit(cache=True)
 def _products(points, covs):
     """:func:`products`: per step and frame Sigma^-1 = L^-T L^-1 from the Cholesky factor
     (7 x 7 blocks: a per-matrix LAPACK call would cost more than the arithmetic)."""
@@ -227,7 +211,7 @@ def _products(points, covs):
     for t in range(T):
         y[:] = 0.0
         for p in range(P):
-            _cholesky(covs[t, p], L)
+            cholesky_into(covs[t, p], L)
             # Li = L^-1 (lower), column by column
             for j in range(D):
                 for i in range(D):
@@ -258,7 +242,7 @@ def _products(points, covs):
                     s += Li[m, i] * z[m]
                 y[i] += s
         # the product's mean: solve prec ref = y (Cholesky, then two triangular solves)
-        _cholesky(prec[t], L)
+        cholesky_into(prec[t], L)
         for i in range(D):
             s = y[i]
             for m in range(i):
