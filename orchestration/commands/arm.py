@@ -67,7 +67,7 @@ def run(args) -> int:
         auth_key_file=args.auth_key_file, insecure_dev=args.insecure_dev, state_file=args.state_file,
     )
     logging.basicConfig(level=settings.log_level, format="%(asctime)s %(name)s %(levelname)s %(message)s")
-    stopper = StopOnSignal()
+    stopper = StopOnSignal(exit_within_s=settings.stop_timeout_s, name="fathom arm")
     if getattr(args, "backend", "mujoco") == "ros2":
         from fathom.services.ros2.backend import serve as serve_ros2
         from fathom.services.ros2.settings import Ros2Settings

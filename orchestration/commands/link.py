@@ -46,7 +46,7 @@ def run(args) -> int:
     if args.control:
         return _control(args, settings, key)
     profile = load_profile(settings.profile)
-    stopper = StopOnSignal()
+    stopper = StopOnSignal(exit_within_s=settings.stop_timeout_s, name="fathom link")
     try:
         stats = serve(settings, profile, key, stopper.event)
     except StopRequested as exc:  # a signal while waiting for a router: stop at once

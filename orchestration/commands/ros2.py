@@ -41,7 +41,7 @@ def run(args) -> int:
         print(f"fathom ros2: error: {exc}", file=sys.stderr)
         return 2
     logging.basicConfig(level=settings.log_level, format="%(asctime)s %(name)s %(levelname)s %(message)s")
-    stopper = StopOnSignal()
+    stopper = StopOnSignal(exit_within_s=settings.stop_timeout_s, name="fathom ros2")
     try:
         if args.part == "face":
             from fathom.services.ros2.face import serve

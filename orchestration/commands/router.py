@@ -19,13 +19,16 @@ def add_arguments(parser) -> None:
 def run(args) -> int:
     import logging
 
+    from fathom.config import ServiceSettings, load_settings
     from fathom.services.router.service import serve
 
     logging.basicConfig(level=logging.INFO, format="%(asctime)s %(name)s %(levelname)s %(message)s")
     from fathom.bus.access import CredentialsError
 
     try:
-        return serve(args.listen, args.connect, credentials=args.credentials, island=args.island)
+        stop_timeout_s = load_settings(ServiceSettings, None).stop_timeout_s  # (env FATHOM_STOP_TIMEOUT_S)
+        return serve(args.listen, args.connect, credentials=args.credentials, island=args.island,
+                     stop_timeout_s=stop_timeout_s)
     except CredentialsError as exc:
         print(f"fathom router: error: {exc}", file=__import__("sys").stderr)
         return 2

@@ -157,7 +157,7 @@ def main(settings: ConsoleSettings) -> int:
     logging.basicConfig(level=settings.log_level.upper(), format="%(asctime)s %(name)s %(levelname)s %(message)s")
     key = require_key(settings)
     scenario = load_scenario(settings.scenario)
-    stop = StopOnSignal().event
+    stop = StopOnSignal(exit_within_s=settings.stop_timeout_s, name="fathom console").event
     try:
         pages = PageServer(settings.web_dir or WEB_DIR, settings.host, settings.port, token=page_token(settings),
                            origins=tuple(settings.origins))

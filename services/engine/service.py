@@ -257,7 +257,7 @@ class EngineService:
 def main(settings: EngineSettings) -> int:
     logging.basicConfig(level=settings.log_level.upper(), format="%(asctime)s %(name)s %(levelname)s %(message)s")
     service = EngineService(settings)
-    StopOnSignal(then=service.stop)
+    StopOnSignal(then=service.stop, exit_within_s=settings.stop_timeout_s, name="fathom engine")
     try:
         service.serve(on_ready=lambda: print(READY_LINE, flush=True))
     except ConnectionError as exc:

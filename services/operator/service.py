@@ -41,7 +41,7 @@ def main(settings: OperatorSettings) -> int:
     logging.basicConfig(level=settings.log_level.upper(), format="%(asctime)s %(name)s %(levelname)s %(message)s")
     key = require_key(settings)
     scenario = load_scenario(settings.scenario)
-    stop = StopOnSignal().event
+    stop = StopOnSignal(exit_within_s=settings.stop_timeout_s, name="fathom operator").event
     signer, verifier = Signer(key), Verifier(key, not_before=time.time())  # no replays from before this start
     counts = {"video_frames": 0, "video_bytes": 0, "status": 0, "predictions": 0, "arm_packets": 0, "rejected": 0}
     try:

@@ -120,7 +120,7 @@ def serve(
 
 def main(settings: RegistrySettings) -> int:
     logging.basicConfig(level=settings.log_level.upper(), format="%(asctime)s %(name)s %(levelname)s %(message)s")
-    stop = StopOnSignal().event
+    stop = StopOnSignal(exit_within_s=settings.stop_timeout_s, name="fathom registry").event
     try:
         serve(settings, stop, on_ready=lambda: print(READY_LINE, flush=True))
     except ConnectionError as exc:  # no router: not bad input, but nothing to serve on either

@@ -16,9 +16,9 @@ log = logging.getLogger("fathom.router")
 
 
 def serve(listen: list[str], connect: list[str] | None = None, stop: threading.Event | None = None,
-          credentials: str | None = None, island: str | None = None) -> int:
+          credentials: str | None = None, island: str | None = None, stop_timeout_s: float | None = None) -> int:
     stop = stop or threading.Event()
-    with StopOnSignal(stop):
+    with StopOnSignal(stop, exit_within_s=stop_timeout_s, name="fathom router"):
         with open_session(connect=connect, listen=listen, mode="router", credentials=credentials, island=island) as session:
             log.info("router %s listening on %s", session.zid(), ", ".join(listen))
             if credentials or environment().zenoh_credentials:

@@ -98,6 +98,7 @@ class ServiceSettings(BaseSettings):
     telemetry: bool = Field(default=True, description="record into the run's Rerun recording (given a run folder and a recording id); false: nothing is recorded")
     telemetry_part_s: float = Field(default=30.0, ge=0.0, description="seconds of recording per part file (0: one part per process): a part's metadata stays in memory until it is closed")
     run_start: float | None = Field(default=None, gt=0.0, description="the run's start instant (epoch s), the recording's time zero; None: the first process of the run writes it into the run folder")
+    stop_timeout_s: float = Field(default=10.0, gt=0.0, description="a stop signal ends the process within this long: one still closing then writes where each thread was to stderr and exits")
     log_level: str = Field(default="INFO")
 
     @field_validator("run_start", "recording_id", mode="before")

@@ -10,6 +10,7 @@ import json
 import subprocess
 import sys
 import time
+import warnings
 from pathlib import Path
 
 import pytest
@@ -118,9 +119,11 @@ def test_bad_page_input_is_refused_and_a_vanished_page_stops_the_stream(tmp_path
             assert len(got) > n_after_gone
     finally:
         console.terminate()
-        console.wait(20)
+        rest = console.communicate(timeout=20)[0]  # within its stop_timeout_s (10 s) at the latest
         router.terminate()
         router.wait(20)
+    if "still running" in rest:  # a stop that hung: its threads' stacks, in the run's warnings
+        warnings.warn(f"the console's stop hung until its deadline:\n{rest[rest.index('still running'):][:4000]}")
     assert not unsigned, "the console published states that do not verify"
     states = [s for t, s in got if t < gone_at]
     assert len(states) > 60
