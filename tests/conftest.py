@@ -105,3 +105,59 @@ def pytest_collection_modifyitems(config, items):
     rank = {g: i for i, g in enumerate(GROUP_ORDER)}
     # stable: the grouped tests first (longest group first), then the rest in their order
     items.sort(key=lambda it: rank.get(groups.get(it.nodeid), len(rank)) if it.nodeid in groups else len(rank) + 1)
+
+
+# ---------------------------------------------------------------- where the suite's CPU goes
+# `python3 -m pytest --cpu-report`: per test, its wall time and the CPU of the test process and
+# of the child processes it waited for (a deployment's services count: `fathom up` waits for
+# them; a Ray cluster's workers do not), summed over the run and per worker. On two cores the
+# run cannot end before its core-seconds over two.
+def pytest_addoption(parser):
+    parser.addoption("--cpu-report", action="store_true",
+                     help="print the run's core-seconds and the tests that use the most CPU")
+
+
+_CPU_ROWS: list[dict] = []
+
+
+@pytest.hookimpl(hookwrapper=True)
+def pytest_runtest_protocol(item, nextitem):
+    if not item.config.getoption("cpu_report"):
+        yield
+        return
+    import resource
+    import time
+
+    def cpu() -> float:
+        return sum(u.ru_utime + u.ru_stime for u in (resource.getrusage(resource.RUSAGE_SELF),
+                                                     resource.getrusage(resource.RUSAGE_CHILDREN)))
+
+    c0, w0 = cpu(), time.perf_counter()
+    yield
+    _CPU_ROWS.append({"test": item.nodeid, "wall_s": time.perf_counter() - w0, "cpu_s": cpu() - c0,
+                      "worker": os.environ.get("PYTEST_XDIST_WORKER", "main")})
+
+
+def pytest_sessionfinish(session):
+    workeroutput = getattr(session.config, "workeroutput", None)
+    if workeroutput is not None and session.config.getoption("cpu_report"):
+        workeroutput["cpu_rows"] = json.dumps(_CPU_ROWS)  # to the controller (xdist)
+
+
+def pytest_testnodedown(node, error):
+    rows = getattr(node, "workeroutput", {}).get("cpu_rows")
+    if rows:
+        _CPU_ROWS.extend(json.loads(rows))
+
+
+def pytest_terminal_summary(terminalreporter, exitstatus, config):
+    if not config.getoption("cpu_report") or not _CPU_ROWS:
+        return
+    tr = terminalreporter
+    total = sum(r["cpu_s"] for r in _CPU_ROWS)
+    tr.write_sep("=", f"CPU: {total:.0f} core-s over {len(_CPU_ROWS)} tests")
+    for w in sorted({r["worker"] for r in _CPU_ROWS}):
+        mine = [r for r in _CPU_ROWS if r["worker"] == w]
+        tr.write_line(f"{w}: {sum(r['wall_s'] for r in mine):.0f} s of tests, {sum(r['cpu_s'] for r in mine):.0f} core-s")
+    for r in sorted(_CPU_ROWS, key=lambda r: -r["cpu_s"])[:20]:
+        tr.write_line(f"{r['cpu_s']:7.1f} core-s {r['wall_s']:7.1f} s  {r['test']}")
