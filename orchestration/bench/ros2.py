@@ -10,6 +10,8 @@ Three figures, one run, real processes on a real Zenoh router (loopback):
   subscriber minus when the arm state itself arrives at that subscriber (same clock, same
   router, a session apart from the one that puts the states): what the face adds on the wire.
   Goal: median <= 1 ms;
+- ``..._warm_off``: the same CPU and latency figures with the face's warm-up ahead of each
+  state off (``warm_lead_s=0``), in the same run: what the warm-up costs and gains;
 - ``relay_latency_ms_median_100hz`` / ``_200hz`` / ``_1khz`` (and p99): the reference for the figure above,
   in the same run: the same states through a process that only forwards their bytes (one Zenoh
   session, a callback that puts what it gets), so the difference to the face's figure is the
@@ -201,15 +203,22 @@ def bench_ros2(seconds: float = 6.0, arm_seconds: float = 8.0, arm_rounds: int =
                     _, state_inbox = subscribe(listener, keys.ARM_STATE)
                     time.sleep(0.5)
                     signer = Signer(key)
-                    for hz in RATES_HZ:
-                        progress(f"face at {hz} Hz arm states for {seconds} s")
-                        r = _feed_phase(session, face.pid, hz, seconds, signer, js_inbox, state_inbox)
-                        tag = _tag(hz)
-                        lat = np.asarray(r["latency_ms"]) if r["latency_ms"] else np.asarray([float("nan")])
-                        out[f"cpu_percent_{tag}"] = round(r["cpu_percent"], 1)
-                        out[f"joint_states_received_{tag}"] = f"{r['received']}/{r['sent']}"
-                        out[f"added_latency_ms_median_{tag}"] = round(float(np.median(lat)), 3)
-                        out[f"added_latency_ms_p99_{tag}"] = round(float(np.percentile(lat, 99)), 3)
+                    # the face as shipped, then without its warm-up ahead of each state (the
+                    # reference for what that costs and gains)
+                    for suffix, lead in (("", None), ("_warm_off", "0")):
+                        if lead is not None:
+                            _stop(face)
+                            face = _start_face(router, {**env, "FATHOM_ROS2_WARM_LEAD_S": lead}, run / "face.log")
+                            time.sleep(0.5)
+                        for hz in RATES_HZ:
+                            progress(f"face{' without warm-up' if lead else ''} at {hz} Hz arm states for {seconds} s")
+                            r = _feed_phase(session, face.pid, hz, seconds, signer, js_inbox, state_inbox)
+                            tag = _tag(hz) + suffix
+                            lat = np.asarray(r["latency_ms"]) if r["latency_ms"] else np.asarray([float("nan")])
+                            out[f"cpu_percent_{tag}"] = round(r["cpu_percent"], 1)
+                            out[f"joint_states_received_{tag}"] = f"{r['received']}/{r['sent']}"
+                            out[f"added_latency_ms_median_{tag}"] = round(float(np.median(lat)), 3)
+                            out[f"added_latency_ms_p99_{tag}"] = round(float(np.percentile(lat, 99)), 3)
                     # the reference: the same feed through a process that only forwards it
                     _stop(face)
                     _, relay_inbox = subscribe(listener, RELAY_KEY, Inbox(max_bytes=4096))

@@ -20,6 +20,7 @@ import time
 from fathom.bus import open_session, subscribe
 from fathom.bus.subscribe import Inbox
 from fathom.ros2 import face as fc
+from fathom.ros2 import types
 from fathom.ros2.convert import FrameIds
 from fathom.wire import keys
 from fathom.wire.auth import Verifier, require_key
@@ -52,11 +53,15 @@ class Face:
         self._subs = [subscribe(self.session, k, self.inbox)[0] for k in _INPUTS]
         self.dropped = 0  # inputs refused (unsigned, stale, malformed, wrong joint count)
         self._next_static = 0.0
+        self.warm = WarmAhead(settings.warm_lead_s, Verifier(self.key),
+                              fc.FaceCore(settings.joint_names, self.core.frames, 0.0, joint_states=settings.face_joint_states),
+                              {topic: pub.type_name for topic, pub in self.pubs.items()})
 
     def step(self, timeout: float = 0.1) -> int:
         """Wait for inputs (at most ``timeout``), publish what they become; the number put."""
-        item = self.inbox.get(timeout)
+        item = self.warm.wait(self.inbox, timeout)
         items = [] if item is None else [item, *self.inbox.drain()]
+        self.warm.seen(items)
         n = 0
         for it in items:
             cls = _INPUTS.get(it.key)
@@ -84,7 +89,7 @@ class Face:
         return len(out)
 
     def stats(self) -> dict:
-        return {"sent": {p.topic: p.sent for p in self.node.publishers}, "dropped": self.dropped,
+        return {"sent": {p.topic: p.sent for p in self.node.publishers}, "dropped": self.dropped, "warm_runs": self.warm.runs,
                 "verifier": dict(self.verifier.counts), "overflow": self.inbox.overflow, "oversize": self.inbox.oversize}
 
     def close(self) -> None:
@@ -93,6 +98,64 @@ class Face:
         self.node.close()
         if self._own_session:
             self.session.close()
+
+
+class WarmAhead:
+    """The face's wait for its next input, with the work on an arm state done once ahead of it.
+
+    Arm states come at a steady rate. When the face has slept most of a period, the code and
+    data its work on a state touches have left the caches (other processes run meanwhile), and
+    that work takes several times longer than on states back to back (measured on the 2-core
+    machine: 0.34 ms after a 10 ms sleep against 0.04 ms, verify + decode + the ROS 2 messages
+    and their CDR). So ``lead_s`` before the next state is due (the period from the states'
+    arrivals), the same work runs once on the last state, with a verifier and a core of its own
+    (the real ones' counts, sequence windows and rate stay as they were) and nothing published,
+    then the wait goes on. At 1 kHz the period is shorter than the lead: no extra run."""
+
+    def __init__(self, lead_s: float, verifier: Verifier, core: fc.FaceCore, type_names: dict[str, str]):
+        self.lead_s, self.verifier, self.core, self.type_names = lead_s, verifier, core, type_names
+        self.runs = 0
+        self._last = None  # the last arm state received (Received)
+        self._period: float | None = None
+        self._due: float | None = None
+
+    def wait(self, inbox: Inbox, timeout: float):
+        """The next input within ``timeout`` (None if none came)."""
+        if self.lead_s <= 0 or self._due is None:
+            return inbox.get(timeout)
+        start = time.monotonic()
+        nap = self._due - self.lead_s - start
+        if nap <= 0 or nap >= timeout:
+            return inbox.get(timeout)
+        item = inbox.get(nap)
+        if item is not None:
+            return item
+        self._run(self._last)
+        return inbox.get(max(0.0, timeout - (time.monotonic() - start)))
+
+    def seen(self, items) -> None:
+        """Inputs just taken: the arm states' arrivals set the period and the next due time."""
+        for it in items:
+            if it.key != keys.ARM_STATE:
+                continue
+            if self._last is not None:
+                gap = it.t_recv - self._last.t_recv
+                if gap > 0.1:  # a pause in the stream: start over
+                    self._period = None
+                elif gap > 0:
+                    self._period = gap if self._period is None else 0.9 * self._period + 0.1 * gap
+            self._last = it
+            self._due = None if self._period is None else it.t_recv + self._period
+
+    def _run(self, it) -> None:
+        self._due = None  # once per period
+        try:
+            self.verifier.verify(it.key, it.payload, it.attachment, time.time())
+            for topic, message in self.core.on_arm_state(decode(it.payload, ArmState)):
+                types.serialize(message, self.type_names[topic])
+        except (WireError, ValueError, KeyError):  # a state the real path refused: nothing to warm
+            return
+        self.runs += 1
 
 
 def _renice(nice: int) -> str:

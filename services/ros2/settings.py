@@ -37,6 +37,7 @@ class Ros2Settings(ServiceSettings):
     frame_valve: str = Field(default="valve_handle_perceived", description="tf frame of the valve handle as perceived")
     face_joint_states: bool = Field(default=True, description="face: publish /joint_states (off where the arm behind ros2_control publishes them itself)")
     nice: int = Field(default=-5, ge=-20, le=19, description="face: the process's nice value where permitted (the arm's 1 kHz loop runs under SCHED_FIFO, which any nice value yields to)")
+    warm_lead_s: float = Field(default=0.001, ge=0.0, le=0.05, description="face: this long before the next arm state is due, its work is done once on the last state, nothing published, so that state's code and data are back in cache when it comes (0: off)")
     static_period_s: float = Field(default=1.0, gt=0.0, description="face: /tf_static is put again this often (besides its cache for late joiners)")
     # the backend (and the MuJoCo arm's ROS 2 node)
     command: Literal["trajectory", "forward"] = Field(default="trajectory", description="what the arm's controller takes: trajectory_msgs/JointTrajectory (JointTrajectoryController) or std_msgs/Float64MultiArray (forward command controller)")

@@ -159,3 +159,45 @@ def test_face_on_zenoh_follows_rmw_zenoh(monkeypatch):
     tf_static = [r for r in got if r.key.startswith("7/rov1/tf_static/tf2_msgs::msg::dds_::TFMessage_/RIHS01_")]
     assert tf_static and ROSBAGS.deserialize_cdr(tf_static[0].payload, "tf2_msgs/msg/TFMessage").transforms[0].child_frame_id == "base"
     assert f.verifier.counts["accepted"] == 7 and f.dropped == 1
+
+
+def _warm_ahead(lead_s):
+    from fathom.bus.subscribe import Inbox, Received
+    from fathom.services.ros2.face import WarmAhead
+    from fathom.wire.auth import Verifier
+
+    signer, shadow = Signer(KEY), Verifier(KEY)
+
+    def received(seq, t_recv):
+        p = codec.encode(_state(seq, time.time()))
+        return Received(keys.ARM_STATE, p, signer.sign(keys.ARM_STATE, p, time.time()), t_recv)
+
+    warm = WarmAhead(lead_s, shadow, face.FaceCore(JOINTS, FrameIds(), 0.0),
+                     {t: n for t, n, _ in face.TOPICS})
+    return warm, shadow, Inbox(), received
+
+
+def test_warm_ahead_runs_the_work_once_just_before_the_next_state_is_due():
+    warm, shadow, inbox, received = _warm_ahead(0.004)
+    t0 = time.monotonic()
+    warm.seen([received(1, t0 - 0.010)])
+    warm.seen([received(2, t0)])  # one state every 10 ms: the next is due at t0 + 10 ms
+    threading.Timer(0.010, lambda: inbox.put(received(3, time.monotonic()))).start()
+    item = warm.wait(inbox, timeout=1.0)
+    took = time.monotonic() - t0
+    assert item is not None and codec.decode(item.payload, ArmState).seq == 3
+    assert warm.runs == 1 and shadow.counts["accepted"] == 1  # its own verifier: the face's counts are untouched
+    assert 0.009 <= took < 0.5
+    assert warm.wait(inbox, timeout=0.05) is None and warm.runs == 1  # once per period, not again until a state
+
+
+def test_warm_ahead_stays_out_of_the_way_off_at_1_khz_and_after_a_pause():
+    for lead, gaps in ((0.0, (0.010,)), (0.004, (0.001,)), (0.004, (0.010, 0.5))):
+        warm, shadow, inbox, received = _warm_ahead(lead)
+        t = time.monotonic() - sum(gaps) + 0.001  # the last state just now: the next due a period on
+        warm.seen([received(0, t)])
+        for i, gap in enumerate(gaps, 1):
+            t += gap
+            warm.seen([received(i, t)])
+        assert warm.wait(inbox, timeout=0.03) is None
+        assert warm.runs == 0 and shadow.counts["accepted"] == 0, (lead, gaps)
