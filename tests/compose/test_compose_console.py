@@ -93,7 +93,7 @@ def test_the_console_profile_serves_the_page_to_chromium_on_the_host():
         token = url.rsplit("=", 1)[1]
         for service in ("engine", "registry", "link"):  # the token is in no volume the others mount
             for _ in range(5):  # exit 2 when a file the services are writing is renamed under grep: look again
-                seen = run("--profile", "console", "exec", "-T", service, "grep", "-rl", token, "/data", timeout=60)
+                seen = run("--profile", "console", "exec", "-T", service, "grep", "-rlF", "-e", token, "/data", timeout=60)  # (-e: a token may begin with "-")
                 if seen.returncode != 2:
                     break
             assert seen.returncode == 1 and not seen.stdout.strip(), (service, seen.stdout, seen.stderr)
