@@ -115,14 +115,12 @@ def test_model_files_plan_exactly_as_before_the_split(version):
         np.testing.assert_allclose(m.map_state(demos[i][50], frames[i], frames[(i + 1) % 8]), ref[f"{version}_map{i}"], atol=1e-9)
 
 
-def test_the_shipped_version_4_model_plans_exactly_as_before_the_paths():
-    """models/valve.tphsmm (version 4: no states' paths, timed by the forward variable), its plans
-    frozen before the paths and the chain timing existed: the same bytes, id and plans."""
+def test_the_version_4_valve_model_plans_exactly_as_before_the_paths():
+    """The version 4 file once shipped as models/valve.tphsmm (no states' paths, timed by the
+    forward variable; its bytes are kept here), its plans frozen before the paths and the chain
+    timing existed: the same bytes, id and plans."""
     ref = np.load(Path(__file__).parent / "data" / "plans_v4.npz")
-    shipped = Path(__file__).parents[2] / "models" / "valve.tphsmm"
     data = ref["v4"].tobytes()
-    if msgpack.unpackb(shipped.read_bytes(), raw=False)["version"] == 4:
-        assert shipped.read_bytes() == data
     m = TPHSMM.from_bytes(data)
     assert m.model_id == str(ref["v4_id"]) and m.to_bytes() == data
     assert m.path_coefficients_ is None and m.timing_ == "forward"
