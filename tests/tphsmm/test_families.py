@@ -1,8 +1,8 @@
 """Properties of the fit and the plan on drawn pose tasks (fathom.tphsmm.families), for every
 number of states from 3 to 10: no state under the minimum duration in any demo, each training
 demo replayed in its own frames ends within 1.5 cm of where it ended, and a plan for new frames
-ends within 1 cm of the noise-free reference's end. Few examples, derandomized: the same draws
-in every run, small enough for CI."""
+ends within 1 cm of the noise-free reference's end. Every K, three drawn tasks each,
+derandomized: the same draws in every run, small enough for CI."""
 
 import warnings
 
@@ -14,7 +14,7 @@ from hypothesis import strategies as st
 from fathom.tphsmm import TPHSMM, PlanWarning
 from fathom.tphsmm.families import DIAGNOSTIC_SEEDS, REPORT_SEEDS, TUNING_SEEDS, pose_task
 
-FEW = settings(max_examples=6, derandomize=True, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+FEW = settings(max_examples=3, derandomize=True, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 
 
 def _fit(task, K):
@@ -23,8 +23,9 @@ def _fit(task, K):
         return TPHSMM(n_states=K, max_iter=60).fit(task.demos, task.frames)
 
 
+@pytest.mark.parametrize("K", range(3, 11))
 @FEW
-@given(K=st.integers(3, 10), seed=st.integers(10_000, 20_000))
+@given(seed=st.integers(10_000, 20_000))
 def test_no_collapsed_state_and_own_replays_end_where_the_demos_ended(K, seed):
     task = pose_task(seed, n_test=1)
     m = _fit(task, K)
