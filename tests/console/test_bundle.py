@@ -61,6 +61,21 @@ def _git_files(dest: Path) -> None:
             shutil.copy2(src, dest / rel)
 
 
+def _build_requirements() -> list[str]:
+    import tomllib
+
+    return tomllib.loads((ROOT / "pyproject.toml").read_text())["build-system"]["requires"]
+
+
+def _pip(py: Path, env: dict, *args: str, cwd: Path | None = None) -> None:
+    """``py -m pip <args>``; a failure fails the test with pip's own last lines."""
+    done = subprocess.run([str(py), "-m", "pip", *args[:1], "-q", *args[1:]], cwd=cwd, env=env, timeout=400,
+                          capture_output=True, text=True)
+    if done.returncode != 0:
+        tail = "\n".join((done.stdout + done.stderr).strip().splitlines()[-15:])
+        pytest.fail(f"pip {' '.join(args)} exited {done.returncode}:\n{tail}")
+
+
 @pytest.mark.slow
 @pytest.mark.timeout(600)
 def test_the_readme_install_in_a_new_venv_serves_the_page_and_the_wheel_and_sdist_carry_it(tmp_path):
@@ -77,8 +92,11 @@ def test_the_readme_install_in_a_new_venv_serves_the_page_and_the_wheel_and_sdis
     subprocess.run([sys.executable, "-m", "venv", "--system-site-packages", str(venv)], check=True, timeout=120)
     py = venv / "bin" / "python"
     env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "FATHOM_HOME", "VIRTUAL_ENV")}
-    subprocess.run([str(py), "-m", "pip", "install", "-q", "--no-build-isolation", "-e", "."], cwd=src, check=True, env=env,
-                   timeout=400, capture_output=True)
+    # pip's isolated build would fetch pyproject's build requirements; without isolation they
+    # must be in the venv: a no-op where this machine has them (.ci/run installs them), fetched
+    # from the package index where it does not (setuptools 65 alone has no bdist_wheel)
+    _pip(py, env, "install", *_build_requirements())
+    _pip(py, env, "install", "--no-build-isolation", "-e", ".", cwd=src)
     out = subprocess.run([str(py), "-c", "import fathom.services.console.service as s; print(s.__file__)"], cwd=tmp_path,
                          capture_output=True, text=True, env=env, check=True).stdout
     assert out.strip().startswith(str(src)), out  # the new venv's fathom is the new checkout's
@@ -111,8 +129,7 @@ def test_the_readme_install_in_a_new_venv_serves_the_page_and_the_wheel_and_sdis
         router.terminate()
         router.wait(20)
     dist = tmp_path / "dist"
-    subprocess.run([str(py), "-m", "pip", "wheel", "-q", "--no-deps", "--no-build-isolation", "-w", str(dist), str(src)],
-                   check=True, env=env, timeout=400, capture_output=True)
+    _pip(py, env, "wheel", "--no-deps", "--no-build-isolation", "-w", str(dist), str(src))
     subprocess.run([str(py), "setup.py", "-q", "sdist", "-d", str(dist)], cwd=src, check=True, env=env, timeout=400,
                    capture_output=True)
     wheel = next(dist.glob("*.whl"))
