@@ -69,7 +69,7 @@ def _build_requirements() -> list[str]:
 
 def _pip(py: Path, env: dict, *args: str, cwd: Path | None = None) -> None:
     """``py -m pip <args>``; a failure fails the test with pip's own last lines."""
-    done = subprocess.run([str(py), "-m", "pip", *args[:1], "-q", *args[1:]], cwd=cwd, env=env, timeout=400,
+    done = subprocess.run([str(py), "-m", "pip", "-q", *args], cwd=cwd, env=env, timeout=400,
                           capture_output=True, text=True)
     if done.returncode != 0:
         tail = "\n".join((done.stdout + done.stderr).strip().splitlines()[-15:])

@@ -4,7 +4,6 @@ file works on plain fitted parameters, and the shipped files plan exactly as the
 import ast
 from pathlib import Path
 
-import msgpack
 import numpy as np
 import pytest
 
@@ -94,14 +93,10 @@ def test_state_count_search_leaves_the_estimator_alone():
 
 @pytest.mark.parametrize("version", ["v1", "v2", "v3"])
 def test_model_files_plan_exactly_as_before_the_split(version):
-    """Plans frozen from the code before the estimator / file / planner split (v1: the shipped
-    models/valve.tphsmm as it was; v2, v3: files fitted then)."""
+    """Plans frozen from the code before the estimator / file / planner split (v1: the file once
+    shipped as models/valve.tphsmm, its bytes kept here; v2, v3: files fitted then)."""
     ref = np.load(BEFORE)
     data = ref[version].tobytes()
-    if version == "v1":
-        shipped = Path(__file__).parents[2] / "models" / "valve.tphsmm"
-        if msgpack.unpackb(shipped.read_bytes(), raw=False)["version"] == 1:
-            assert shipped.read_bytes() == data
     m = TPHSMM.from_bytes(data)
     assert m.model_id == str(ref[version + "_id"]) and m.to_bytes() == data
     demos, frames, _ = pose_reach(8, 200, seed=1)
