@@ -1,6 +1,8 @@
 """``fathom bench engine``: the engine core's step costs (medians), in mixed and autonomous mode.
 
-replan_ms continues the running forward variable; locate_catch_up_ms_per_s is what bringing it
+replan_ms continues the running forward variable, replanning the task's first plan (the longest)
+again and again; replan_ms_in_task is the median over one task's replans, the arm on each plan
+between them (max: its first); locate_catch_up_ms_per_s is what bringing it
 up to date on one second of arm samples (the model's 50 Hz) costs, locate_restart_ms the
 refilter of the whole history it does every history_s."""
 
@@ -29,8 +31,8 @@ def bench_engine(repeats: int = 400, progress=None) -> dict:
     script = TaskScript(sc.scene.operator_valve)
     mapper = model.mapper([Frame.from_pose(np.asarray(p)) for p in op_poses])
 
-    def arm(t):
-        return ArmState(seq=int(t * 1000) + 1, stamp=t, q=(0.0,) * 6, dq=(0.0,) * 6, tool_pose=tuple(HOME_TOOL_POSE),
+    def arm(t, tool_pose=HOME_TOOL_POSE):
+        return ArmState(seq=int(t * 1000) + 1, stamp=t, q=(0.0,) * 6, dq=(0.0,) * 6, tool_pose=tuple(tool_pose),
                         tool_twist=(0.0,) * 6, tau=(0.0,) * 6, grasped=False, valve_angle=0.0)
 
     eng = EngineCore(EngineConfig(status_hz=0.001, prediction_period_s=1e9), model)
@@ -63,6 +65,8 @@ def bench_engine(repeats: int = 400, progress=None) -> dict:
         t0 = time.perf_counter()
         eng2._replan(4.0 + i)
         replans.append(time.perf_counter() - t0)
+    say("the replans of one autonomous task, the arm on each plan (its catch-up timed apart below)")
+    in_task = _replans_along_the_task(model, names, rb_poses, arm)
     say("catching the running forward variable up on 1 s of arm samples, and its restart on the history")
     catchups, restarts = [], []
     t = 4.0
@@ -86,10 +90,43 @@ def bench_engine(repeats: int = 400, progress=None) -> dict:
         "mixed_step_us": round(float(np.median(steps)) * 1e6, 2),
         "replan_ms": round(float(np.median(replans)) * 1e3, 3),
         "replan_ms_p90": round(float(np.percentile(replans, 90)) * 1e3, 3),
+        "replan_ms_in_task": round(float(np.median(in_task)) * 1e3, 3),
+        "replan_ms_in_task_max": round(float(np.max(in_task)) * 1e3, 3),
+        "replans_in_task": len(in_task),
         "observed_history_steps": len(eng2._history),
         "locate_catch_up_ms_per_s": round(float(np.median(catchups)) * 1e3, 3),
         "locate_restart_ms": round(float(np.median(restarts)) * 1e3, 3),
     }
+
+
+def _replans_along_the_task(model, names, rb_poses, arm, period_s: float = 0.5, n: int = 14) -> list[float]:
+    """The autonomous replans of one task from its start (``replan_ms`` replans the first one
+    over and over): between two, the arm samples of one period follow the last plan, and the
+    running forward variable is brought up to date on them before the replan is timed."""
+    from fathom.services.engine.config import EngineConfig
+    from fathom.services.engine.core import EngineCore
+    from fathom.wire.messages import OperatorCommand, PerceivedFrames
+
+    eng = EngineCore(EngineConfig(status_hz=0.001, prediction_period_s=1e9), model)
+    eng.on_perceived_frames(0.0, PerceivedFrames(seq=1, stamp=0.0, names=names, poses=rb_poses))
+    t, dt = 0.0, model.dt
+    for _ in range(int(round(1.0 / dt))):
+        eng.on_arm_state(t, arm(t))
+        t += dt
+    eng.on_command(t, OperatorCommand(seq=1, stamp=t, command="request_autonomous"))
+    eng.step(t)
+    planner = eng._get_planner()
+    times = []
+    for _ in range(n):
+        x = eng._auto.plan.x
+        for j in range(1, int(round(period_s / dt)) + 1):
+            t += dt
+            eng.on_arm_state(t, arm(t, x[min(j, len(x) - 1)]))
+        eng._located(planner)
+        t0 = time.perf_counter()
+        eng._replan(t)
+        times.append(time.perf_counter() - t0)
+    return times
 
 
 def _bench_reach(model, repeats: int) -> dict:

@@ -26,7 +26,7 @@ def _reject(token: str):
 # the group (tests/conftest.py): what it starts, so it never runs beside a test of its kind
 CASES = {
     "core": (["--set", "repeats=2"], ["fit_ms", "product_us", "forward_ms_T200", "lqt_gains_ms", "replan_ms"], 120, None),
-    "engine": (["--set", "repeats=20"], ["map_us", "mixed_step_us", "replan_ms", "locate_restart_ms"], 120, None),
+    "engine": (["--set", "repeats=20"], ["map_us", "mixed_step_us", "replan_ms", "replan_ms_in_task", "locate_restart_ms"], 120, None),
     "registry": (["--set", "n_publish=3", "--set", "n_get=20"],
                  ["model_bytes", "publish_ms_median", "zenoh_get_ms_median", "zenoh_resolve_ms_median"], 120, None),
     "telemetry": (["--set", "n=1000", "--set", "loop_steps=500"],
